@@ -4,18 +4,17 @@
 #include <cmath>
 #include <utility>
 
+#include "exact_predicates.h"
+
 namespace tptd {
 namespace {
 
-bool strictly_inside(const Point3& p) {
-  constexpr double d = kBodySaddleBoundaryTolerance;
-  return p[0] > d && p[0] < 1 - d && p[1] > d && p[1] < 1 - d && p[2] > d && p[2] < 1 - d;
+// Distance (max norm) from p to the closed unit cube; 0 inside.
+double distance_to_cube(const Point3& p) {
+  double d = 0;
+  for (double x : p) d = std::max({d, -x, x - 1});
+  return d;
 }
-bool in_closed_cube(const Point3& p) {
-  constexpr double d = kBodySaddleBoundaryTolerance;
-  return p[0] >= -d && p[0] <= 1 + d && p[1] >= -d && p[1] <= 1 + d && p[2] >= -d && p[2] <= 1 + d;
-}
-
 
 // Solves M x = r by Cramer's rule; false if det M is 0 or not finite.
 bool solve3(const double M[3][3], const double r[3], double x[3]) {
@@ -74,91 +73,90 @@ bool linear_critical_point(const TrilinearCoefficients& c, Point3& out) {
 }  // namespace
 
 BodySaddles body_saddles(const Cell& cell) {
+  BodySaddles out;
+  // Which critical points count: exact (body_saddle_roots.cpp). Everything below only places them.
+  const detail::BodySaddleRoots exact = detail::body_saddle_roots(cell);
+  if (exact.h_sign == 0 && exact.root[0] == detail::RootPlace::none) {
+    out.note = BodySaddleNote::singular_linear;
+    return out;
+  }
+  if (exact.h_sign != 0 && exact.e_sign < 0) {
+    out.note = BodySaddleNote::negative_discriminant;
+    return out;
+  }
+  if (exact.h_sign != 0 && exact.e_sign == 0) {
+    out.note = BodySaddleNote::zero_discriminant;
+    return out;
+  }
   int exponent = 0;
   const auto c = trilinear_coefficients(normalized_cell(cell, &exponent));
-  BodySaddles out;
-  Point3 candidates[3];
-  int n = 0, closed_form = 0;
   const double h = c.cxyz;
   const double bilinear_scale = std::max({std::abs(c.cxy), std::abs(c.cyz), std::abs(c.cxz)});
-  if (h != 0) {
+  // closed[i]: the closed form's root i (0: m + (s/P, s/Q, s/R), 1: m - (...)), if double gives it.
+  Point3 closed[2];
+  bool has_closed[2] = {false, false};
+  if (exact.h_sign != 0 && h != 0) {
     const Point3 m{-c.cyz / h, -c.cxz / h, -c.cxy / h};
     const double bx = c.cx - c.cxy * c.cxz / h;
     const double by = c.cy - c.cxy * c.cyz / h;
     const double bz = c.cz - c.cxz * c.cyz / h;
     const double P = -bx / h, Q = -by / h, R = -bz / h;
     const double D = P * Q * R;
-    if (D < 0 || std::isnan(D)) {
-      out.note = BodySaddleNote::negative_discriminant;
-    } else if (D == 0) {
-      out.note = BodySaddleNote::zero_discriminant;
-    } else if (std::isfinite(D)) {
+    if (D > 0 && std::isfinite(D) && P != 0 && Q != 0 && R != 0) {
       const double s = std::sqrt(D);
-      // Root with XYZ = +s has value K - 2 h s: the smaller one exactly when h > 0.
-      const double sign_small = h > 0 ? 1.0 : -1.0;
-      for (double sg : {sign_small, -sign_small}) {
-        candidates[n++] = {m[0] + sg * s / P, m[1] + sg * s / Q, m[2] + sg * s / R};
+      for (int i = 0; i < 2; ++i) {
+        const double sg = i == 0 ? 1.0 : -1.0;
+        closed[i] = refine(c, {m[0] + sg * s / P, m[1] + sg * s / Q, m[2] + sg * s / R});
+        has_closed[i] = std::isfinite(closed[i][0]) && std::isfinite(closed[i][1]) && std::isfinite(closed[i][2]);
       }
-      closed_form = n;
     }
   }
   // With h == 0 the gradient is linear. With h tiny against the bilinear terms the closed form
   // cancels catastrophically (m is huge), while the critical point near the cube is close to the
-  // linear one: take that too and let Newton's method sort it out.
-  if (h == 0 || std::abs(h) <= kTinyXyzRatio * bilinear_scale) {
-    Point3 p;
-    if (linear_critical_point(c, p)) {
-      candidates[n++] = p;
-    } else if (h == 0) {
-      out.note = BodySaddleNote::singular_linear;
-      return out;
-    }
+  // linear one: take that too, polished by Newton's method.
+  Point3 linear{};
+  bool has_linear = false;
+  if (exact.h_sign == 0 || std::abs(h) <= kTinyXyzRatio * bilinear_scale) {
+    has_linear = linear_critical_point(c, linear);
+    if (has_linear) linear = refine(c, linear);
   }
-  if (n == 0) return out;
-  for (int i = 0; i < n; ++i) candidates[i] = refine(c, candidates[i]);
-  // Drop duplicates (two starting points that converged to the same critical point).
-  int kept = 0;
-  int kept_from_closed_form[3];
-  for (int i = 0; i < n; ++i) {
-    bool duplicate = false;
-    for (int j = 0; j < kept; ++j) {
-      const auto& q = candidates[j];
-      duplicate = duplicate || (std::abs(q[0] - candidates[i][0]) + std::abs(q[1] - candidates[i][1]) +
-                                    std::abs(q[2] - candidates[i][2]) <
-                                1e-9);
+  // The position of exact root i: the closed form's if it lands near the cube, else the linear one.
+  auto place = [&](int i, Point3& p) {
+    if (exact.h_sign == 0) {
+      p = linear;
+      return has_linear;
     }
-    if (!duplicate) {
-      kept_from_closed_form[kept] = i < closed_form;
-      candidates[kept++] = candidates[i];
-    }
-  }
-  n = kept;
-  int outside = -1, inside_from_closed_form = 0;
-  for (int i = 0; i < n; ++i) {
-    if (strictly_inside(candidates[i])) {
-      inside_from_closed_form += kept_from_closed_form[i];
-      if (out.count < 2) {
-        out.position[out.count] = candidates[i];
-        out.value[out.count] = trilinear_value(cell, candidates[i]);
-        ++out.count;
-      }
-    } else {
-      if (kept_from_closed_form[i]) outside = i;
-      if (in_closed_cube(candidates[i])) out.note = BodySaddleNote::on_boundary;
-    }
-  }
-  // Two inside from the closed form come in [small, big] order, decided by the sign of h; otherwise
-  // order by value.
-  if (out.count == 2 && inside_from_closed_form < 2 && out.value[1] < out.value[0]) {
-    std::swap(out.position[0], out.position[1]);
-    std::swap(out.value[0], out.value[1]);
+    const bool closed_ok = has_closed[i] && distance_to_cube(closed[i]) < 1e-6;
+    if (closed_ok) p = closed[i];
+    else if (has_linear) p = linear;
+    else if (has_closed[i]) p = closed[i];
+    else return false;
+    return true;
+  };
+  // Small before big: root 0 is the smaller exactly when h > 0.
+  const int order[2] = {exact.h_sign >= 0 ? 0 : 1, exact.h_sign >= 0 ? 1 : 0};
+  for (int i : order) {
+    if (exact.root[i] == detail::RootPlace::on_boundary) out.note = BodySaddleNote::on_boundary;
+    if (exact.root[i] != detail::RootPlace::inside) continue;
+    Point3 p{0.5, 0.5, 0.5};
+    place(i, p);  // nothing placeable (not met in practice): the centre, clamped below like the rest
+    for (double& x : p) x = std::isfinite(x) ? std::clamp(x, kBodySaddleInset, 1 - kBodySaddleInset) : 0.5;
+    out.position[out.count] = p;
+    out.value[out.count] = trilinear_value(cell, p);
+    out.root[out.count] = static_cast<signed char>(exact.h_sign == 0 ? 2 : i);
+    ++out.count;
   }
   if (out.count == 2 && out.value[0] == out.value[1]) out.note = BodySaddleNote::equal_values;
-  if (out.count == 1 && closed_form == 2 && outside >= 0) {
-    out.has_partner = true;
-    out.partner_is_big = outside == 1;
-    out.partner_position = candidates[outside];
-    out.partner_value = trilinear_value(cell, candidates[outside]);
+  if (out.count == 1 && exact.h_sign != 0) {
+    const int other = 1 - out.root[0];
+    if (has_closed[other]) {
+      out.has_partner = true;
+      // Root 0 is the smaller exactly when h > 0, so the partner (root `other`) is the bigger one
+      // exactly when it is root 1 and h > 0, or root 0 and h < 0.
+      out.partner_is_big = (other == 1) == (exact.h_sign > 0);
+      out.partner_position = closed[other];
+      out.partner_value = trilinear_value(cell, closed[other]);
+    }
   }
   return out;
 }

@@ -2,13 +2,14 @@
 
 #include <utility>
 
+#include "exact_predicates.h"
 #include "tptd/cube.h"
 
 namespace tptd::detail {
 
 DecompositionBuilder::DecompositionBuilder(const Cell& cell, const CellSaddles* saddles,
                                            Decomposition& out)
-    : out_(out) {
+    : cell_(cell), saddles_(saddles), out_(out) {
   out_.vertices.clear();
   out_.tets.clear();
   out_.decisions = TptdDecisions{};
@@ -27,6 +28,14 @@ DecompositionBuilder::DecompositionBuilder(const Cell& cell, const CellSaddles* 
     out_.vertices.push_back(
         {VertexKind::body_saddle, b, saddles->body.position[b], saddles->body.value[b]});
   }
+}
+
+ThresholdTopology DecompositionBuilder::threshold_topology() {
+  if (!saddles_) return detail::threshold_topology(out_);
+  if (exact_ranks_.size() != out_.vertices.size()) exact_ranks_ = exact_value_ranks(cell_, *saddles_, out_);
+  std::vector<bool> boundary;
+  for (const auto& v : out_.vertices) boundary.push_back(v.kind != VertexKind::body_saddle);
+  return detail::threshold_topology(out_.tets, exact_ranks_, boundary);
 }
 
 void DecompositionBuilder::add_tet(int a, int b, int c, int d) {

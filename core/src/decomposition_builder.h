@@ -1,6 +1,9 @@
 #pragma once
 // Internal: assembles a Decomposition. Corners come first, then the face saddles strictly inside
 // (face order), then the body saddles (small, big); tets are oriented positively on insertion.
+#include <vector>
+
+#include "pl_threshold_topology.h"
 #include "tptd/cell.h"
 #include "tptd/decomposition.h"
 #include "tptd/saddles.h"
@@ -32,8 +35,18 @@ class DecompositionBuilder {
   void add_kuhn_tets();
 
   Decomposition& result() { return out_; }
+  const Cell& cell() const { return cell_; }
+
+  // The PL topology of the current tets at every threshold, with the vertices ordered by the EXACT
+  // values of the critical points they stand for (exact_value_ranks), not by their double values:
+  // which thresholds exist and which vertices are above each is topology-deciding (case iv/v
+  // fallbacks). Ranks are computed once per builder.
+  ThresholdTopology threshold_topology();
 
  private:
+  Cell cell_;
+  const CellSaddles* saddles_ = nullptr;
+  std::vector<double> exact_ranks_;
   Decomposition& out_;
   int face_vertex_[6] = {-1, -1, -1, -1, -1, -1};
   int body_vertex_[2] = {-1, -1};

@@ -3,18 +3,22 @@
 #include <algorithm>
 #include <sstream>
 
+#include "exact_predicates.h"
 #include "tptd_cases.h"
 
 namespace tptd {
 
 namespace detail {
 
-int faces_by_saddle_value(const CellSaddles& s, int (&faces)[6]) {
+int faces_by_saddle_value(const Cell& cell, const CellSaddles& s, int (&faces)[6]) {
   int n = 0;
   for (int f = 0; f < 6; ++f)
     if (s.face[f].inside()) faces[n++] = f;
-  std::stable_sort(faces, faces + n,
-                   [&](int a, int b) { return s.face[a].value < s.face[b].value; });
+  // The double values decide when they differ by more than their error bound (the filter inside
+  // face_saddle_value_less); near ties are decided exactly. Insertion sort: at most 6 faces.
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && face_saddle_value_less(cell, faces[j], faces[j - 1]); --j)
+      std::swap(faces[j], faces[j - 1]);
   return n;
 }
 

@@ -12,7 +12,7 @@ namespace tptd::detail {
 
 void tptd_case_ii_face_apex(const CellSaddles& s, DecompositionBuilder& b) {
   int faces[6];
-  const int n = faces_by_saddle_value(s, faces);
+  const int n = faces_by_saddle_value(b.cell(), s, faces);
   const int apex_face = n == 1 ? faces[0] : faces[n - 2];
   b.result().decisions.apex_face = apex_face;
   b.cone_from_face_saddle(apex_face);

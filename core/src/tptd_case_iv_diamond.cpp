@@ -169,7 +169,7 @@ void add_corner_pair_and_cone(DecompositionBuilder& b, int c, int link0, int lin
 
 void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   int order[6];
-  faces_by_saddle_value(s, order);
+  faces_by_saddle_value(b.cell(), s, order);
   Decomposition& out = b.result();
   int axes[3], n = 0;
   for (int a = 0; a < 3; ++a)
@@ -187,12 +187,12 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
 
   out.tets.clear();
   add_diamond(b, axes[0]);
-  const ThresholdTopology reference = threshold_topology(out);
+  const ThresholdTopology reference = b.threshold_topology();
   out.decisions.fallback = true;
   for (int r : {2, 3, 1, 4, 0, 5}) {
     out.tets.clear();
     b.cone_from_face_saddle(order[r]);
-    if (threshold_topology(out) == reference) {  // a face-apex cone always tiles
+    if (b.threshold_topology() == reference) {  // a face-apex cone always tiles
       out.decisions.apex_face = order[r];
       out.decisions.fallback_matches_reference = true;
       return;
@@ -212,7 +212,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       if (r >= 6 && ((set >> apex) & 1)) continue;
       out.tets.clear();
       add_corner_stars_and_cone(b, set, apex);
-      if (tets_tile_cube(out) && threshold_topology(out) == reference) {
+      if (tets_tile_cube(out) && b.threshold_topology() == reference) {
         out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
         out.decisions.fallback_matches_reference = true;
         return;
@@ -230,7 +230,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
           if (apex == c || apex == 7 - c) continue;
           out.tets.clear();
           add_corner_pair_and_cone(b, c, l0, l1, apex);
-          if (tets_tile_cube(out) && threshold_topology(out) == reference) {
+          if (tets_tile_cube(out) && b.threshold_topology() == reference) {
             out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
             out.decisions.fallback_matches_reference = true;
             return;
@@ -249,7 +249,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       p.free_mask = mask;
       out.tets.clear();
       build_two_apex_prisms(p, b);
-      if (tets_tile_cube(out) && threshold_topology(out) == reference) {
+      if (tets_tile_cube(out) && b.threshold_topology() == reference) {
         out.decisions.small_pyramid_face = 2 * a;
         out.decisions.big_pyramid_face = 2 * a + 1;
         out.decisions.fallback_matches_reference = true;

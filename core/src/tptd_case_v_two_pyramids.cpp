@@ -86,7 +86,7 @@ void add_corner_cap_cones(DecompositionBuilder& b, int c, int near, int far) {
 
 void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
   int order[6];
-  faces_by_saddle_value(s, order);
+  faces_by_saddle_value(b.cell(), s, order);
   const int small3[3] = {order[0], order[1], order[2]};
   const int big3[3] = {order[3], order[4], order[5]};
   auto rank = [&](int face) {
@@ -157,7 +157,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
   // Nothing the paper allows tiles this cell: keep its first plan as the topological reference.
   out.tets.clear();
   if (!plans.empty()) build_two_apex_prisms(plans.front(), b);
-  const ThresholdTopology reference = threshold_topology(out);
+  const ThresholdTopology reference = b.threshold_topology();
   out.decisions.fallback = true;
   out.decisions.fallback_matches_reference = false;
   out.decisions.small_corner = base.small_corner;
@@ -204,7 +204,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
     out.tets = c;
     if (!tets_tile_cube(out)) continue;
     if (!first_valid) first_valid = &c;
-    if (threshold_topology(out) == reference) {
+    if (b.threshold_topology() == reference) {
       out.decisions.fallback_matches_reference = true;
       return;
     }

@@ -13,21 +13,28 @@
 //
 // The two values differ by 4 h s, so the root with s' = +s is the smaller one exactly when h > 0:
 // small/big is decided by the sign of h, never by comparing two rounded values.
-// Degenerate rule: a body saddle counts only when every coordinate lies in
-// (kBodySaddleBoundaryTolerance, 1 - kBodySaddleBoundaryTolerance). The closed form loses a few
-// ulps, so a critical point exactly on a face or edge (common with integer data, e.g. the cell
-// -3 -3 3 -7 3 -7 -5 4, whose critical point is (0.6, 0, 0)) would otherwise land inside or
-// outside by the sign of a rounding error. Within the tolerance of the boundary it is "on_boundary"
-// and not counted;
-// D <= 0 gives none (D == 0: the two roots merge, a degenerate critical point, not counted); with
-// h == 0 and a singular linear system, none. Each value is F evaluated at the computed position.
+//
+// Which critical points count is decided EXACTLY (core/src/body_saddle_roots.cpp, a filtered
+// predicate): each coordinate is rational + rational * sqrt(rational) in the eight values, and a
+// critical point counts when it is strictly inside the cube. One exactly on a face or edge (common
+// with integer data, e.g. the cell -3 -3 3 -7 3 -7 -5 4, whose critical point is (0.6, 0, 0)) is
+// "on_boundary" and not counted; one 1e-17 inside a face (the decimal cell
+// -0.9 0 0.9 -0.3 0.6 -0.4 0.3 0.5) counts. D <= 0 gives none (D == 0: the two roots merge, a
+// degenerate critical point, not counted); with h == 0 and a singular linear system, none.
+//
+// Positions are doubles (closed form, Newton-polished). A counted saddle's position is then moved
+// into [kBodySaddleInset, 1 - kBodySaddleInset]^3 (coordinate by coordinate), so that its cones over
+// the cube faces have volumes that double precision tells from zero; its value is F there.
 #include <array>
 
 #include "tptd/cell.h"
 
 namespace tptd {
 
-inline constexpr double kBodySaddleBoundaryTolerance = 1e-13;
+// 2^-40 (about 9.1e-13): a tet from the saddle over a face triangle of area a then has six-fold
+// volume >= 2 a 2^-40, above the tiling check's flatness threshold (kMinTetVolume6 = 1e-13) for
+// every triangle with a >= 0.06.
+inline constexpr double kBodySaddleInset = 0x1p-40;
 // |h| below this fraction of the largest bilinear coefficient counts as "tiny": the closed form then
 // cancels catastrophically, so the linear (h = 0) critical point is also tried. Every candidate is
 // polished by Newton's method on the gradient.
@@ -38,7 +45,7 @@ enum class BodySaddleNote : unsigned char {
   negative_discriminant,  // h != 0, D < 0: no real critical points
   zero_discriminant, // h != 0, D == 0: degenerate critical point, not counted
   singular_linear,   // h == 0 and cxy*cyz*cxz == 0: no isolated critical point
-  on_boundary,       // a critical point lies exactly on the cube's boundary (not counted)
+  on_boundary,       // a critical point lies exactly on the cube's boundary (not counted; exact)
   equal_values       // two body saddles whose double values tie (still ordered by the sign of h)
 };
 
@@ -46,6 +53,9 @@ struct BodySaddles {
   int count = 0;                     // 0, 1 or 2 strictly inside the cube
   std::array<Point3, 2> position{};  // [0] small, [1] big (only the first `count` are valid)
   std::array<double, 2> value{};
+  // Which exact critical point each counted saddle is: 0 or 1 for the closed form's roots
+  // m + (s/P, s/Q, s/R) and m - (...) (h != 0), 2 for the linear system's solution (h == 0).
+  std::array<signed char, 2> root{-1, -1};
   BodySaddleNote note = BodySaddleNote::none;
   // With exactly one body saddle and h != 0, the other critical point of F (outside the cube, or on
   // its boundary): TPTD case (v) with one body saddle uses it to tell which face the missing saddle

@@ -1,0 +1,43 @@
+#pragma once
+// Internal: core's exact topological decisions, each a filtered predicate (a double evaluation with
+// an error bound, an exact fallback only when the bound cannot decide; exact_arithmetic.h). One file
+// per job:
+//   face_saddle_order.cpp   which of two face saddle values is smaller
+//   body_saddle_roots.cpp   whether each critical point of F is inside, on or outside the cube
+//   vertex_value_order.cpp  the exact order of a decomposition's vertex values (corners, face
+//                           saddles, body saddles), for the PL threshold topology
+#include <array>
+#include <vector>
+
+#include "tptd/cell.h"
+#include "tptd/decomposition.h"
+#include "tptd/saddles.h"
+
+namespace tptd::detail {
+
+// sign(s_a - s_b) of the critical values of the bilinear functions on faces a and b (both with
+// d != 0): exactly sign(n_a d_b - n_b d_a) * sign(d_a d_b).
+int compare_face_saddle_values(const Cell& cell, int face_a, int face_b);
+bool face_saddle_value_less(const Cell& cell, int face_a, int face_b);  // ties: lower face first
+
+enum class RootPlace : unsigned char { none, inside, on_boundary, outside };
+
+// Where F's isolated critical points are, decided exactly. With h != 0 (the xyz coefficient) and
+// E = -A B C > 0, there are two: root[0] at m + (s/P, s/Q, s/R), root[1] at m - (...) (notation of
+// body_saddle.h); root[0] is the smaller exactly when h > 0. With h == 0: at most one, root[0]
+// (the solution of the linear gradient system), root[1] = none.
+struct BodySaddleRoots {
+  int h_sign = 0;    // sign of the xyz coefficient
+  int e_sign = 0;    // sign of E (h != 0 only)
+  std::array<RootPlace, 2> root{RootPlace::none, RootPlace::none};
+};
+BodySaddleRoots body_saddle_roots(const Cell& cell);
+BodySaddleRoots body_saddle_roots_exact_only(const Cell& cell);  // for the tests
+
+// The rank of every vertex value of `d` (decomposed from `cell` with `saddles`) in the exact order
+// of the critical values the vertices stand for (corner values, face saddle values n/d, body saddle
+// values); equal values get equal ranks. Body saddle i is saddles.body.root[i].
+std::vector<double> exact_value_ranks(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
+                                      bool exact_only = false);
+
+}  // namespace tptd::detail

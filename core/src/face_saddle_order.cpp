@@ -1,0 +1,25 @@
+// Exact order of face saddle values: s = n / d with n = g00 g11 - g10 g01 and d = g00 + g11 - g10
+// - g01, so s_a < s_b iff sign(n_a d_b - n_b d_a) sign(d_a d_b) < 0 (degree 3 in the values).
+// Oracle findings F5, F7, F9: short-decimal cells whose face saddle values tie in double (0.425 and
+// 0.425) but differ exactly, and the double order took the wrong one.
+#include "exact_cell_polynomials.h"
+#include "exact_predicates.h"
+
+namespace tptd::detail {
+
+int compare_face_saddle_values(const Cell& cell, int face_a, int face_b) {
+  int exponent = 0;
+  const Cell normalized = normalized_cell(cell, &exponent);
+  return filtered(normalized, [&](const auto& p) {
+    using T = typename std::decay_t<decltype(p.h)>;
+    return compare_root_values(face_saddle_root_value(p, face_a), face_saddle_root_value(p, face_b), T(0.0));
+  });
+}
+
+bool face_saddle_value_less(const Cell& cell, int face_a, int face_b) {
+  if (face_a == face_b) return false;
+  const int c = compare_face_saddle_values(cell, face_a, face_b);
+  return c < 0 || (c == 0 && face_a < face_b);
+}
+
+}  // namespace tptd::detail
