@@ -95,18 +95,26 @@ BodySaddles body_saddles(const Cell& cell) {
   // closed[i]: the closed form's root i (0: m + (s/P, s/Q, s/R), 1: m - (...)), if double gives it.
   Point3 closed[2];
   bool has_closed[2] = {false, false};
+  const bool tiny_h = std::abs(h) <= kTinyXyzRatio * bilinear_scale;
   if (exact.h_sign != 0 && h != 0) {
+    // x = m_x + sigma s / P = -cyz/h - sigma sign(A) sqrt(-B C / A) / |h| (and cyclically) with
+    // A = bx h, B = by h, C = bz h, which cancel badly in near-degenerate cells (the decimal cell
+    // 0.1 0.7 0.3 -0.6 0.2 -0.4 0 0.9 has A ~ 1e-16): they are evaluated to a few ulps.
+    const Cell normalized = normalized_cell(cell, &exponent);
+    const auto abc = detail::body_saddle_abc(normalized);
     const Point3 m{-c.cyz / h, -c.cxz / h, -c.cxy / h};
-    const double bx = c.cx - c.cxy * c.cxz / h;
-    const double by = c.cy - c.cxy * c.cyz / h;
-    const double bz = c.cz - c.cxz * c.cyz / h;
-    const double P = -bx / h, Q = -by / h, R = -bz / h;
-    const double D = P * Q * R;
-    if (D > 0 && std::isfinite(D) && P != 0 && Q != 0 && R != 0) {
-      const double s = std::sqrt(D);
+    const double A = abc[0], B = abc[1], C = abc[2];
+    if (A != 0 && B != 0 && C != 0) {
+      const double ah = std::abs(h);
+      const Point3 offset{std::copysign(std::sqrt(std::abs(B * C / A)), A) / ah,
+                          std::copysign(std::sqrt(std::abs(A * C / B)), B) / ah,
+                          std::copysign(std::sqrt(std::abs(A * B / C)), C) / ah};
       for (int i = 0; i < 2; ++i) {
         const double sg = i == 0 ? 1.0 : -1.0;
-        closed[i] = refine(c, {m[0] + sg * s / P, m[1] + sg * s / Q, m[2] + sg * s / R});
+        closed[i] = {m[0] - sg * offset[0], m[1] - sg * offset[1], m[2] - sg * offset[2]};
+        // Newton's method only where the closed form cancels (tiny h); elsewhere the closed form is
+        // accurate, while Newton on the rounded coefficients can wander in near-degenerate cells.
+        if (tiny_h) closed[i] = refine(c, closed[i]);
         has_closed[i] = std::isfinite(closed[i][0]) && std::isfinite(closed[i][1]) && std::isfinite(closed[i][2]);
       }
     }
@@ -116,7 +124,7 @@ BodySaddles body_saddles(const Cell& cell) {
   // linear one: take that too, polished by Newton's method.
   Point3 linear{};
   bool has_linear = false;
-  if (exact.h_sign == 0 || std::abs(h) <= kTinyXyzRatio * bilinear_scale) {
+  if (exact.h_sign == 0 || tiny_h) {
     has_linear = linear_critical_point(c, linear);
     if (has_linear) linear = refine(c, linear);
   }

@@ -93,6 +93,22 @@ BodySaddleRoots body_saddle_roots(const Cell& cell) {
   return unpack(filtered(normalized, [](const auto& p) { return roots_code(p); }));
 }
 
+std::array<double, 3> body_saddle_abc(const Cell& normalized) {
+  const CellPolynomials<Bounded> p(normalized);
+  const Bounded abc[3] = {p.A(), p.B(), p.C()};
+  std::array<double, 3> out{};
+  bool exact_needed = false;
+  for (int i = 0; i < 3; ++i) {
+    out[i] = abc[i].v;
+    exact_needed = exact_needed || !(abc[i].e <= 0x1p-50 * std::abs(abc[i].v));
+  }
+  if (exact_needed) {
+    const CellPolynomials<Dyadic> q(normalized);
+    out = {q.A().to_double(), q.B().to_double(), q.C().to_double()};
+  }
+  return out;
+}
+
 BodySaddleRoots body_saddle_roots_exact_only(const Cell& cell) {
   int exponent = 0;
   const Cell normalized = normalized_cell(cell, &exponent);

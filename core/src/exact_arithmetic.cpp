@@ -71,6 +71,24 @@ Dyadic::Dyadic(double x) {
   trim(mag_);
 }
 
+double Dyadic::to_double() const {
+  if (mag_.empty()) return 0;
+  // The top 64 bits (truncated), then one rounding to double.
+  const int top_bits = 32 - __builtin_clz(mag_.back());
+  const long total = 32L * long(mag_.size() - 1) + top_bits;
+  std::uint64_t top = 0;
+  int taken = 0;
+  for (std::size_t i = mag_.size(); i-- > 0 && taken < 64 + 32;) {
+    top = taken == 0 ? mag_[i] : (top << 32) | mag_[i];
+    taken += taken == 0 ? top_bits : 32;
+    if (taken > 32) break;
+  }
+  // `top` now holds the leading `taken` bits (taken <= 64).
+  const double m = double(top);
+  const double r = std::ldexp(m, int(total - taken) + exponent_);
+  return negative_ ? -r : r;
+}
+
 Dyadic Dyadic::add(const Dyadic& a, const Dyadic& b, bool negate_b) {
   const bool b_negative = negate_b ? !b.negative_ : b.negative_;
   if (b.mag_.empty()) return a;

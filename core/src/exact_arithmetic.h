@@ -61,6 +61,9 @@ class Dyadic {
   friend Dyadic operator-(const Dyadic& a);
   friend Dyadic operator*(const Dyadic& a, const Dyadic& b);
   int sign() const { return mag_.empty() ? 0 : negative_ ? -1 : 1; }
+  // The nearest double within 2 ulps (faithful enough for positions; never used for a decision).
+  // Underflows to 0 and overflows to inf like any double expression would.
+  double to_double() const;
 
  private:
   static Dyadic add(const Dyadic& a, const Dyadic& b, bool negate_b);

@@ -34,6 +34,10 @@ struct BodySaddleRoots {
 BodySaddleRoots body_saddle_roots(const Cell& cell);
 BodySaddleRoots body_saddle_roots_exact_only(const Cell& cell);  // for the tests
 
+// A, B, C of `normalized` (the cell as returned by normalized_cell) to within a few ulps: evaluated
+// in double when the error bound allows, else exactly and rounded. Positions only, no decisions.
+std::array<double, 3> body_saddle_abc(const Cell& normalized);
+
 // The rank of every vertex value of `d` (decomposed from `cell` with `saddles`) in the exact order
 // of the critical values the vertices stand for (corner values, face saddle values n/d, body saddle
 // values); equal values get equal ranks. Body saddle i is saddles.body.root[i].
