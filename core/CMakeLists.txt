@@ -10,5 +10,7 @@ if(TPTD_BUILD_TESTS)
   file(GLOB_RECURSE TPTD_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(tptd_core_tests ${TPTD_CORE_TESTS})
   target_link_libraries(tptd_core_tests PRIVATE tptd_core GTest::gtest GTest::gtest_main)
+  # The exact predicates' tests reach the internal headers (core/src/exact_*.h).
+  target_include_directories(tptd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   gtest_discover_tests(tptd_core_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -73,19 +73,15 @@ Dyadic::Dyadic(double x) {
 
 double Dyadic::to_double() const {
   if (mag_.empty()) return 0;
-  // The top 64 bits (truncated), then one rounding to double.
-  const int top_bits = 32 - __builtin_clz(mag_.back());
-  const long total = 32L * long(mag_.size() - 1) + top_bits;
-  std::uint64_t top = 0;
-  int taken = 0;
-  for (std::size_t i = mag_.size(); i-- > 0 && taken < 64 + 32;) {
-    top = taken == 0 ? mag_[i] : (top << 32) | mag_[i];
-    taken += taken == 0 ? top_bits : 32;
-    if (taken > 32) break;
+  // The top three limbs (at least 65 bits), accumulated with two roundings; the rest is below them.
+  double acc = 0;
+  std::size_t i = mag_.size(), used = 0;
+  while (i-- > 0 && used < 3) {
+    acc = acc * 0x1p32 + double(mag_[i]);
+    ++used;
   }
-  // `top` now holds the leading `taken` bits (taken <= 64).
-  const double m = double(top);
-  const double r = std::ldexp(m, int(total - taken) + exponent_);
+  const long below = 32L * long(mag_.size() - used);
+  const double r = std::ldexp(acc, int(below) + exponent_);
   return negative_ ? -r : r;
 }
 

@@ -17,7 +17,7 @@ namespace tptd::detail {
 
 // sign(s_a - s_b) of the critical values of the bilinear functions on faces a and b (both with
 // d != 0): exactly sign(n_a d_b - n_b d_a) * sign(d_a d_b).
-int compare_face_saddle_values(const Cell& cell, int face_a, int face_b);
+int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool exact_only = false);
 bool face_saddle_value_less(const Cell& cell, int face_a, int face_b);  // ties: lower face first
 
 enum class RootPlace : unsigned char { none, inside, on_boundary, outside };

@@ -7,13 +7,14 @@
 
 namespace tptd::detail {
 
-int compare_face_saddle_values(const Cell& cell, int face_a, int face_b) {
+int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool exact) {
   int exponent = 0;
   const Cell normalized = normalized_cell(cell, &exponent);
-  return filtered(normalized, [&](const auto& p) {
+  auto predicate = [&](const auto& p) {
     using T = typename std::decay_t<decltype(p.h)>;
     return compare_root_values(face_saddle_root_value(p, face_a), face_saddle_root_value(p, face_b), T(0.0));
-  });
+  };
+  return exact ? exact_only(normalized, predicate) : filtered(normalized, predicate);
 }
 
 bool face_saddle_value_less(const Cell& cell, int face_a, int face_b) {
