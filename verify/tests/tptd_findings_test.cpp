@@ -49,58 +49,58 @@ TEST(TptdRegression, FormerFindingsCertify) {
 
 
 
-// F5: case (ii) with 4 face saddles, two of them tied in decimal (0.425) but not in the doubles:
-// the double code takes the wrong "second biggest" and fails on the sliver between the two values.
-TEST(TptdFindings, F5_CaseIiNearTieWrongApex_CurrentlyFails) {
+// F5 (fixed): case (ii) with 4 face saddles, two of them tied in decimal (0.425) but not in the
+// doubles: the double order took the wrong "second biggest" and failed on the sliver between the two
+// values. Core now orders face saddle values exactly (core/src/face_saddle_order.cpp).
+TEST(TptdRegression, F5_CaseIiNearTieApexIsTheExactSecondBiggest) {
   const Cell cell{{0.8, 0.3, -0.1, 0.6, 0.2, 0.5, 0.1, -0.3}};
   const auto c = tptd_cert(cell);
   EXPECT_EQ(c.exact_case, "ii");
   EXPECT_EQ(c.analysis.face_count, 4);
-  ASSERT_EQ(c.disagreements.size(), 1u);
-  EXPECT_NE(c.disagreements[0].find("second biggest"), std::string::npos);
-  EXPECT_EQ(c.failing_rows().size(), 1u);
+  EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
+  EXPECT_TRUE(c.certified()) << to_text(c);
 }
 
 
-// F7: case (iv), short decimals, two face saddles tied in decimal (0.05 on faces 0 and 2, ~1e-17
-// apart exactly): core's fallback decision on the near tie is wrong on the sliver between them:
-// trilinear U- (2,0,0), PL U- (1,0,0) with a PL loop in U+ (1,1,0).
-TEST(TptdFindings, F7_CaseIvNearTieFallback_CurrentlyFails) {
+// F7 (fixed): case (iv), short decimals, two face saddles tied in decimal (0.05 on faces 0 and 2,
+// ~1e-17 apart exactly): the fallback's choice was wrong on the sliver between them (trilinear U-
+// (2,0,0), PL U- (1,0,0), PL U+ (1,1,0)). Core now compares the fallbacks' PL topologies with the
+// vertices in their exact value order (core/src/vertex_value_order.cpp).
+TEST(TptdRegression, F7_CaseIvNearTieFallbackCertifies) {
   const Cell cell{{0.7, 0, -0.3, 0.8, -0.6, 0.1, 0.4, -0.1}};
   const auto c = tptd_cert(cell);
   EXPECT_EQ(c.exact_case, "iv");
   EXPECT_TRUE(c.validity.ok());
-  ASSERT_EQ(c.failing_rows().size(), 1u);
-  const auto& r = c.rows[c.failing_rows()[0]];
-  EXPECT_EQ(r.trilinear.minus.betti, (Betti{2, 0, 0}));
-  EXPECT_EQ(r.pl.plus.betti, (Betti{1, 1, 0}));
-  EXPECT_TRUE(r.mc33_agrees);
+  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.mc33_agrees);
 }
 
-// F8: a body saddle 1e-17 inside face x = 1 (exact), which the double code does not count: case
-// (v) with s_b = 1 decomposed as case (iv). Wrong on the sliver next to the face saddle's value.
-TEST(TptdFindings, F8_BodySaddleAtAFace_CurrentlyFails) {
+// F8 (fixed): a body saddle 1e-17 inside face x = 1 (exact), which the double code with its 1e-13
+// boundary tolerance did not count: case (v) with s_b = 1 was decomposed as case (iv). Core now
+// decides inside/on/outside exactly (core/src/body_saddle_roots.cpp) and places the saddle 2^-40
+// inside (kBodySaddleInset).
+TEST(TptdRegression, F8_BodySaddleNextToAFaceCounts) {
   const Cell cell{{-0.9, 0, 0.9, -0.3, 0.6, -0.4, 0.3, 0.5}};
   const auto c = tptd_cert(cell);
   EXPECT_EQ(c.exact_case, "v");
   EXPECT_EQ(c.analysis.body_count, 1);
-  EXPECT_FALSE(c.disagreements.empty());
-  EXPECT_EQ(c.failing_rows().size(), 1u);
+  EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
+  EXPECT_TRUE(c.certified()) << to_text(c);
 }
 
-// F9: case (v), s_b = 2, two body saddle values ~1e-17 apart and four face saddles tied in
-// decimal (0.15): core leaves small/big corners undecided (-1); exact: small corner 7, big 0.
-// Wrong on the sliver at 0.15: trilinear U+ (2,0,0), PL U+ (2,1,0).
-TEST(TptdFindings, F9_CaseVNearTies_CurrentlyFails) {
+// F9 (fixed): case (v), s_b = 2, two body saddle values ~1e-17 apart and four face saddles tied in
+// decimal (0.15): the double order left small/big corners undecided (exact: small 7, big 0) and was
+// wrong on the sliver at 0.15 (trilinear U+ (2,0,0), PL (2,1,0)); the near-degenerate body saddles
+// were also placed 0.02 off (A ~ 1e-16 cancelled), so tets were inverted at the exact positions.
+TEST(TptdRegression, F9_CaseVNearTiesCertify) {
   const Cell cell{{0.1, 0.7, 0.3, -0.6, 0.2, -0.4, 0, 0.9}};
   const auto c = tptd_cert(cell);
   EXPECT_EQ(c.exact_case, "v");
   EXPECT_EQ(c.analysis.body_count, 2);
-  EXPECT_FALSE(c.disagreements.empty());
-  ASSERT_EQ(c.failing_rows().size(), 1u);
-  const auto& r = c.rows[c.failing_rows()[0]];
-  EXPECT_EQ(r.trilinear.plus.betti, (Betti{2, 0, 0}));
-  EXPECT_EQ(r.pl.plus.betti, (Betti{2, 1, 0}));
+  EXPECT_EQ(c.decomposition.decisions.small_corner, 7);
+  EXPECT_EQ(c.decomposition.decisions.big_corner, 0);
+  EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
+  EXPECT_TRUE(c.certified()) << to_text(c);
 }
 
 // The random set: 20,000 seeded uniform cells, every one certifies (strict; this is the check the
@@ -148,20 +148,20 @@ TEST(TptdRandom, ShortDecimalReport) {
 
 namespace {
 
-// F10: values near the top of the double range: core's double arithmetic overflows (main
-// 31fa452: it emits NaN saddle positions; before, it found no saddle); exactly the cell is case
-// (iii) with three face saddles. The oracle reports the decomposition invalid, never crashes. Core could scale the
-// cell by a power of two first (exact). The oracle handles it (isovalues beyond the range are
-// exact rationals).
-TEST(TptdFindings, F10_OverflowingValues_CurrentlyFails) {
+// F10 (fixed): values near the top of the double range. Main 31fa452 overflowed (NaN saddle
+// positions); normalized_cell then removed the overflow but the body saddle, within ~1e-308 of the
+// face edges, was lost to the boundary tolerance. Now it is counted exactly and placed
+// kBodySaddleInset inside: case (iii) with three face saddles certifies. The first isovalue,
+// -m - 1, is not a double (an exact rational).
+TEST(TptdRegression, F10_ValuesAtTheTopOfTheDoubleRangeCertify) {
   const double m = 1.7976931348623157e308;
   const Cell cell{{m, -m, 1, 2, 3, 4, 5, 6}};
   const auto c = tptd_cert(cell);
   EXPECT_EQ(c.exact_case, "iii");
   EXPECT_EQ(c.analysis.face_count, 3);
-  EXPECT_FALSE(c.disagreements.empty());
-  EXPECT_FALSE(c.certified());
-  EXPECT_FALSE(c.rows.front().isovalue_text.empty());  // -m - 1 is not a double
+  EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
+  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_FALSE(c.rows.front().isovalue_text.empty());
   EXPECT_TRUE(c.mc33_agrees);
 }
 
