@@ -100,7 +100,9 @@ std::array<double, 3> body_saddle_abc(const Cell& normalized) {
   bool exact_needed = false;
   for (int i = 0; i < 3; ++i) {
     out[i] = abc[i].v;
-    exact_needed = exact_needed || !(abc[i].e <= 0x1p-50 * std::abs(abc[i].v));
+    // A relative error bound of 2^-40 keeps positions far more accurate than any decision needs
+    // (decisions are exact anyway); beyond it (cancellation) A, B, C are evaluated exactly.
+    exact_needed = exact_needed || !(abc[i].e <= 0x1p-40 * std::abs(abc[i].v));
   }
   if (exact_needed) {
     const CellPolynomials<Dyadic> q(normalized);

@@ -40,6 +40,8 @@ struct Bounded {
   friend Bounded operator-(const Bounded& a) { return {-a.v, a.e}; }
   friend Bounded operator*(const Bounded& a, const Bounded& b) {
     const double p = a.v * b.v;
+    // An exact factor 0 gives an exact 0 (e.g. the b = 0 part of a rational critical value).
+    if ((a.v == 0 && a.e == 0) || (b.v == 0 && b.e == 0)) return {0.0, 0.0};
     return {p, std::abs(a.v) * b.e + std::abs(b.v) * a.e + a.e * b.e + kU * std::abs(p) + kEta};
   }
   int sign() const {

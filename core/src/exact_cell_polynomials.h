@@ -41,14 +41,25 @@ struct RootValue {
   T a, b, q;
 };
 
-// Face f's saddle value n / d, n = g00 g11 - g10 g01, d = g00 + g11 - g10 - g01.
+// Corner of face f at local (u, v), as tptd::face_corner (cube.h), at compile time.
+constexpr int face_corner_constexpr(int face, int u, int v) {
+  const int axis = face / 2, side = face % 2;
+  const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
+  return side << axis | u << ua | v << va;
+}
+
+// Face f's saddle value n / d, n = g00 g11 - g10 g01, d = g00 + g11 - g10 - g01, from the values.
+template <class T, class Values>
+RootValue<T> face_saddle_root_value_of(const Values& f, int face) {
+  const T g00 = T(f[face_corner_constexpr(face, 0, 0)]);
+  const T g10 = T(f[face_corner_constexpr(face, 1, 0)]);
+  const T g01 = T(f[face_corner_constexpr(face, 0, 1)]);
+  const T g11 = T(f[face_corner_constexpr(face, 1, 1)]);
+  return {g00 * g11 - g10 * g01, T(0.0), (g00 - g10) + (g11 - g01)};
+}
 template <class T>
 RootValue<T> face_saddle_root_value(const CellPolynomials<T>& p, int face) {
-  const T& g00 = p.f[face_corner(face, 0, 0)];
-  const T& g10 = p.f[face_corner(face, 1, 0)];
-  const T& g01 = p.f[face_corner(face, 0, 1)];
-  const T& g11 = p.f[face_corner(face, 1, 1)];
-  return {g00 * g11 - g10 * g01, T(0.0), (g00 - g10) + (g11 - g01)};
+  return face_saddle_root_value_of<T>(p.f, face);
 }
 
 // sign(x - y) for two critical values sharing E (E > 0 whenever a b is nonzero).

@@ -20,6 +20,22 @@ namespace tptd::detail {
 int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool exact_only = false);
 bool face_saddle_value_less(const Cell& cell, int face_a, int face_b);  // ties: lower face first
 
+// The same for many comparisons on one cell: the filter's face values are computed once.
+class FaceSaddleOrder {
+ public:
+  explicit FaceSaddleOrder(const Cell& cell);
+  int compare(int face_a, int face_b) const;
+  bool less(int face_a, int face_b) const {  // ties: lower face first
+    if (face_a == face_b) return false;
+    const int c = compare(face_a, face_b);
+    return c < 0 || (c == 0 && face_a < face_b);
+  }
+
+ private:
+  Cell normalized_;
+  std::array<double, 6> n_{}, n_err_{}, d_{}, d_err_{};
+};
+
 enum class RootPlace : unsigned char { none, inside, on_boundary, outside };
 
 // Where F's isolated critical points are, decided exactly. With h != 0 (the xyz coefficient) and

@@ -17,6 +17,22 @@ int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool ex
   return exact ? exact_only(normalized, predicate) : filtered(normalized, predicate);
 }
 
+FaceSaddleOrder::FaceSaddleOrder(const Cell& cell) {
+  int exponent = 0;
+  normalized_ = normalized_cell(cell, &exponent);
+  for (int f = 0; f < 6; ++f) {
+    const RootValue<Bounded> r = face_saddle_root_value_of<Bounded>(normalized_.values, f);
+    n_[f] = r.a.v, n_err_[f] = r.a.e, d_[f] = r.q.v, d_err_[f] = r.q.e;
+  }
+}
+
+int FaceSaddleOrder::compare(int face_a, int face_b) const {
+  const RootValue<Bounded> x{{n_[face_a], n_err_[face_a]}, Bounded(0.0), {d_[face_a], d_err_[face_a]}};
+  const RootValue<Bounded> y{{n_[face_b], n_err_[face_b]}, Bounded(0.0), {d_[face_b], d_err_[face_b]}};
+  const int r = compare_root_values(x, y, Bounded(0.0));
+  return r != kUndecided ? r : compare_face_saddle_values(normalized_, face_a, face_b, /*exact_only=*/true);
+}
+
 bool face_saddle_value_less(const Cell& cell, int face_a, int face_b) {
   if (face_a == face_b) return false;
   const int c = compare_face_saddle_values(cell, face_a, face_b);

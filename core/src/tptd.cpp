@@ -16,8 +16,9 @@ int faces_by_saddle_value(const Cell& cell, const CellSaddles& s, int (&faces)[6
     if (s.face[f].inside()) faces[n++] = f;
   // The double values decide when they differ by more than their error bound (the filter inside
   // face_saddle_value_less); near ties are decided exactly. Insertion sort: at most 6 faces.
+  const FaceSaddleOrder order(cell);
   for (int i = 1; i < n; ++i)
-    for (int j = i; j > 0 && face_saddle_value_less(cell, faces[j], faces[j - 1]); --j)
+    for (int j = i; j > 0 && order.less(faces[j], faces[j - 1]); --j)
       std::swap(faces[j], faces[j - 1]);
   return n;
 }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "exact_arithmetic.h"
+#include "exact_cell_polynomials.h"
 #include "exact_predicates.h"
 #include "tptd/cube.h"
 #include "tptd/saddles.h"
@@ -39,7 +40,9 @@ TEST(Bounded, DecidesOnlyWhenTheBoundAllows) {
   EXPECT_EQ((a * b).sign(), 1);
   EXPECT_EQ((a * b - Bounded(0.1 * 0.3)).sign(), kUndecided);  // a rounding-level difference
   EXPECT_EQ((Bounded(1.0) - Bounded(1.0)).sign(), 0);  // exact inputs, exact zero: bound 0
-  EXPECT_EQ((Bounded(1.0) * Bounded(0.0)).sign(), kUndecided);  // a product's bound is never 0
+  EXPECT_EQ((Bounded(1.0) * Bounded(0.0)).sign(), 0);  // an exact factor 0: exact 0
+  EXPECT_EQ((Bounded(0.1) * Bounded(0.3) * Bounded(0.0)).sign(), 0);
+  EXPECT_EQ(((Bounded(0.1) * Bounded(0.3)) - (Bounded(0.3) * Bounded(0.1))).sign(), kUndecided);  // never claims 0
 }
 
 // F5: faces 2 and 4 have saddle value 0.425 in decimal; exactly (the cell's doubles) face 2's is the
@@ -189,4 +192,12 @@ TEST(ExactDecisions, DecisionsAreScaleInvariantAndFiniteAtExtremeMagnitudes) {
     for (double v : s.body.position[b]) EXPECT_TRUE(std::isfinite(v));
 }
 
+}  // namespace
+
+namespace {
+TEST(ExactDecisions, CompileTimeFaceCornersMatchCube) {
+  for (int f = 0; f < 6; ++f)
+    for (int u = 0; u < 2; ++u)
+      for (int v = 0; v < 2; ++v) EXPECT_EQ(tptd::detail::face_corner_constexpr(f, u, v), tptd::face_corner(f, u, v));
+}
 }  // namespace
