@@ -4,6 +4,7 @@
 // per job:
 //   face_saddle_order.cpp   which of two face saddle values is smaller
 //   body_saddle_roots.cpp   whether each critical point of F is inside, on or outside the cube
+//   body_saddle_exit_face.cpp  which face a body saddle's partner left by (case v, s_b = 1)
 //   vertex_value_order.cpp  the exact order of a decomposition's vertex values (corners, face
 //                           saddles, body saddles), for the PL threshold topology
 #include <array>
@@ -49,6 +50,10 @@ struct BodySaddleRoots {
 };
 BodySaddleRoots body_saddle_roots(const Cell& cell);
 BodySaddleRoots body_saddle_roots_exact_only(const Cell& cell);  // for the tests
+
+// With h != 0 and E > 0: the cube face that the segment from root `inside_root` (0 or 1, strictly
+// inside) to the other root crosses first (body_saddle_exit_face.cpp).
+int body_saddle_exit_face(const Cell& cell, int inside_root, bool exact_only = false);
 
 // A, B, C of `normalized` (the cell as returned by normalized_cell) to within a few ulps: evaluated
 // in double when the error bound allows, else exactly and rounded. Positions only, no decisions.

@@ -25,6 +25,7 @@
 // at every threshold equals the reference's (decisions.fallback).
 #include <cmath>
 
+#include "exact_predicates.h"
 #include "pl_threshold_topology.h"
 #include "tptd/cube.h"
 #include "tptd_cases.h"
@@ -112,7 +113,10 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
     int collapsed = -1;
     bool body_is_small = true;
     if (s.body.has_partner) {
-      collapsed = exit_face(s.body.position[0], s.body.partner_position);
+      // Exact (body_saddle_exit_face.cpp); the double ray test only if the root is not a closed-form one.
+      collapsed = s.body.root[0] == 0 || s.body.root[0] == 1
+                      ? body_saddle_exit_face(b.cell(), s.body.root[0])
+                      : exit_face(s.body.position[0], s.body.partner_position);
       body_is_small = s.body.partner_is_big;
     } else {  // h == 0: no partner; the usual picture, the smallest big face collapsed
       collapsed = order[3];

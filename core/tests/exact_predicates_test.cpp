@@ -201,3 +201,42 @@ TEST(ExactDecisions, CompileTimeFaceCornersMatchCube) {
       for (int v = 0; v < 2; ++v) EXPECT_EQ(tptd::detail::face_corner_constexpr(f, u, v), tptd::face_corner(f, u, v));
 }
 }  // namespace
+
+namespace {
+// The exact exit face agrees with the double ray test wherever the latter is clear, and the filter
+// with the exact path everywhere.
+TEST(ExactDecisions, ExitFaceOfTheDepartedPartnerIsExact) {
+  std::mt19937_64 rng(79);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> digit(-9, 9);
+  int seen = 0;
+  for (int n = 0; n < 40000; ++n) {
+    tptd::Cell c;
+    for (double& v : c.values) v = n % 2 ? u(rng) : digit(rng) / 10.0;
+    const auto s = tptd::cell_saddles(c);
+    if (s.body.count != 1 || !s.body.has_partner || s.body.root[0] > 1) continue;
+    ++seen;
+    const int exact = tptd::detail::body_saddle_exit_face(c, s.body.root[0]);
+    ASSERT_EQ(exact, tptd::detail::body_saddle_exit_face(c, s.body.root[0], true));
+    // The double ray test, where the two first crossings are well apart.
+    const auto& from = s.body.position[0];
+    const auto& to = s.body.partner_position;
+    double t[3];
+    int side[3];
+    for (int a = 0; a < 3; ++a) {
+      const double d = to[a] - from[a];
+      side[a] = d > 0;
+      t[a] = d == 0 ? INFINITY : (side[a] - from[a]) / d;
+    }
+    int best = 0;
+    for (int a = 1; a < 3; ++a)
+      if (t[a] < t[best]) best = a;
+    // (With h ~ 1e-16 Newton can pull the double partner onto the saddle itself: no ray at all.)
+    bool clear = std::abs(to[0] - from[0]) + std::abs(to[1] - from[1]) + std::abs(to[2] - from[2]) > 1e-3;
+    for (int a = 0; a < 3; ++a)
+      if (a != best && t[a] < t[best] + 1e-6) clear = false;
+    if (clear) ASSERT_EQ(exact, 2 * best + side[best]) << n;
+  }
+  EXPECT_GT(seen, 100);
+}
+}  // namespace
