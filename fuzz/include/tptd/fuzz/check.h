@@ -1,0 +1,45 @@
+#pragma once
+// One scheme's check of one cell, as the fuzzer and the corpus replay do it.
+//  tptd: the exact certificate (verify::certify): valid at the exact and at the emitted positions,
+//        every isovalue interval decided and PL == trilinear, methods M and C agree. The double
+//        decisions vs the exact ones (certificate.disagreements) are recorded; a disagreement alone
+//        is not a failure when the certificate still holds.
+//  std:  cases::std_check on one interval (the cell-only exact levels; its exact isovalue).
+//  ctd:  cases::ctd_check on one pair of intervals.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tptd/cell.h"
+#include "tptd/decomposition.h"
+
+namespace tptd::fuzz {
+
+struct Outcome {
+  Scheme scheme = Scheme::tptd;
+  // "" when certified; else "invalid", "wrong topology", "undecided", "mc disagreement" (methods M
+  // and C of the oracle differ), "exception" (something threw), "error" (any other report).
+  std::string kind;
+  std::string detail;                       // the first lines of what the check reported
+  std::vector<int> intervals;               // tptd: the failing rows; std: {j}; ctd: {j1, j2}
+  std::vector<double> isovalues;            // std/ctd: the exact isovalues of those intervals
+  std::vector<std::string> disagreements;   // tptd: double vs exact decisions
+  bool degenerate = false;                  // the oracle reports a degeneracy of the cell
+  std::string exact_case;                   // tptd: the exact case ("i".."v")
+  bool failed() const { return !kind.empty(); }
+};
+
+Outcome check_tptd(const Cell& cell);
+Outcome check_std(const Cell& cell, int interval);
+Outcome check_ctd(const Cell& cell, int interval_a, int interval_b);
+
+// The intervals of the cell (its own exact levels, no decomposition) whose isovalue is an exact
+// dyadic double: the ones std/ctd can be checked on. Empty when the analysis throws.
+std::vector<int> checkable_intervals(const Cell& cell, std::vector<double>* isovalues = nullptr);
+
+// Shrinks a failure (cases::shrink) keeping the scheme, the failure kind and, for std/ctd, the
+// interval indices; a non-degenerate cell is not shrunk into a degenerate one. Returns the shrunk
+// cell (== cell when nothing simpler keeps the failure) and its outcome in *out.
+Cell shrink_failure(const Cell& cell, const Outcome& failure, Outcome* out);
+
+}  // namespace tptd::fuzz

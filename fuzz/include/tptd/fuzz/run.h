@@ -1,0 +1,85 @@
+#pragma once
+// The fuzz run: global item g = 0, 1, 2, ... is cell g / D of distribution dists[g % D] (D =
+// dists.size()), so a distribution's cells are the same whether it runs alone or in the mix. A shard
+// i/n takes the items whose cell index (g / D) is i mod n: the n shards together cover exactly the
+// unsharded run. --cells N: the items g < start + N of the unsharded run; --seconds T: stop after T.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tptd/fuzz/check.h"
+#include "tptd/fuzz/distributions.h"
+
+namespace tptd::fuzz {
+
+struct RunOptions {
+  std::vector<Dist> dists = all_distributions();
+  std::vector<Scheme> schemes = {Scheme::tptd, Scheme::std_single, Scheme::ctd};
+  std::uint64_t seed = 1;
+  long start = 0;              // first global item
+  long cells = -1;             // items of the unsharded run (-1: no limit)
+  double seconds = -1;         // wall-clock limit (-1: none)
+  int shard = 0, shards = 1;
+  int max_shrink = 20;         // failures shrunk per run (the rest are listed as found)
+  int max_listed = 50;         // failures kept in the summary
+  std::string corpus_dir;      // "" : nothing written
+  // Called after every cell (the caller throttles).
+  std::function<void(const struct RunSummary&, double elapsed)> progress;
+};
+
+struct SchemeCounts {
+  long checked = 0;            // cells (std: (cell, interval); ctd: (cell, a, b)) checked
+  long certified = 0;
+  long failures = 0;
+  long disagreements = 0;      // tptd: double decisions differ from the exact ones (certified or not)
+  long disagreements_certified = 0;  // ... and the certificate holds anyway (not failures)
+  long skipped = 0;            // std/ctd: no (pair of) exact isovalue interval(s)
+  double seconds = 0;
+};
+
+struct DistCounts {
+  long cells = 0;
+  double seconds = 0;          // checking time, shrinking left out
+  std::map<Scheme, SchemeCounts> schemes;
+  std::map<std::string, long> failure_kinds;  // "tptd wrong topology" -> count
+};
+
+struct Failure {
+  Dist dist;
+  std::uint64_t index = 0;
+  std::string variant;
+  Cell cell;
+  Outcome outcome;
+  bool shrunk = false;
+  Cell shrunk_cell;
+  Outcome shrunk_outcome;
+  std::string file;            // corpus file (when written or already there)
+  bool new_file = false;
+  std::string command;         // one line that reproduces it
+};
+
+struct RunSummary {
+  RunOptions options;
+  long cells = 0;
+  long last_item = -1;
+  double seconds = 0;           // wall clock, shrinking included
+  double shrink_seconds = 0;    // spent shrinking (left out of the per-distribution and per-scheme rates)
+  int shrunk = 0;
+  std::map<Dist, DistCounts> dists;
+  long failures = 0;
+  std::vector<Failure> listed;
+  std::vector<std::string> disagreement_examples;  // first few "dist #i: v0..v7: ..." (certified)
+  int exit_status() const { return failures ? 1 : 0; }
+};
+
+RunSummary run(const RunOptions& options);
+
+// Reports. with_timing = false leaves out every time and rate, so equal inputs give equal bytes.
+std::string summary_text(const RunSummary& s, bool with_timing = true);
+std::string summary_json(const RunSummary& s, bool with_timing = true);
+// The one-line live status.
+std::string progress_line(const RunSummary& s, double elapsed);
+
+}  // namespace tptd::fuzz

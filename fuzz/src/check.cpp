@@ -1,0 +1,203 @@
+#include "tptd/fuzz/check.h"
+
+#include <exception>
+
+#include "tptd/cases/catalogue.h"
+#include "tptd/cases/homology.h"
+#include "tptd/cases/prove.h"
+#include "tptd/verify/certificate.h"
+#include "tptd/verify/exact_analysis.h"
+#include "tptd/verify/topology.h"
+#include "tptd/volume_mesh.h"
+
+namespace tptd::fuzz {
+namespace {
+
+// The kind of a std_check / ctd_check report.
+std::string kind_of_report(const std::string& why) {
+  if (why.empty()) return "";
+  auto starts = [&](const char* p) { return why.rfind(p, 0) == 0; };
+  if (starts("invalid")) return "invalid";
+  if (starts("wrong topology") || starts("interval-volume tets have Betti")) return "wrong topology";
+  if (starts("undecided")) return "undecided";
+  if (why.find("threw") != std::string::npos) return "exception";
+  return "error";
+}
+
+bool degenerate_cell(const Cell& cell) {
+  try {
+    return !verify::analyze_exact(cell, nullptr, {false, false, false}).degeneracies.empty();
+  } catch (const std::exception&) {
+    return true;
+  }
+}
+
+}  // namespace
+
+Outcome check_tptd(const Cell& cell) {
+  Outcome o;
+  o.scheme = Scheme::tptd;
+  try {
+    const auto c = verify::certify(cell, Scheme::tptd);
+    o.disagreements = c.disagreements;
+    o.degenerate = !c.analysis.degeneracies.empty();
+    o.exact_case = c.exact_case;
+    o.intervals = c.failing_rows();
+    if (!c.validity.ok()) {
+      o.kind = "invalid";
+      for (const auto& p : c.validity.problems) o.detail += (o.detail.empty() ? "" : "; ") + p;
+      if (!c.validity.double_positions.all_positive) o.detail += " [non-positive at the emitted positions]";
+      if (!c.validity.exact_positions.all_positive) o.detail += " [non-positive at the exact positions]";
+    } else if (!o.intervals.empty()) {
+      o.kind = "wrong topology";
+      for (int j : o.intervals) {
+        const auto& r = c.rows[size_t(j)];
+        o.detail += (o.detail.empty() ? "" : "; ") + std::to_string(j) + ": trilinear U+ " +
+                    verify::format_betti(r.trilinear.plus.betti) + " U- " + verify::format_betti(r.trilinear.minus.betti) +
+                    ", pl U+ " + verify::format_betti(r.pl.plus.betti) + " U- " + verify::format_betti(r.pl.minus.betti);
+      }
+    } else if (!c.all_decided) {
+      o.kind = "undecided";
+      for (const auto& r : c.rows)
+        if (!r.decided) {
+          o.intervals.push_back(r.index);
+          if (o.detail.empty()) o.detail = r.note;
+        }
+    } else if (!c.mc33_agrees) {
+      o.kind = "mc disagreement";
+      o.detail = "methods M and C of the oracle differ";
+    }
+  } catch (const std::exception& e) {
+    o.kind = "exception";
+    o.detail = e.what();
+  }
+  return o;
+}
+
+std::vector<int> checkable_intervals(const Cell& cell, std::vector<double>* isovalues) {
+  std::vector<int> out;
+  if (isovalues) isovalues->clear();
+  try {
+    const auto a = verify::analyze_exact(cell, nullptr, {false, false, false});
+    for (int j = 0; j <= a.level_count; ++j)
+      if (a.isovalue_text[size_t(j)].empty()) {
+        out.push_back(j);
+        if (isovalues) isovalues->push_back(a.isovalue[size_t(j)]);
+      }
+  } catch (const std::exception&) {
+    out.clear();
+    if (isovalues) isovalues->clear();
+  }
+  return out;
+}
+
+namespace {
+
+void fill_isovalues(const Cell& cell, Outcome* o) {
+  std::vector<double> w;
+  const auto js = checkable_intervals(cell, &w);
+  for (int j : o->intervals)
+    for (size_t k = 0; k < js.size(); ++k)
+      if (js[k] == j) o->isovalues.push_back(w[k]);
+}
+
+}  // namespace
+
+Outcome check_std(const Cell& cell, int j) {
+  Outcome o;
+  o.scheme = Scheme::std_single;
+  o.intervals = {j};
+  try {
+    fill_isovalues(cell, &o);
+    o.detail = cases::std_check(cell, j);
+    o.kind = kind_of_report(o.detail);
+  } catch (const std::exception& e) {
+    o.kind = "exception";
+    o.detail = e.what();
+  }
+  if (o.failed()) o.degenerate = degenerate_cell(cell);
+  return o;
+}
+
+// CTD + Nielson-Sung on a one-cell volume: the interval-volume tets' own Z/2 homology against the
+// trilinear V(a, b) (Mayer-Vietoris from the topologies at a and b), as cases/prove.cpp does it in
+// `tptd prove`. The trilinear topology is method M's, or method C's where M is undecided (a
+// degenerate cell, e.g. a constant edge), as in the certificate (IntervalRow::trilinear_by_c).
+// Not cases::ctd_check: that one takes method M's topology even where M is undecided, and so
+// reports wrong "trilinear V" Betti numbers on degenerate cells (integer cells with a constant edge).
+Outcome check_ctd(const Cell& cell, int j1, int j2) {
+  Outcome o;
+  o.scheme = Scheme::ctd;
+  o.intervals = {j1, j2};
+  try {
+    const auto a = verify::analyze_exact(cell, nullptr, {false, false, false});
+    o.degenerate = !a.degeneracies.empty();
+    if (j1 < 0 || j2 <= j1 || j2 > a.level_count || !a.isovalue_text[size_t(j1)].empty() ||
+        !a.isovalue_text[size_t(j2)].empty()) {
+      o.kind = "error";
+      o.detail = "no such intervals";
+      return o;
+    }
+    o.isovalues = {a.isovalue[size_t(j1)], a.isovalue[size_t(j2)]};
+    const auto m = verify::morse_topology(a);
+    std::vector<verify::Topology> c;
+    verify::Topology t[2];
+    for (int k = 0; k < 2; ++k) {
+      const int j = o.intervals[size_t(k)];
+      t[k] = m[size_t(j)];
+      if (!t[k].decided()) {
+        if (c.empty()) c = verify::mc33_topology(a);
+        t[k] = c[size_t(j)];
+      }
+      if (!t[k].decided()) {
+        o.kind = "undecided";
+        o.detail = "trilinear topology undecided at interval " + std::to_string(j) + ": " + t[k].reason;
+        return o;
+      }
+    }
+    Volume v;
+    v.dims = {2, 2, 2};
+    v.values.assign(cell.values.begin(), cell.values.end());  // index i + 2 (j + 2 k) = corner x + 2y + 4z
+    VolumeOptions vo;
+    vo.scheme = Scheme::ctd;
+    TetMesh mesh;
+    try {
+      mesh = interval_volume(v, o.isovalues[0], o.isovalues[1], vo);
+    } catch (const std::exception& e) {
+      o.kind = "exception";
+      o.detail = std::string("interval_volume threw: ") + e.what();
+      return o;
+    }
+    const cases::MeshBetti got = cases::tet_mesh_homology(mesh.points.size(), mesh.tets);
+    const verify::Betti want = verify::interval_volume_from(t[0], t[1]);
+    if (got.b0 == want.b0 && got.b1 == want.b1 && got.b2 == want.b2 && got.b3 == 0) return o;
+    o.kind = "wrong topology";
+    o.detail = "interval-volume tets have Betti (" + std::to_string(got.b0) + "," + std::to_string(got.b1) + "," +
+               std::to_string(got.b2) + "), trilinear V " + verify::format_betti(want) + " (" +
+               std::to_string(mesh.tets.size()) + " tets)";
+  } catch (const std::exception& e) {
+    o.kind = "exception";
+    o.detail = e.what();
+  }
+  return o;
+}
+
+Cell shrink_failure(const Cell& cell, const Outcome& failure, Outcome* out) {
+  auto check = [&](const Cell& t) {
+    switch (failure.scheme) {
+      case Scheme::std_single: return check_std(t, failure.intervals.at(0));
+      case Scheme::ctd: return check_ctd(t, failure.intervals.at(0), failure.intervals.at(1));
+      default: return check_tptd(t);
+    }
+  };
+  const Cell small = cases::shrink(cell, [&](const Cell& t) {
+    const Outcome o = check(t);
+    if (o.kind != failure.kind) return false;
+    if (o.degenerate && !failure.degenerate) return false;
+    return true;
+  });
+  if (out) *out = check(small);
+  return small;
+}
+
+}  // namespace tptd::fuzz

@@ -1,0 +1,104 @@
+// The runner: shards cover exactly the unsharded run, the output is deterministic, and failures are
+// shrunk and written (only into a temporary directory here).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tptd/fuzz/corpus.h"
+#include "tptd/fuzz/run.h"
+
+using namespace tptd;
+using namespace tptd::fuzz;
+namespace fs = std::filesystem;
+
+TEST(Run, ShardsCoverExactlyTheUnshardedRun) {
+  RunOptions o;
+  o.cells = 240;
+  o.seed = 3;
+  o.max_shrink = 0;
+  const RunSummary whole = run(o);
+  EXPECT_EQ(whole.cells, 240);
+  std::map<Dist, DistCounts> sum;
+  long cells = 0;
+  for (int i = 0; i < 3; ++i) {
+    o.shard = i;
+    o.shards = 3;
+    const RunSummary part = run(o);
+    cells += part.cells;
+    for (const auto& [d, dc] : part.dists) {
+      sum[d].cells += dc.cells;
+      for (const auto& [sc, c] : dc.schemes) {
+        auto& t = sum[d].schemes[sc];
+        t.checked += c.checked;
+        t.certified += c.certified;
+        t.failures += c.failures;
+        t.disagreements += c.disagreements;
+        t.skipped += c.skipped;
+      }
+    }
+  }
+  EXPECT_EQ(cells, whole.cells);
+  for (const auto& [d, dc] : whole.dists) {
+    EXPECT_EQ(sum[d].cells, dc.cells) << to_string(d);
+    EXPECT_EQ(dc.cells, 40) << to_string(d);
+    for (const auto& [sc, c] : dc.schemes) {
+      const auto& t = sum[d].schemes[sc];
+      EXPECT_EQ(t.checked, c.checked);
+      EXPECT_EQ(t.certified, c.certified);
+      EXPECT_EQ(t.failures, c.failures);
+      EXPECT_EQ(t.disagreements, c.disagreements);
+      EXPECT_EQ(t.skipped, c.skipped);
+    }
+  }
+}
+
+TEST(Run, SameInputSameBytes) {
+  RunOptions o;
+  o.cells = 120;
+  o.seed = 9;
+  o.max_shrink = 1;
+  const RunSummary r1 = run(o), r2 = run(o);
+  const std::string a = summary_json(r1, false), b = summary_json(r2, false);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(summary_text(r1, false), summary_text(r2, false));
+  EXPECT_EQ(a.rfind("{\"seed\":9,\"schemes\":\"tptd,std,ctd\"", 0), 0u) << a.substr(0, 80);
+}
+
+TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
+  // Item g of the mix is cell g / D of dists[g % D]: the decimal cells 0..19 of the mix are the
+  // decimal cells 0..19 of a decimal-only run.
+  RunOptions mix;
+  mix.cells = 120;
+  mix.schemes = {Scheme::tptd};
+  RunOptions one = mix;
+  one.dists = {Dist::decimal};
+  one.cells = 20;
+  const auto a = run(mix).dists.at(Dist::decimal).schemes.at(Scheme::tptd);
+  const auto b = run(one).dists.at(Dist::decimal).schemes.at(Scheme::tptd);
+  EXPECT_EQ(a.checked, b.checked);
+  EXPECT_EQ(a.certified, b.certified);
+  EXPECT_EQ(a.disagreements, b.disagreements);
+}
+
+// A known open failure (docs/verification.md F5): the double code picks the wrong "second biggest"
+// face saddle of two ~1e-17 apart. The fuzzer's check reports it; it is shrunk to a cell that still
+// fails the same way, and written to the corpus directory it is given.
+TEST(Run, FailuresAreShrunkAndWritten) {
+  const Cell f5{{0.8, 0.3, -0.1, 0.6, 0.2, 0.5, 0.1, -0.3}};
+  const Outcome o = check_tptd(f5);
+  if (!o.failed()) GTEST_SKIP() << "F5 is fixed in core: nothing to shrink here";
+  EXPECT_EQ(o.kind, "wrong topology");
+  EXPECT_FALSE(o.disagreements.empty());
+  Outcome small;
+  const Cell s = shrink_failure(f5, o, &small);
+  EXPECT_EQ(small.kind, o.kind);
+  const fs::path dir = fs::temp_directory_path() / ("tptd_fuzz_run_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  CorpusEntry e;
+  e.cell = s;
+  e.kind = small.kind;
+  e.intervals = small.intervals;
+  const std::string path = write_entry(dir.string(), e);
+  EXPECT_EQ(replay(read_entry(path)), "");
+  fs::remove_all(dir);
+}
