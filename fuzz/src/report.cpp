@@ -50,7 +50,7 @@ std::string doubles_json(const std::vector<double>& v) {
 
 std::string progress_line(const RunSummary& s, double elapsed) {
   std::ostringstream os;
-  os << "fuzz " << seconds_text(elapsed) << " s, " << s.cells << " cells, " << rate(s.cells, elapsed) << "/s |";
+  os << "fuzz " << seconds_text(elapsed) << " s, " << s.cells << " cells, " << rate(s.cells, elapsed) << " cells/s |";
   for (const auto& [d, dc] : s.dists) os << " " << to_string(d) << " " << dc.cells;
   long dis = 0;
   for (const auto& [d, dc] : s.dists)
