@@ -103,7 +103,12 @@ RunSummary run(const RunOptions& o) {
       const std::string kind_key = std::string(to_string(sc)) + " " + out.kind;
       ++dc.failure_kinds[kind_key];
       cnt.seconds += since(ts);
-      if (long(s.listed.size()) >= o.max_listed) continue;
+      // Shrinking is bounded: per run, and to two per (distribution, scheme, kind) so that one
+      // frequent failure does not eat the budget of the others. Failures to shrink are always
+      // listed; the others while the list has room.
+      const std::string shrink_key = std::string(to_string(d)) + " " + kind_key;
+      const bool to_shrink = shrunk_total < o.max_shrink && shrunk_per_kind[shrink_key] < 2 && out.kind != "exception";
+      if (!to_shrink && long(s.listed.size()) >= o.max_listed) continue;
       Failure f;
       f.dist = d;
       f.index = index;
@@ -112,10 +117,7 @@ RunSummary run(const RunOptions& o) {
       f.outcome = out;
       f.shrunk_cell = fc.cell;
       f.shrunk_outcome = out;
-      // Shrinking is bounded: per run, and to two per (distribution, scheme, kind) so that one
-      // frequent failure does not eat the budget of the others.
-      const std::string shrink_key = std::string(to_string(d)) + " " + kind_key;
-      if (shrunk_total < o.max_shrink && shrunk_per_kind[shrink_key] < 2 && out.kind != "exception") {
+      if (to_shrink) {
         ++shrunk_total;
         ++shrunk_per_kind[shrink_key];
         const auto t_shrink = Clock::now();
