@@ -103,10 +103,16 @@ RunSummary run(const RunOptions& o) {
       const std::string kind_key = std::string(to_string(sc)) + " " + out.kind;
       ++dc.failure_kinds[kind_key];
       cnt.seconds += since(ts);
-      // Shrinking is bounded: per run, and to two per (distribution, scheme, kind) so that one
+      // Shrinking is bounded: per run, and to two per (distribution, scheme, kind, ...) so that one
       // frequent failure does not eat the budget of the others. Failures to shrink are always
       // listed; the others while the list has room.
-      const std::string shrink_key = std::string(to_string(d)) + " " + kind_key;
+      // For tptd the key also holds the exact case and what the first decision disagreement is
+      // about ("case (ii)", "body saddles", ...), so that different findings get shrunk.
+      std::string shrink_key = std::string(to_string(d)) + " " + kind_key;
+      if (sc == Scheme::tptd) {
+        shrink_key += " " + out.exact_case;
+        if (!out.disagreements.empty()) shrink_key += " " + out.disagreements.front().substr(0, out.disagreements.front().find(':'));
+      }
       const bool to_shrink = shrunk_total < o.max_shrink && shrunk_per_kind[shrink_key] < 2 && out.kind != "exception";
       if (!to_shrink && long(s.listed.size()) >= o.max_listed) continue;
       Failure f;

@@ -22,7 +22,8 @@ struct RunOptions {
   long cells = -1;             // items of the unsharded run (-1: no limit)
   double seconds = -1;         // wall-clock limit (-1: none)
   int shard = 0, shards = 1;
-  int max_shrink = 20;         // failures shrunk per run, at most two per (dist, scheme, kind)
+  int max_shrink = 20;         // failures shrunk per run, at most two per (dist, scheme, kind;
+                               // tptd: also exact case, disagreement topic)
   int max_listed = 50;         // failures kept in the summary (besides the shrunk ones)
   std::string corpus_dir;      // "" : nothing written
   // Called after every cell (the caller throttles).
