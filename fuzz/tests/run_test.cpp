@@ -1,5 +1,6 @@
 // The runner: shards cover exactly the unsharded run, the output is deterministic, and failures are
 // shrunk and written (only into a temporary directory here).
+#include <vector>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -84,13 +85,24 @@ TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
 // face saddle of two ~1e-17 apart. The fuzzer's check reports it; it is shrunk to a cell that still
 // fails the same way, and written to the corpus directory it is given.
 TEST(Run, FailuresAreShrunkAndWritten) {
-  const Cell f5{{0.8, 0.3, -0.1, 0.6, 0.2, 0.5, 0.1, -0.3}};
-  const Outcome o = check_tptd(f5);
-  if (!o.failed()) GTEST_SKIP() << "F5 is fixed in core: nothing to shrink here";
-  EXPECT_EQ(o.kind, "wrong topology");
-  EXPECT_FALSE(o.disagreements.empty());
+  // Open TPTD failures of the committed corpus (FZ1: overlapping case-(v) tets; the documented
+  // fallback gap). When core fixes both, replace them by another open failure.
+  const std::vector<Cell> open_failures = {
+      Cell{{-1, 5, 5, -7, 5, -7.00000000004335, -7, -1}},
+      Cell{{-0.38336, -1, -2, 1, -0.383360049953976, 1, 1, -7}},
+  };
+  Cell failing{};
+  Outcome o;
+  for (const Cell& c : open_failures) {
+    o = check_tptd(c);
+    if (o.failed()) {
+      failing = c;
+      break;
+    }
+  }
+  ASSERT_TRUE(o.failed()) << "no open TPTD failure left to shrink: put a current one in this test";
   Outcome small;
-  const Cell s = shrink_failure(f5, o, &small);
+  const Cell s = shrink_failure(failing, o, &small);
   EXPECT_EQ(small.kind, o.kind);
   const fs::path dir = fs::temp_directory_path() / ("tptd_fuzz_run_" + std::to_string(::getpid()));
   fs::remove_all(dir);
