@@ -12,6 +12,8 @@
 
 #include "tptd/decompose.h"
 #include "tptd/five_fold.h"
+#include "tptd/saddles.h"
+#include "tptd/std_single.h"
 
 namespace tptd::verify {
 namespace {
@@ -46,8 +48,25 @@ std::string tri_text(std::uint64_t k) {
   return "(" + std::to_string(k >> 42) + "," + std::to_string((k >> 21) & mask) + "," + std::to_string(k & mask) + ")";
 }
 
-void check_combinatorics(const Decomposition& d, Scheme scheme, int parity5,
+// The oracle's own STD face rule: ambiguous at w = exact face saddle strictly inside and corners
+// alternating in sign at w (exact double comparisons, F >= w is +).
+bool std_face_ambiguous(const ExactAnalysis& a, int f, double w, std::string* problem) {
+  if (std::isnan(w)) return false;
+  const double q0 = a.corner_values[face_corner_at(f, 0, 0)], q1 = a.corner_values[face_corner_at(f, 1, 0)],
+               q2 = a.corner_values[face_corner_at(f, 1, 1)], q3 = a.corner_values[face_corner_at(f, 0, 1)];
+  const bool s0 = q0 >= w, s1 = q1 >= w, s2 = q2 >= w, s3 = q3 >= w;
+  const bool alternating = s0 == s2 && s1 == s3 && s0 != s1;
+  const bool inside = a.face[f].status == FaceStatus::inside;
+  // Alternating corners force the bilinear critical point strictly inside: anything else is an
+  // inconsistency of the exact analysis itself.
+  if (alternating && !inside && problem)
+    *problem = "face " + std::to_string(f) + ": corners alternate at the isovalue but the exact face saddle is not inside";
+  return alternating && inside;
+}
+
+void check_combinatorics(const Decomposition& d, Scheme scheme, const CertifyOptions& opt,
                          const ExactAnalysis& a, Validity& v) {
+  const int parity5 = opt.five_fold_parity;
   v.combinatorial = true;
   auto problem = [&](std::string s) {
     v.combinatorial = false;
@@ -101,11 +120,22 @@ void check_combinatorics(const Decomposition& d, Scheme scheme, int parity5,
               q3 = face_corner_at(f, 0, 1);
     bool split = false;
     if (scheme == Scheme::tptd) split = a.face[f].status == FaceStatus::inside || a.face[f].inside_by_ties;  // exact face rule (ties broken by corner number)
+    char rule = split ? 's' : 'k';
+    if (scheme == Scheme::std_single) {
+      std::string inconsistent;
+      const bool amb = std_face_ambiguous(a, f, opt.std_isovalue, &inconsistent);
+      if (!inconsistent.empty()) problem(inconsistent);
+      const bool forced = opt.std_forced[f] && (a.face[f].status == FaceStatus::inside || a.face[f].inside_by_ties);
+      split = amb || forced;
+      rule = amb ? 'a' : forced ? 'f' : 'k';
+    }
     bool kuhn = true;  // diagonal q0-q2 (lowest to highest corner)
     // 5-fold: every face diagonal is an edge of the central tet ({1,2,4,7} for parity 0): on the
     // faces x=0, y=0, z=0 that is the non-Kuhn diagonal, on x=1, y=1, z=1 the Kuhn one (and the
     // other way round for parity 1), so that neighbours of opposite parity agree.
     if (scheme == Scheme::five_fold) kuhn = (f % 2 == 1) == (parity5 == 0);
+    if (!split && !kuhn) rule = 'o';
+    v.face_rule[f] = rule;
     if (split) {
       const int s = id[8 + f];
       if (s < 0) {
@@ -131,7 +161,8 @@ void check_combinatorics(const Decomposition& d, Scheme scheme, int parity5,
     while (j < tris.size() && tris[j].first == tris[i].first) ++j;
     const std::uint64_t k = tris[i].first;
     if (j - i == 1) {
-      if (!is_prescribed(k)) problem("boundary triangle " + tri_text(k) + " is not prescribed by the face rule");
+      if (!is_prescribed(k)) problem("boundary triangle " + tri_text(k) + " is not prescribed by the face rule" +
+                                     (scheme == Scheme::std_single ? " (STD at the isovalue)" : ""));
     } else if (j - i == 2) {
       if (tris[i].second == tris[i + 1].second) problem("an interior triangle is seen twice with the same orientation");
       if (is_prescribed(k)) problem("a prescribed face triangle is interior");
@@ -293,6 +324,8 @@ Certificate certify(const Cell& cell, Scheme scheme, const CertifyOptions& optio
   Decomposition d;
   try {
     if (scheme == Scheme::five_fold) d = decompose_five_fold(cell, options.five_fold_parity);
+    else if (scheme == Scheme::std_single)
+      decompose_std(cell, cell_saddles(cell), options.std_isovalue, d, &options.std_forced);
     else d = decompose(cell, scheme);
   } catch (const std::exception& e) {
     Certificate c;
@@ -352,7 +385,7 @@ Certificate certify(const Cell& cell, const Decomposition& d, Scheme scheme, con
   c.exact_case = exact_case_of(a.face_count, a.body_count);
   c.validity.exact_positions = a.valid_exact;
   c.validity.double_positions = a.valid_double;
-  check_combinatorics(d, scheme, options.five_fold_parity, a, c.validity);
+  check_combinatorics(d, scheme, options, a, c.validity);
   for (ExactValidity* ev : {&c.validity.exact_positions, &c.validity.double_positions}) {
     if (ev->volume_text.empty() && c.validity.problems.empty()) {
       // Implied: positive tets glued in pairs along interior triangles with the cube's faces tiled

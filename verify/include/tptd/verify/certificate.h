@@ -4,6 +4,8 @@
 // topology of the decomposition is compared with the trilinear topology (method M, cross-checked
 // by method C). Passing every interval proves the scheme right at every non-critical isovalue of
 // the cell. Plus exact geometric validity and the exact version of every TPTD decision.
+#include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,15 @@ struct CertifyOptions {
   bool exact_volume = false;  // compute volume sums exactly (they are otherwise implied, see docs)
   bool method_c = true;       // also run the MC33 classification and compare it with method M
   int five_fold_parity = 0;   // which 5-fold pattern (the scheme five_fold)
+  // Scheme::std_single: the isovalue w whose face rule is checked (and that certify(cell, scheme)
+  // decomposes at). A face must be split at its face saddle exactly when it is ambiguous at w:
+  // face saddle strictly inside (exact) and corners alternating in sign at w (F >= w is +, double
+  // comparisons, exact); otherwise along the Kuhn diagonal. NaN: no isovalue, nothing ambiguous.
+  double std_isovalue = std::numeric_limits<double>::quiet_NaN();
+  // Scheme::std_single: faces CTD forces (the neighbour splits them, docs/volumes.md): such a face
+  // must be split when its face saddle is inside (exact, or inside once ties are broken), else
+  // along the Kuhn diagonal.
+  std::array<bool, 6> std_forced{};
 };
 
 struct IntervalRow {
@@ -38,6 +49,9 @@ struct IntervalRow {
 };
 
 struct Validity {
+  // The face rule checked per face (Scheme::std_single: 'a' ambiguous at w, split; 'f' forced, split;
+  // 'k' Kuhn diagonal; other schemes: 's' split at the saddle, 'k' Kuhn, 'o' the other diagonal).
+  std::array<char, 6> face_rule{};
   bool combinatorial = false;        // identities unique, every interior triangle in exactly two
                                      // tets (opposite orientations), boundary == prescribed faces
   std::vector<std::string> problems;
@@ -66,8 +80,8 @@ struct Certificate {
   std::vector<int> failing_rows() const;
 };
 
-// Decomposes with core (decompose(cell, scheme); 5-fold with options.five_fold_parity) and
-// certifies. If core throws, the certificate has no decomposition: validity fails and the message
+// Decomposes with core (decompose(cell, scheme); 5-fold with options.five_fold_parity; STD with
+// decompose_std at options.std_isovalue with options.std_forced) and certifies. If core throws, the certificate has no decomposition: validity fails and the message
 // is in disagreements.
 Certificate certify(const Cell& cell, Scheme scheme, const CertifyOptions& options = {});
 // Certifies a given decomposition of the cell; `scheme` names the face rule it must obey.
