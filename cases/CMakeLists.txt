@@ -11,7 +11,8 @@ add_library(tptd_cases STATIC
   src/tables.cpp
   src/prove.cpp
   src/pictures.cpp
-  src/homology.cpp)
+  src/homology.cpp
+  src/ctd.cpp)
 target_include_directories(tptd_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tptd_cases PUBLIC tptd_verify tptd_core)

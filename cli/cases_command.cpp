@@ -8,6 +8,7 @@
 #include "args.h"
 #include "command.h"
 #include "tptd/cases/catalogue.h"
+#include "tptd/cases/ctd.h"
 #include "tptd/cases/tables.h"
 
 namespace tptd::cli {
@@ -16,6 +17,7 @@ namespace {
 constexpr const char* kHelp =
     "usage: tptd cases regenerate [--root DIR]\n"
     "       tptd cases search [--seed S] [--budget N] [--write DIR]\n"
+    "       tptd cases search-ctd [--seed S] [--budget N] [--write DIR]\n"
     "       tptd cases census [--cells N] [--seed S]\n"
     "\n"
     "regenerate  writes the generated tables (cases/tables/*.csv, *.json) and docs/cases.md under\n"
@@ -24,6 +26,10 @@ constexpr const char* kHelp =
     "            confirmed by method M) and every TPTD case / sub-choice, shrunk to short decimals;\n"
     "            prints them; with --write, writes DIR/cases/src/generated/catalogue_cells.inc.\n"
     "            N: samples per sign pattern and digit count (default 20000).\n"
+    "search-ctd  finds one integer cell per CTD per-cell choice (tptd / std(alpha) / std(beta) case /\n"
+    "            6fold) and 2-cell blocks where a TPTD cell forces a face of an STD cell (the pyramid\n"
+    "            fix); with --write, writes DIR/cases/src/generated/ctd_cells.inc. N: cells tried\n"
+    "            (blocks: 4 N; default 20000).\n"
     "census      counts (s_f, s_b) exactly (oracle) and in double (core) over N random cells of\n"
     "            each of two families (uniform in [-1,1]; integers in [-9,9]); reports every\n"
     "            combination the paper says cannot occur (s_f = 5; s_b = 2 with s_f < 6).\n"
@@ -55,11 +61,11 @@ int run_cases(const std::vector<std::string>& args) {
       return 0;
     } else if (a == "--root" && sub == "regenerate") {
       root = next("--root");
-    } else if (a == "--write" && sub == "search") {
+    } else if (a == "--write" && (sub == "search" || sub == "search-ctd")) {
       write = next("--write");
     } else if (a == "--seed" && sub != "regenerate") {
       seed = parse_count(next("--seed"), "--seed");
-    } else if (a == "--budget" && sub == "search") {
+    } else if (a == "--budget" && (sub == "search" || sub == "search-ctd")) {
       budget = parse_count(next("--budget"), "--budget");
     } else if (a == "--cells" && sub == "census") {
       cells = parse_count(next("--cells"), "--cells");
@@ -90,6 +96,21 @@ int run_cases(const std::vector<std::string>& args) {
     for (const auto& u : rep.unlisted) std::printf("// unlisted configuration met: %s\n", u.c_str());
     if (!write.empty()) {
       const std::string path = write + "/cases/src/generated/catalogue_cells.inc";
+      if (!cases::write_file(path, src)) {
+        std::fprintf(stderr, "tptd cases: cannot write %s\n", path.c_str());
+        return 2;
+      }
+      std::fprintf(stderr, "wrote %s\n", path.c_str());
+    }
+    return 0;
+  }
+  if (sub == "search-ctd") {
+    const std::string src = cases::search_ctd(seed, long(budget), [](const std::string& s) {
+      std::fprintf(stderr, "%s\n", s.c_str());
+    });
+    std::fputs(src.c_str(), stdout);
+    if (!write.empty()) {
+      const std::string path = write + "/cases/src/generated/ctd_cells.inc";
       if (!cases::write_file(path, src)) {
         std::fprintf(stderr, "tptd cases: cannot write %s\n", path.c_str());
         return 2;

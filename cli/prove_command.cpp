@@ -13,7 +13,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: tptd prove [--random N] [--seed S] [--shard i/n] [--json | --markdown] [--known-gaps]\n"
-    "                  [--no-catalogue] [--no-shrink] [--require LIST]\n"
+    "                  [--no-catalogue] [--no-shrink] [--require LIST] [--random-blocks N]\n"
     "\n"
     "Exact certificates (the oracle, verify/) of TPTD on every catalogue entry (cases/: one cell per\n"
     "MC33 configuration and per TPTD case and sub-choice) and on N seeded random cells (values\n"
@@ -32,6 +32,9 @@ constexpr const char* kHelp =
     "                one seeded interval per random cell)\n"
     "  --no-ctd      skip CTD (the interval-volume tets of V(a, b) on every pair of intervals of a\n"
     "                catalogue entry, one seeded pair per random cell, by their own homology)\n"
+    "  --random-blocks N  also N seeded random 2-cell CTD blocks (values uniform in [-1, 1), every\n"
+    "                other block integers in [-9, 9]; A holds both thresholds, at A's exact\n"
+    "                isovalues; checked like the catalogue's blocks)\n"
     "  --json        one JSON object instead of the tables\n"
     "  --markdown    the tables in Markdown (docs/proof.md)\n"
     "  --require L   comma-separated schemes that must pass (default tptd,std,ctd; e.g. 6fold to\n"
@@ -59,6 +62,8 @@ int run_prove(const std::vector<std::string>& args) {
       return 0;
     } else if (a == "--random") {
       o.random = parse_count(next("--random"), "--random");
+    } else if (a == "--random-blocks") {
+      o.random_blocks = long(parse_count(next("--random-blocks"), "--random-blocks"));
     } else if (a == "--seed") {
       o.seed = std::uint64_t(parse_count(next("--seed"), "--seed"));
     } else if (a == "--shard") {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tptd/cases/catalogue.h"
+#include "tptd/cases/ctd.h"
 #include "tptd/cases/mc33.h"
 #include "tptd/cases/text.h"
 #include "tptd/cases/homology.h"
@@ -36,7 +37,7 @@ bool ProveResult::must_pass(const std::string& name) const {
 }
 
 int ProveResult::exit_status() const {
-  if (must_pass("ctd") && (ctd_stats.failed_cells || ctd_stats.undecided_cells)) return 1;
+  if (must_pass("ctd") && (ctd_stats.failed_cells || ctd_stats.undecided_cells || ctd_block_stats.failed_cells)) return 1;
   if (must_pass("std") && (std_stats.failed_cells || std_stats.undecided_cells)) return 1;
   const auto& sch = prove_schemes();
   for (size_t i = 0; i < sch.size() && i < schemes.size(); ++i)
@@ -56,7 +57,7 @@ std::string row_text(const verify::IntervalRow& r) {
          b(r.trilinear) + " pl " + b(r.pl) + (r.mc33_configuration.empty() ? "" : " [" + r.mc33_configuration + "]");
 }
 
-bool std_certified(const Cell& cell, double w, std::string* why) {
+bool std_certified(const Cell& cell, double w, std::string* why, std::array<long, 2>* faces = nullptr) {
   Decomposition d;
   try {
     d = decompose_std(cell, w);
@@ -66,9 +67,20 @@ bool std_certified(const Cell& cell, double w, std::string* why) {
   }
   verify::CertifyOptions opt;
   opt.exact_volume = true;
+  opt.std_isovalue = w;
   const auto c = verify::certify(cell, d, Scheme::std_single, opt);
+  if (faces) {
+    (*faces)[0] += 6;
+    for (char r : c.validity.face_rule) (*faces)[1] += r == 'a';
+  }
   const auto& ve = c.validity.exact_positions;
   const auto& vd = c.validity.double_positions;
+  if (!c.validity.combinatorial) {
+    std::string p;
+    for (const auto& x : c.validity.problems) p += (p.empty() ? "" : "; ") + x;
+    *why = "invalid: face rule / tiling: " + p;
+    return false;
+  }
   if (!ve.all_positive || !vd.all_positive || !ve.volume_is_one) {
     *why = "invalid: " + std::string(!ve.all_positive ? "non-positive tets at the exact positions; " : "") +
            (!vd.all_positive ? "non-positive tets at the emitted positions; " : "") +
@@ -262,7 +274,10 @@ ProveResult prove(const ProveOptions& o) {
         const double w = tptd_rows[j].first;
         const auto ts = std::chrono::steady_clock::now();
         std::string why;
-        const bool ok = std_certified(cell, w, &why);
+        std::array<long, 2> faces{};
+        const bool ok = std_certified(cell, w, &why, &faces);
+        res.std_face_checks += faces[0];
+        res.std_faces_ambiguous += faces[1];
         res.std_stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
         ++res.std_stats.cells;
         ++res.std_stats.intervals;
@@ -295,6 +310,91 @@ ProveResult prove(const ProveOptions& o) {
         }
         res.failures.push_back(f);
       }
+    }
+  }
+  // The CTD catalogue entries (cases/src/generated/ctd_cells.inc), after every other item.
+  if (o.catalogue && o.ctd) {
+    const auto entries = ctd_entries();
+    for (size_t e = 0; e < entries.size(); ++e) {
+      const long g = total + long(e);
+      if (g % o.shards != o.shard) continue;
+      ++res.items;
+      const CtdEntry& en = entries[e];
+      const bool block = std::string(en.kind) == "ctd_block";
+      const auto ts = std::chrono::steady_clock::now();
+      std::string why;
+      if (block) {
+        const BlockCheck b = check_block(en.values, en.alpha, en.beta);
+        why = b.problem;
+        res.std_face_checks += 6;  // cell B's STD face rule (forced face) is checked by the oracle
+      } else {
+        why = ctd_cell_check(ctd_entry_cell(en), en.alpha, en.beta);
+      }
+      SchemeStats& st = block ? res.ctd_block_stats : res.ctd_stats;
+      st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+      ++st.cells;
+      ++st.intervals;
+      if (why.empty()) continue;
+      ++st.failed_cells;
+      if (!res.must_pass("ctd")) continue;
+      ProveFailure f;
+      f.source = en.id;
+      f.scheme = block ? "ctd block" : "ctd";
+      f.cell = block ? block_cell(en.values, 0) : ctd_entry_cell(en);
+      f.shrunk = f.cell;
+      f.intervals.push_back("V(" + shortest(en.alpha) + ", " + shortest(en.beta) + "): " + why);
+      res.failures.push_back(f);
+    }
+  }
+  if (o.ctd && o.random_blocks > 0) {
+    const long base = total + long(ctd_entries().size());
+    for (long i = 0; i < o.random_blocks; ++i) {
+      const long g = base + i;
+      if (g % o.shards != o.shard) continue;
+      ++res.items;
+      std::uint64_t h = splitmix64(o.seed ^ 0x626c6f636bull ^ std::uint64_t(i));
+      std::array<double, 12> v;
+      for (auto& x : v) {  // even i: uniform in [-1, 1) (52-bit dyadics); odd i: integers in [-9, 9]
+        h = splitmix64(h);
+        x = i % 2 ? double(std::int64_t(h % 19) - 9) : double(h >> 11) * 0x1p-52 - 1.0;
+      }
+      const Cell a = block_cell(v, 0);
+      const auto an = verify::analyze_exact(a, nullptr, {false, false, false});
+      std::vector<int> inside;  // intervals strictly between A's smallest and largest corner values
+      double lo = a.values[0], hi = a.values[0];
+      for (double x : a.values) lo = std::min(lo, x), hi = std::max(hi, x);
+      for (int j = 0; j <= an.level_count; ++j)
+        if (an.isovalue_text[j].empty() && an.isovalue[j] > lo && an.isovalue[j] < hi) inside.push_back(j);
+      if (!an.degeneracies.empty() || inside.size() < 2) {
+        ++res.ctd_random_blocks_skipped;
+        continue;
+      }
+      h = splitmix64(h);
+      size_t j1 = size_t(h % inside.size()), j2 = size_t((h >> 32) % inside.size());
+      if (j1 == j2) j2 = (j1 + 1) % inside.size();
+      const double al = an.isovalue[inside[std::min(j1, j2)]], be = an.isovalue[inside[std::max(j1, j2)]];
+      const auto ts = std::chrono::steady_clock::now();
+      const BlockCheck b = check_block(v, al, be);
+      res.ctd_block_stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+      if (!b.applicable) {
+        ++res.ctd_random_blocks_skipped;
+        continue;
+      }
+      ++res.ctd_block_stats.cells;
+      ++res.ctd_block_stats.intervals;
+      res.ctd_random_block_fixes += b.pyramid_fixes;
+      if (b.problem.empty()) continue;
+      ++res.ctd_block_stats.failed_cells;
+      if (!res.must_pass("ctd")) continue;
+      ProveFailure f;
+      f.source = "random block #" + std::to_string(i);
+      f.scheme = "ctd block";
+      f.cell = a;
+      f.shrunk = a;
+      std::string vals;
+      for (double x : v) vals += (vals.empty() ? "" : " ") + shortest(x);
+      f.intervals.push_back("block " + vals + " V(" + shortest(al) + ", " + shortest(be) + "): " + b.problem);
+      res.failures.push_back(f);
     }
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -341,8 +441,9 @@ std::string prove_text(const ProveResult& r) {
                   st.failed_cells, st.failed_cells, st.undecided_cells, st.invalid_cells, "-",
                   st.seconds > 0 ? st.cells / st.seconds : 0.0);
     os << buf << "  (std: one (cell, isovalue) pair per row: every interval of a catalogue entry, one seeded interval\n"
-              "   per random cell; exact positivity, exact volume 1 and topology at the isovalue; the oracle\n"
-              "   does not check STD's face rule yet)\n";
+              "   per random cell; exact positivity, exact volume 1, topology at the isovalue and the oracle's\n"
+              "   STD face rule: "
+       << r.std_face_checks << " faces checked, " << r.std_faces_ambiguous << " of them ambiguous at w and split)\n";
   }
   if (o.ctd) {
     const auto& st = r.ctd_stats;
@@ -351,6 +452,15 @@ std::string prove_text(const ProveResult& r) {
     os << buf << "  (ctd: one (cell, a, b) triple per row: every pair of intervals of a catalogue entry, one seeded\n"
               "   pair per random cell; the interval-volume tets CTD + Nielson-Sung produce, by their own Z/2\n"
               "   homology, against the trilinear V(a, b))\n";
+    const auto& bs = r.ctd_block_stats;
+    std::snprintf(buf, sizeof buf, "%-8s %9ld %10ld %9ld %10ld %10s %9s %11s %10.0f\n", "ctdblock", bs.cells, bs.intervals,
+                  bs.failed_cells, bs.failed_cells, "-", "-", "-", bs.seconds > 0 ? bs.cells / bs.seconds : 0.0);
+    os << buf << "  (ctdblock: the catalogue's 2-cell TPTD/STD blocks";
+    if (o.random_blocks) os << " and " << o.random_blocks - r.ctd_random_blocks_skipped << " of " << o.random_blocks
+                            << " random blocks (the others: degenerate or a threshold at a critical value of B; "
+                            << r.ctd_random_block_fixes << " pyramid fixes)";
+    os << ":\n   conformity, per-cell homology, oracle certificates of both cells, block b2 and Euler\n"
+          "   characteristic by Mayer-Vietoris)\n";
   }
   os << "\nfailing intervals per MC33 configuration of the interval (failing / intervals):\n";
   std::snprintf(buf, sizeof buf, "  %-40s %10s", "configuration", "intervals");
@@ -423,7 +533,8 @@ std::string prove_json(const ProveResult& r) {
     os << ",{\"scheme\":\"std\",\"cells\":" << st.cells << ",\"intervals\":" << st.intervals
        << ",\"failures\":" << st.failed_cells << ",\"failing_intervals\":" << st.failed_cells
        << ",\"undecided\":" << st.undecided_cells << ",\"undecided_intervals\":" << st.undecided_cells
-       << ",\"invalid\":" << st.invalid_cells << ",\"degenerate\":0,\"seconds\":" << shortest(st.seconds) << "}";
+       << ",\"invalid\":" << st.invalid_cells << ",\"degenerate\":0,\"face_checks\":" << r.std_face_checks
+       << ",\"faces_ambiguous\":" << r.std_faces_ambiguous << ",\"seconds\":" << shortest(st.seconds) << "}";
   }
   {
     const auto& st = r.ctd_stats;
@@ -431,6 +542,11 @@ std::string prove_json(const ProveResult& r) {
        << ",\"failures\":" << st.failed_cells << ",\"failing_intervals\":" << st.failed_cells
        << ",\"undecided\":0,\"undecided_intervals\":0,\"invalid\":0,\"degenerate\":0,\"seconds\":"
        << shortest(st.seconds) << "}";
+    const auto& bs = r.ctd_block_stats;
+    os << ",{\"scheme\":\"ctd_block\",\"cells\":" << bs.cells << ",\"intervals\":" << bs.intervals
+       << ",\"failures\":" << bs.failed_cells << ",\"failing_intervals\":" << bs.failed_cells
+       << ",\"undecided\":0,\"undecided_intervals\":0,\"invalid\":0,\"degenerate\":0,\"seconds\":"
+       << shortest(bs.seconds) << "}";
   }
   os << "],\"std_configurations\":{";
   {
@@ -492,13 +608,21 @@ std::string prove_markdown(const ProveResult& r) {
       std::snprintf(buf, sizeof buf, "%.0f", ct.seconds > 0 ? ct.cells / ct.seconds : 0.0);
       os << "| ctd (interval volumes) | " << ct.cells << " | " << ct.intervals << " | " << ct.failed_cells << " | "
          << ct.failed_cells << " | 0 | - | - | " << buf << " |\n";
+      const auto& bs = r.ctd_block_stats;
+      std::snprintf(buf, sizeof buf, "%.0f", bs.seconds > 0 ? bs.cells / bs.seconds : 0.0);
+      os << "| ctd blocks (2 cells) | " << bs.cells << " | " << bs.intervals << " | " << bs.failed_cells << " | "
+         << bs.failed_cells << " | - | - | - | " << buf << " |\n";
     }
-    os << "\nCTD: every pair of intervals (a, b) of a catalogue entry and one seeded pair per random cell; the\n"
-          "interval-volume tets of V(a, b) that CTD + Nielson-Sung produce on the cell (a one-cell volume),\n"
-          "by their own Z/2 simplicial homology, against the trilinear V(a, b).\n";
+    os << "\nCTD: every pair of intervals (a, b) of a catalogue entry, one seeded pair per random cell and the\n"
+          "CTD catalogue's one-cell entries at their (alpha, beta); the interval-volume tets of V(a, b) that\n"
+          "CTD + Nielson-Sung produce on the cell (a one-cell volume), by their own Z/2 simplicial homology,\n"
+          "against the trilinear V(a, b). CTD blocks: the catalogue's 2-cell TPTD/STD blocks (docs/cases.md).\n";
     os << "\nSTD is certified at single isovalues (every interval of a catalogue entry, one seeded interval\n"
-          "per random cell): exact positivity of its tets, exact volume 1 and the topology at the isovalue.\n"
-          "The oracle does not check STD's face rule yet. Per configuration (failing / sampled):";
+          "per random cell): exact positivity of its tets, exact volume 1, the topology at the isovalue and\n"
+          "the oracle's own STD face rule (every face split at its saddle exactly when ambiguous at w, else\n"
+          "along the Kuhn diagonal; "
+       << r.std_face_checks << " faces checked, " << r.std_faces_ambiguous
+       << " ambiguous). Per configuration (failing / sampled):";
     for (const auto& [name, v] : r.std_configurations) os << " " << name << ": " << v[1] << "/" << v[0] << ";";
     os << "\n";
   }

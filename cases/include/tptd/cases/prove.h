@@ -25,6 +25,11 @@ struct ProveOptions {
                                                   // ("tptd", "6fold", "5fold/0", "5fold/1", "std")
   bool std_single = true;      // also STD (one isovalue): every interval of catalogue entries, one
                                // seeded interval per random cell
+  // Seeded random 2-cell CTD blocks (after the CTD catalogue entries): values uniform in [-1, 1)
+  // (odd blocks: integers in [-9, 9]),
+  // thresholds two of cell A's exact isovalues that A both contains; checked by check_block where
+  // it applies (counted in ctd_block_stats; ctd_random_blocks_skipped where it does not).
+  long random_blocks = 0;
   bool ctd = true;             // also CTD + Nielson-Sung interval volumes: every pair of intervals
                                // of catalogue entries, one seeded pair per random cell
 };
@@ -71,13 +76,20 @@ struct ProveResult {
   std::vector<ProveFailure> failures;      // failures of the must-pass schemes (every one)
   // STD at single isovalues (the interval's exact isovalue): exact positivity of every tet at the
   // exact and at the emitted positions, exact volume 1, PL topology at w equal to the trilinear one.
-  // The oracle has no STD face rule yet, so conformity of STD's faces is not checked here.
+  // And the oracle's own STD face rule (verify::CertifyOptions::std_isovalue): every face split at
+  // its face saddle exactly when it is ambiguous at w (exact), else along the Kuhn diagonal.
   SchemeStats std_stats;                     // cells = (cell, isovalue) pairs
+  long std_face_checks = 0;                  // faces checked against the STD face rule
+  long std_faces_ambiguous = 0;              // of them: ambiguous at w (must be split)
   std::map<std::string, std::array<long, 2>> std_configurations;  // sampled, failing
   // CTD: the interval-volume tets of V(a, b) that CTD + Nielson-Sung produce on the cell (a
   // one-cell volume), their own Z/2 simplicial homology against the trilinear V(a, b) (method M
   // with Mayer-Vietoris). cells = (cell, a, b) triples.
   SchemeStats ctd_stats;
+  // The CTD catalogue's 2-cell blocks (cases/ctd.h, check_block); cells = blocks.
+  SchemeStats ctd_block_stats;
+  long ctd_random_block_fixes = 0;           // pyramid fixes in the checked random blocks
+  long ctd_random_blocks_skipped = 0;        // random blocks the exact block check does not apply to
   long mc_disagreements = 0;
   std::vector<std::string> mc_disagreement_cells;
   double seconds = 0;

@@ -1,0 +1,69 @@
+#pragma once
+// CTD catalogue entries (paper section 5.2, "Efficient Tetrahedrization ... Combining STD and
+// TPTD"): one cell per CTD per-cell choice, and two-cell blocks where a TPTD cell meets an STD cell
+// and the STD cell's face is split only because its TPTD neighbour splits it (the pyramid fix).
+// Found by `tptd cases search-ctd` and compiled in from src/generated/ctd_cells.inc (never edited by
+// hand).
+//
+// Block layout: a 3x2x2 sample volume, values[i + 3 (j + 2 k)] at (i, j, k); cell A is x in [0, 1],
+// cell B is x in [1, 2]; they share the face x = 1 (face 1 of A, face 0 of B). The search puts the
+// TPTD cell (both boundary isosurfaces) in A and the STD cell (one) in B.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tptd/cell.h"
+#include "tptd/cases/homology.h"
+
+namespace tptd::cases {
+
+struct CtdEntry {
+  const char* id;
+  const char* kind;   // "ctd" (one cell: values[0..7] are its corners) or "ctd_block" (12 samples)
+  const char* label;  // "tptd ii", "std(alpha) iii", "6fold"; blocks "tptd ii | std(beta) ii"
+  std::array<double, 12> values;
+  double alpha, beta;
+};
+
+std::span<const CtdEntry> ctd_entries();
+
+Cell ctd_entry_cell(const CtdEntry& e);  // kind "ctd": the cell
+// Cell 0 (A, x in [0, 1]) or 1 (B, x in [1, 2]) of a block.
+Cell block_cell(const std::array<double, 12>& values, int which);
+
+// The CTD per-cell choice for V(alpha, beta) and, for STD cells, the STD case it takes (on its own,
+// without forced faces): "tptd <case>", "std(alpha) <case>", "std(beta) <case>", "6fold".
+std::string ctd_choice(const Cell& cell, double alpha, double beta);
+
+// One-cell entry check (as `tptd prove` runs it): "" when the interval-volume tets CTD +
+// Nielson-Sung produce have the Betti numbers of the trilinear V(alpha, beta), else why.
+std::string ctd_cell_check(const Cell& cell, double alpha, double beta);
+
+struct BlockCheck {
+  std::string labels[2];         // per cell: the case the volume code used ("tptd ii", "std iii", ...)
+  long pyramid_fixes = 0;        // faces forced (the shared face: 1)
+  long tets = 0;
+  bool conforming = false;       // every triangle in <= 2 tets; single ones on the block's boundary or a cap
+  std::string per_cell[2];       // "" or why the cell's own interval-volume tets have the wrong Betti
+  std::string oracle[2];         // "" or why the oracle does not certify the cell's decomposition
+                                 // (A: TPTD certificate; B: STD at its isovalue with the forced face)
+  MeshBetti pl;                  // the glued block's interval-volume tets
+  int chi_trilinear = 0, b2_trilinear = 0;  // the trilinear block V, by Mayer-Vietoris (see ctd.cpp)
+  std::string problem;           // everything wrong, "" when the block passes
+  bool applicable = true;        // false: a cell is degenerate or a threshold is (near) one of its
+                                 // critical values, so the exact check does not apply
+};
+BlockCheck check_block(const std::array<double, 12>& values, double alpha, double beta);
+
+// The search: integer cells / blocks in [-9, 9], thresholds at the exact isovalues of the cell's
+// (A's) intervals; the simplest representative per label. Returns the source of ctd_cells.inc.
+std::string search_ctd(std::uint64_t seed, long budget, const std::function<void(const std::string&)>& progress);
+
+// Generated files: cases/tables/ctd.csv and the docs/cases.md section.
+std::string ctd_csv();
+std::string ctd_markdown();
+
+}  // namespace tptd::cases
