@@ -249,6 +249,7 @@ void print_stats(const char* command, const VolumeArgs& a, const Volume& v, cons
     o << "}, \"tets\": " << s.tets << ", \"triangles\": " << s.triangles
       << ", \"vertices\": " << s.vertices << ", \"tptd_fallbacks\": " << s.tptd_fallbacks
       << ", \"std_unmatched\": " << s.std_unmatched << ", \"pyramid_fixes\": " << s.pyramid_fixes
+      << ", \"cells_no_surface\": " << s.cells_no_surface
       << ", \"seconds\": {\"read\": " << format_double(seconds_read)
       << ", \"extract\": " << format_double(s.seconds_extract)
       << ", \"merge\": " << format_double(s.seconds_merge)
@@ -288,6 +289,9 @@ void print_stats(const char* command, const VolumeArgs& a, const Volume& v, cons
   std::printf("  vertices   %12llu\n", static_cast<unsigned long long>(s.vertices));
   if (s.pyramid_fixes)
     std::printf("  CTD pyramid fixes %5llu\n", static_cast<unsigned long long>(s.pyramid_fixes));
+  if (s.cells_no_surface)
+    std::printf("  std i cells holding no boundary surface (6-fold) %llu\n",
+                static_cast<unsigned long long>(s.cells_no_surface));
   if (s.std_unmatched)
     std::printf("  STD cells without a TPTD-matching candidate %llu\n",
                 static_cast<unsigned long long>(s.std_unmatched));

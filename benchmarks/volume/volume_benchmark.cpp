@@ -1,9 +1,10 @@
-// tptd_bench_volume [--quick] [--threads N] [--real-only] [--synthetic-only]
+// tptd_bench_volume [--quick] [--threads N] [--real-only] [--synthetic-only] [--ctd-cases]
 // Reproduces the columns of the paper's Table 1: interval-volume tets and time per scheme (TPTD,
 // STD, CTD, 6-fold, plus 5-fold), on the synthetic set and on the real MRI volumes when installed
 // (benchmarks/install-benchmark-deps.sh). Also: TPTD with 1 and N threads, output tets per second
 // per core, and peak memory per output tet (each measurement in a forked child, so that peaks do
-// not mix). Prints markdown tables (docs/results.md quotes them).
+// not mix). Prints markdown tables (docs/results.md quotes them). --ctd-cases: only the paper's
+// Table 3 (CTD cells per case, one 1-thread CTD run per data set).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,7 +40,7 @@ struct Dataset {
 
 struct Result {
   double seconds = 0, cpu_seconds = 0;
-  std::uint64_t tets = 0, vertices = 0, cells_met = 0, fallbacks = 0;
+  std::uint64_t tets = 0, vertices = 0, cells_met = 0, fallbacks = 0, pyramid_fixes = 0, std_unmatched = 0, no_surface = 0;
   double rss_before_kb = 0, rss_peak_kb = 0;
   std::uint64_t per_case[kCaseCodes] = {};
 };
@@ -86,6 +87,9 @@ Result measure(const Dataset& d, Scheme scheme, unsigned threads, int repeat) {
       r.vertices = s.vertices;
       r.cells_met = s.cells_met;
       r.fallbacks = s.tptd_fallbacks;
+      r.pyramid_fixes = s.pyramid_fixes;
+      r.std_unmatched = s.std_unmatched;
+      r.no_surface = s.cells_no_surface;
       for (int k = 0; k < kCaseCodes; ++k) r.per_case[k] = s.cells_per_case[k];
       if (i == 0) r.rss_peak_kb = rss_kb();  // the first run's peak: one mesh alive
     }
@@ -110,15 +114,47 @@ std::string fmt_bound(double x) {
 
 bool exists(const char* path) { return access(path, R_OK) == 0; }
 
+// The paper's Table 3: CTD cells per case among the cells that meet the interval volume. A CTD cell
+// holding both boundary isosurfaces is TPTD (codes 1..5), one is STD at that isovalue (11..14),
+// none is the 6-fold (STD code i, counted apart too; the paper counts it as case (i), "perform 6-fold").
+void print_table3(const std::vector<Dataset>& sets, const std::vector<Result>& ctd) {
+  std::printf("\n## CTD: cells per case (cells that meet the interval volume; the paper's Table 3)\n\n");
+  std::printf("| data | alpha, beta | STD (i) | STD (ii) | STD (iii) | STD (iv) | TPTD (both surfaces) | total | "
+              "STD (i) with no boundary surface (6-fold) | TPTD cells by case i / ii / iii / iv / v | "
+              "pyramid fixes | STD unmatched |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const Result& r = ctd[i];
+    auto pc = [&](std::uint64_t n) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%llu (%.1f%%)", static_cast<unsigned long long>(n),
+                    r.cells_met ? 100.0 * double(n) / double(r.cells_met) : 0.0);
+      return std::string(b);
+    };
+    std::uint64_t tptd = 0;
+    for (int c = 1; c <= 5; ++c) tptd += r.per_case[c];
+    // The paper's CTD columns: case (i) = STD (i), which includes the 6-fold cells holding no
+    // boundary surface; TPTD cells (both surfaces) in their own column.
+    auto u = [](std::uint64_t n) { return static_cast<unsigned long long>(n); };
+    std::printf("| %s | %s, %s | %s | %s | %s | %s | %s | %llu | %llu | %llu / %llu / %llu / %llu / %llu | %llu | %llu |\n",
+                sets[i].name.c_str(), fmt_bound(sets[i].alpha).c_str(), fmt_bound(sets[i].beta).c_str(),
+                pc(r.per_case[11]).c_str(), pc(r.per_case[12]).c_str(), pc(r.per_case[13]).c_str(),
+                pc(r.per_case[14]).c_str(), pc(tptd).c_str(), u(r.cells_met), u(r.no_surface), u(r.per_case[1]),
+                u(r.per_case[2]), u(r.per_case[3]), u(r.per_case[4]), u(r.per_case[5]), u(r.pyramid_fixes),
+                u(r.std_unmatched));
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, real = true, synth = true;
+  bool quick = false, real = true, synth = true, ctd_only = false;
   unsigned threads = 2;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--real-only")) synth = false;
     else if (!std::strcmp(argv[i], "--synthetic-only")) real = false;
+    else if (!std::strcmp(argv[i], "--ctd-cases")) ctd_only = true;
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = unsigned(std::atoi(argv[++i]));
   }
   std::vector<Dataset> sets;
@@ -163,6 +199,12 @@ int main(int argc, char** argv) {
   (void)real;
   (void)exists;
 #endif
+  if (ctd_only) {
+    std::vector<Result> ctd;
+    for (const auto& d : sets) ctd.push_back(measure(d, Scheme::ctd, 1, 1));
+    print_table3(sets, ctd);
+    return 0;
+  }
   const int repeat = quick ? 1 : 3;
   const Scheme schemes[] = {Scheme::tptd, Scheme::std_single, Scheme::ctd, Scheme::six_fold,
                             Scheme::five_fold};
@@ -171,7 +213,7 @@ int main(int argc, char** argv) {
               repeat);
   std::printf("| data | alpha, beta | TPTD | STD | CTD | 6-fold | 5-fold | TPTD/6-fold (wall, CPU) |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
-  std::vector<Result> tptd1(sets.size());
+  std::vector<Result> tptd1(sets.size()), ctd1(sets.size());
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const auto& d = sets[i];
     std::printf("| %s | %s, %s |", d.name.c_str(), fmt_bound(d.alpha).c_str(),
@@ -181,6 +223,7 @@ int main(int argc, char** argv) {
       const Result r = measure(d, s, 1, repeat);
       if (s == Scheme::tptd) t_tptd = r.seconds, c_tptd = r.cpu_seconds, tptd1[i] = r;
       if (s == Scheme::six_fold) t_six = r.seconds, c_six = r.cpu_seconds;
+      if (s == Scheme::ctd) ctd1[i] = r;
       std::printf(" %llu (%.0f / %.0f)%s |", static_cast<unsigned long long>(r.tets),
                   r.seconds * 1e3, r.cpu_seconds * 1e3, r.fallbacks ? "*" : "");
       std::fflush(stdout);
@@ -197,6 +240,7 @@ int main(int argc, char** argv) {
                   r.cells_met ? 100.0 * double(r.per_case[c]) / double(r.cells_met) : 0.0);
     std::printf(" %llu |\n", static_cast<unsigned long long>(r.cells_met));
   }
+  print_table3(sets, ctd1);
   std::printf("\n## TPTD throughput, threads and memory\n\n");
   std::printf("| data | tets | 1 thread wall (CPU) | %u threads wall (CPU) | speed-up (wall) | "
               "M tets/s per CPU-second (1 thread) | peak bytes/tet (whole process) | bytes/tet "

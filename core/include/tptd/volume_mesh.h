@@ -45,6 +45,9 @@ struct VolumeStats {
   std::array<std::uint64_t, kCaseCodes> cells_per_case{};  // among cells_met
   std::uint64_t std_unmatched = 0;  // STD cells where no candidate matched TPTD's sign components
   std::uint64_t pyramid_fixes = 0;  // faces split only because the neighbour splits them (CTD)
+  // STD/CTD cells (among cells_met) that hold no boundary isosurface (inside the interval volume):
+  // the 6-fold, counted under STD case (i) (code 11) like the paper's Table 3.
+  std::uint64_t cells_no_surface = 0;
   // Cells where decompose_tptd threw (an impossible saddle count, or a case it could not build):
   // decomposed by decompose_centre_fallback instead (face rule kept, topology not claimed).
   std::uint64_t tptd_fallbacks = 0;

@@ -356,6 +356,7 @@ class Worker {
             any = true;
           }
         }
+        no_surface_ = m.kind != 's';
         const StdResult r = decompose_std(c, saddles_, m.w, d_, any ? &force : nullptr);
         code = static_cast<std::uint8_t>(kStdCaseBase + static_cast<int>(r.std_case));
         if (!r.matched) ++st.std_unmatched;
@@ -445,9 +446,13 @@ class Worker {
     if (out_->tets.size() > tets_before || out_->tris.size() > tris_before) {
       ++st.cells_met;
       ++st.cells_per_case[code];
-      if (p_.scheme == Scheme::std_single || p_.scheme == Scheme::ctd) st.pyramid_fixes += fixes_;
+      if (p_.scheme == Scheme::std_single || p_.scheme == Scheme::ctd) {
+        st.pyramid_fixes += fixes_;
+        st.cells_no_surface += no_surface_;
+      }
     }
     fixes_ = 0;
+    no_surface_ = false;
   }
 
   // TPTD; where it throws (a case the core cannot yet build), the centre fallback, counted.
@@ -517,6 +522,7 @@ class Worker {
   std::vector<Base> base_;
   std::array<ClipRef, 4> pieces_[kMaxClipTets];
   int fixes_ = 0;
+  bool no_surface_ = false;  // STD/CTD cell holding no isosurface it keeps (6-fold, STD code i)
 };
 
 void add_stats(VolumeStats& into, const VolumeStats& s) {
@@ -524,6 +530,7 @@ void add_stats(VolumeStats& into, const VolumeStats& s) {
   for (int c = 0; c < kCaseCodes; ++c) into.cells_per_case[c] += s.cells_per_case[c];
   into.std_unmatched += s.std_unmatched;
   into.pyramid_fixes += s.pyramid_fixes;
+  into.cells_no_surface += s.cells_no_surface;
   into.tptd_fallbacks += s.tptd_fallbacks;
 }
 
