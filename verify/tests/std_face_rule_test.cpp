@@ -3,6 +3,7 @@
 // the Kuhn diagonal. Wrongly split faces must fail.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "test_util.h"
@@ -86,6 +87,33 @@ TEST(StdFaceRule, RandomCellsAndIsovalues) {
   }
   EXPECT_GT(ambiguous, 0);
   EXPECT_GT(forced, 0);
+}
+
+}  // namespace
+}  // namespace tptd::verify
+
+namespace tptd::verify {
+namespace {
+
+// Short decimals (many near-ties, face saddles near edges and corners) with isovalues on the same
+// one-digit grid shifted by 0.05, and even integers (plateau edges, ties broken by corner number)
+// with half-integer isovalues, with random forced faces: the double STD code must still split
+// exactly the faces the exact rule prescribes.
+TEST(StdFaceRule, ShortDecimalCells) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> dw(-10, 9);
+  int checked = 0;
+  for (int i = 0; i < 400; ++i) {
+    Cell cell = test::short_decimal_cell(rng);
+    if (i % 2) for (double& v : cell.values) v = std::round(v * 10) / 5;  // integers in [-18, 18], plateaus
+    CertifyOptions o = at(i % 2 ? dw(rng) + 0.5 : dw(rng) / 10.0 + 0.05);
+    for (int f = 0; f < 6; ++f) o.std_forced[f] = (rng() & 3) == 0;
+    o.method_c = false;
+    const auto c = certify(cell, Scheme::std_single, o);
+    EXPECT_TRUE(c.validity.combinatorial) << to_text(c);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 400);
 }
 
 }  // namespace
