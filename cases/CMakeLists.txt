@@ -24,9 +24,10 @@ if(TPTD_BUILD_TESTS)
   target_compile_definitions(tptd_cases_tests PRIVATE TPTD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(tptd_cases_tests DISCOVERY_TIMEOUT 60)
   # The proof run CI uses: the whole catalogue plus 20,000 random cells, seed 1 (fixed, not chosen);
-  # TPTD, STD and CTD are all required to certify.
+  # TPTD, STD (with the oracle's STD face rule) and CTD (with the catalogue's CTD cells and blocks,
+  # and 1,000 random 2-cell blocks, ~1 s) are all required to certify.
   add_test(NAME cases.prove_catalogue_and_random COMMAND tptd prove --random 20000 --seed 1
-           --require tptd,std,ctd)
+           --random-blocks 1000 --require tptd,std,ctd)
   add_test(NAME cases.cli_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_regenerate_test.sh
            $<TARGET_FILE:tptd> ${PROJECT_SOURCE_DIR})
 endif()

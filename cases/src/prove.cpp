@@ -369,10 +369,24 @@ ProveResult prove(const ProveOptions& o) {
         ++res.ctd_random_blocks_skipped;
         continue;
       }
+      // Threshold pairs, preferring those where cell B holds exactly one (an STD cell next to A's
+      // TPTD: where the pyramid fix can happen).
+      const Cell bcell = block_cell(v, 1);
+      auto holds = [&](double w) {
+        bool lo2 = false, hi2 = false;
+        for (double x : bcell.values) (x < w ? lo2 : hi2) = true;
+        return lo2 && hi2;
+      };
+      std::vector<std::pair<int, int>> pairs, preferred;
+      for (size_t p = 0; p < inside.size(); ++p)
+        for (size_t q = p + 1; q < inside.size(); ++q) {
+          pairs.push_back({inside[p], inside[q]});
+          if (holds(an.isovalue[inside[p]]) != holds(an.isovalue[inside[q]])) preferred.push_back(pairs.back());
+        }
+      const auto& from = preferred.empty() ? pairs : preferred;
       h = splitmix64(h);
-      size_t j1 = size_t(h % inside.size()), j2 = size_t((h >> 32) % inside.size());
-      if (j1 == j2) j2 = (j1 + 1) % inside.size();
-      const double al = an.isovalue[inside[std::min(j1, j2)]], be = an.isovalue[inside[std::max(j1, j2)]];
+      const auto [k1, k2] = from[size_t(h % from.size())];
+      const double al = an.isovalue[k1], be = an.isovalue[k2];
       const auto ts = std::chrono::steady_clock::now();
       const BlockCheck b = check_block(v, al, be);
       res.ctd_block_stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
@@ -585,7 +599,9 @@ std::string prove_markdown(const ProveResult& r) {
   std::ostringstream os;
   const auto& sch = prove_schemes();
   const auto& o = r.options;
-  os << "`tptd prove --random " << o.random << " --seed " << o.seed << (o.shards > 1 ? " --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) : "")
+  os << "`tptd prove --random " << o.random << " --seed " << o.seed
+     << (o.random_blocks ? " --random-blocks " + std::to_string(o.random_blocks) : "")
+     << (o.shards > 1 ? " --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) : "")
      << "`: " << r.items << " cells (" << (o.catalogue ? "the catalogue and " : "") << o.random
      << " random cells), " << shortest(std::round(r.seconds)) << " s.\n\n"
      << "| scheme | cells | intervals | failing cells | failing intervals | undecided | invalid | degenerate | cells/s |\n"
@@ -616,7 +632,12 @@ std::string prove_markdown(const ProveResult& r) {
     os << "\nCTD: every pair of intervals (a, b) of a catalogue entry, one seeded pair per random cell and the\n"
           "CTD catalogue's one-cell entries at their (alpha, beta); the interval-volume tets of V(a, b) that\n"
           "CTD + Nielson-Sung produce on the cell (a one-cell volume), by their own Z/2 simplicial homology,\n"
-          "against the trilinear V(a, b). CTD blocks: the catalogue's 2-cell TPTD/STD blocks (docs/cases.md).\n";
+          "against the trilinear V(a, b). CTD blocks: the catalogue's 2-cell TPTD/STD blocks (docs/cases.md)";
+    if (o.random_blocks)
+      os << " and " << o.random_blocks - r.ctd_random_blocks_skipped << " of " << o.random_blocks
+         << " random blocks (the others: a degenerate cell or a\nthreshold at a critical value of cell B; "
+         << r.ctd_random_block_fixes << " pyramid fixes in the checked ones)";
+    os << ".\n";
     os << "\nSTD is certified at single isovalues (every interval of a catalogue entry, one seeded interval\n"
           "per random cell): exact positivity of its tets, exact volume 1, the topology at the isovalue and\n"
           "the oracle's own STD face rule (every face split at its saddle exactly when ambiguous at w, else\n"

@@ -26,7 +26,7 @@ struct ProveOptions {
   bool std_single = true;      // also STD (one isovalue): every interval of catalogue entries, one
                                // seeded interval per random cell
   // Seeded random 2-cell CTD blocks (after the CTD catalogue entries): values uniform in [-1, 1)
-  // (odd blocks: integers in [-9, 9]),
+  // (odd blocks: integers in [-9, 9]), pairs where B holds exactly one threshold preferred,
   // thresholds two of cell A's exact isovalues that A both contains; checked by check_block where
   // it applies (counted in ctd_block_stats; ctd_random_blocks_skipped where it does not).
   long random_blocks = 0;
