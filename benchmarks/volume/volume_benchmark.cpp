@@ -4,7 +4,7 @@
 // (benchmarks/install-benchmark-deps.sh). Also: TPTD with 1 and N threads, output tets per second
 // per core, and peak memory per output tet (each measurement in a forked child, so that peaks do
 // not mix). Prints markdown tables (docs/results.md quotes them). --ctd-cases: only the paper's
-// Table 3 (CTD cells per case, one 1-thread CTD run per data set).
+// Tables 2 and 3 (TPTD and CTD cells per case, one 1-thread run of each per data set).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,6 +114,21 @@ std::string fmt_bound(double x) {
 
 bool exists(const char* path) { return access(path, R_OK) == 0; }
 
+// The paper's Table 2: TPTD cells per case among the cells that meet the interval volume.
+void print_table2(const std::vector<Dataset>& sets, const std::vector<Result>& tptd) {
+  std::printf("\n## TPTD: cells per case (cells that meet the interval volume)\n\n");
+  std::printf("| data | i | ii | iii | iv | v | total |\n|---|---|---|---|---|---|---|\n");
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const Result& r = tptd[i];
+    std::printf("| %s |", sets[i].name.c_str());
+    for (int c = 1; c <= 5; ++c)
+      std::printf(" %llu (%.1f%%) |", static_cast<unsigned long long>(r.per_case[c]),
+                  r.cells_met ? 100.0 * double(r.per_case[c]) / double(r.cells_met) : 0.0);
+    std::printf(" %llu |\n", static_cast<unsigned long long>(r.cells_met));
+    std::fflush(stdout);
+  }
+}
+
 // The paper's Table 3: CTD cells per case among the cells that meet the interval volume. A CTD cell
 // holding both boundary isosurfaces is TPTD (codes 1..5), one is STD at that isovalue (11..14),
 // none is the 6-fold (STD code i, counted apart too; the paper counts it as case (i), "perform 6-fold").
@@ -200,8 +215,12 @@ int main(int argc, char** argv) {
   (void)exists;
 #endif
   if (ctd_only) {
-    std::vector<Result> ctd;
-    for (const auto& d : sets) ctd.push_back(measure(d, Scheme::ctd, 1, 1));
+    std::vector<Result> tptd, ctd;
+    for (const auto& d : sets) {
+      tptd.push_back(measure(d, Scheme::tptd, 1, 1));
+      ctd.push_back(measure(d, Scheme::ctd, 1, 1));
+    }
+    print_table2(sets, tptd);
     print_table3(sets, ctd);
     return 0;
   }
@@ -230,16 +249,7 @@ int main(int argc, char** argv) {
     }
     std::printf(" %.2fx, %.2fx |\n", t_tptd / t_six, c_tptd / c_six);
   }
-  std::printf("\n## TPTD: cells per case (cells that meet the interval volume)\n\n");
-  std::printf("| data | i | ii | iii | iv | v | total |\n|---|---|---|---|---|---|---|\n");
-  for (std::size_t i = 0; i < sets.size(); ++i) {
-    const Result& r = tptd1[i];
-    std::printf("| %s |", sets[i].name.c_str());
-    for (int c = 1; c <= 5; ++c)
-      std::printf(" %llu (%.1f%%) |", static_cast<unsigned long long>(r.per_case[c]),
-                  r.cells_met ? 100.0 * double(r.per_case[c]) / double(r.cells_met) : 0.0);
-    std::printf(" %llu |\n", static_cast<unsigned long long>(r.cells_met));
-  }
+  print_table2(sets, tptd1);
   print_table3(sets, ctd1);
   std::printf("\n## TPTD throughput, threads and memory\n\n");
   std::printf("| data | tets | 1 thread wall (CPU) | %u threads wall (CPU) | speed-up (wall) | "
