@@ -459,7 +459,9 @@ std::string ctd_markdown() {
         "isovalue with the forced face (the oracle's STD face rule); and the glued block's b2 and Euler\n"
         "characteristic equal the trilinear block's, derived by Mayer-Vietoris over the shared face\n"
         "(cases/src/ctd.cpp). b0 and b1 of the block separately are **not** derived from the trilinear\n"
-        "function (only b0 - b1 is).\n\n"
+        "function (only b0 - b1 is). The thresholds are two of cell A's exact isovalues; for cell B they\n"
+        "are required to lie further than 1e-9 (relative) from the double approximation of each of B's\n"
+        "exact critical values, which places them in B's intervals.\n\n"
         "| block | samples | alpha | beta | pyramid fixes | PL Betti of the block | trilinear chi, b2 | check |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : ctd_entries()) {
