@@ -1,16 +1,20 @@
 // CTD catalogue entries: per-cell choices and TPTD/STD blocks (see ctd.h), their checks, search and
 // generated tables.
 //
-// The trilinear topology of a block's interval volume X = V_A + V_B (glued along F = V on the shared
-// face): F is {alpha <= f <= beta} for the face's bilinear f at two regular values. f is harmonic, so
-// no component of {f < alpha} or {f > beta} misses the square's boundary: every component of F is
-// simply connected (contractible), H_1(F) = H_2(F) = 0. Mayer-Vietoris then gives exactly
-//   b2(X) = b2(V_A) + b2(V_B),   chi(X) = chi(V_A) + chi(V_B) - chi(F),
-// and chi(F) = chi({f >= alpha}) - chi({f >= beta}) + #arcs of {f = beta} on the face (the same
-// sequence for {f >= alpha} = F + {f >= beta} glued along {f = beta}), each piece a union of
-// contractible pieces counted from the corner signs and the exact face saddle level. b0 and b1 of X
-// separately need how F's pieces sit in V_A's and V_B's components, which the oracle does not give:
-// only b0 - b1 (= chi - b2) and b2 are checked against the trilinear block, plus b3 = 0.
+// The trilinear topology of a block's interval volume X = {alpha <= F <= beta} (alpha < beta regular
+// for both cells), derived exactly from the cells' own method-M topology:
+//  - U+ = {F > alpha} and U- = {F < beta} of the block cover the (contractible) block and meet in
+//    X's interior, so H~(X) = H~(U+) + H~(U-) (Mayer-Vietoris), and X is empty if either is;
+//  - the block's U+ is U+_A and U+_B glued over the shared face's {f > alpha}, whose components are
+//    contractible and each hold a face corner (f bilinear: no interior extremum; linear on edges);
+//    every component of U+_A holds a corner too, so the cells' corner partitions say which
+//    component of U+_A and of U+_B each face component lies in; Mayer-Vietoris over the face gives
+//    b0 = components of the graph (nodes: components of U+_A and U+_B; edges: face components),
+//    b1 = b1(U+_A) + b1(U+_B) + its cycle rank, b2 = b2(U+_A) + b2(U+_B); U- the same way.
+// Cross-checks: per cell, H~(V) = H~(U+(alpha)) + H~(U-(beta)) must equal interval_volume_from;
+// for the block, chi(X) = chi(V_A) + chi(V_B) - chi(F) and b2(X) = b2(V_A) + b2(V_B) (Mayer-Vietoris
+// over F = V on the face, whose components are contractible), with chi(F) = chi({f >= alpha}) -
+// chi({f >= beta}) + #arcs of {f = beta} counted from the corner signs and the exact face saddle.
 #include "tptd/cases/ctd.h"
 
 #include <algorithm>
@@ -86,6 +90,76 @@ void face_counts(const std::array<double, 4>& q, double w, bool saddle_above, in
   else if (plus == 4) chi_plus = 1;
   else if (changes == 4) chi_plus = saddle_above ? 1 : 2;  // alternating
   else chi_plus = 1;                                       // one run of + corners
+}
+
+// The trilinear U+ (plus) or U- of the block at w, from the cells' own (method M) topology by
+// Mayer-Vietoris over the shared face, where the face's {f > w} (or {f < w}) has contractible
+// components, each holding a corner of the face (bilinear f: no interior extremum; along an edge f is
+// linear). Which component of U_A and of U_B a face component lies in is read off the cells' corner
+// partitions (every component of U_A holds a corner for the same reason). Graph G: one node per
+// component of U_A and of U_B, one edge per face component; b0 = components of G,
+// b1 = b1(U_A) + b1(U_B) + (edges - nodes + b0), b2 = b2(U_A) + b2(U_B). "" or what is inconsistent.
+std::string glued_set(const verify::SetTopology& sa, const verify::SetTopology& sb, const Cell& ca, double w,
+                      bool saddle_above, bool plus, verify::Betti& out) {
+  const auto q = face_corners_cyclic(1);  // A's corners on x = 1; B's corner k - 1 is the same sample
+  bool in[4];
+  for (int i = 0; i < 4; ++i) in[i] = plus ? ca.values[q[i]] > w : ca.values[q[i]] < w;
+  int fp[4] = {0, 1, 2, 3};
+  auto root = [&](int x) {
+    while (fp[x] != x) x = fp[x];
+    return x;
+  };
+  auto join = [&](int x, int y) { fp[root(x)] = root(y); };
+  for (int i = 0; i < 4; ++i)
+    if (in[i] && in[(i + 1) % 4]) join(i, (i + 1) % 4);
+  const bool alternating = in[0] == in[2] && in[1] == in[3] && in[0] != in[1];
+  if (alternating && (plus ? saddle_above : !saddle_above)) {  // the set passes the face saddle
+    if (in[0]) join(0, 2);
+    else join(1, 3);
+  }
+  // Nodes: A's components by smallest corner (0..7), B's as 8 + smallest corner.
+  int np[16];
+  for (int i = 0; i < 16; ++i) np[i] = i;
+  auto nroot = [&](int x) {
+    while (np[x] != x) x = np[x];
+    return x;
+  };
+  bool node[16] = {};
+  for (int k = 0; k < 8; ++k) {
+    if (sa.corners[k] >= 0) node[sa.corners[k]] = true;
+    if (sb.corners[k] >= 0) node[8 + sb.corners[k]] = true;
+  }
+  int nodes = 0;
+  for (bool n : node) nodes += n;
+  if (nodes != sa.betti.b0 + sb.betti.b0) return "a component of a cell's set holds no corner";
+  int edges = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (!in[i] || root(i) != i) continue;
+    ++edges;
+    int na = -1, nb = -1;
+    for (int j = 0; j < 4; ++j) {
+      if (!in[j] || root(j) != i) continue;
+      const int la = sa.corners[q[j]], lb = sb.corners[q[j] - 1];
+      if (la < 0 || lb < 0) return "a face corner in the set is not in a cell's set";
+      if ((na >= 0 && na != la) || (nb >= 0 && nb != 8 + lb)) return "a face component meets two components of a cell";
+      na = la;
+      nb = 8 + lb;
+    }
+    np[nroot(na)] = nroot(nb);
+  }
+  int b0 = 0;
+  for (int i = 0; i < 16; ++i) b0 += node[i] && nroot(i) == i;
+  out.b0 = b0;
+  out.b1 = sa.betti.b1 + sb.betti.b1 + (edges - nodes + b0);
+  out.b2 = sa.betti.b2 + sb.betti.b2;
+  return "";
+}
+
+// V(a, b) from U+(a) and U-(b) (open, a < b regular): their union is the whole (contractible) domain
+// and their intersection is V's interior, so reduced homology adds up.
+verify::Betti interval_from(const verify::Betti& plus_a, const verify::Betti& minus_b) {
+  if (plus_a.b0 == 0 || minus_b.b0 == 0) return {};
+  return {plus_a.b0 + minus_b.b0 - 1, plus_a.b1 + minus_b.b1, plus_a.b2 + minus_b.b2};
 }
 
 }  // namespace
@@ -193,6 +267,7 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
   }
   // Trilinear per cell, and the oracle's certificates of the two decompositions.
   verify::Betti vt[2];
+  verify::SetTopology plus_a[2], minus_b[2];
   verify::ExactAnalysis an[2];
   int ja[2], jb[2];
   for (int c = 0; c < 2; ++c) {
@@ -211,6 +286,13 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
       return r;
     }
     vt[c] = verify::interval_volume_from(mt[ja[c]], mt[jb[c]]);
+    plus_a[c] = mt[ja[c]].plus;
+    minus_b[c] = mt[jb[c]].minus;
+    // Cross-check of the two trilinear derivations on the cell alone.
+    if (!(interval_from(plus_a[c].betti, minus_b[c].betti) == vt[c])) {
+      r.problem = "cell " + std::to_string(c) + ": the two trilinear derivations of V disagree";
+      return r;
+    }
     const MeshBetti got = tet_mesh_homology(m.points.size(), part[c]);
     if (!(got.b0 == vt[c].b0 && got.b1 == vt[c].b1 && got.b2 == vt[c].b2 && got.b3 == 0))
       r.per_cell[c] = "Betti (" + std::to_string(got.b0) + "," + std::to_string(got.b1) + "," +
@@ -261,6 +343,20 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
     const int chi_f = chi_a - chi_b + arcs_b;
     auto chi = [](const verify::Betti& b) { return b.b0 - b.b1 + b.b2; };
     r.chi_trilinear = chi(vt[0]) + chi(vt[1]) - chi_f;
+    // The full Betti numbers of the trilinear block: U+(alpha) and U-(beta) glued over the face.
+    verify::Betti gp, gm;
+    std::string e = glued_set(plus_a[0], plus_a[1], a, alpha, in && fs.level >= ja[0], true, gp);
+    if (e.empty()) e = glued_set(minus_b[0], minus_b[1], a, beta, in && fs.level >= jb[0], false, gm);
+    if (!e.empty()) {
+      r.problem = "block: " + e;
+      return r;
+    }
+    r.trilinear = interval_from(gp, gm);
+    r.trilinear_derived = true;
+    if (chi(r.trilinear) != r.chi_trilinear || r.trilinear.b2 != r.b2_trilinear) {
+      r.problem = "block: the Euler characteristic / b2 derivations disagree with the glued sets";
+      return r;
+    }
   }
   const int chi_pl = r.pl.b0 - r.pl.b1 + r.pl.b2 - r.pl.b3;
   if (!r.conforming) why << "not conforming; ";
@@ -268,9 +364,10 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
     if (!r.per_cell[c].empty()) why << "cell " << c << ": " << r.per_cell[c] << "; ";
     if (!r.oracle[c].empty()) why << "cell " << c << ": " << r.oracle[c] << "; ";
   }
-  if (r.pl.b3 != 0 || r.pl.b2 != r.b2_trilinear || chi_pl != r.chi_trilinear)
+  if (r.pl.b3 != 0 || r.pl.b0 != r.trilinear.b0 || r.pl.b1 != r.trilinear.b1 || r.pl.b2 != r.trilinear.b2 ||
+      chi_pl != r.chi_trilinear)
     why << "block: PL Betti (" << r.pl.b0 << "," << r.pl.b1 << "," << r.pl.b2 << "," << r.pl.b3
-        << "), trilinear b2 " << r.b2_trilinear << ", chi " << r.chi_trilinear << "; ";
+        << "), trilinear " << verify::format_betti(r.trilinear) << " (chi " << r.chi_trilinear << "); ";
   r.problem = why.str();
   return r;
 }
@@ -425,7 +522,8 @@ std::string ctd_csv() {
     } else {
       const BlockCheck b = check_block(e.values, e.alpha, e.beta);
       os << csv_field(b.problem.empty() ? "ok" : b.problem) << "," << b.pyramid_fixes << ",(" << b.pl.b0 << " "
-         << b.pl.b1 << " " << b.pl.b2 << "),chi " << b.chi_trilinear << " b2 " << b.b2_trilinear << "\n";
+         << b.pl.b1 << " " << b.pl.b2 << "),(" << b.trilinear.b0 << " " << b.trilinear.b1 << " " << b.trilinear.b2
+         << ")\n";
     }
   }
   return os.str();
@@ -456,22 +554,25 @@ std::string ctd_markdown() {
         "Checks, all exact or combinatorial: the glued interval-volume mesh conforms (every triangle in at\n"
         "most two tets, single ones on the block's boundary or on a cap); each cell's own tets have the\n"
         "Betti numbers of its trilinear V(alpha, beta); the oracle certifies A's TPTD and B's STD at its\n"
-        "isovalue with the forced face (the oracle's STD face rule); and the glued block's b2 and Euler\n"
-        "characteristic equal the trilinear block's, derived by Mayer-Vietoris over the shared face\n"
-        "(cases/src/ctd.cpp). b0 and b1 of the block separately are **not** derived from the trilinear\n"
-        "function (only b0 - b1 is). The thresholds are two of cell A's exact isovalues; for cell B they\n"
+        "isovalue with the forced face (the oracle's STD face rule); and the glued block's Betti numbers\n"
+        "equal the trilinear block's: U+(alpha) and U-(beta) of the two cells (method M, with corner\n"
+        "partitions) glued over the shared face by Mayer-Vietoris, cross-checked by the Euler\n"
+        "characteristic and b2 over the face's interval region (cases/src/ctd.cpp). The thresholds are\n"
+        "two of cell A's exact isovalues; for cell B they\n"
         "are required to lie further than 1e-9 (relative) from the double approximation of each of B's\n"
         "exact critical values, which places them in B's intervals.\n\n"
-        "| block | samples | alpha | beta | pyramid fixes | PL Betti of the block | trilinear chi, b2 | check |\n"
+        "| block | samples | alpha | beta | pyramid fixes | PL Betti of the block | trilinear Betti | check |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : ctd_entries()) {
     if (std::strcmp(e.kind, "ctd_block") != 0) continue;
     const BlockCheck b = check_block(e.values, e.alpha, e.beta);
     std::string vals;
     for (int i = 0; i < 12; ++i) vals += (i ? " " : "") + shortest(e.values[i]);
-    os << "| " << e.label << " | `" << vals << "` | " << shortest(e.alpha) << " | " << shortest(e.beta) << " | "
-       << b.pyramid_fixes << " | (" << b.pl.b0 << "," << b.pl.b1 << "," << b.pl.b2 << ") | " << b.chi_trilinear
-       << ", " << b.b2_trilinear << " | " << (b.problem.empty() ? "ok" : b.problem) << " |\n";
+    std::string label;  // "A | B": the bar escaped for the table
+    for (const char* ch = e.label; *ch; ++ch) label += *ch == '|' ? std::string("\\|") : std::string(1, *ch);
+    os << "| " << label << " | `" << vals << "` | " << shortest(e.alpha) << " | " << shortest(e.beta) << " | "
+       << b.pyramid_fixes << " | (" << b.pl.b0 << "," << b.pl.b1 << "," << b.pl.b2 << ") | "
+       << verify::format_betti(b.trilinear) << " | " << (b.problem.empty() ? "ok" : b.problem) << " |\n";
   }
   return os.str();
 }

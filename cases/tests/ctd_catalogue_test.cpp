@@ -6,6 +6,9 @@
 #include <set>
 
 #include "tptd/cases/ctd.h"
+#include "tptd/cases/mc33.h"
+#include "tptd/verify/exact_analysis.h"
+#include "tptd/verify/topology.h"
 
 using namespace tptd::cases;
 
@@ -51,4 +54,22 @@ TEST(CtdCatalogue, BlockTrilinearSideOnKnownBlocks) {
   const BlockCheck c = check_block(flat, 0.25, 0.75);
   EXPECT_EQ(c.problem, "");
   EXPECT_EQ(c.chi_trilinear, 1);
+  EXPECT_EQ(c.trilinear, (tptd::verify::Betti{1, 0, 0}));
+  // A ring made by the gluing: each cell's trilinear V(-0.5, 0.5) has b1 = 0, the block's has b1 = 1
+  // (gluing over the shared face closes a loop through both cells). The trilinear derivation and
+  // the PL tets agree.
+  const std::array<double, 12> ring{-1, 0, -3, 1, 2, -1, -3, 3, 1, 0, -3, -2};
+  for (int c2 = 0; c2 < 2; ++c2) {
+    const auto an = tptd::verify::analyze_exact(block_cell(ring, c2), nullptr, {false, false, false});
+    const auto m = tptd::verify::morse_topology(an);
+    const int j1 = interval_containing(an, -0.5), j2 = interval_containing(an, 0.5);
+    ASSERT_GE(j1, 0);
+    ASSERT_GE(j2, 0);
+    EXPECT_EQ(tptd::verify::interval_volume_from(m[j1], m[j2]).b1, 0) << c2;
+  }
+  const BlockCheck r = check_block(ring, -0.5, 0.5);
+  EXPECT_EQ(r.problem, "");
+  EXPECT_TRUE(r.trilinear_derived);
+  EXPECT_EQ(r.trilinear, (tptd::verify::Betti{1, 1, 0}));
+  EXPECT_EQ(r.pl, (MeshBetti{1, 1, 0, 0}));
 }

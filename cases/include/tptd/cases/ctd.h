@@ -17,6 +17,7 @@
 
 #include "tptd/cell.h"
 #include "tptd/cases/homology.h"
+#include "tptd/verify/topology.h"
 
 namespace tptd::cases {
 
@@ -51,7 +52,9 @@ struct BlockCheck {
   std::string oracle[2];         // "" or why the oracle does not certify the cell's decomposition
                                  // (A: TPTD certificate; B: STD at its isovalue with the forced face)
   MeshBetti pl;                  // the glued block's interval-volume tets
-  int chi_trilinear = 0, b2_trilinear = 0;  // the trilinear block V, by Mayer-Vietoris (see ctd.cpp)
+  verify::Betti trilinear;       // the trilinear block V: U+(alpha), U-(beta) glued over the face
+  int chi_trilinear = 0, b2_trilinear = 0;  // cross-check: by Mayer-Vietoris over F (ctd.cpp)
+  bool trilinear_derived = false;
   std::string problem;           // everything wrong, "" when the block passes
   bool applicable = true;        // false: a cell is degenerate or a threshold is (near) one of its
                                  // critical values, so the exact check does not apply
