@@ -249,7 +249,7 @@ void print_stats(const char* command, const VolumeArgs& a, const Volume& v, cons
     o << "}, \"tets\": " << s.tets << ", \"triangles\": " << s.triangles
       << ", \"vertices\": " << s.vertices << ", \"tptd_fallbacks\": " << s.tptd_fallbacks
       << ", \"std_unmatched\": " << s.std_unmatched << ", \"pyramid_fixes\": " << s.pyramid_fixes
-      << ", \"cells_no_surface\": " << s.cells_no_surface
+      << ", \"cells_no_surface\": " << s.cells_no_surface << ", \"std_forced_apex\": " << s.std_forced_apex
       << ", \"seconds\": {\"read\": " << format_double(seconds_read)
       << ", \"extract\": " << format_double(s.seconds_extract)
       << ", \"merge\": " << format_double(s.seconds_merge)
@@ -289,6 +289,9 @@ void print_stats(const char* command, const VolumeArgs& a, const Volume& v, cons
   std::printf("  vertices   %12llu\n", static_cast<unsigned long long>(s.vertices));
   if (s.pyramid_fixes)
     std::printf("  CTD pyramid fixes %5llu\n", static_cast<unsigned long long>(s.pyramid_fixes));
+  if (s.std_forced_apex)
+    std::printf("  STD cells built from a forced face's saddle %llu\n",
+                static_cast<unsigned long long>(s.std_forced_apex));
   if (s.cells_no_surface)
     std::printf("  std i cells holding no boundary surface (6-fold) %llu\n",
                 static_cast<unsigned long long>(s.cells_no_surface));

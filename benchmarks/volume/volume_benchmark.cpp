@@ -40,7 +40,7 @@ struct Dataset {
 
 struct Result {
   double seconds = 0, cpu_seconds = 0;
-  std::uint64_t tets = 0, vertices = 0, cells_met = 0, fallbacks = 0, pyramid_fixes = 0, std_unmatched = 0, no_surface = 0;
+  std::uint64_t tets = 0, vertices = 0, cells_met = 0, fallbacks = 0, pyramid_fixes = 0, std_unmatched = 0, no_surface = 0, forced_apex = 0;
   double rss_before_kb = 0, rss_peak_kb = 0;
   std::uint64_t per_case[kCaseCodes] = {};
 };
@@ -90,6 +90,7 @@ Result measure(const Dataset& d, Scheme scheme, unsigned threads, int repeat) {
       r.pyramid_fixes = s.pyramid_fixes;
       r.std_unmatched = s.std_unmatched;
       r.no_surface = s.cells_no_surface;
+      r.forced_apex = s.std_forced_apex;
       for (int k = 0; k < kCaseCodes; ++k) r.per_case[k] = s.cells_per_case[k];
       if (i == 0) r.rss_peak_kb = rss_kb();  // the first run's peak: one mesh alive
     }
@@ -136,7 +137,8 @@ void print_table3(const std::vector<Dataset>& sets, const std::vector<Result>& c
   std::printf("\n## CTD: cells per case (cells that meet the interval volume; the paper's Table 3)\n\n");
   std::printf("| data | alpha, beta | STD (i) | STD (ii) | STD (iii) | STD (iv) | TPTD (both surfaces) | total | "
               "STD (i) with no boundary surface (6-fold) | TPTD cells by case i / ii / iii / iv / v | "
-              "pyramid fixes | STD unmatched |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "pyramid fixes | STD cells built from a forced face's saddle | STD unmatched |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const Result& r = ctd[i];
     auto pc = [&](std::uint64_t n) {
@@ -150,12 +152,12 @@ void print_table3(const std::vector<Dataset>& sets, const std::vector<Result>& c
     // The paper's CTD columns: case (i) = STD (i), which includes the 6-fold cells holding no
     // boundary surface; TPTD cells (both surfaces) in their own column.
     auto u = [](std::uint64_t n) { return static_cast<unsigned long long>(n); };
-    std::printf("| %s | %s, %s | %s | %s | %s | %s | %s | %llu | %llu | %llu / %llu / %llu / %llu / %llu | %llu | %llu |\n",
+    std::printf("| %s | %s, %s | %s | %s | %s | %s | %s | %llu | %llu | %llu / %llu / %llu / %llu / %llu | %llu | %llu | %llu |\n",
                 sets[i].name.c_str(), fmt_bound(sets[i].alpha).c_str(), fmt_bound(sets[i].beta).c_str(),
                 pc(r.per_case[11]).c_str(), pc(r.per_case[12]).c_str(), pc(r.per_case[13]).c_str(),
                 pc(r.per_case[14]).c_str(), pc(tptd).c_str(), u(r.cells_met), u(r.no_surface), u(r.per_case[1]),
                 u(r.per_case[2]), u(r.per_case[3]), u(r.per_case[4]), u(r.per_case[5]), u(r.pyramid_fixes),
-                u(r.std_unmatched));
+                u(r.forced_apex), u(r.std_unmatched));
     std::fflush(stdout);
   }
 }

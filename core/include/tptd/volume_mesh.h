@@ -48,6 +48,9 @@ struct VolumeStats {
   // STD/CTD cells (among cells_met) that hold no boundary isosurface (inside the interval volume):
   // the 6-fold, counted under STD case (i) (code 11) like the paper's Table 3.
   std::uint64_t cells_no_surface = 0;
+  // STD/CTD cells (among cells_met) built as pyramids from a forced face's saddle (counted under
+  // STD case (i) or (ii) by their number of ambiguous faces).
+  std::uint64_t std_forced_apex = 0;
   // Cells where decompose_tptd threw (an impossible saddle count, or a case it could not build):
   // decomposed by decompose_centre_fallback instead (face rule kept, topology not claimed).
   std::uint64_t tptd_fallbacks = 0;

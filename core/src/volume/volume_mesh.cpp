@@ -358,6 +358,7 @@ class Worker {
         }
         no_surface_ = m.kind != 's';
         const StdResult r = decompose_std(c, saddles_, m.w, d_, any ? &force : nullptr);
+        forced_apex_ = r.apex_face >= 0 && force[r.apex_face];
         code = static_cast<std::uint8_t>(kStdCaseBase + static_cast<int>(r.std_case));
         if (!r.matched) ++st.std_unmatched;
         fixes_ = 0;
@@ -449,10 +450,12 @@ class Worker {
       if (p_.scheme == Scheme::std_single || p_.scheme == Scheme::ctd) {
         st.pyramid_fixes += fixes_;
         st.cells_no_surface += no_surface_;
+        st.std_forced_apex += forced_apex_;
       }
     }
     fixes_ = 0;
     no_surface_ = false;
+    forced_apex_ = false;
   }
 
   // TPTD; where it throws (a case the core cannot yet build), the centre fallback, counted.
@@ -522,7 +525,8 @@ class Worker {
   std::vector<Base> base_;
   std::array<ClipRef, 4> pieces_[kMaxClipTets];
   int fixes_ = 0;
-  bool no_surface_ = false;  // STD/CTD cell holding no isosurface it keeps (6-fold, STD code i)
+  bool no_surface_ = false;
+  bool forced_apex_ = false;  // STD cell built as pyramids from a forced face's saddle  // STD/CTD cell holding no isosurface it keeps (6-fold, STD code i)
 };
 
 void add_stats(VolumeStats& into, const VolumeStats& s) {
@@ -531,6 +535,7 @@ void add_stats(VolumeStats& into, const VolumeStats& s) {
   into.std_unmatched += s.std_unmatched;
   into.pyramid_fixes += s.pyramid_fixes;
   into.cells_no_surface += s.cells_no_surface;
+  into.std_forced_apex += s.std_forced_apex;
   into.tptd_fallbacks += s.tptd_fallbacks;
 }
 
