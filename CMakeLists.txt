@@ -20,6 +20,30 @@ option(TPTD_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TPTD_BUILD_VERIFY "Build the exact oracle (needs CGAL, GMP, Boost)" ON)
 option(TPTD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# Sanitizers for every target (docs/sanitizers-and-libfuzzer.md): e.g.
+#   -DTPTD_SANITIZE=address,undefined   (any -fsanitize= list the compiler accepts)
+# UBSan findings abort (-fno-sanitize-recover) so that ctest and the fuzzers see them.
+set(TPTD_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+# The libFuzzer harnesses in libfuzzer/ (clang only). Everything else is compiled with
+# -fsanitize=fuzzer-no-link (coverage feedback for the fuzzers) and still links and runs as usual,
+# so one build directory serves the sanitizer ctest run and the harnesses.
+option(TPTD_LIBFUZZER "Build the libFuzzer harnesses in libfuzzer/ (clang only)" OFF)
+if(TPTD_SANITIZE)
+  add_compile_options(-fsanitize=${TPTD_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${TPTD_SANITIZE})
+  if(TPTD_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+    add_link_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+if(TPTD_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TPTD_LIBFUZZER needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(TPTD_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -34,4 +58,7 @@ add_subdirectory(cases)
 add_subdirectory(cli)
 if(TPTD_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(TPTD_LIBFUZZER)
+  add_subdirectory(libfuzzer)
 endif()

@@ -1,0 +1,7 @@
+// libFuzzer harness: tptd::io::read_vti on arbitrary bytes (see reader_harness.h for the staging
+// of the input and the crash criterion). Seeds: libfuzzer/corpus/fuzz_read_vti/.
+#include "reader_harness.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return tptd_fuzz::run_reader(data, size, "input.vti", tptd::io::read_vti);
+}
