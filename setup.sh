@@ -3,12 +3,16 @@
 #   ./setup.sh run    install dependencies, build, run the main job on a built-in default
 #   ./setup.sh test   install dependencies, build, run the whole test suite
 #   ./setup.sh build  install dependencies and build only
+#   ./setup.sh sanitize   clang ASan+UBSan build in build-asan/ (with the libFuzzer harnesses) and
+#                         the whole test suite under it (docs/sanitizers-and-libfuzzer.md)
+#   ./setup.sh asan-build that build only (libfuzzer/run.sh uses it)
 # Re-running is fast: installed packages are skipped and the build is incremental.
 set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake ninja-build g++ make pkg-config python3 libgtest-dev libgmock-dev libbenchmark-dev
-          libcgal-dev libgmp-dev libmpfr-dev libboost-dev zlib1g-dev)
+          libcgal-dev libgmp-dev libmpfr-dev libboost-dev zlib1g-dev
+          clang-14 libclang-rt-14-dev llvm-14)
 
 install_dependencies() {
   local missing=()
@@ -32,6 +36,28 @@ build() {
   cmake --build "$dir" -j "$(nproc)"
 }
 
+# One clang tree serves both the sanitizer test run and the fuzzers: everything is built with
+# ASan+UBSan and libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link), the harnesses
+# in libfuzzer/ are linked with -fsanitize=fuzzer. -gline-tables-only: file:line in reports.
+asan_build() {
+  local dir=${TPTD_ASAN_BUILD_DIR:-build-asan}
+  if [ ! -f "$dir/build.ninja" ]; then
+    CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_FLAGS=-gline-tables-only -DTPTD_SANITIZE=address,undefined -DTPTD_LIBFUZZER=ON \
+      -DTPTD_BUILD_BENCHMARKS=OFF
+  fi
+  cmake --build "$dir" -j "$(nproc)"
+}
+
+# The test suite under ASan+UBSan. TPTD_SANITIZER_RUN=1 lets the few tests that run large fixed
+# budgets take a reduced one (they print that they do; docs/sanitizers-and-libfuzzer.md).
+asan_test() {
+  local dir=${TPTD_ASAN_BUILD_DIR:-build-asan}
+  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
+  UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+  TPTD_SANITIZER_RUN=1 ctest --test-dir "$dir" --output-on-failure -j "$(nproc)"
+}
+
 mode=${1:-run}
 case "$mode" in
   run)   install_dependencies; build
@@ -40,5 +66,7 @@ case "$mode" in
            -o out/dumbbell.vtu --stats table ;;
   test)  install_dependencies; build; ctest --test-dir "${TPTD_BUILD_DIR:-build}" --output-on-failure -j "$(nproc)" ;;
   build) install_dependencies; build ;;
-  *) echo "usage: ./setup.sh [run|test|build]" >&2; exit 2 ;;
+  sanitize)   install_dependencies; asan_build; asan_test ;;
+  asan-build) install_dependencies; asan_build ;;
+  *) echo "usage: ./setup.sh [run|test|build|sanitize|asan-build]" >&2; exit 2 ;;
 esac
