@@ -68,7 +68,7 @@ struct Certificate {
 
 // Decomposes with core (decompose(cell, scheme); 5-fold with options.five_fold_parity) and
 // certifies. If core throws, the certificate has no decomposition: validity fails and the message
-// is in disagreements.
+// is in disagreements. Throws std::invalid_argument for a cell with a NaN or infinite value.
 Certificate certify(const Cell& cell, Scheme scheme, const CertifyOptions& options = {});
 // Certifies a given decomposition of the cell; `scheme` names the face rule it must obey.
 Certificate certify(const Cell& cell, const Decomposition& decomposition, Scheme scheme,
