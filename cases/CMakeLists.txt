@@ -24,7 +24,13 @@ if(TPTD_BUILD_TESTS)
   gtest_discover_tests(tptd_cases_tests DISCOVERY_TIMEOUT 60)
   # The proof run CI uses: the whole catalogue plus 20,000 random cells, seed 1 (fixed, not chosen);
   # TPTD, STD and CTD are all required to certify.
-  add_test(NAME cases.prove_catalogue_and_random COMMAND tptd prove --random 20000 --seed 1
+  # Under sanitizers (TPTD_SANITIZE, ~20x slower) the random part is cut to 2,000 cells; the whole
+  # catalogue is still proved (docs/sanitizers-and-libfuzzer.md).
+  set(TPTD_PROVE_RANDOM 20000)
+  if(TPTD_SANITIZE)
+    set(TPTD_PROVE_RANDOM 2000)
+  endif()
+  add_test(NAME cases.prove_catalogue_and_random COMMAND tptd prove --random ${TPTD_PROVE_RANDOM} --seed 1
            --require tptd,std,ctd)
   add_test(NAME cases.cli_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_regenerate_test.sh
            $<TARGET_FILE:tptd> ${PROJECT_SOURCE_DIR})

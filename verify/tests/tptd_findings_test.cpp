@@ -7,6 +7,7 @@
 // cell to the certified set. Details and suspected rules: docs/verification.md, "Findings".
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 
 #include "test_util.h"
@@ -123,7 +124,10 @@ TEST(TptdRandom, EveryRandomCellCertifies) {
 // 200,000 more (about 10 s); longer campaigns: `tptd verify --fuzz N --seed S`.
 TEST(TptdRandom, TwoHundredThousandRandomCellsCertify) {
   std::mt19937_64 rng(5001);
-  for (int i = 0; i < 200000; ++i) {
+  // The sanitizer run (./setup.sh sanitize sets TPTD_SANITIZER_RUN) takes the first 20,000.
+  const int n = std::getenv("TPTD_SANITIZER_RUN") ? 20000 : 200000;
+  if (n != 200000) std::printf("TPTD_SANITIZER_RUN: %d cells instead of 200,000\n", n);
+  for (int i = 0; i < n; ++i) {
     const auto c = tptd_cert(test::random_cell(rng));
     EXPECT_TRUE(c.certified()) << to_text(c);
   }
