@@ -15,3 +15,11 @@ if(TARGET fuzz_cell_oracle)
   target_link_libraries(fuzz_cell_oracle PRIVATE tptd_verify)
 endif()
 add_custom_target(libfuzzer_harnesses DEPENDS ${TPTD_LIBFUZZER_HARNESSES})
+
+# The committed seeds replayed once by ctest (no mutation: -runs=0), so the sanitizer test run
+# also checks every seed against the harnesses' crash criteria.
+if(TPTD_BUILD_TESTS)
+  foreach(h ${TPTD_LIBFUZZER_HARNESSES})
+    add_test(NAME libfuzzer.${h}.seeds COMMAND ${h} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})
+  endforeach()
+endif()
