@@ -53,6 +53,9 @@ asan_build() {
 # budgets take a reduced one (they print that they do; docs/sanitizers-and-libfuzzer.md).
 asan_test() {
   local dir=${TPTD_ASAN_BUILD_DIR:-build-asan}
+  # Symbolized reports (llvm-14 puts llvm-symbolizer there; /usr/bin/llvm-symbolizer is package llvm).
+  [ -n "${ASAN_SYMBOLIZER_PATH:-}" ] || [ ! -x /usr/lib/llvm-14/bin/llvm-symbolizer ] ||
+    export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
   UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
   TPTD_SANITIZER_RUN=1 ctest --test-dir "$dir" --output-on-failure -j "$(nproc)"

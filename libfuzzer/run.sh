@@ -21,8 +21,9 @@ mkdir -p "$crashes"
 # Sanitizer reports end the run (libFuzzer then saves the input); UBSan aborts on the first report.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:symbolize=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-command -v llvm-symbolizer >/dev/null || [ ! -x /usr/bin/llvm-symbolizer-14 ] ||
-  export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
+# llvm-14 installs the symbolizer there (/usr/bin/llvm-symbolizer only comes with package llvm).
+[ -n "${ASAN_SYMBOLIZER_PATH:-}" ] || [ ! -x /usr/lib/llvm-14/bin/llvm-symbolizer ] ||
+  export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 
 failed=0
 printf '%-22s %10s %10s %8s  %s\n' harness executions exec/s seconds result
