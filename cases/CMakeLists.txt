@@ -26,8 +26,16 @@ if(TPTD_BUILD_TESTS)
   # The proof run CI uses: the whole catalogue plus 20,000 random cells, seed 1 (fixed, not chosen);
   # TPTD, STD (with the oracle's STD face rule) and CTD (with the catalogue's CTD cells and blocks,
   # and 1,000 random 2-cell blocks, ~1 s) are all required to certify.
-  add_test(NAME cases.prove_catalogue_and_random COMMAND tptd prove --random 20000 --seed 1
-           --random-blocks 1000 --require tptd,std,ctd)
+  # Under sanitizers (TPTD_SANITIZE, ~20x slower) the random part is cut to 2,000 cells and 100
+  # blocks; the whole catalogue is still proved (docs/sanitizers-and-libfuzzer.md).
+  set(TPTD_PROVE_RANDOM 20000)
+  set(TPTD_PROVE_BLOCKS 1000)
+  if(TPTD_SANITIZE)
+    set(TPTD_PROVE_RANDOM 2000)
+    set(TPTD_PROVE_BLOCKS 100)
+  endif()
+  add_test(NAME cases.prove_catalogue_and_random COMMAND tptd prove --random ${TPTD_PROVE_RANDOM} --seed 1
+           --random-blocks ${TPTD_PROVE_BLOCKS} --require tptd,std,ctd)
   add_test(NAME cases.cli_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_regenerate_test.sh
            $<TARGET_FILE:tptd> ${PROJECT_SOURCE_DIR})
 endif()
