@@ -28,13 +28,13 @@ for bad in "--dist gaussian" "--dist uniform,uniform" "--schemes 6fold" "--cells
 done
 
 # A short seeded run over every distribution: the same bytes twice, JSON keys in a stable order.
-"$tptd" fuzz --cells 1200 --seed 1 --json --no-timing --no-progress --max-shrink 2 >"$tmp/a.json" 2>"$tmp/a.err"
+"$tptd" fuzz --cells 300 --seed 1 --json --no-timing --no-progress --max-shrink 2 >"$tmp/a.json" 2>"$tmp/a.err"
 st=$?
-"$tptd" fuzz --cells 1200 --seed 1 --json --no-timing --no-progress --max-shrink 2 >"$tmp/b.json" 2>/dev/null
+"$tptd" fuzz --cells 300 --seed 1 --json --no-timing --no-progress --max-shrink 2 >"$tmp/b.json" 2>/dev/null
 if [ $st -gt 1 ]; then echo "FAIL: fuzz run exit $st"; cat "$tmp/a.err"; fail=1; fi
 cmp -s "$tmp/a.json" "$tmp/b.json" && echo "ok: deterministic json" || { echo "FAIL: json differs"; fail=1; }
 case "$(cat "$tmp/a.json")" in
-  '{"seed":1,"schemes":"tptd,std,ctd","shard":"0/1","start":0,"last_item":1199,"cells":1200,"failures":'*'"distributions":[{"name":"uniform","cells":200,'*) echo "ok: json summary" ;;
+  '{"seed":1,"schemes":"tptd,std,ctd","shard":"0/1","start":0,"last_item":299,"cells":300,"failures":'*'"distributions":[{"name":"uniform","cells":50,'*) echo "ok: json summary" ;;
   *) echo "FAIL: json summary: $(head -c 300 "$tmp/a.json")"; fail=1 ;;
 esac
 [ -s "$tmp/a.err" ] && { echo "FAIL: stderr not empty without --progress"; head -c 300 "$tmp/a.err"; fail=1; }

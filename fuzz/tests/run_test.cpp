@@ -71,6 +71,7 @@ TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
   RunOptions mix;
   mix.cells = 120;
   mix.schemes = {Scheme::tptd};
+  mix.max_shrink = 0;  // the counts are compared, not the reproducers
   RunOptions one = mix;
   one.dists = {Dist::decimal};
   one.cells = 20;
