@@ -181,8 +181,9 @@ int run_fuzz(const std::vector<std::string>& args) {
   if (o.schemes.empty()) throw UsageError("--schemes: no scheme");
   if (!have_cells && o.seconds < 0) o.cells = 6000;
   bool printed = false;
+  // Outlives the callback (it is called from fuzz::run, after this block).
+  auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   if (progress) {
-    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
     o.progress = [&](const fuzz::RunSummary& s, double elapsed) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last < std::chrono::milliseconds(500)) return;
