@@ -15,7 +15,9 @@
 // "Tunnel" is decided by comparison: the candidate decompositions are tried in the order above and
 // the first whose sign components at w (which corners are joined in {F >= w} and in {F < w}, and
 // how many components contain no corner) equal those of TPTD (topologically exact for every
-// isovalue) is taken. Faces forced by CTD add candidates (apex at a forced face's saddle), and
+// isovalue) is taken. Every decision is exact: a vertex's sign at w is that of the exact number it
+// stands for (a corner value, a face saddle value n / d, a body saddle value), never of its rounded
+// double value, and the ambiguous faces are ordered by exact saddle value (finding FZ2). Faces forced by CTD add candidates (apex at a forced face's saddle), and
 // the last resort is an apex at the cell centre (a Steiner point). If none matches, the first
 // candidate that builds is taken and StdResult::matched is false.
 #include <array>
@@ -56,6 +58,11 @@ struct SignComponents {
   int cornerless_plus = 0, cornerless_minus = 0;
   bool operator==(const SignComponents&) const = default;
 };
+// By the vertices' double values (Vertex::value >= w).
 SignComponents sign_components(const Decomposition& d, double w);
+// By the exact values the vertices stand for (corners, face saddles n / d, the cell's body saddles;
+// a body saddle vertex that is not one of the cell's counted body saddles is taken as the cell
+// centre): what decompose_std compares.
+SignComponents sign_components(const Cell& cell, const CellSaddles& saddles, const Decomposition& d, double w);
 
 }  // namespace tptd

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <utility>
 
+#include "../exact_predicates.h"
+#include "exact_vertex_signs.h"
 #include "tptd/cube.h"
 #include "tptd/tptd.h"
 
@@ -43,13 +45,20 @@ class Builder {
   }
   int face(int f) const { return face_[f]; }
   int body() const { return body_; }
-  const Point3& pos(int v) const { return out_.vertices[v].position; }
-  void tet(int a, int b, int c, int d) {
-    if (signed_volume6(pos(a), pos(b), pos(c), pos(d)) < 0) std::swap(c, d);
-    out_.tets.push_back({a, b, c, d});
-  }
+  // Cone from `apex` over face f's two or four triangles. Every apex used (a corner not on f, a
+  // face saddle strictly inside another face, a point strictly inside the cube) is off f's plane on
+  // the cube's side, and every triangle (q[i], q[i+1], saddle) runs round the face like the square's
+  // corners q, so each tet has the orientation of (centre, q0, q1, q2): decided once per face with
+  // coordinates 0, 1/2, 1 (exact in double), not from the tets' own double volumes, which underflow
+  // or cancel for slivers next to extreme saddle positions (e.g. a face saddle 1e-300 from an edge).
   void cone(int apex, int f) {
     const auto q = face_corners_cyclic(f);
+    const bool flip = signed_volume6({0.5, 0.5, 0.5}, corner_position(q[0]), corner_position(q[1]),
+                                     corner_position(q[2])) < 0;
+    auto tet = [&](int a, int b, int c, int d) {
+      if (flip) std::swap(c, d);
+      out_.tets.push_back({a, b, c, d});
+    };
     if (face_[f] >= 0) {
       for (int i = 0; i < 4; ++i) tet(apex, q[i], q[(i + 1) % 4], face_[f]);
     } else {
@@ -96,15 +105,17 @@ bool face_ambiguous(const Cell& cell, const CellSaddles& saddles, int face, doub
   return s0 == s2 && s1 == s3 && s0 != s1;
 }
 
-SignComponents sign_components(const Decomposition& d, double w) {
+namespace {
+
+// plus[v]: vertex v is in {f >= w}.
+SignComponents sign_components_of(const Decomposition& d, const std::vector<bool>& plus) {
   const int n = int(d.vertices.size());
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  auto plus = [&](int v) { return d.vertices[v].value >= w; };
   for (const auto& t : d.tets)
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j)
-        if (plus(t[i]) == plus(t[j])) {
+        if (plus[t[i]] == plus[t[j]]) {
           const int a = find(parent, t[i]), b = find(parent, t[j]);
           if (a != b) parent[std::max(a, b)] = std::min(a, b);
         }
@@ -112,8 +123,28 @@ SignComponents sign_components(const Decomposition& d, double w) {
   // Corners are vertices 0..7, so a component holding a corner has a corner as its root.
   for (int k = 0; k < 8; ++k) c.root[k] = static_cast<signed char>(find(parent, k));
   for (int v = 8; v < n; ++v)
-    if (find(parent, v) == v) (plus(v) ? c.cornerless_plus : c.cornerless_minus)++;
+    if (find(parent, v) == v) (plus[v] ? c.cornerless_plus : c.cornerless_minus)++;
   return c;
+}
+
+SignComponents exact_sign_components(const Cell& cell, const CellSaddles& s, const Decomposition& d, double w,
+                                     int centre) {
+  const std::vector<signed char> sign = detail::vertex_value_signs(cell, s, d, w, centre);
+  std::vector<bool> plus(sign.size());
+  for (size_t v = 0; v < sign.size(); ++v) plus[v] = sign[v] >= 0;
+  return sign_components_of(d, plus);
+}
+
+}  // namespace
+
+SignComponents sign_components(const Decomposition& d, double w) {
+  std::vector<bool> plus(d.vertices.size());
+  for (size_t v = 0; v < plus.size(); ++v) plus[v] = d.vertices[v].value >= w;
+  return sign_components_of(d, plus);
+}
+
+SignComponents sign_components(const Cell& cell, const CellSaddles& saddles, const Decomposition& d, double w) {
+  return exact_sign_components(cell, saddles, d, w, -1);
 }
 
 StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomposition& out,
@@ -125,8 +156,10 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
     split[f] = amb[f] || (force_split && (*force_split)[f] && s.face[f].inside());
     if (amb[f]) ambiguous[n_amb++] = f;
   }
-  std::stable_sort(ambiguous, ambiguous + n_amb,
-                   [&](int a, int b) { return s.face[a].value < s.face[b].value; });
+  if (n_amb > 1) {  // by exact face saddle value (ties: lower face first)
+    const detail::FaceSaddleOrder order(cell);
+    std::stable_sort(ambiguous, ambiguous + n_amb, [&](int a, int b) { return order.less(a, b); });
+  }
 
   // Candidates in the paper's order of preference. kind: 'c' corner apex (6-fold), 'f' face
   // saddle apex, 'b' body saddle apex, 'd' diamond, 'm' cell-centre apex (last resort).
@@ -197,9 +230,13 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
     for (int i = 0; i < n; ++i)
       if (build(cand[i])) return result(cand[i], false);
   }
-  const SignComponents want = sign_components(truth, w);
-  for (int i = 0; i < n; ++i)
-    if (build(cand[i]) && sign_components(out, w) == want) return result(cand[i], true);
+  // Signs at w by the vertices' exact values (not their rounded doubles: finding FZ2).
+  const SignComponents want = exact_sign_components(cell, s, truth, w, -1);
+  for (int i = 0; i < n; ++i) {
+    if (!build(cand[i])) continue;
+    const int centre = cand[i].kind == 'm' ? int(out.vertices.size()) - 1 : -1;  // the Steiner point is last
+    if (exact_sign_components(cell, s, out, w, centre) == want) return result(cand[i], true);
+  }
   for (int i = 0; i < n; ++i)
     if (build(cand[i])) return result(cand[i], false);
   return result(cand[0], false);

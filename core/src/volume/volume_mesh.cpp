@@ -22,6 +22,7 @@
 #include "tptd/six_fold.h"
 #include "tptd/std_single.h"
 #include "tptd/tptd.h"
+#include "exact_vertex_signs.h"
 
 namespace tptd {
 namespace {
@@ -320,6 +321,7 @@ class Worker {
 
     // Decompose.
     std::uint8_t code = 0;
+    centre_vertex_ = -1;
     switch (p_.scheme) {
       case Scheme::five_fold: decompose_five_fold(c, int((i + j + k) % 2), d_); break;
       case Scheme::six_fold: decompose_six_fold(c, d_); break;
@@ -358,6 +360,7 @@ class Worker {
         }
         no_surface_ = m.kind != 's';
         const StdResult r = decompose_std(c, saddles_, m.w, d_, any ? &force : nullptr);
+        if (r.apex_body == 2) centre_vertex_ = int(d_.vertices.size()) - 1;  // the cell-centre apex
         forced_apex_ = r.apex_face >= 0 && force[r.apex_face];
         code = static_cast<std::uint8_t>(kStdCaseBase + static_cast<int>(r.std_case));
         if (!r.matched) ++st.std_unmatched;
@@ -413,6 +416,8 @@ class Worker {
       }
     }
 
+    if (p_.job == Job::iso || (p_.job == Job::interval && !all_inside)) exact_sides(c);
+
     // Emit.
     const std::size_t tets_before = out_->tets.size(), tris_before = out_->tris.size();
     if (p_.job == Job::iso) {
@@ -458,6 +463,45 @@ class Worker {
     forced_apex_ = false;
   }
 
+  // The clip (interval volumes) and the marching (isosurfaces) classify the base vertices by their
+  // double values against the thresholds; a face or body saddle's double value (F at its rounded
+  // position) can be on the wrong side of a threshold within an ulp or so of its exact critical
+  // value, which changes the topology (finding FZ2: CTD on V(0, 0.042857142857142864) of
+  // -0.7 0.9 0.5 -1 0.6 -0.6 -0.3 1). Each such value is replaced by the nearest double on the
+  // exact side (the threshold itself where the exact value equals it). Corners are exact already.
+  // The replacement depends only on the vertex's own exact value and double value, so two cells
+  // that share a face saddle classify it alike.
+  void exact_sides(const Cell& c) {
+    bool any = false;
+    for (const Vertex& v : d_.vertices) any = any || v.kind != VertexKind::corner;
+    if (!any) return;
+    auto adjust = [&](double w) {
+      const std::vector<signed char> sign = detail::vertex_value_signs(c, saddles_, d_, w, centre_vertex_);
+      for (std::size_t t = 0; t < d_.vertices.size(); ++t) {
+        if (d_.vertices[t].kind == VertexKind::corner) continue;
+        double& x = base_[t].value;
+        const int sg = sign[t];
+        if (p_.job == Job::iso) {  // march: x >= w is above
+          if (sg >= 0 && !(x >= w)) x = sg == 0 ? w : std::nextafter(w, INFINITY);
+          else if (sg < 0 && x >= w) x = std::nextafter(w, -INFINITY);
+          continue;
+        }
+        // clip_tet: x < alpha below, x > beta above, x == alpha or beta on a cap.
+        if (sg == 0) x = w;
+        else if (sg < 0 && !(x < w)) x = std::nextafter(w, -INFINITY);
+        else if (sg > 0 && !(x > w)) x = std::nextafter(w, INFINITY);
+      }
+    };
+    if (p_.job == Job::iso) {
+      adjust(p_.iso);
+      return;
+    }
+    // alpha first, then beta: a value moved up to beta's side stays above alpha (unless alpha and
+    // beta are adjacent doubles, where nothing lies strictly between them).
+    if (!std::isinf(p_.alpha)) adjust(p_.alpha);
+    if (!std::isinf(p_.beta)) adjust(p_.beta);
+  }
+
   // TPTD; where it throws (a case the core cannot yet build), the centre fallback, counted.
   std::uint8_t tptd_cell(const Cell& c) {
     if (saddles_.face_count == 0 && saddles_.body.count == 0) {  // case (i) is the 6-fold
@@ -469,6 +513,7 @@ class Worker {
       return static_cast<std::uint8_t>(d_.decisions.tptd_case);
     } catch (const std::exception&) {
       decompose_centre_fallback(c, saddles_, d_);
+      centre_vertex_ = int(d_.vertices.size()) - 1;  // the Steiner point is the last vertex
       ++out_->stats.tptd_fallbacks;
       return static_cast<std::uint8_t>(classify_tptd(saddles_.face_count, saddles_.body.count));
     }
@@ -526,6 +571,7 @@ class Worker {
   std::array<ClipRef, 4> pieces_[kMaxClipTets];
   int fixes_ = 0;
   bool no_surface_ = false;
+  int centre_vertex_ = -1;     // a Steiner point at the cell centre in d_ (STD / fallback), or -1
   bool forced_apex_ = false;  // STD cell built as pyramids from a forced face's saddle  // STD/CTD cell holding no isosurface it keeps (6-fold, STD code i)
 };
 
