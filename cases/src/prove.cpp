@@ -57,7 +57,36 @@ std::string row_text(const verify::IntervalRow& r) {
          b(r.trilinear) + " pl " + b(r.pl) + (r.mc33_configuration.empty() ? "" : " [" + r.mc33_configuration + "]");
 }
 
-bool std_certified(const Cell& cell, double w, std::string* why, std::array<long, 2>* faces = nullptr) {
+// The STD certificate's interval that holds w, where w is the exact isovalue of interval j of
+// `source` (an exact analysis of the same cell, with or without a decomposition): decided exactly
+// from the numbers both analyses rank (corners, face saddles inside, body saddles), not from the
+// rows' double approximations (finding FZ3: a level within an ulp of w matched no row). w lies
+// above every shared number of source level < j and below every one of level >= j; when the STD
+// decomposition adds no number of its own between those two (only its vertex values can), one row
+// remains. Otherwise the row whose exact isovalue is w itself, if any; -1 when undecided.
+int std_row_of(const verify::ExactAnalysis& source, int j, double w, const verify::Certificate& c) {
+  const verify::ExactAnalysis& t = c.analysis;
+  int lo = -1, hi = t.level_count;  // w is in one of the target intervals lo + 1 .. hi
+  auto shared = [&](int s_level, int t_level) {
+    if (s_level < 0 || t_level < 0) return;
+    if (s_level < j) lo = std::max(lo, t_level);
+    else hi = std::min(hi, t_level);
+  };
+  for (int k = 0; k < 8; ++k) shared(source.corner_level[k], t.corner_level[k]);
+  for (int f = 0; f < 6; ++f)
+    if (source.face[f].status == verify::FaceStatus::inside && t.face[f].status == verify::FaceStatus::inside)
+      shared(source.face[f].level, t.face[f].level);
+  if (source.body_count == t.body_count)
+    for (int b = 0; b < t.body_count; ++b) shared(source.body[b].level, t.body[b].level);
+  if (lo + 1 == hi) return hi;
+  for (int r = lo + 1; r <= hi && r < int(c.rows.size()); ++r)
+    if (c.rows[r].isovalue_text.empty() && c.rows[r].isovalue == w) return r;
+  return -1;
+}
+
+bool std_certified(const Cell& cell, const verify::ExactAnalysis& source, int j, std::string* why,
+                   std::array<long, 2>* faces = nullptr) {
+  const double w = source.isovalue[j];
   Decomposition d;
   try {
     d = decompose_std(cell, w);
@@ -87,19 +116,34 @@ bool std_certified(const Cell& cell, double w, std::string* why, std::array<long
            (!ve.volume_is_one ? "exact volume " + ve.volume_text : "");
     return false;
   }
-  for (const auto& r : c.rows) {
-    if (!(r.lower < w && w < r.upper)) continue;
-    if (!r.decided) {
-      *why = "undecided: " + r.note;
-      return false;
-    }
-    if (!r.match) {
-      *why = "wrong topology: " + row_text(r);
-      return false;
-    }
-    return true;
+  const int row = std_row_of(source, j, w, c);
+  if (row < 0 || row >= int(c.rows.size())) {
+    *why = "undecided: an STD vertex value is next to the isovalue (no interval holds it for certain)";
+    return false;
   }
-  *why = "undecided: no interval contains the isovalue";
+  const auto& r = c.rows[row];
+  if (!r.decided) {
+    *why = "undecided: " + r.note;
+    return false;
+  }
+  if (!r.match) {
+    *why = "wrong topology: " + row_text(r);
+    return false;
+  }
+  return true;
+}
+
+// The trilinear topology of interval j as the certificate takes it: method M, or method C where M
+// is undecided (degenerate Morse data, e.g. a constant edge). Undecided: reason in *why.
+bool trilinear_topology(const verify::ExactAnalysis& a, const std::vector<verify::Topology>& m,
+                        std::vector<verify::Topology>& c, int j, verify::Topology& out, std::string* why) {
+  out = m[j];
+  if (!out.decided()) {
+    if (c.empty()) c = verify::mc33_topology(a);
+    out = c[j];
+  }
+  if (out.decided()) return true;
+  *why = "undecided: trilinear topology undecided at interval " + std::to_string(j) + ": " + out.reason;
   return false;
 }
 
@@ -156,7 +200,9 @@ ProveResult prove(const ProveOptions& o) {
       cell = random_cell(o.seed, std::uint64_t(i));
     }
     std::vector<std::pair<double, std::string>> tptd_rows;  // exact isovalue, configuration
-    std::vector<verify::Topology> tptd_topo;                // method M on those rows
+    std::vector<verify::Topology> tptd_topo;                // the certificate's trilinear topology there
+    std::vector<int> tptd_index;                            // the rows' interval indices
+    verify::ExactAnalysis tptd_analysis;                    // the TPTD certificate's analysis
     for (size_t s = 0; s < sch.size(); ++s) {
       copt.five_fold_parity = sch[s].parity;
       const auto ts = std::chrono::steady_clock::now();
@@ -186,12 +232,14 @@ ProveResult prove(const ProveOptions& o) {
         if (s == 0 && r.isovalue_text.empty()) {
           tptd_rows.push_back({r.isovalue, name});
           tptd_topo.push_back(r.trilinear);
+          tptd_index.push_back(r.index);
         }
         ConfigStats& cs = res.configurations[name];
         if (cs.failing.empty()) cs.failing.assign(sch.size(), 0);
         if (s == 0) ++cs.intervals;
         if (!r.match) ++cs.failing[s];
       }
+      if (s == 0) tptd_analysis = c.analysis;
       const bool failed = fails(c);
       if (failed) ++st.failed_cells;
       else if (any_undecided) ++st.undecided_cells;
@@ -275,7 +323,7 @@ ProveResult prove(const ProveOptions& o) {
         const auto ts = std::chrono::steady_clock::now();
         std::string why;
         std::array<long, 2> faces{};
-        const bool ok = std_certified(cell, w, &why, &faces);
+        const bool ok = std_certified(cell, tptd_analysis, tptd_index[j], &why, &faces);
         res.std_face_checks += faces[0];
         res.std_faces_ambiguous += faces[1];
         res.std_stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
@@ -305,7 +353,7 @@ ProveResult prove(const ProveOptions& o) {
             const auto a = verify::analyze_exact(t, nullptr, {false, false, false});
             if (!a.degeneracies.empty() || jj > size_t(a.level_count) || !a.isovalue_text[jj].empty()) return false;
             std::string w2;
-            return !std_certified(t, a.isovalue[jj], &w2);
+            return !std_certified(t, a, int(jj), &w2);
           });
         }
         res.failures.push_back(f);
@@ -419,16 +467,20 @@ std::string std_check(const Cell& cell, int j) {
   const auto a = verify::analyze_exact(cell, nullptr, {false, false, false});
   if (j < 0 || j > a.level_count || !a.isovalue_text[j].empty()) return "no such interval";
   std::string why;
-  return std_certified(cell, a.isovalue[j], &why) ? "" : why;
+  return std_certified(cell, a, j, &why) ? "" : why;
 }
 
 std::string ctd_check(const Cell& cell, int j1, int j2) {
   const auto a = verify::analyze_exact(cell, nullptr, {false, false, false});
   if (j1 < 0 || j2 <= j1 || j2 > a.level_count || !a.isovalue_text[j1].empty() || !a.isovalue_text[j2].empty())
     return "no such intervals";
+  // As `tptd prove` (the certificate's rows): method M, method C where M is undecided (FZ-H).
   const auto m = verify::morse_topology(a);
+  std::vector<verify::Topology> c;
+  verify::Topology t1, t2;
   std::string why;
-  return ctd_certified(cell, a.isovalue[j1], a.isovalue[j2], m[j1], m[j2], &why) ? "" : why;
+  if (!trilinear_topology(a, m, c, j1, t1, &why) || !trilinear_topology(a, m, c, j2, t2, &why)) return why;
+  return ctd_certified(cell, a.isovalue[j1], a.isovalue[j2], t1, t2, &why) ? "" : why;
 }
 
 std::string prove_text(const ProveResult& r) {

@@ -6,6 +6,7 @@
 
 #include "tptd/cases/prove.h"
 #include "tptd/verify/exact_analysis.h"
+#include "tptd/verify/topology.h"
 
 using namespace tptd;
 using namespace tptd::cases;
@@ -75,4 +76,49 @@ TEST(StdCtdFindings, StdAndCtdCertifyOnOrdinaryCells) {
         EXPECT_EQ(ctd_check(c, j, j2), "") << j << "," << j2;
       }
   }
+}
+
+TEST(StdCtdFindings, StdCheckFindsTheIsovaluesIntervalExactly) {
+  // Finding FZ3: std_check looked its certificate row up by the rows' double approximations
+  // (lower < w < upper); where a level is within an ulp of w (row (1.0999999999999996,
+  // 1.0999999999999999) with the exact isovalue 1.0999999999999999) no row passed, "undecided: no
+  // interval contains the isovalue". The row is now found from the levels of the numbers both
+  // analyses rank. The cells of the corpus entries std-d8fd24dd, std-4eb84993, std-d0f94afd (DBL_MAX).
+  struct Item {
+    Cell cell;
+    int j;
+  };
+  for (const Item& it : {Item{{{-1, 2, -1.0000000000000007, 6, -0.9999999999999997, 6, 2, -1}}, 5},
+                         Item{{{2, 7, 7, -1, 6.999999999999997, -0.9999999999999997, -1, -2}}, 6},
+                         Item{{{4, 1.7976931348623157e+308, -4, 4, 2, 0, 1.7976931348623157e+308, 8}}, 8}}) {
+    EXPECT_EQ(std_check(it.cell, it.j), "") << it.j;
+    // Every interval of the cell is placed (decided one way or the other, never "no interval").
+    const auto a = verify::analyze_exact(it.cell, nullptr, {false, false, false});
+    for (int j = 0; j <= a.level_count; ++j)
+      if (a.isovalue_text[j].empty()) {
+        EXPECT_EQ(std_check(it.cell, j).rfind("undecided", 0), std::string::npos) << j << ": " << std_check(it.cell, j);
+      }
+  }
+}
+
+TEST(StdCtdFindings, CtdCheckTakesMethodCWhereMethodMIsUndecided) {
+  // Finding FZ-H: on a cell with a constant edge (corners 0 and 2 both 2) method M is undecided on
+  // some intervals; ctd_check took M's undecided topology as the trilinear one and reported CTD
+  // wrong (V(1.5, 3): "trilinear V (2,0,0)"). It now takes method C there, as the certificate
+  // (IntervalRow::trilinear_by_c) and `tptd prove` do; CTD is right on every pair of intervals.
+  const Cell c{{2, 0, 2, 1, -2, 1, -1, 0}};
+  const auto a = verify::analyze_exact(c, nullptr, {false, false, false});
+  const auto m = verify::morse_topology(a);
+  int m_undecided = 0, pairs = 0;
+  for (int j1 = 0; j1 <= a.level_count; ++j1) {
+    if (!a.isovalue_text[j1].empty()) continue;
+    m_undecided += !m[j1].decided();
+    for (int j2 = j1 + 1; j2 <= a.level_count; ++j2)
+      if (a.isovalue_text[j2].empty()) {
+        EXPECT_EQ(ctd_check(c, j1, j2), "") << j1 << "," << j2;
+        ++pairs;
+      }
+  }
+  EXPECT_GT(m_undecided, 0) << "method M decides every interval of this cell: not the FZ-H situation";
+  EXPECT_GE(pairs, 28);
 }

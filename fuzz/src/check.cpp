@@ -119,12 +119,9 @@ Outcome check_std(const Cell& cell, int j) {
   return o;
 }
 
-// CTD + Nielson-Sung on a one-cell volume: the interval-volume tets' own Z/2 homology against the
-// trilinear V(a, b) (Mayer-Vietoris from the topologies at a and b), as cases/prove.cpp does it in
-// `tptd prove`. The trilinear topology is method M's, or method C's where M is undecided (a
-// degenerate cell, e.g. a constant edge), as in the certificate (IntervalRow::trilinear_by_c).
-// Not cases::ctd_check: that one takes method M's topology even where M is undecided, and so
-// reports wrong "trilinear V" Betti numbers on degenerate cells (integer cells with a constant edge).
+// CTD + Nielson-Sung on a one-cell volume: cases::ctd_check, as `tptd prove` does it (the
+// interval-volume tets' own Z/2 homology against the trilinear V(a, b), with method M's topology,
+// or method C's where M is undecided: a degenerate cell, e.g. a constant edge).
 Outcome check_ctd(const Cell& cell, int j1, int j2) {
   Outcome o;
   o.scheme = Scheme::ctd;
@@ -139,42 +136,8 @@ Outcome check_ctd(const Cell& cell, int j1, int j2) {
       return o;
     }
     o.isovalues = {a.isovalue[size_t(j1)], a.isovalue[size_t(j2)]};
-    const auto m = verify::morse_topology(a);
-    std::vector<verify::Topology> c;
-    verify::Topology t[2];
-    for (int k = 0; k < 2; ++k) {
-      const int j = o.intervals[size_t(k)];
-      t[k] = m[size_t(j)];
-      if (!t[k].decided()) {
-        if (c.empty()) c = verify::mc33_topology(a);
-        t[k] = c[size_t(j)];
-      }
-      if (!t[k].decided()) {
-        o.kind = "undecided";
-        o.detail = "trilinear topology undecided at interval " + std::to_string(j) + ": " + t[k].reason;
-        return o;
-      }
-    }
-    Volume v;
-    v.dims = {2, 2, 2};
-    v.values.assign(cell.values.begin(), cell.values.end());  // index i + 2 (j + 2 k) = corner x + 2y + 4z
-    VolumeOptions vo;
-    vo.scheme = Scheme::ctd;
-    TetMesh mesh;
-    try {
-      mesh = interval_volume(v, o.isovalues[0], o.isovalues[1], vo);
-    } catch (const std::exception& e) {
-      o.kind = "exception";
-      o.detail = std::string("interval_volume threw: ") + e.what();
-      return o;
-    }
-    const cases::MeshBetti got = cases::tet_mesh_homology(mesh.points.size(), mesh.tets);
-    const verify::Betti want = verify::interval_volume_from(t[0], t[1]);
-    if (got.b0 == want.b0 && got.b1 == want.b1 && got.b2 == want.b2 && got.b3 == 0) return o;
-    o.kind = "wrong topology";
-    o.detail = "interval-volume tets have Betti (" + std::to_string(got.b0) + "," + std::to_string(got.b1) + "," +
-               std::to_string(got.b2) + "), trilinear V " + verify::format_betti(want) + " (" +
-               std::to_string(mesh.tets.size()) + " tets)";
+    o.detail = cases::ctd_check(cell, j1, j2);
+    o.kind = kind_of_report(o.detail);
   } catch (const std::exception& e) {
     o.kind = "exception";
     o.detail = e.what();

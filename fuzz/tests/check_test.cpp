@@ -8,24 +8,22 @@ using namespace tptd;
 using namespace tptd::fuzz;
 
 // An integer cell with a constant edge (corners 0 and 2 both 2): method M is undecided on some
-// intervals (degenerate Morse data), method C decides. The fuzzer's CTD check takes C there, as the
-// certificate does, and CTD is right on every pair of intervals. cases::ctd_check takes M's
-// undecided topology as if it were decided and reports CTD wrong (e.g. V(1.5, 3) = {F >= 1.5}, one
-// component along the constant edge, "trilinear V (2,0,0)"): reported to the cases/ owner; this
-// test notices when that changes (then the fuzzer could use ctd_check again).
+// intervals (degenerate Morse data), method C decides. The CTD check takes C there, as the
+// certificate and `tptd prove` do, and CTD is right on every pair of intervals. cases::ctd_check
+// once took M's undecided topology as if it were decided and reported CTD wrong (finding FZ-H, e.g.
+// V(1.5, 3) = {F >= 1.5}, one component along the constant edge, "trilinear V (2,0,0)"); the
+// fuzzer's check is now cases::ctd_check itself.
 TEST(Check, CtdOnADegenerateCellUsesMethodCWhereMIsUndecided) {
   const Cell c{{2, 0, 2, 1, -2, 1, -1, 0}};
   const auto js = checkable_intervals(c);
   ASSERT_GE(js.size(), 8u);
-  int ctd_check_disagrees = 0;
   for (size_t a = 0; a < js.size(); ++a)
     for (size_t b = a + 1; b < js.size(); ++b) {
       const Outcome o = check_ctd(c, js[a], js[b]);
       EXPECT_FALSE(o.failed()) << js[a] << "," << js[b] << ": " << o.kind << " " << o.detail;
       EXPECT_TRUE(o.degenerate);
-      ctd_check_disagrees += !cases::ctd_check(c, js[a], js[b]).empty();
+      EXPECT_EQ(cases::ctd_check(c, js[a], js[b]), "") << js[a] << "," << js[b];
     }
-  EXPECT_GT(ctd_check_disagrees, 0) << "cases::ctd_check is fixed: fuzz could use it again";
 }
 
 TEST(Check, KindsOfTheThreeSchemes) {
