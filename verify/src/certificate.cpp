@@ -250,14 +250,33 @@ void check_decisions(const Decomposition& d, const ExactAnalysis& a, Certificate
                    [&](int x, int y) { return a.face[x].level < a.face[y].level; });
   const int n = int(faces.size());
   auto tie = [&](int i, int j) { return a.face[faces[i]].level == a.face[faces[j]].level; };
-  if (c.exact_case == "ii" && core_case == "ii") {
-    if (n >= 3) {
-      const int want = faces[n - 2];
-      if (d.decisions.apex_face != want && !(tie(n - 2, n - 1) || tie(n - 2, n - 3)))
-        out.push_back("case (ii): apex face " + std::to_string(d.decisions.apex_face) +
-                      ", exact second biggest face saddle is on face " + std::to_string(want));
-    } else if (d.decisions.apex_face < 0 || a.face[d.decisions.apex_face].status != FaceStatus::inside) {
-      out.push_back("case (ii): apex face has no exact face saddle");
+  if (expected_case == "ii" && core_case == "ii") {
+    // The face saddles as core counts them (the face rule's convention, F11): strictly inside, or on
+    // the face's boundary and kept by the tie-break by corner number (ExactFace::inside_by_ties).
+    // Such a critical point lies on an edge whose two corners are equal, and its value is theirs.
+    auto level_ii = [&](int f) {
+      if (a.face[f].status == FaceStatus::inside) return a.face[f].level;
+      static constexpr int kEdges[4][4] = {{0, 0, 1, 0}, {0, 1, 1, 1}, {0, 0, 0, 1}, {1, 0, 1, 1}};  // (u, v) pairs
+      for (const auto& e : kEdges) {
+        const int p = face_corner_at(f, e[0], e[1]), q = face_corner_at(f, e[2], e[3]);
+        if (a.corner_values[p] == a.corner_values[q]) return a.corner_level[p];
+      }
+      return -1;  // not met: inside_by_ties implies an edge of two equal corners
+    };
+    std::vector<int> kept;
+    for (int f = 0; f < 6; ++f)
+      if (a.face[f].status == FaceStatus::inside || a.face[f].inside_by_ties) kept.push_back(f);
+    std::stable_sort(kept.begin(), kept.end(), [&](int x, int y) { return level_ii(x) < level_ii(y); });
+    const int m = int(kept.size());
+    auto tie_ii = [&](int i, int j) { return level_ii(kept[i]) == level_ii(kept[j]); };
+    const int apex = d.decisions.apex_face;
+    if (m >= 3) {
+      const int want = kept[m - 2];
+      if (apex != want && !(tie_ii(m - 2, m - 1) || tie_ii(m - 2, m - 3)))
+        out.push_back("case (ii): apex face " + std::to_string(apex) + ", exact second biggest face saddle is on face " +
+                      std::to_string(want) + (by_ties ? " (ties broken by corner number)" : ""));
+    } else if (apex < 0 || std::find(kept.begin(), kept.end(), apex) == kept.end()) {
+      out.push_back("case (ii): apex face has no exact face saddle (nor one kept by the tie-break)");
     }
   }
   if (c.exact_case == "iv" && core_case == "iv" && n == 6 && d.decisions.diamond_axis >= 0) {

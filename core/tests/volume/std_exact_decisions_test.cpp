@@ -29,8 +29,9 @@ int vertex_of(const Decomposition& d, VertexKind kind, int index) {
   return -1;
 }
 
-// std-378f9f32: face 2's saddle value is 2 - 4.4e-16 (exactly below w = 2 - 2.2e-16, the level
-// just above it is face 4's saddle value 2), but F at its rounded position is w itself in double.
+// std-378f9f32: face 2's saddle value is (40 - 7e) / (20 - e) with e = 2^-50 (corner 4 is 7 - e),
+// 1e-32 below w = 2 - 2^-52 (the next level up is face 4's saddle value 2), but F at its
+// rounded position is w itself in double.
 // The double signs made the apex at face 4's saddle look like TPTD's sign components.
 TEST(StdExactDecisions, AFaceSaddleRoundedOntoTheIsovalueIsBelowItExactly) {
   const Cell c{{-3, 7, 7, -3, 6.999999999999999, -3, -5, -1}};
