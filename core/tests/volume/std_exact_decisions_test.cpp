@@ -230,3 +230,46 @@ TEST(StdExactDecisions, CtdIntervalVolumesClipSaddlesByTheirExactValues) {
 }
 
 }  // namespace
+
+namespace {
+
+// Components and Euler characteristic of a triangle mesh's simplicial complex.
+std::pair<int, int> surface_components_and_euler(const tptd::TriMesh& m) {
+  std::vector<int> parent(m.points.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::set<std::uint32_t> verts;
+  std::set<std::array<std::uint32_t, 2>> edges;
+  for (auto t : m.triangles) {
+    std::sort(t.begin(), t.end());
+    for (int i = 0; i < 3; ++i) {
+      verts.insert(t[i]);
+      parent[find(int(t[i]))] = find(int(t[0]));
+      for (int j = i + 1; j < 3; ++j) edges.insert({t[i], t[j]});
+    }
+  }
+  std::set<int> roots;
+  for (auto v : verts) roots.insert(find(int(v)));
+  return {int(roots.size()), int(verts.size()) - int(edges.size()) + int(m.triangles.size())};
+}
+
+// The isosurface of std-378f9f32 at w = 2 - 2^-52 with STD: two disks, as the trilinear level set
+// (the oracle's S = (2,0,0) on that interval). Face 2's saddle is marched by its exact side (below
+// w), not by its double value (w itself, which marching counts as inside).
+TEST(StdExactDecisions, StdIsosurfaceMarchesSaddlesByTheirExactSide) {
+  const tptd::Cell c{{-3, 7, 7, -3, 6.999999999999999, -3, -5, -1}};
+  tptd::Volume v;
+  v.dims = {2, 2, 2};
+  v.values.assign(c.values.begin(), c.values.end());
+  tptd::VolumeOptions o;
+  o.scheme = tptd::Scheme::std_single;
+  const tptd::TriMesh m = tptd::isosurface(v, 1.9999999999999998, o);
+  const auto [b0, euler] = surface_components_and_euler(m);
+  EXPECT_EQ(b0, 2);
+  EXPECT_EQ(euler, 2);
+}
+
+}  // namespace

@@ -111,8 +111,8 @@ TEST(StdSingle, SignComponentsOfTheDecompositionMatchTptdWhenMatched) {
     } catch (const std::exception&) {
       continue;
     }
-    if (r.matched) {
-      EXPECT_EQ(sign_components(d, w), sign_components(t, w)) << n;
+    if (r.matched) {  // by the exact values the vertices stand for, as decompose_std compares
+      EXPECT_EQ(sign_components(c, s, d, w), sign_components(c, s, t, w)) << n;
     }
   }
 }
