@@ -38,6 +38,12 @@ ThresholdTopology DecompositionBuilder::threshold_topology() {
   return detail::threshold_topology(out_.tets, exact_ranks_, boundary);
 }
 
+const ExactVertexPositions* DecompositionBuilder::exact_positions() {
+  if (!saddles_) return nullptr;
+  if (!exact_positions_) exact_positions_ = std::make_unique<ExactVertexPositions>(cell_, *saddles_, out_);
+  return exact_positions_.get();
+}
+
 void DecompositionBuilder::add_tet(int a, int b, int c, int d) {
   if (signed_volume6(position(a), position(b), position(c), position(d)) < 0) std::swap(c, d);
   out_.tets.push_back({a, b, c, d});

@@ -1,7 +1,10 @@
 #pragma once
 // Internal: assembles a Decomposition. Corners come first, then the face saddles strictly inside
 // (face order), then the body saddles (small, big); tets are oriented positively on insertion.
+#include <memory>
 #include <vector>
+
+#include "exact_vertex_positions.h"
 
 #include "pl_threshold_topology.h"
 #include "tptd/cell.h"
@@ -43,10 +46,15 @@ class DecompositionBuilder {
   // fallbacks). Ranks are computed once per builder.
   ThresholdTopology threshold_topology();
 
+  // The exact critical-point positions of the vertices, for the tiling tests (built on first use;
+  // nullptr without saddles).
+  const ExactVertexPositions* exact_positions();
+
  private:
   Cell cell_;
   const CellSaddles* saddles_ = nullptr;
   std::vector<double> exact_ranks_;
+  std::unique_ptr<ExactVertexPositions> exact_positions_;
   Decomposition& out_;
   int face_vertex_[6] = {-1, -1, -1, -1, -1, -1};
   int body_vertex_[2] = {-1, -1};

@@ -5,6 +5,7 @@
 //   face_saddle_order.cpp   which of two face saddle values is smaller
 //   body_saddle_roots.cpp   whether each critical point of F is inside, on or outside the cube
 //   body_saddle_exit_face.cpp  which face a body saddle's partner left by (case v, s_b = 1)
+//   exact_orient3d.cpp      the orientation of four double points (the tiling tests)
 //   vertex_value_order.cpp  the exact order of a decomposition's vertex values (corners, face
 //                           saddles, body saddles), for the PL threshold topology
 #include <array>
@@ -64,5 +65,8 @@ std::array<double, 3> body_saddle_abc(const Cell& normalized);
 // values); equal values get equal ranks. Body saddle i is saddles.body.root[i].
 std::vector<double> exact_value_ranks(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
                                       bool exact_only = false);
+
+// sign(det[b-a, c-a, d-a]) of the double points, exact (finite coordinates).
+int orient3d_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d, bool exact_only = false);
 
 }  // namespace tptd::detail

@@ -179,7 +179,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   for (int a : axes) {
     out.tets.clear();
     add_diamond(b, a);
-    if (tets_tile_cube(out)) {
+    if (tets_tile_cube(out, b.exact_positions())) {
       out.decisions.diamond_axis = a;
       return;
     }
@@ -212,7 +212,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       if (r >= 6 && ((set >> apex) & 1)) continue;
       out.tets.clear();
       add_corner_stars_and_cone(b, set, apex);
-      if (tets_tile_cube(out) && b.threshold_topology() == reference) {
+      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
         out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
         out.decisions.fallback_matches_reference = true;
         return;
@@ -230,7 +230,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
           if (apex == c || apex == 7 - c) continue;
           out.tets.clear();
           add_corner_pair_and_cone(b, c, l0, l1, apex);
-          if (tets_tile_cube(out) && b.threshold_topology() == reference) {
+          if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
             out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
             out.decisions.fallback_matches_reference = true;
             return;
@@ -249,7 +249,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       p.free_mask = mask;
       out.tets.clear();
       build_two_apex_prisms(p, b);
-      if (tets_tile_cube(out) && b.threshold_topology() == reference) {
+      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
         out.decisions.small_pyramid_face = 2 * a;
         out.decisions.big_pyramid_face = 2 * a + 1;
         out.decisions.fallback_matches_reference = true;

@@ -151,7 +151,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
       p.free_mask = mask;
       out.tets.clear();
       build_two_apex_prisms(p, b);
-      if (tets_tile_cube(out)) {
+      if (tets_tile_cube(out, b.exact_positions())) {
         record(p);
         return;
       }
@@ -206,7 +206,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
   const std::vector<std::array<int, 4>>* first_valid = nullptr;
   for (const auto& c : candidates) {
     out.tets = c;
-    if (!tets_tile_cube(out)) continue;
+    if (!tets_tile_cube(out, b.exact_positions())) continue;
     if (!first_valid) first_valid = &c;
     if (b.threshold_topology() == reference) {
       out.decisions.fallback_matches_reference = true;

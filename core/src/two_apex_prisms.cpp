@@ -1,7 +1,13 @@
 #include "two_apex_prisms.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
+#include "exact_predicates.h"
 #include "tptd/cube.h"
 
 namespace tptd::detail {
@@ -48,15 +54,85 @@ void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
   }
 }
 
-bool tets_tile_cube(const Decomposition& d) {
-  double sum = 0;
+namespace {
+
+// A triangle as a sorted key of three vertex numbers (< 2^16 each) and the parity of the
+// permutation that sorts it.
+std::pair<std::uint64_t, int> oriented_key(int a, int b, int c) {
+  int parity = 0;
+  if (a > b) std::swap(a, b), parity ^= 1;
+  if (b > c) std::swap(b, c), parity ^= 1;
+  if (a > b) std::swap(a, b), parity ^= 1;
+  return {(std::uint64_t(a) << 32) | (std::uint64_t(b) << 16) | std::uint64_t(c), parity};
+}
+
+std::uint64_t key_of(int a, int b, int c) { return oriented_key(a, b, c).first; }
+
+}  // namespace
+
+bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
+  const int n = int(d.vertices.size());
+  // 1. Every tet positively oriented at the emitted doubles and, with `exact`, at the exact
+  //    positions of the critical points (both signs exact; no volume threshold).
   for (const auto& q : d.tets) {
-    const double v = signed_volume6(d.vertices[q[0]].position, d.vertices[q[1]].position,
-                                    d.vertices[q[2]].position, d.vertices[q[3]].position);
-    if (!(v > kMinTetVolume6)) return false;
-    sum += v;
+    for (int i : q)
+      if (i < 0 || i >= n) return false;
+    const Point3 &a = d.vertices[q[0]].position, &b = d.vertices[q[1]].position,
+                 &c = d.vertices[q[2]].position, &e = d.vertices[q[3]].position;
+    if (orient3d_sign(a, b, c, e) != 1) return false;
   }
-  return std::abs(sum / 6 - 1) < 1e-9;
+  if (exact) {
+    for (const auto& q : d.tets)
+      if (exact->orient(q[0], q[1], q[2], q[3]) != 1) return false;
+  }
+  // 2. The oriented boundary of the tets is the cube's surface, split by the face rule: every
+  //    prescribed face triangle in exactly one tet, every other triangle in exactly two, with
+  //    opposite induced orientations. With every tet positive, that makes the tets cover every
+  //    point of the cube exactly once (the degree of the map is the winding number of its
+  //    boundary, 1 inside): no overlap, no gap, whatever the volumes add up to.
+  std::array<int, 6> face_vertex;
+  face_vertex.fill(-1);
+  for (int i = 0; i < n; ++i)
+    if (d.vertices[i].kind == VertexKind::face_saddle) face_vertex[d.vertices[i].index] = i;
+  std::vector<std::uint64_t> prescribed;
+  prescribed.reserve(24);
+  for (int f = 0; f < 6; ++f) {
+    const auto q = face_corners_cyclic(f);
+    if (face_vertex[f] >= 0) {
+      for (int i = 0; i < 4; ++i) prescribed.push_back(key_of(q[i], q[(i + 1) % 4], face_vertex[f]));
+    } else {
+      prescribed.push_back(key_of(q[0], q[1], q[2]));
+      prescribed.push_back(key_of(q[0], q[2], q[3]));
+    }
+  }
+  std::sort(prescribed.begin(), prescribed.end());
+  std::vector<std::pair<std::uint64_t, int>> tris;
+  tris.reserve(4 * d.tets.size());
+  for (const auto& t : d.tets) {
+    const int a = t[0], b = t[1], c = t[2], e = t[3];
+    if (a == b || a == c || a == e || b == c || b == e || c == e) return false;
+    tris.push_back(oriented_key(b, c, e));
+    tris.push_back(oriented_key(a, e, c));
+    tris.push_back(oriented_key(a, b, e));
+    tris.push_back(oriented_key(a, c, b));
+  }
+  std::sort(tris.begin(), tris.end());
+  std::size_t boundary = 0;
+  for (std::size_t i = 0; i < tris.size();) {
+    std::size_t j = i;
+    while (j < tris.size() && tris[j].first == tris[i].first) ++j;
+    const bool is_prescribed = std::binary_search(prescribed.begin(), prescribed.end(), tris[i].first);
+    if (j - i == 1) {
+      if (!is_prescribed) return false;
+      ++boundary;
+    } else if (j - i == 2) {
+      if (is_prescribed || tris[i].second == tris[i + 1].second) return false;
+    } else {
+      return false;
+    }
+    i = j;
+  }
+  return boundary == prescribed.size();
 }
 
 }  // namespace tptd::detail

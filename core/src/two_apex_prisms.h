@@ -2,6 +2,7 @@
 // Internal: the "two pyramids and four prisms" construction of TPTD case (v) (and of the case (iv)
 // fallbacks), and the tiling test used to accept a construction.
 #include "decomposition_builder.h"
+#include "exact_vertex_positions.h"
 
 namespace tptd::detail {
 
@@ -20,12 +21,11 @@ struct TwoApexPlan {
 
 void build_two_apex_prisms(const TwoApexPlan& plan, DecompositionBuilder& b);
 
-// With every tet oriented positively on insertion, the tets tile the unit cube exactly when none has
-// zero volume and the volumes sum to 1 (an inverted tet adds its volume twice). A tet whose six-fold
-// volume is below kMinTetVolume6 counts as flat: with integer data four vertices are often exactly
-// coplanar (e.g. the cell 6 -6 -8 4 -7 2 5 -5, two tied face saddles), and rounding the saddle
-// positions to double then makes the flat tet, and its overlap with a neighbour, look positive.
-inline constexpr double kMinTetVolume6 = 1e-13;
-bool tets_tile_cube(const Decomposition& d);
+// Do the tets (each oriented positively on insertion, at the double positions) tile the unit cube,
+// with the face rule on its boundary? Decided exactly, without tolerances (docs/decomposition.md,
+// "When a construction counts as tiling"): every tet positively oriented at the emitted doubles
+// (exact orient3d) and, with `exact`, at the exact critical-point positions; every face-rule
+// triangle in exactly one tet; every other triangle in exactly two, with opposite orientations.
+bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact);
 
 }  // namespace tptd::detail

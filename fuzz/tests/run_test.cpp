@@ -85,11 +85,12 @@ TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
 // face saddle of two ~1e-17 apart. The fuzzer's check reports it; it is shrunk to a cell that still
 // fails the same way, and written to the corpus directory it is given.
 TEST(Run, FailuresAreShrunkAndWritten) {
-  // Open TPTD failures of the committed corpus (FZ1: overlapping case-(v) tets; the documented
-  // fallback gap). When core fixes both, replace them by another open failure.
+  // Open TPTD failures (extreme magnitudes, F10). When core fixes all of them, replace them by
+  // another open failure.
   const std::vector<Cell> open_failures = {
-      Cell{{-1, 5, 5, -7, 5, -7.00000000004335, -7, -1}},
-      Cell{{-0.38336, -1, -2, 1, -0.383360049953976, 1, 1, -7}},
+      Cell{{-1, -0.1, -2.5e-323, 1.4958769369511975e-150, 2, 1e+300, 1, -1}},
+      Cell{{1, -1, -1, 1, -1, 1, 1e+150, 2}},
+      Cell{{1, 1, 1, 1, -3.8432054379040344e-308, 1, -1.98279042321457e-300, -1.9225542719981572e+150}},
   };
   Cell failing{};
   Outcome o;

@@ -103,20 +103,24 @@ TEST(TptdRegression, F9_CaseVNearTiesCertify) {
   EXPECT_TRUE(c.certified()) << to_text(c);
 }
 
-// F12 (open): case (v), a body saddle ~1e-17 inside face x = 0 and ~1e-17 from that face's saddle
-// (they coincide in decimal). Every decision is exact; the double placement (2^-40 inset) cannot
-// reproduce two vertices 1e-17 apart, and the sliver (-0.62, -0.6) is wrong: trilinear U+ (2,0,0),
-// PL U+ (1,0,0). Docs: docs/verification.md, F12.
-TEST(TptdFindings, F12_BodySaddleAtAFaceSaddle_CurrentlyFails) {
-  const Cell cell{{-0.6, -0.9, -0.8, 0, -0.7, 0.2, 0.1, -0.4}};
-  const auto c = tptd_cert(cell);
-  EXPECT_EQ(c.exact_case, "v");
-  EXPECT_EQ(c.analysis.body_count, 2);
-  EXPECT_TRUE(c.validity.ok());
-  ASSERT_EQ(c.failing_rows().size(), 1u);
-  const auto& r = c.rows[c.failing_rows()[0]];
-  EXPECT_EQ(r.trilinear.plus.betti, (Betti{2, 0, 0}));
-  EXPECT_EQ(r.pl.plus.betti, (Betti{1, 0, 0}));
+// F12 (fixed): case (v), a body saddle ~1e-17 inside face x = 0 and ~1e-17 from that face's saddle
+// (they coincide in decimal). The double placement (2^-40 inset) puts the body saddle 9e-13 inside;
+// the pyramid over face x = 0 then has six-fold volumes ~9e-14, which the old flatness threshold
+// (kMinTetVolume6 = 1e-13) rejected, so the cell fell back to a cone that was wrong on the sliver
+// (-0.62, -0.6) (trilinear U+ (2,0,0), PL U+ (1,0,0)), or (second cell) to an invalid candidate.
+// Now a candidate tiles when its tets are positive at the emitted doubles and at the exact
+// critical-point positions, both decided exactly (docs/decomposition.md): the paper's
+// construction is accepted. Docs: docs/verification.md, F12.
+TEST(TptdRegression, F12_BodySaddleAtAFaceSaddleCertifies) {
+  for (const Cell& cell : {Cell{{-0.6, -0.9, -0.8, 0, -0.7, 0.2, 0.1, -0.4}},
+                           Cell{{0.2, -0.1, -0.3, 0, -0.5, 0.5, 0.9, -0.7}}}) {
+    const auto c = tptd_cert(cell);
+    EXPECT_EQ(c.exact_case, "v");
+    EXPECT_EQ(c.analysis.body_count, 2);
+    EXPECT_FALSE(c.decomposition.decisions.fallback);
+    EXPECT_TRUE(c.validity.ok());
+    EXPECT_TRUE(c.certified()) << to_text(c);
+  }
 }
 
 // The random set: 20,000 seeded uniform cells, every one certifies (strict; this is the check the

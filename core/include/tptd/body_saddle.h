@@ -23,17 +23,18 @@
 // degenerate critical point, not counted); with h == 0 and a singular linear system, none.
 //
 // Positions are doubles (closed form, Newton-polished). A counted saddle's position is then moved
-// into [kBodySaddleInset, 1 - kBodySaddleInset]^3 (coordinate by coordinate), so that its cones over
-// the cube faces have volumes that double precision tells from zero; its value is F there.
+// into [kBodySaddleInset, 1 - kBodySaddleInset]^3 (coordinate by coordinate), so that it is strictly
+// inside the cube in double too; its value is F there.
 #include <array>
 
 #include "tptd/cell.h"
 
 namespace tptd {
 
-// 2^-40 (about 9.1e-13): a tet from the saddle over a face triangle of area a then has six-fold
-// volume >= 2 a 2^-40, above the tiling check's flatness threshold (kMinTetVolume6 = 1e-13) for
-// every triangle with a >= 0.06.
+// 2^-40 (about 9.1e-13): keeps the double position strictly inside the cube (and tets coned from it
+// over the faces well away from underflow) even when the exact saddle is 1e-300 from a face. The
+// case (iv)/(v) tiling test checks orientations exactly at these doubles and at the exact saddle
+// positions (docs/decomposition.md, "When a construction counts as tiling").
 inline constexpr double kBodySaddleInset = 0x1p-40;
 // |h| below this fraction of the largest bilinear coefficient counts as "tiny": the closed form then
 // cancels catastrophically, so the linear (h = 0) critical point is also tried. Every candidate is

@@ -1,0 +1,151 @@
+// The tiling test of the case (iv)/(v) constructions (two_apex_prisms.h, tets_tile_cube), exact
+// since the fuzz finding FZ1 and the oracle finding F12 (docs/decomposition.md, "When a
+// construction counts as tiling"): combinatorial closure plus exact orientations at the emitted
+// doubles and at the exact critical-point positions, no volume tolerance.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "decomposition_builder.h"
+#include "exact_predicates.h"
+#include "exact_vertex_positions.h"
+#include "tptd/saddles.h"
+#include "tptd/tiling_check.h"
+#include "tptd/tptd.h"
+#include "two_apex_prisms.h"
+
+namespace {
+
+using namespace tptd;
+using namespace tptd::detail;
+
+Decomposition kuhn_cube() {
+  Decomposition d;
+  DecompositionBuilder b(Cell{{0, 1, 2, 3, 4, 5, 6, 7}}, nullptr, d);
+  b.add_kuhn_tets();
+  return d;
+}
+
+TEST(TetsTileCube, AcceptsTheKuhnCube) { EXPECT_TRUE(tets_tile_cube(kuhn_cube(), nullptr)); }
+
+// The old test (every tet positive, volumes summing to 1 within 1e-9) accepted this: six Kuhn tets
+// plus a positive tet of six-fold volume 5e-10 overlapping them.
+TEST(TetsTileCube, RejectsAnOverlapThatTheVolumeSumToleranceHid) {
+  Decomposition d = kuhn_cube();
+  d.vertices.push_back({VertexKind::body_saddle, 0, {0.5, 0.5, 0.5}, 0});
+  d.vertices.push_back({VertexKind::body_saddle, 1, {0.5, 0.5, 0.5 + 1e-9}, 0});
+  std::array<int, 4> extra{0, 1, 8, 9};
+  if (signed_volume6(d.vertices[0].position, d.vertices[1].position, d.vertices[8].position,
+                     d.vertices[9].position) < 0)
+    std::swap(extra[2], extra[3]);
+  d.tets.push_back(extra);
+  double sum = 0;
+  for (const auto& t : d.tets)
+    sum += signed_volume6(d.vertices[t[0]].position, d.vertices[t[1]].position, d.vertices[t[2]].position,
+                          d.vertices[t[3]].position);
+  ASSERT_LT(std::abs(sum / 6 - 1), 1e-9);  // what the old test looked at
+  EXPECT_FALSE(tets_tile_cube(d, nullptr));
+}
+
+TEST(TetsTileCube, RejectsAMissingTet) {
+  Decomposition d = kuhn_cube();
+  d.tets.pop_back();
+  EXPECT_FALSE(tets_tile_cube(d, nullptr));
+}
+
+TEST(Orient3dSign, FilterAgreesWithTheExactSignOnNearlyCoplanarPoints) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  int zeros = 0, decided_by_rounding_wrongly = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // On a 2^-10 grid for even i (then d below is exactly on the plane of a, b, c), random doubles
+    // for odd i (d on it up to rounding).
+    auto coordinate = [&] { return i % 2 ? u(rng) : std::ldexp(std::floor(std::ldexp(u(rng), 10)), -10); };
+    const Point3 a{coordinate(), coordinate(), coordinate()}, b{coordinate(), coordinate(), coordinate()},
+        c{coordinate(), coordinate(), coordinate()};
+    const double t = u(rng), s = u(rng);
+    const double tt = i % 2 ? t : std::ldexp(std::floor(std::ldexp(t, 8)), -8);
+    const double ss = i % 2 ? s : std::ldexp(std::floor(std::ldexp(s, 8)), -8);
+    Point3 d{};
+    for (int k = 0; k < 3; ++k) d[k] = a[k] + tt * (b[k] - a[k]) + ss * (c[k] - a[k]);
+    const int filtered = orient3d_sign(a, b, c, d), exact = orient3d_sign(a, b, c, d, /*exact_only=*/true);
+    EXPECT_EQ(filtered, exact);
+    zeros += exact == 0;
+    const double v = signed_volume6(a, b, c, d);
+    decided_by_rounding_wrongly += (v > 0 ? 1 : v < 0 ? -1 : 0) != exact;
+  }
+  EXPECT_GT(zeros, 0);
+  EXPECT_GT(decided_by_rounding_wrongly, 0);  // the plain double determinant is not enough here
+}
+
+// F12: the body saddle is ~1e-17 inside face x = 0 at that face's saddle; its vertex is placed
+// 2^-40 inside. The paper's construction (pyramid of the small body saddle over face x = 0, six-fold
+// volumes ~1e-13 and below) is positive at both placements, so it is used, no fallback.
+TEST(CaseV, F12BodySaddleAtAFaceSaddleUsesThePapersConstruction) {
+  for (const Cell& cell : {Cell{{-0.6, -0.9, -0.8, 0, -0.7, 0.2, 0.1, -0.4}},
+                           Cell{{0.2, -0.1, -0.3, 0, -0.5, 0.5, 0.9, -0.7}}}) {
+    const CellSaddles s = cell_saddles(cell);
+    Decomposition d;
+    decompose_tptd(cell, s, d);
+    EXPECT_EQ(d.decisions.tptd_case, TptdCase::v);
+    EXPECT_FALSE(d.decisions.fallback);
+    EXPECT_EQ(d.tets.size(), 32u);
+    EXPECT_EQ(check_tiling(d, FaceSplit::tptd_face_rule, &s).problem, "");
+    const ExactVertexPositions exact(cell, s, d);
+    for (const auto& t : d.tets) {
+      EXPECT_EQ(exact.orient(t[0], t[1], t[2], t[3]), 1);
+      EXPECT_EQ(exact.orient(t[0], t[1], t[2], t[3], /*exact_only=*/true), 1);
+      EXPECT_EQ(orient3d_sign(d.vertices[t[0]].position, d.vertices[t[1]].position, d.vertices[t[2]].position,
+                              d.vertices[t[3]].position),
+                1);
+    }
+  }
+}
+
+// FZ1: case (v) near ties at gaps 1e-12..1e-9; the old test accepted overlapping candidates whose
+// volumes summed to 1 within 1e-9. Now every triangle is matched, so these tile.
+TEST(CaseV, FZ1NearTieCellsTileWithoutOverlap) {
+  const Cell cells[] = {
+      {{-1, 5, 5, -7, 5, -7.00000000004335, -7, -1}},
+      {{1, -2, -5, 1, -1, 0.9999999999986287, 1, -5}},
+      {{-0.5156557428546886, -0.4, -0.3755444045498335, -0.5669040584212077, 0.17619556169957717, -1,
+        -0.738290686564333, 0.5106858346647936}},
+      {{-0.2, 0.4, -0.1, -0.7, -0.10833333333423331, -0.8083333333342333, -0.2083333333342333,
+        0.6916666666657667}},
+  };
+  for (const Cell& cell : cells) {
+    const CellSaddles s = cell_saddles(cell);
+    Decomposition d;
+    decompose_tptd(cell, s, d);
+    EXPECT_EQ(d.decisions.tptd_case, TptdCase::v);
+    EXPECT_EQ(check_tiling(d, FaceSplit::tptd_face_rule, &s).problem, "");
+    EXPECT_TRUE(tets_tile_cube(d, nullptr));
+  }
+}
+
+// Integer data has exactly coplanar vertex quadruples whose double positions are not coplanar
+// (tied face saddles, here of 6 -6 -8 4 -7 2 5 -5): the exact-position orientation says 0 where
+// the doubles give a sign, which is why tets_tile_cube checks both placements.
+TEST(ExactVertexPositions, SeesExactCoplanarityThatRoundedPositionsHide) {
+  const Cell cell{{6, -6, -8, 4, -7, 2, 5, -5}};
+  const CellSaddles s = cell_saddles(cell);
+  Decomposition d;
+  decompose_tptd(cell, s, d);
+  const ExactVertexPositions exact(cell, s, d);
+  const int n = int(d.vertices.size());
+  int hidden = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      for (int c = b + 1; c < n; ++c)
+        for (int e = c + 1; e < n; ++e) {
+          const int x = exact.orient(a, b, c, e);
+          EXPECT_EQ(x, exact.orient(a, b, c, e, /*exact_only=*/true));
+          const int y = orient3d_sign(d.vertices[a].position, d.vertices[b].position, d.vertices[c].position,
+                                      d.vertices[e].position);
+          hidden += x == 0 && y != 0;
+        }
+  EXPECT_GT(hidden, 0);
+  for (const auto& t : d.tets) EXPECT_EQ(exact.orient(t[0], t[1], t[2], t[3]), 1);
+}
+
+}  // namespace
