@@ -43,8 +43,7 @@ int exit_face_code(const CellPolynomials<T>& p, int inside_root) {
 }  // namespace
 
 int body_saddle_exit_face(const Cell& cell, int inside_root, bool exact) {
-  int exponent = 0;
-  const Cell normalized = normalized_cell(cell, &exponent);
+  const Cell normalized = exactly_scaled_cell(cell);
   auto predicate = [&](const auto& p) { return exit_face_code(p, inside_root); };
   return (exact ? exact_only(normalized, predicate) : filtered(normalized, predicate)) - 16;
 }

@@ -88,8 +88,7 @@ BodySaddleRoots unpack(int code) {
 }  // namespace
 
 BodySaddleRoots body_saddle_roots(const Cell& cell) {
-  int exponent = 0;
-  const Cell normalized = normalized_cell(cell, &exponent);
+  const Cell normalized = exactly_scaled_cell(cell);
   return unpack(filtered(normalized, [](const auto& p) { return roots_code(p); }));
 }
 
@@ -112,8 +111,7 @@ std::array<double, 3> body_saddle_abc(const Cell& normalized) {
 }
 
 BodySaddleRoots body_saddle_roots_exact_only(const Cell& cell) {
-  int exponent = 0;
-  const Cell normalized = normalized_cell(cell, &exponent);
+  const Cell normalized = exactly_scaled_cell(cell);
   return unpack(exact_only(normalized, [](const auto& p) { return roots_code(p); }));
 }
 

@@ -45,7 +45,9 @@ const ExactVertexPositions* DecompositionBuilder::exact_positions() {
 }
 
 void DecompositionBuilder::add_tet(int a, int b, int c, int d) {
-  if (signed_volume6(position(a), position(b), position(c), position(d)) < 0) std::swap(c, d);
+  // The exact sign at the double positions: with saddles within 1e-150 of a face (extreme values)
+  // the double determinant can round to 0 or to the wrong sign (finding F10).
+  if (orient3d_sign(position(a), position(b), position(c), position(d)) < 0) std::swap(c, d);
   out_.tets.push_back({a, b, c, d});
 }
 

@@ -7,6 +7,7 @@
 // Critical values are represented as (a + b sqrt(E)) / q with polynomials a, b, q and ONE
 // E = -A B C per cell (body saddles; see body_saddle_roots.cpp); corners and face saddles have b = 0.
 #include <array>
+#include <cmath>
 
 #include "exact_arithmetic.h"
 #include "tptd/cell.h"
@@ -70,6 +71,19 @@ int compare_root_values(const RootValue<T>& x, const RootValue<T>& y, const T& E
   const T a = x.a * y.q - y.a * x.q;
   const T b = x.b * y.q - y.b * x.q;
   return sign_product(sign_of_root_sum(a, b, E), sq);
+}
+
+// The cell scaled by a power of two like normalized_cell when that scaling is exact for all eight
+// values, else the cell itself: with mixed magnitudes (1e150 next to 1e-308) the scaling would
+// flush the small values to zero, and the "exact" decisions would be exact for other inputs
+// (finding F10). Unscaled, the filter overflows to inf, which it reports as undecided, and the
+// Dyadic path decides on the true values (it has no range limit).
+inline Cell exactly_scaled_cell(const Cell& cell) {
+  int exponent = 0;
+  const Cell scaled = normalized_cell(cell, &exponent);
+  for (int k = 0; k < 8; ++k)
+    if (std::ldexp(scaled.values[k], exponent) != cell.values[k]) return cell;
+  return scaled;
 }
 
 // Runs `predicate` (a generic lambda taking a CellPolynomials<T>) with the filter, and exactly only

@@ -124,8 +124,7 @@ int orient_code(const HomogeneousPoints<T>& h, const std::array<int, 4>& v) {
 
 ExactVertexPositions::ExactVertexPositions(const Cell& cell, const CellSaddles& saddles, const Decomposition& d)
     : saddles_(saddles), d_(d) {
-  int exponent = 0;
-  normalized_ = normalized_cell(cell, &exponent);
+  normalized_ = exactly_scaled_cell(cell);
   filter_ = homogeneous_points<Bounded>(normalized_, saddles_, d_);
 }
 

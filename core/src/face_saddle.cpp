@@ -8,12 +8,14 @@
 namespace tptd {
 
 FaceSaddle face_saddle(const Cell& original, int face) {
-  int exponent = 0;
-  const Cell cell = normalized_cell(original, &exponent);
-  const double g00 = cell.values[face_corner(face, 0, 0)];
-  const double g10 = cell.values[face_corner(face, 1, 0)];
-  const double g01 = cell.values[face_corner(face, 0, 1)];
-  const double g11 = cell.values[face_corner(face, 1, 1)];
+  // Every decision below compares the original values (exact). The arithmetic runs on the face's
+  // four values scaled by a power of two so that the largest is in [0.5, 1): the face's own scale,
+  // not the cell's, so that a face of values ~1e-308 in a cell with a 1e150 corner does not
+  // underflow to zeros and ties (finding F10); both cells sharing the face compute it alike.
+  double g00 = original.values[face_corner(face, 0, 0)];
+  double g10 = original.values[face_corner(face, 1, 0)];
+  double g01 = original.values[face_corner(face, 0, 1)];
+  double g11 = original.values[face_corner(face, 1, 1)];
   FaceSaddle s;
   // Strictly inside exactly when the two diagonals are separated: then the four differences below
   // share one sign, which is decided without rounding (comparisons of the inputs), and d is a sum
@@ -35,6 +37,15 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   const Key lo_a = std::min(k10, k01), hi_a = std::max(k10, k01);
   const bool separated_by_ties = !separated && (hi_a < lo_m || hi_m < lo_a);
   const bool touching = !separated && (lo_main >= hi_anti || hi_main <= lo_anti);
+  int exponent = 0;
+  {
+    const double largest = std::max({std::abs(g00), std::abs(g10), std::abs(g01), std::abs(g11)});
+    if (largest > 0 && std::isfinite(largest)) {
+      std::frexp(largest, &exponent);
+      g00 = std::ldexp(g00, -exponent), g10 = std::ldexp(g10, -exponent);
+      g01 = std::ldexp(g01, -exponent), g11 = std::ldexp(g11, -exponent);
+    }
+  }
   const double d = (g00 - g10) + (g11 - g01);
   if (d == 0) {
     s.status = FaceSaddleStatus::no_critical_point;

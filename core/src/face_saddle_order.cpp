@@ -8,8 +8,7 @@
 namespace tptd::detail {
 
 int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool exact) {
-  int exponent = 0;
-  const Cell normalized = normalized_cell(cell, &exponent);
+  const Cell normalized = exactly_scaled_cell(cell);
   auto predicate = [&](const auto& p) {
     using T = typename std::decay_t<decltype(p.h)>;
     return compare_root_values(face_saddle_root_value(p, face_a), face_saddle_root_value(p, face_b), T(0.0));
@@ -18,8 +17,7 @@ int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool ex
 }
 
 FaceSaddleOrder::FaceSaddleOrder(const Cell& cell) {
-  int exponent = 0;
-  normalized_ = normalized_cell(cell, &exponent);
+  normalized_ = exactly_scaled_cell(cell);
   for (int f = 0; f < 6; ++f) {
     const RootValue<Bounded> r = face_saddle_root_value_of<Bounded>(normalized_.values, f);
     n_[f] = r.a.v, n_err_[f] = r.a.e, d_[f] = r.q.v, d_err_[f] = r.q.e;

@@ -60,8 +60,7 @@ struct VertexValues {
 
 std::vector<double> exact_value_ranks(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
                                       bool exact_only) {
-  int exponent = 0;
-  const Cell normalized = normalized_cell(cell, &exponent);
+  const Cell normalized = exactly_scaled_cell(cell);
   const VertexValues<Bounded> filter(CellPolynomials<Bounded>(normalized), saddles, d);
   std::optional<VertexValues<Dyadic>> exact;
   auto compare = [&](int i, int j) {

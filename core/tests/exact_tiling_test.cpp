@@ -7,8 +7,10 @@
 #include <random>
 
 #include "decomposition_builder.h"
+#include "exact_cell_polynomials.h"
 #include "exact_predicates.h"
 #include "exact_vertex_positions.h"
+#include "tptd/face_saddle.h"
 #include "tptd/saddles.h"
 #include "tptd/tiling_check.h"
 #include "tptd/tptd.h"
@@ -146,6 +148,66 @@ TEST(ExactVertexPositions, SeesExactCoplanarityThatRoundedPositionsHide) {
         }
   EXPECT_GT(hidden, 0);
   for (const auto& t : d.tets) EXPECT_EQ(exact.orient(t[0], t[1], t[2], t[3]), 1);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace tptd;
+using namespace tptd::detail;
+
+// F10, mixed magnitudes: the whole cell scaled to its largest value (1.9e150) flushed face z = 1's
+// values -3.8e-308 and -1.98e-300 to zero, which the tie-break then counted as a face saddle
+// exactly where there is none. The face's own scale and the original values decide now.
+TEST(FaceSaddleF10, MixedMagnitudesDoNotUnderflowIntoTies) {
+  const Cell cell{{1, 1, 1, 1, -3.8432054379040344e-308, 1, -1.98279042321457e-300, -1.9225542719981572e+150}};
+  const FaceSaddle s = face_saddle(cell, 5);
+  EXPECT_FALSE(s.inside());
+  EXPECT_FALSE(s.on_boundary_by_ties);
+}
+
+TEST(FaceSaddleF10, AFaceOfTinyValuesNextToAHugeCornerKeepsItsSaddle) {
+  // Face x = 0 (corners 0, 2, 4, 6) has separated diagonals at scale 1e-308; corner 7 is 1e150.
+  const Cell cell{{1e-308, 1, -1e-308, 1, -1e-308, 1, 2e-308, 1e150}};
+  const FaceSaddle s = face_saddle(cell, 0);
+  ASSERT_TRUE(s.inside());
+  EXPECT_GT(s.u, 0);
+  EXPECT_LT(s.u, 1);
+  EXPECT_GT(s.v, 0);
+  EXPECT_LT(s.v, 1);
+  EXPECT_NEAR(s.u, 0.4, 1e-12);  // u* = (g00 - g01) / d = 2e-308 / 5e-308 (g10 = f2, g01 = f4)
+  EXPECT_NEAR(s.v, 0.4, 1e-12);
+}
+
+// F10: a face saddle 2e-150 from a corner; the double determinant of a cone tet over it rounds to 0
+// (the 2e-150 is lost next to 0.5), and the builder used to keep the tet inverted. It now orients
+// every tet by the exact sign at the doubles.
+TEST(BuilderF10, TetsAreOrientedByTheExactSignAtTheDoubles) {
+  const Cell cell{{1, -1, -1, 1, -1, 1, 1e150, 2}};
+  const Decomposition d = decompose_tptd(cell);
+  bool some_double_zero = false;
+  for (const auto& t : d.tets) {
+    const Point3 &a = d.vertices[t[0]].position, &b = d.vertices[t[1]].position, &c = d.vertices[t[2]].position,
+                 &e = d.vertices[t[3]].position;
+    EXPECT_EQ(orient3d_sign(a, b, c, e), 1);
+    some_double_zero = some_double_zero || signed_volume6(a, b, c, e) == 0;
+  }
+  EXPECT_TRUE(some_double_zero);  // what made the double orientation unusable here
+}
+
+// F10: scaling the cell to its largest value (1e300) flushes 2.5e-323 to zero, and the exact
+// predicates then decided another cell: body saddle counted, case (iii); exactly it is (ii).
+TEST(ExactScalingF10, DecisionsUseTheTrueValuesWhenScalingWouldUnderflow) {
+  const Cell cell{{-1, -0.1, -2.5e-323, 1.4958769369511975e-150, 2, 1e+300, 1, -1}};
+  const Cell scaled = exactly_scaled_cell(cell);
+  EXPECT_EQ(scaled.values, cell.values);  // not exactly scalable: kept as is
+  const Cell fine{{1e300, -1e300, 3e299, 0.5e300, 1e299, 2e300, -1e300, 1e300}};
+  EXPECT_NE(exactly_scaled_cell(fine).values, fine.values);  // exactly scalable: scaled
+  EXPECT_EQ(body_saddle_roots(cell).root[0] == RootPlace::inside || body_saddle_roots(cell).root[1] == RootPlace::inside,
+            body_saddle_roots_exact_only(cell).root[0] == RootPlace::inside ||
+                body_saddle_roots_exact_only(cell).root[1] == RootPlace::inside);
+  EXPECT_EQ(decompose_tptd(cell).decisions.tptd_case, TptdCase::ii);
 }
 
 }  // namespace

@@ -85,12 +85,12 @@ TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
 // face saddle of two ~1e-17 apart. The fuzzer's check reports it; it is shrunk to a cell that still
 // fails the same way, and written to the corpus directory it is given.
 TEST(Run, FailuresAreShrunkAndWritten) {
-  // Open TPTD failures (extreme magnitudes, F10). When core fixes all of them, replace them by
-  // another open failure.
+  // Open TPTD failures of the committed corpus (F10: case (v) with saddles within ~1e-300 of a
+  // face, tptd-4d74fb35, tptd-9e71efb1). When core fixes them, replace them by another open failure.
   const std::vector<Cell> open_failures = {
-      Cell{{-1, -0.1, -2.5e-323, 1.4958769369511975e-150, 2, 1e+300, 1, -1}},
-      Cell{{1, -1, -1, 1, -1, 1, 1e+150, 2}},
-      Cell{{1, 1, 1, 1, -3.8432054379040344e-308, 1, -1.98279042321457e-300, -1.9225542719981572e+150}},
+      Cell{{1, -1e+300, -6, 1, -6, 1e+300, -1, -1e+300}},
+      Cell{{-5e-324, 1.7976931348623157e+308, 1e-150, -5e-324, 1.504862190369348e+150, 1,
+            1.7810048457783153e-300, 1.7976931348623157e+308}},
   };
   Cell failing{};
   Outcome o;
