@@ -1,5 +1,6 @@
 #include "decomposition_builder.h"
 
+#include <cmath>
 #include <utility>
 
 #include "exact_predicates.h"
@@ -46,8 +47,13 @@ const ExactVertexPositions* DecompositionBuilder::exact_positions() {
 
 void DecompositionBuilder::add_tet(int a, int b, int c, int d) {
   // The exact sign at the double positions: with saddles within 1e-150 of a face (extreme values)
-  // the double determinant can round to 0 or to the wrong sign (finding F10).
-  if (orient3d_sign(position(a), position(b), position(c), position(d)) < 0) std::swap(c, d);
+  // the double determinant can round to 0 or to the wrong sign (finding F10). Every position is in
+  // the unit cube, so the differences are in [-1, 1], the permanent is at most 6 and Shewchuk's
+  // error bound (7 + 56 u) u * 6 < 1e-14: above that the double sign is the exact one.
+  const double v = signed_volume6(position(a), position(b), position(c), position(d));
+  const int sign = std::abs(v) > 1e-14 ? (v > 0 ? 1 : -1)
+                                       : orient3d_sign(position(a), position(b), position(c), position(d));
+  if (sign < 0) std::swap(c, d);
   out_.tets.push_back({a, b, c, d});
 }
 

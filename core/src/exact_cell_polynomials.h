@@ -81,6 +81,7 @@ int compare_root_values(const RootValue<T>& x, const RootValue<T>& y, const T& E
 inline Cell exactly_scaled_cell(const Cell& cell) {
   int exponent = 0;
   const Cell scaled = normalized_cell(cell, &exponent);
+  if (exponent == 0) return scaled;
   for (int k = 0; k < 8; ++k)
     if (std::ldexp(scaled.values[k], exponent) != cell.values[k]) return cell;
   return scaled;

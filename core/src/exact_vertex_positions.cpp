@@ -2,6 +2,10 @@
 // (exact_vertex_positions.h).
 #include "exact_vertex_positions.h"
 
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
 #include "exact_cell_polynomials.h"
 #include "exact_predicates.h"
 #include "tptd/cube.h"
@@ -95,6 +99,24 @@ HomogeneousPoints<T> homogeneous_points(const Cell& normalized, const CellSaddle
   return out;
 }
 
+// sign(a + b sqrt(E)), E > 0, when exactly one of a, b has an undecided sign but the other part
+// is bigger in magnitude than the undecided one can be (filter only: kUndecided otherwise).
+int dominant_part_sign(const Bounded& a, const Bounded& b, const Bounded& E) {
+  const int sa = a.sign(), sb = b.sign();
+  if ((sa == kUndecided) == (sb == kUndecided)) return kUndecided;
+  // |a| <= bound_a (inflated against the rounding of the bound itself), likewise for b.
+  auto bound = [](const Bounded& x) { return Bounded((std::abs(x.v) + x.e * (1 + 1e-6)) * (1 + 0x1p-50)); };
+  if (sa == kUndecided && sb != 0) {
+    const Bounded amax = bound(a);
+    return (b * b * E - amax * amax).sign() == 1 ? sb : kUndecided;
+  }
+  if (sb == kUndecided && sa != 0) {
+    const Bounded bmax = bound(b);
+    return (a * a - bmax * bmax * E).sign() == 1 ? sa : kUndecided;
+  }
+  return kUndecided;
+}
+
 template <class T>
 int orient_code(const HomogeneousPoints<T>& h, const std::array<int, 4>& v) {
   int ws = 1;
@@ -115,9 +137,47 @@ int orient_code(const HomogeneousPoints<T>& h, const std::array<int, 4>& v) {
     const RootNumber<T> term = mul(top, bottom, E);
     det = parity > 0 ? add(det, term) : sub(det, term);
   }
-  const int ds = sign_of_root_sum(det.a, det.b, E);
+  int ds = sign_of_root_sum(det.a, det.b, E);
+  if constexpr (std::is_same_v<T, Bounded>) {
+    // One part's sign undecided (typically P = 0 up to rounding, a tet with one body saddle): the
+    // other part decides when it is bigger than any value the undecided one can have.
+    if (ds == kUndecided) ds = dominant_part_sign(det.a, det.b, E);
+  }
   if (ds == kUndecided) return kUndecided;
   return -ds * ws;
+}
+
+// Rigorous bound on |exact - double position| of every vertex, from the filter's homogeneous
+// coordinates: x = (a + b sqrt(E)) / W with the errors of a, b, E, W propagated to first order
+// (inflated; every quantity involved is far from zero where the bound is finite).
+std::vector<double> displacements(const HomogeneousPoints<Bounded>& h, const Decomposition& d) {
+  constexpr double kU = 0x1p-53, kInflate = 1 + 1e-6;
+  std::vector<double> out(h.point.size(), INFINITY);
+  double s = 0, s_err = INFINITY;  // sqrt(E)
+  const double e_err = h.E.e * kInflate;
+  if (std::isfinite(h.E.v) && h.E.v - e_err > 0) {
+    s = std::sqrt(h.E.v);
+    s_err = (e_err / s + kU * s) * kInflate;
+  }
+  for (std::size_t i = 0; i < h.point.size(); ++i) {
+    if (h.w_sign[i] != 1 && h.w_sign[i] != -1) continue;
+    const auto& q = h.point[i];
+    const Bounded W = q[3].a;
+    const double w_err = W.e * kInflate, aw = std::abs(W.v);
+    if (!(aw > 2 * w_err) || !std::isfinite(aw)) continue;
+    double delta = 0;
+    for (int k = 0; k < 3 && std::isfinite(delta); ++k) {
+      Bounded N = q[k].a;
+      if (!(q[k].b.v == 0 && q[k].b.e == 0)) N = N + q[k].b * Bounded(s, s_err);
+      const double n_err = N.e * kInflate;
+      const double x = N.v / W.v;
+      const double err = (n_err * aw + std::abs(N.v) * w_err) / (aw * (aw - w_err)) * kInflate + 2 * kU * std::abs(x);
+      const double dk = (std::abs(d.vertices[i].position[k] - x) + err) * kInflate;
+      delta = std::isfinite(x) && std::isfinite(err) ? std::max(delta, dk) : INFINITY;
+    }
+    out[i] = delta;
+  }
+  return out;
 }
 
 }  // namespace
@@ -126,12 +186,27 @@ ExactVertexPositions::ExactVertexPositions(const Cell& cell, const CellSaddles& 
     : saddles_(saddles), d_(d) {
   normalized_ = exactly_scaled_cell(cell);
   filter_ = homogeneous_points<Bounded>(normalized_, saddles_, d_);
+  displacement_ = displacements(filter_, d_);
 }
+
+
 
 ExactVertexPositions::~ExactVertexPositions() = default;
 
 int ExactVertexPositions::orient(int a, int b, int c, int d, bool exact_only) const {
   if (!exact_only) {
+    // Positions (double and exact) are in the unit cube, so the difference vectors have entries in
+    // [-1, 1]; moving every entry by at most eta changes each of the determinant's six products by
+    // at most (1 + eta)^3 - 1, and the double determinant is within 4.7e-15 of its exact value
+    // (Shewchuk's bound with permanent <= 6). Far above both, the sign at the exact positions is
+    // the double sign.
+    const double eta = 2 * std::max({displacement_[a], displacement_[b], displacement_[c], displacement_[d]});
+    if (eta < 1e-6) {
+      const auto& v = d_.vertices;
+      const double det = signed_volume6(v[a].position, v[b].position, v[c].position, v[d].position);
+      const double change = 6 * (3 * eta + 3 * eta * eta + eta * eta * eta);
+      if (std::abs(det) > (1e-14 + change) * (1 + 1e-6)) return det > 0 ? 1 : -1;
+    }
     const int s = orient_code(filter_, {a, b, c, d});
     if (s != kUndecided) return s;
   }

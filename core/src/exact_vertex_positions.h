@@ -45,6 +45,9 @@ class ExactVertexPositions {
   const CellSaddles& saddles_;
   const Decomposition& d_;
   HomogeneousPoints<Bounded> filter_;
+  // Per vertex, a bound on |exact - double position| (max over the coordinates; inf if unknown):
+  // a tet whose double determinant is far above what such moves can change keeps its sign.
+  std::vector<double> displacement_;
   mutable std::unique_ptr<HomogeneousPoints<Dyadic>> exact_;
 };
 

@@ -40,8 +40,9 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   int exponent = 0;
   {
     const double largest = std::max({std::abs(g00), std::abs(g10), std::abs(g01), std::abs(g11)});
-    if (largest > 0 && std::isfinite(largest)) {
-      std::frexp(largest, &exponent);
+    if (largest > 0 && std::isfinite(largest)) std::frexp(largest, &exponent);
+    if (exponent >= -8 && exponent <= 8) exponent = 0;  // ordinary magnitudes: nothing to scale
+    if (exponent != 0) {
       g00 = std::ldexp(g00, -exponent), g10 = std::ldexp(g10, -exponent);
       g01 = std::ldexp(g01, -exponent), g11 = std::ldexp(g11, -exponent);
     }

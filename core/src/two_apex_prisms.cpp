@@ -72,18 +72,15 @@ std::uint64_t key_of(int a, int b, int c) { return oriented_key(a, b, c).first; 
 
 bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
   const int n = int(d.vertices.size());
-  // 1. Every tet positively oriented at the emitted doubles and, with `exact`, at the exact
-  //    positions of the critical points (both signs exact; no volume threshold).
+  // 1. Every tet positively oriented at the emitted doubles (exact sign; no volume threshold).
   for (const auto& q : d.tets) {
     for (int i : q)
       if (i < 0 || i >= n) return false;
     const Point3 &a = d.vertices[q[0]].position, &b = d.vertices[q[1]].position,
                  &c = d.vertices[q[2]].position, &e = d.vertices[q[3]].position;
-    if (orient3d_sign(a, b, c, e) != 1) return false;
-  }
-  if (exact) {
-    for (const auto& q : d.tets)
-      if (exact->orient(q[0], q[1], q[2], q[3]) != 1) return false;
+    // Positions are in the unit cube: above 1e-14 the double sign is exact (decomposition_builder.cpp).
+    const double v = signed_volume6(a, b, c, e);
+    if (v < -1e-14 || (v <= 1e-14 && orient3d_sign(a, b, c, e) != 1)) return false;
   }
   // 2. The oriented boundary of the tets is the cube's surface, split by the face rule: every
   //    prescribed face triangle in exactly one tet, every other triangle in exactly two, with
@@ -132,7 +129,13 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
     }
     i = j;
   }
-  return boundary == prescribed.size();
+  if (boundary != prescribed.size()) return false;
+  // 3. Last, as the most expensive: the orientations at the exact positions.
+  if (exact) {
+    for (const auto& q : d.tets)
+      if (exact->orient(q[0], q[1], q[2], q[3]) != 1) return false;
+  }
+  return true;
 }
 
 }  // namespace tptd::detail

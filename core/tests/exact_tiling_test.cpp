@@ -211,3 +211,42 @@ TEST(ExactScalingF10, DecisionsUseTheTrueValuesWhenScalingWouldUnderflow) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace tptd;
+using namespace tptd::detail;
+
+// The fast paths of ExactVertexPositions::orient (the displacement bound, the dominant-part rule of
+// the filter) never change an answer: on random case (iv)/(v) cells, for the decomposition's tets
+// and for random vertex quadruples, the filtered sign equals the exact one.
+TEST(ExactVertexPositions, FastPathsAgreeWithTheExactOrientation) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int cells = 0, checked = 0;
+  for (int it = 0; it < 400000 && cells < 60; ++it) {
+    Cell cell;
+    for (double& v : cell.values) v = it % 2 ? u(rng) : std::round(u(rng) * 9);
+    const CellSaddles s = cell_saddles(cell);
+    if (s.face_count != 6) continue;
+    ++cells;
+    Decomposition d;
+    decompose_tptd(cell, s, d);
+    const ExactVertexPositions exact(cell, s, d);
+    for (const auto& t : d.tets) {
+      EXPECT_EQ(exact.orient(t[0], t[1], t[2], t[3]), exact.orient(t[0], t[1], t[2], t[3], true));
+      ++checked;
+    }
+    const int n = int(d.vertices.size());
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    for (int k = 0; k < 40; ++k) {
+      const int a = pick(rng), b = pick(rng), c = pick(rng), e = pick(rng);
+      EXPECT_EQ(exact.orient(a, b, c, e), exact.orient(a, b, c, e, true));
+      ++checked;
+    }
+  }
+  EXPECT_EQ(cells, 60);
+  EXPECT_GT(checked, 3000);
+}
+
+}  // namespace
