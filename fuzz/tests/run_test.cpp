@@ -86,11 +86,12 @@ TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
 // face saddle of two ~1e-17 apart. The fuzzer's check reports it; it is shrunk to a cell that still
 // fails the same way, and written to the corpus directory it is given.
 TEST(Run, FailuresAreShrunkAndWritten) {
-  // Open TPTD failures of the committed corpus (FZ1: overlapping case-(v) tets; the documented
-  // fallback gap). When core fixes both, replace them by another open failure.
+  // Open TPTD failures of the committed corpus (F10: case (v) with saddles within ~1e-300 of a
+  // face, tptd-4d74fb35, tptd-9e71efb1). When core fixes them, replace them by another open failure.
   const std::vector<Cell> open_failures = {
-      Cell{{-1, 5, 5, -7, 5, -7.00000000004335, -7, -1}},
-      Cell{{-0.38336, -1, -2, 1, -0.383360049953976, 1, 1, -7}},
+      Cell{{1, -1e+300, -6, 1, -6, 1e+300, -1, -1e+300}},
+      Cell{{-5e-324, 1.7976931348623157e+308, 1e-150, -5e-324, 1.504862190369348e+150, 1,
+            1.7810048457783153e-300, 1.7976931348623157e+308}},
   };
   Cell failing{};
   Outcome o;
