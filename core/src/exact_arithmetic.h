@@ -29,12 +29,17 @@ struct Bounded {
   Bounded(double x, double err) : v(x), e(err) {}
   static constexpr double kU = 0x1p-53;
   static constexpr double kEta = 0x1p-1070;
+  // Exact inputs whose double result has no rounding error (two_sum / fma error term 0) give an
+  // exact result: integer data (uint8/int16 volumes) then decides in double, where a bound alone
+  // would leave every exact tie (D = 0, a root on a face, equal saddle values) to Dyadic.
   friend Bounded operator+(const Bounded& a, const Bounded& b) {
     const double s = a.v + b.v;
+    if (a.e == 0 && b.e == 0 && std::isfinite(s) && exact_sum(a.v, b.v, s)) return {s, 0.0};
     return {s, a.e + b.e + kU * std::abs(s)};
   }
   friend Bounded operator-(const Bounded& a, const Bounded& b) {
     const double s = a.v - b.v;
+    if (a.e == 0 && b.e == 0 && std::isfinite(s) && exact_sum(a.v, -b.v, s)) return {s, 0.0};
     return {s, a.e + b.e + kU * std::abs(s)};
   }
   friend Bounded operator-(const Bounded& a) { return {-a.v, a.e}; }
@@ -42,7 +47,17 @@ struct Bounded {
     const double p = a.v * b.v;
     // An exact factor 0 gives an exact 0 (e.g. the b = 0 part of a rational critical value).
     if ((a.v == 0 && a.e == 0) || (b.v == 0 && b.e == 0)) return {0.0, 0.0};
+    // fma's error term is exact when it cannot underflow (|p| >= 2^-969) and p is finite.
+    if (a.e == 0 && b.e == 0 && std::abs(p) >= 0x1p-969 && std::abs(p) <= 0x1p1023 &&
+        std::fma(a.v, b.v, -p) == 0)
+      return {p, 0.0};
     return {p, std::abs(a.v) * b.e + std::abs(b.v) * a.e + a.e * b.e + kU * std::abs(p) + kEta};
+  }
+  // Knuth's two_sum: the rounding error of s = x + y is exactly representable (no overflow).
+  static bool exact_sum(double x, double y, double s) {
+    const double yv = s - x;
+    const double xv = s - yv;
+    return (x - xv) + (y - yv) == 0;
   }
   int sign() const {
     if (e == 0) return v > 0 ? 1 : v < 0 ? -1 : 0;
