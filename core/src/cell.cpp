@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace tptd {
 
@@ -54,6 +55,10 @@ bool all_finite(const Cell& cell) {
   for (double v : cell.values)
     if (!std::isfinite(v)) return false;
   return true;
+}
+
+void require_finite(const Cell& cell) {
+  if (!all_finite(cell)) throw std::invalid_argument("cell values must be finite");
 }
 
 }  // namespace tptd

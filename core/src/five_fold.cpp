@@ -17,6 +17,7 @@ void decompose_five_fold(const Cell& cell, int parity, Decomposition& out) {
 }
 
 Decomposition decompose_five_fold(const Cell& cell, int parity) {
+  require_finite(cell);
   Decomposition d;
   decompose_five_fold(cell, parity, d);
   return d;

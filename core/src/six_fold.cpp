@@ -10,6 +10,7 @@ void decompose_six_fold(const Cell& cell, Decomposition& out) {
 }
 
 Decomposition decompose_six_fold(const Cell& cell) {
+  require_finite(cell);
   Decomposition d;
   decompose_six_fold(cell, d);
   return d;

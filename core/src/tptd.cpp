@@ -48,6 +48,7 @@ void decompose_tptd(const Cell& cell, const CellSaddles& saddles, Decomposition&
 }
 
 Decomposition decompose_tptd(const Cell& cell) {
+  require_finite(cell);
   Decomposition d;
   decompose_tptd(cell, cell_saddles(cell), d);
   return d;

@@ -1,5 +1,9 @@
 // decompose(): the single-cell entry point.
 #include "tptd/decompose.h"
+#include "tptd/five_fold.h"
+#include "tptd/six_fold.h"
+#include "tptd/std_single.h"
+#include "tptd/tptd.h"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +27,20 @@ TEST(Decompose, NonFiniteValuesAreRejected) {
         EXPECT_THROW(decompose(cell, s), std::invalid_argument) << to_string(s) << " corner " << k;
     }
   }
+}
+
+// The per-scheme value-returning functions check too (the libFuzzer note: only decompose() did).
+TEST(Decompose, PerSchemeFunctionsRejectNonFiniteValues) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Cell cell{{1, -1, 1, -1, 1, -1, 1, -1}};
+  cell.values[3] = nan;
+  EXPECT_THROW(decompose_tptd(cell), std::invalid_argument);
+  EXPECT_THROW(decompose_six_fold(cell), std::invalid_argument);
+  EXPECT_THROW(decompose_five_fold(cell, 1), std::invalid_argument);
+  EXPECT_THROW(decompose_std(cell, 0.0), std::invalid_argument);
+  const Cell ok{{1, -1, 1, -1, 1, -1, 1, -1}};
+  EXPECT_THROW(decompose_std(ok, std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_NO_THROW(decompose_std(ok, nan));  // NaN: no isovalue (documented in std_single.h)
 }
 
 TEST(Decompose, FiniteExtremeValuesAreAccepted) {

@@ -67,7 +67,9 @@ TEST(ExactDecisions, F7NearTieOfFaceSaddlesIsDecided) {
   EXPECT_EQ(c, compare_face_saddle_values(cell, 0, 2, true));
   const auto d = decompose_tptd(cell);
   EXPECT_EQ(d.decisions.tptd_case, TptdCase::iv);
-  if (d.decisions.fallback) EXPECT_TRUE(d.decisions.fallback_matches_reference);
+  if (d.decisions.fallback) {
+    EXPECT_TRUE(d.decisions.fallback_matches_reference);
+  }
 }
 
 // F8: a body saddle 1e-17 inside face x = 1 counts (case v with one body saddle), and is placed
@@ -134,8 +136,9 @@ TEST(ExactDecisions, FilteredEqualsExactOnlyOnRandomCells) {
       for (int a = 0; a < 6; ++a)
         for (int b = 0; b < 6; ++b)
           if (s.face[a].status != FaceSaddleStatus::no_critical_point &&
-              s.face[b].status != FaceSaddleStatus::no_critical_point)
+              s.face[b].status != FaceSaddleStatus::no_critical_point) {
             ASSERT_EQ(compare_face_saddle_values(cell, a, b), compare_face_saddle_values(cell, a, b, true));
+          }
       const auto f = body_saddle_roots(cell), e = body_saddle_roots_exact_only(cell);
       ASSERT_EQ(f.h_sign, e.h_sign);
       ASSERT_EQ(f.e_sign, e.e_sign);
@@ -158,7 +161,9 @@ TEST(ExactDecisions, ExactRanksAgreeWithWellSeparatedDoubleValues) {
     const auto rank = exact_value_ranks(cell, s, d);
     for (std::size_t i = 0; i < d.vertices.size(); ++i)
       for (std::size_t j = 0; j < d.vertices.size(); ++j)
-        if (d.vertices[i].value < d.vertices[j].value - 1e-9) ASSERT_LT(rank[i], rank[j]) << n;
+        if (d.vertices[i].value < d.vertices[j].value - 1e-9) {
+          ASSERT_LT(rank[i], rank[j]) << n;
+        }
   }
 }
 
@@ -184,8 +189,10 @@ TEST(ExactDecisions, DecisionsAreScaleInvariantAndFiniteAtExtremeMagnitudes) {
   const auto s = cell_saddles(spread);
   for (int f = 0; f < 6; ++f)
     for (int g = 0; g < 6; ++g)
-      if (s.face[f].status != FaceSaddleStatus::no_critical_point && s.face[g].status != FaceSaddleStatus::no_critical_point)
+      if (s.face[f].status != FaceSaddleStatus::no_critical_point &&
+          s.face[g].status != FaceSaddleStatus::no_critical_point) {
         EXPECT_EQ(compare_face_saddle_values(spread, f, g), compare_face_saddle_values(spread, f, g, true));
+      }
   const auto r = body_saddle_roots(spread), x = body_saddle_roots_exact_only(spread);
   EXPECT_EQ(r.root, x.root);
   for (int b = 0; b < s.body.count; ++b)
@@ -235,7 +242,9 @@ TEST(ExactDecisions, ExitFaceOfTheDepartedPartnerIsExact) {
     bool clear = std::abs(to[0] - from[0]) + std::abs(to[1] - from[1]) + std::abs(to[2] - from[2]) > 1e-3;
     for (int a = 0; a < 3; ++a)
       if (a != best && t[a] < t[best] + 1e-6) clear = false;
-    if (clear) ASSERT_EQ(exact, 2 * best + side[best]) << n;
+    if (clear) {
+      ASSERT_EQ(exact, 2 * best + side[best]) << n;
+    }
   }
   EXPECT_GT(seen, 100);
 }

@@ -29,6 +29,10 @@ std::array<double, 3> trilinear_gradient(const Cell& cell, const Point3& p);
 
 // True when every value is finite (no NaN/Inf).
 bool all_finite(const Cell& cell);
+// Throws std::invalid_argument("cell values must be finite") unless all_finite(cell). The
+// value-returning decompose_* functions call it; the out-parameter forms (the volume code's hot
+// path, whose samples are checked when read) require finite values and do not check.
+void require_finite(const Cell& cell);
 
 // The cell times a power of two chosen so that its largest |value| lies in [2^-8, 2^8] (the cell
 // itself if all values are 0). Saddle positions do not change under scaling, and scaling by a power

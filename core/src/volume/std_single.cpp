@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 #include "../exact_predicates.h"
@@ -243,6 +244,8 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
 }
 
 Decomposition decompose_std(const Cell& cell, double w) {
+  require_finite(cell);
+  if (std::isinf(w)) throw std::invalid_argument("STD isovalue must be finite (or NaN for none)");
   Decomposition d;
   decompose_std(cell, cell_saddles(cell), w, d);
   return d;
