@@ -525,8 +525,8 @@ std::string prove_text(const ProveResult& r) {
     if (o.random_blocks) os << " and " << o.random_blocks - r.ctd_random_blocks_skipped << " of " << o.random_blocks
                             << " random blocks (the others: degenerate or a threshold at a critical value of B; "
                             << r.ctd_random_block_fixes << " pyramid fixes)";
-    os << ":\n   conformity, per-cell homology, oracle certificates of both cells, block b2 and Euler\n"
-          "   characteristic by Mayer-Vietoris)\n";
+    os << ":\n   conformity, per-cell homology, oracle certificates of both cells, the block's Betti\n"
+          "   numbers against the trilinear block's (Mayer-Vietoris over the shared face))\n";
   }
   os << "\nfailing intervals per MC33 configuration of the interval (failing / intervals):\n";
   std::snprintf(buf, sizeof buf, "  %-40s %10s", "configuration", "intervals");
