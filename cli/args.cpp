@@ -30,4 +30,9 @@ std::string format_double(double value) {
   return std::string(buffer, ptr);
 }
 
+const std::string& option_value(const std::vector<std::string>& args, std::size_t& i, std::string_view what) {
+  if (i + 1 >= args.size()) throw UsageError(std::string(what) + " needs a value");
+  return args[++i];
+}
+
 }  // namespace tptd::cli

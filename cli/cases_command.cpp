@@ -52,10 +52,7 @@ int run_cases(const std::vector<std::string>& args) {
   unsigned long seed = 1, budget = 20000, cells = 1000000;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto next = [&](const char* what) -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(std::string(what) + " needs a value");
-      return args[++i];
-    };
+    auto next = [&](const char* what) -> const std::string& { return option_value(args, i, what); };
     if (is_help(a)) {
       std::fputs(kHelp, stdout);
       return 0;

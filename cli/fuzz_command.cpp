@@ -105,10 +105,7 @@ int run_fuzz(const std::vector<std::string>& args) {
   std::string replay_path;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto next = [&](const char* what) -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(std::string(what) + " needs a value");
-      return args[++i];
-    };
+    auto next = [&](const char* what) -> const std::string& { return option_value(args, i, what); };
     if (is_help(a)) {
       std::fputs(kHelp, stdout);
       return 0;

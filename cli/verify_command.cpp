@@ -88,10 +88,7 @@ int run_verify(const std::vector<std::string>& args) {
   int parity = 0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto next = [&](const char* what) -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(std::string(what) + " needs a value");
-      return args[++i];
-    };
+    auto next = [&](const char* what) -> const std::string& { return option_value(args, i, what); };
     if (is_help(a)) {
       print_verify_help();
       return 0;
