@@ -50,7 +50,22 @@ if(TPTD_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+# The layering check: library code includes only what its library may depend on (README,
+# "Layout"), and the check itself rejects a tree that breaks the rules.
+if(TPTD_BUILD_TESTS)
+  add_test(NAME layering.includes COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+           -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+  add_test(NAME layering.check_rejects_forbidden_includes COMMAND ${CMAKE_COMMAND}
+           -DROOT=${PROJECT_SOURCE_DIR}/cmake/tests/layering_violation
+           -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+  set_tests_properties(layering.check_rejects_forbidden_includes PROPERTIES PASS_REGULAR_EXPRESSION
+    "3 forbidden include.*uses_cgal.cpp.*decomposes.cpp.*reads_a_file.cpp")
+endif()
+
 add_subdirectory(core)
+add_subdirectory(text)
+add_subdirectory(io)
+add_subdirectory(volume)
 if(TPTD_BUILD_VERIFY)
   add_subdirectory(verify)
 endif()

@@ -1,5 +1,6 @@
-# cases: the case catalogue, the table generators and the proof run. Uses the oracle only through
-# its CGAL-free headers (tptd_verify links CGAL privately). Needs the oracle.
+# cases (tptd_cases, include/tptd/cases/, namespace tptd::cases): the case catalogue, the table
+# and picture generators and the proof run. Depends on verify (only through its CGAL-free headers;
+# tptd_verify links CGAL privately), volume, core and text. Needs the oracle.
 if(NOT TARGET tptd_verify)
   return()
 endif()
@@ -15,7 +16,7 @@ add_library(tptd_cases STATIC
   src/ctd.cpp)
 target_include_directories(tptd_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tptd_cases PUBLIC tptd_verify tptd_core)
+target_link_libraries(tptd_cases PUBLIC tptd_verify tptd_volume tptd_core tptd_text)
 
 if(TPTD_BUILD_TESTS)
   file(GLOB TPTD_CASES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)

@@ -23,13 +23,6 @@ double parse_finite_double(std::string_view text, std::string_view what) {
 
 bool is_help(std::string_view arg) { return arg == "-h" || arg == "--help"; }
 
-std::string format_double(double value) {
-  char buffer[64];
-  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  (void)ec;
-  return std::string(buffer, ptr);
-}
-
 const std::string& option_value(const std::vector<std::string>& args, std::size_t& i, std::string_view what) {
   if (i + 1 >= args.size()) throw UsageError(std::string(what) + " needs a value");
   return args[++i];

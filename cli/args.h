@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tptd/text/number.h"
+
 namespace tptd::cli {
 
 // Bad arguments: the message is printed as "tptd <cmd>: <message>" and the exit status is 2.
@@ -23,7 +25,6 @@ const std::string& option_value(const std::vector<std::string>& args, std::size_
 // True when `arg` is "-h" or "--help".
 bool is_help(std::string_view arg);
 
-// Shortest decimal form that reads back to the same double ("0.1", "1e-300", "-0").
-std::string format_double(double value);
+using text::format_double;
 
 }  // namespace tptd::cli

@@ -4,7 +4,7 @@
 
 #include "args.h"
 #include "command.h"
-#include "json_writer.h"
+#include "tptd/text/json_writer.h"
 #include "tptd/five_fold.h"
 #include "tptd/saddles.h"
 #include "tptd/six_fold.h"
@@ -13,6 +13,8 @@
 
 namespace tptd::cli {
 namespace {
+
+using text::JsonWriter;
 
 constexpr const char* kHelp =
     "usage: tptd cell v0 v1 v2 v3 v4 v5 v6 v7 [--scheme 5fold|6fold|tptd] [--parity 0|1] [--json]\n"

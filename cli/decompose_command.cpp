@@ -29,13 +29,13 @@ int run_decompose(const std::vector<std::string>& args) {
   check_tet_output(a);
   double t_read = 0;
   const Volume v = load_volume(a, t_read);
-  VolumeOptions o;
+  volume::VolumeOptions o;
   o.scheme = a.scheme;
   o.threads = a.threads;
   Progress bar("decompose");
   o.progress = [&](double f) { bar(f); };
-  VolumeStats s;
-  const TetMesh m = decompose_volume(v, o, a.have_iso ? a.iso : NAN, &s);
+  volume::VolumeStats s;
+  const TetMesh m = volume::decompose_volume(v, o, a.have_iso ? a.iso : NAN, &s);
   bar.finish();
   const double t_write = write_tets(a, m);
   print_stats("decompose", a, v, s, t_read, t_write);

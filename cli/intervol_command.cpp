@@ -3,7 +3,7 @@
 
 #include "args.h"
 #include "command.h"
-#include "tptd/synthetic.h"
+#include "tptd/volume/synthetic.h"
 #include "volume_common.h"
 
 namespace tptd::cli {
@@ -32,20 +32,20 @@ int run_intervol(const std::vector<std::string>& args) {
     }
   VolumeArgs a = parse_volume_args(args, "intervol");
   if (!a.synthetic.empty()) {
-    const SyntheticInfo* s = find_synthetic(a.synthetic);
+    const volume::SyntheticInfo* s = volume::find_synthetic(a.synthetic);
     if (!a.have_alpha && !a.have_beta) a.alpha = s->alpha, a.beta = s->beta;
   }
   if (a.alpha > a.beta) throw UsageError("--alpha is greater than --beta");
   check_tet_output(a);
   double t_read = 0;
   const Volume v = load_volume(a, t_read);
-  VolumeOptions o;
+  volume::VolumeOptions o;
   o.scheme = a.scheme;
   o.threads = a.threads;
   Progress bar("intervol");
   o.progress = [&](double f) { bar(f); };
-  VolumeStats s;
-  const TetMesh m = interval_volume(v, a.alpha, a.beta, o, &s);
+  volume::VolumeStats s;
+  const TetMesh m = volume::interval_volume(v, a.alpha, a.beta, o, &s);
   bar.finish();
   const double t_write = write_tets(a, m);
   if (s.tptd_fallbacks)

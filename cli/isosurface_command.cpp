@@ -4,7 +4,7 @@
 
 #include "args.h"
 #include "command.h"
-#include "tptd/synthetic.h"
+#include "tptd/volume/synthetic.h"
 #include "volume_common.h"
 
 namespace tptd::cli {
@@ -28,7 +28,7 @@ int run_isosurface(const std::vector<std::string>& args) {
     }
   VolumeArgs a = parse_volume_args(args, "isosurface");
   if (!a.have_iso && !a.synthetic.empty()) {
-    const SyntheticInfo* s = find_synthetic(a.synthetic);
+    const volume::SyntheticInfo* s = volume::find_synthetic(a.synthetic);
     a.iso = std::isfinite(s->beta) ? s->beta : s->alpha;
     a.have_iso = true;
   }
@@ -36,13 +36,13 @@ int run_isosurface(const std::vector<std::string>& args) {
   check_tri_output(a);
   double t_read = 0;
   const Volume v = load_volume(a, t_read);
-  VolumeOptions o;
+  volume::VolumeOptions o;
   o.scheme = a.scheme;
   o.threads = a.threads;
   Progress bar("isosurface");
   o.progress = [&](double f) { bar(f); };
-  VolumeStats s;
-  const TriMesh m = isosurface(v, a.iso, o, &s);
+  volume::VolumeStats s;
+  const TriMesh m = volume::isosurface(v, a.iso, o, &s);
   bar.finish();
   const double t_write = write_tris(a, m);
   print_stats("isosurface", a, v, s, t_read, t_write);

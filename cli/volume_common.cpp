@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "args.h"
-#include "tptd/synthetic.h"
+#include "tptd/volume/synthetic.h"
 
 #include "tptd/io/read_volume.h"
 #include "tptd/io/write_mesh.h"
@@ -120,9 +120,9 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, const char* c
   }
   if (a.input.empty() == a.synthetic.empty())
     throw UsageError("give exactly one of INPUT or --synthetic NAME");
-  if (!a.synthetic.empty() && !find_synthetic(a.synthetic)) {
+  if (!a.synthetic.empty() && !volume::find_synthetic(a.synthetic)) {
     std::string names;
-    for (const auto& v : synthetic_volumes()) {
+    for (const auto& v : volume::synthetic_volumes()) {
       names += ' ';
       names += v.name;
     }
@@ -132,7 +132,7 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, const char* c
     msg += names;
     throw UsageError(msg);
   }
-  if (!a.synthetic.empty() && a.size == 0) a.size = find_synthetic(a.synthetic)->default_size;
+  if (!a.synthetic.empty() && a.size == 0) a.size = volume::find_synthetic(a.synthetic)->default_size;
   if (!a.synthetic.empty() && (a.size < 2 || a.size > 1024))
     throw UsageError("--size must be in 2..1024");
   if (a.raw && a.raw_dims.empty()) throw UsageError("raw input needs --dims NX,NY,NZ");
@@ -146,7 +146,7 @@ Volume load_volume(const VolumeArgs& a, double& seconds) {
   const double t0 = now();
   Volume v;
   if (!a.synthetic.empty()) {
-    v = make_synthetic(a.synthetic, a.size, a.seed);
+    v = volume::make_synthetic(a.synthetic, a.size, a.seed);
   } else {
     if (a.raw) {
       io::RawOptions o;
@@ -168,7 +168,7 @@ Volume load_volume(const VolumeArgs& a, double& seconds) {
     }
   }
   try {
-    check_volume(v);
+    volume::check_volume(v);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error((a.input.empty() ? a.synthetic : a.input) + ": " + e.what());
   }
@@ -218,7 +218,7 @@ double write_tris(const VolumeArgs& a, const TriMesh& m) {
   return now() - t0;
 }
 
-void print_stats(const char* command, const VolumeArgs& a, const Volume& v, const VolumeStats& s,
+void print_stats(const char* command, const VolumeArgs& a, const Volume& v, const volume::VolumeStats& s,
                  double seconds_read, double seconds_write) {
   const std::string source = a.synthetic.empty() ? a.input : "synthetic:" + a.synthetic;
   const std::string cmd = command;
@@ -241,9 +241,9 @@ void print_stats(const char* command, const VolumeArgs& a, const Volume& v, cons
     o << ", \"threads\": " << s.threads << ", \"cells\": " << s.cells
       << ", \"cells_met\": " << s.cells_met << ", \"cells_per_case\": {";
     bool first = true;
-    for (int c = 0; c < kCaseCodes; ++c) {
-      if (case_code_name(c).empty() || s.cells_per_case[c] == 0) continue;
-      o << (first ? "" : ", ") << "\"" << case_code_name(c) << "\": " << s.cells_per_case[c];
+    for (int c = 0; c < volume::kCaseCodes; ++c) {
+      if (volume::case_code_name(c).empty() || s.cells_per_case[c] == 0) continue;
+      o << (first ? "" : ", ") << "\"" << volume::case_code_name(c) << "\": " << s.cells_per_case[c];
       first = false;
     }
     o << "}, \"tets\": " << s.tets << ", \"triangles\": " << s.triangles
@@ -273,9 +273,9 @@ void print_stats(const char* command, const VolumeArgs& a, const Volume& v, cons
                 format_double(a.beta).c_str());
   if (a.have_iso) std::printf(", iso %s", format_double(a.iso).c_str());
   std::printf("\n\n  %-10s %12s %8s\n", "case", "cells", "share");
-  for (int c = 0; c < kCaseCodes; ++c) {
-    if (case_code_name(c).empty() || s.cells_per_case[c] == 0) continue;
-    std::printf("  %-10s %12llu %7.2f%%\n", case_code_name(c).c_str(),
+  for (int c = 0; c < volume::kCaseCodes; ++c) {
+    if (volume::case_code_name(c).empty() || s.cells_per_case[c] == 0) continue;
+    std::printf("  %-10s %12llu %7.2f%%\n", volume::case_code_name(c).c_str(),
                 static_cast<unsigned long long>(s.cells_per_case[c]),
                 s.cells_met ? 100.0 * double(s.cells_per_case[c]) / double(s.cells_met) : 0.0);
   }

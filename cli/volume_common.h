@@ -7,7 +7,7 @@
 
 #include "tptd/decomposition.h"
 #include "tptd/volume.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/volume_mesh.h"
 
 namespace tptd::cli {
 
@@ -64,7 +64,7 @@ void check_tri_output(const VolumeArgs& a);
 double write_tets(const VolumeArgs& a, const TetMesh& m);  // returns seconds
 double write_tris(const VolumeArgs& a, const TriMesh& m);
 
-void print_stats(const char* command, const VolumeArgs& a, const Volume& v, const VolumeStats& s,
+void print_stats(const char* command, const VolumeArgs& a, const Volume& v, const volume::VolumeStats& s,
                  double seconds_read, double seconds_write);
 
 }  // namespace tptd::cli

@@ -1,13 +1,42 @@
-# core: the production decomposer. Depends on nothing of ours and never on CGAL/GMP.
-file(GLOB_RECURSE TPTD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(tptd_core STATIC ${TPTD_CORE_SOURCES})
+# core (tptd_core, include/tptd/, namespace tptd): one cell. Cells and saddles, the 5-fold, 6-fold
+# and TPTD cases (i)-(v), STD for one cell, exact filtered predicates, the tiling check, and the
+# plain Volume / TetMesh / TriMesh types. Depends on nothing of ours, never on CGAL/GMP.
+add_library(tptd_core STATIC
+  src/body_saddle.cpp
+  src/body_saddle_exit_face.cpp
+  src/body_saddle_roots.cpp
+  src/cell.cpp
+  src/cube.cpp
+  src/decompose.cpp
+  src/decomposition.cpp
+  src/decomposition_builder.cpp
+  src/exact_arithmetic.cpp
+  src/exact_orient3d.cpp
+  src/exact_vertex_positions.cpp
+  src/exact_vertex_signs.cpp
+  src/example_cells.cpp
+  src/face_saddle.cpp
+  src/face_saddle_order.cpp
+  src/five_fold.cpp
+  src/geometry.cpp
+  src/pl_threshold_topology.cpp
+  src/saddles.cpp
+  src/six_fold.cpp
+  src/std_single.cpp
+  src/tiling_check.cpp
+  src/tptd.cpp
+  src/tptd_case.cpp
+  src/tptd_case_i_six_fold.cpp
+  src/tptd_case_ii_face_apex.cpp
+  src/tptd_case_iii_body_apex.cpp
+  src/tptd_case_iv_diamond.cpp
+  src/tptd_case_v_two_pyramids.cpp
+  src/two_apex_prisms.cpp
+  src/vertex_value_order.cpp)
 target_include_directories(tptd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-find_package(Threads REQUIRED)
-find_package(ZLIB REQUIRED)
-target_link_libraries(tptd_core PUBLIC Threads::Threads ZLIB::ZLIB)
 
 if(TPTD_BUILD_TESTS)
-  file(GLOB_RECURSE TPTD_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  file(GLOB TPTD_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(tptd_core_tests ${TPTD_CORE_TESTS})
   target_link_libraries(tptd_core_tests PRIVATE tptd_core GTest::gtest GTest::gtest_main)
   # The exact predicates' tests reach the internal headers (core/src/exact_*.h).

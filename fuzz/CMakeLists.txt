@@ -1,5 +1,6 @@
 # fuzz: the cube fuzzer (tptd fuzz): seeded cell distributions, the per-cell checks (the oracle's
 # certificate for TPTD, cases' STD and CTD checks), shrinking, the failure corpus and its replay.
+# Depends on cases, verify, volume (the CTD block checks), io (the corpus files), core and text;
 # CGAL-free: only the public headers of verify/ and cases/.
 if(NOT TARGET tptd_cases)
   return()
@@ -11,7 +12,7 @@ add_library(tptd_fuzz STATIC
   src/fuzz_run.cpp
   src/report.cpp)
 target_include_directories(tptd_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tptd_fuzz PUBLIC tptd_cases tptd_verify tptd_core)
+target_link_libraries(tptd_fuzz PUBLIC tptd_cases tptd_verify tptd_volume tptd_io tptd_core tptd_text)
 
 if(TPTD_BUILD_TESTS)
   file(GLOB TPTD_FUZZ_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)

@@ -1,4 +1,7 @@
-# verify: the exact oracle. Only src/exact_analysis.cpp sees CGAL (through src/exact_number.h).
+# verify (tptd_verify, include/tptd/verify/, namespace tptd::verify): the exact oracle. Depends on
+# core (types and the schemes it checks, never core's predicates to decide truth) and text; never on
+# volume/ or io/. CGAL and GMP appear here and nowhere else: the translation units that include
+# src/exact_number.h see them, the public headers do not.
 find_package(CGAL REQUIRED)
 find_package(PkgConfig QUIET)
 add_library(tptd_verify STATIC
@@ -8,7 +11,7 @@ add_library(tptd_verify STATIC
   src/mc33.cpp
   src/certificate.cpp)
 target_include_directories(tptd_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tptd_verify PUBLIC tptd_core)
+target_link_libraries(tptd_verify PUBLIC tptd_core tptd_text)
 # CGAL (header-only) + GMP/MPFR only for the exact translation unit.
 target_link_libraries(tptd_verify PRIVATE CGAL::CGAL)
 

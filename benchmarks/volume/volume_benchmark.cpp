@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "tptd/synthetic.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/synthetic.h"
+#include "tptd/volume/volume_mesh.h"
 
 #if __has_include("tptd/io/read_volume.h")
 #include "tptd/io/read_volume.h"
@@ -42,7 +42,7 @@ struct Result {
   double seconds = 0, cpu_seconds = 0;
   std::uint64_t tets = 0, vertices = 0, cells_met = 0, fallbacks = 0, pyramid_fixes = 0, std_unmatched = 0, no_surface = 0, forced_apex = 0;
   double rss_before_kb = 0, rss_peak_kb = 0;
-  std::uint64_t per_case[kCaseCodes] = {};
+  std::uint64_t per_case[volume::kCaseCodes] = {};
 };
 
 double cpu_now() {
@@ -70,13 +70,13 @@ Result measure(const Dataset& d, Scheme scheme, unsigned threads, int repeat) {
     r.rss_before_kb = rss_kb();
     r.seconds = INFINITY;
     for (int i = 0; i < repeat; ++i) {
-      VolumeOptions o;
+      volume::VolumeOptions o;
       o.scheme = scheme;
       o.threads = threads;
-      VolumeStats s;
+      volume::VolumeStats s;
       const double c0 = cpu_now();
       const auto t0 = std::chrono::steady_clock::now();
-      TetMesh m = interval_volume(v, d.alpha, d.beta, o, &s);
+      TetMesh m = volume::interval_volume(v, d.alpha, d.beta, o, &s);
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double c = cpu_now() - c0;
       if (t < r.seconds) {
@@ -91,7 +91,7 @@ Result measure(const Dataset& d, Scheme scheme, unsigned threads, int repeat) {
       r.std_unmatched = s.std_unmatched;
       r.no_surface = s.cells_no_surface;
       r.forced_apex = s.std_forced_apex;
-      for (int k = 0; k < kCaseCodes; ++k) r.per_case[k] = s.cells_per_case[k];
+      for (int k = 0; k < volume::kCaseCodes; ++k) r.per_case[k] = s.cells_per_case[k];
       if (i == 0) r.rss_peak_kb = rss_kb();  // the first run's peak: one mesh alive
     }
     if (write(fd[1], &r, sizeof r) != ssize_t(sizeof r)) _exit(1);
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     const std::size_t n = quick ? 32 : 64;
     auto syn = [&](const char* name, std::size_t size, double a, double b) {
       sets.push_back({std::string(name) + " " + std::to_string(size) + "^3",
-                      [=] { return make_synthetic(name, size); }, a, b});
+                      [=] { return volume::make_synthetic(name, size); }, a, b});
     };
     syn("dumbbell", n, -0.15, -0.01);
     syn("dumbbell", n, -0.04, -0.01);  // thin

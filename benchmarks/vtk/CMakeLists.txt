@@ -5,7 +5,7 @@ find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel CommonExecutionMode
              FiltersGeneral)
 if(VTK_FOUND)
   add_executable(tptd_bench_vtk vtk_benchmark.cpp)
-  target_link_libraries(tptd_bench_vtk PRIVATE tptd_core ${VTK_LIBRARIES})
+  target_link_libraries(tptd_bench_vtk PRIVATE tptd_volume tptd_io tptd_core ${VTK_LIBRARIES})
   vtk_module_autoinit(TARGETS tptd_bench_vtk MODULES ${VTK_LIBRARIES})
   # VTK 9.1's vtkSMPTools.h does not compile as C++20 (template-id constructors).
   set_target_properties(tptd_bench_vtk PROPERTIES CXX_STANDARD 17)

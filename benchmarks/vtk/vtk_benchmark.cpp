@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "tptd/synthetic.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/synthetic.h"
+#include "tptd/volume/volume_mesh.h"
 
 #if __has_include("tptd/io/read_volume.h")
 #include "tptd/io/read_volume.h"
@@ -83,9 +83,9 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--threads")) threads = unsigned(std::atoi(argv[i + 1]));
   vtkSMPTools::Initialize(int(threads));
   std::vector<Set> sets = {
-      {"marschner-lobb 64^3", [] { return tptd::make_synthetic("marschner-lobb", 64); }, 0.45, 0.55},
-      {"tangle 64^3", [] { return tptd::make_synthetic("tangle", 64); }, -0.5, 0.5},
-      {"dumbbell 64^3", [] { return tptd::make_synthetic("dumbbell", 64); }, -0.15, -0.01},
+      {"marschner-lobb 64^3", [] { return tptd::volume::make_synthetic("marschner-lobb", 64); }, 0.45, 0.55},
+      {"tangle 64^3", [] { return tptd::volume::make_synthetic("tangle", 64); }, -0.5, 0.5},
+      {"dumbbell 64^3", [] { return tptd::volume::make_synthetic("dumbbell", 64); }, -0.15, -0.01},
   };
 #if TPTD_HAVE_IO
   const char* ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
@@ -157,10 +157,10 @@ int main(int argc, char** argv) {
     std::uint64_t tets_t = 0, tets_6 = 0;
     auto ours = [&](tptd::Scheme sc, unsigned th, std::uint64_t& tets) {
       return best_of(3, [&] {
-        tptd::VolumeOptions o;
+        tptd::volume::VolumeOptions o;
         o.scheme = sc;
         o.threads = th;
-        tets = tptd::interval_volume(v, s.alpha, s.beta, o).tets.size();
+        tets = tptd::volume::interval_volume(v, s.alpha, s.beta, o).tets.size();
       });
     };
     const double t_t1 = ours(tptd::Scheme::tptd, 1, tets_t);

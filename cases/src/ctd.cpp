@@ -33,7 +33,7 @@
 #include "tptd/std_single.h"
 #include "tptd/tptd.h"
 #include "tptd/verify/certificate.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/volume_mesh.h"
 
 namespace tptd::cases {
 namespace {
@@ -208,12 +208,12 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
   BlockCheck r;
   std::ostringstream why;
   const Volume vol = volume_of(values, true);
-  VolumeOptions vo;
+  volume::VolumeOptions vo;
   vo.scheme = Scheme::ctd;
-  VolumeStats st;
+  volume::VolumeStats st;
   TetMesh m;
   try {
-    m = interval_volume(vol, alpha, beta, vo, &st);
+    m = volume::interval_volume(vol, alpha, beta, vo, &st);
   } catch (const std::exception& e) {
     r.problem = std::string("interval_volume threw: ") + e.what();
     return r;
@@ -231,7 +231,7 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
     part[c].push_back(m.tets[t]);
     code[c] = m.tet_case[t];
   }
-  for (int c = 0; c < 2; ++c) r.labels[c] = code[c] < 0 ? "(empty)" : case_code_name(code[c]);
+  for (int c = 0; c < 2; ++c) r.labels[c] = code[c] < 0 ? "(empty)" : volume::case_code_name(code[c]);
   // Conformity of the glued mesh.
   std::map<std::array<std::uint32_t, 3>, int> tris;
   for (const auto& t : m.tets)

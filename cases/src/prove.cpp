@@ -12,7 +12,7 @@
 #include "tptd/cases/text.h"
 #include "tptd/cases/homology.h"
 #include "tptd/std_single.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/volume_mesh.h"
 #include "tptd/verify/certificate.h"
 
 namespace tptd::cases {
@@ -152,11 +152,11 @@ bool ctd_certified(const Cell& cell, double a, double b, const verify::Topology&
   Volume v;
   v.dims = {2, 2, 2};
   v.values.assign(cell.values.begin(), cell.values.end());  // index i + 2 (j + 2 k) = corner x + 2y + 4z
-  VolumeOptions vo;
+  volume::VolumeOptions vo;
   vo.scheme = Scheme::ctd;
   TetMesh m;
   try {
-    m = interval_volume(v, a, b, vo);
+    m = volume::interval_volume(v, a, b, vo);
   } catch (const std::exception& e) {
     *why = std::string("interval_volume threw: ") + e.what();
     return false;

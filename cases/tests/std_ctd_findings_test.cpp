@@ -1,6 +1,6 @@
 // Former findings of the proof run about STD and CTD: shrunk counterexamples on which STD at one
 // isovalue, or the CTD interval volume, had the wrong topology or an invalid decomposition (STD's
-// case (iv) diamond accepted overlapping tets). Fixed in core/src/volume/std_single.cpp; kept as
+// case (iv) diamond accepted overlapping tets). Fixed in core/src/std_single.cpp; kept as
 // regressions, and the ctest cases.prove_std_ctd requires STD and CTD in every proof run.
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include "tptd/verify/certificate.h"
 #include "tptd/verify/exact_analysis.h"
 #include "tptd/verify/topology.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/volume_mesh.h"
 
 namespace tptd::fuzz {
 namespace {

@@ -14,7 +14,7 @@
 #include <array>
 #include <cstdint>
 
-namespace tptd {
+namespace tptd::volume {
 
 // A vertex of a piece: tet vertex i when i == j, else the point on edge (i, j), i < j, where
 // f = alpha (level 0) or f = beta (level 1).
@@ -30,4 +30,4 @@ inline constexpr int kMaxClipTets = 16;
 int clip_tet(const double f[4], const std::uint64_t key[4], double alpha, double beta,
              std::array<ClipRef, 4>* out);
 
-}  // namespace tptd
+}  // namespace tptd::volume

@@ -1,11 +1,11 @@
-#include "tptd/synthetic.h"
+#include "tptd/volume/synthetic.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-namespace tptd {
+namespace tptd::volume {
 namespace {
 
 double length(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
@@ -88,4 +88,4 @@ Volume make_synthetic(std::string_view name, std::size_t n, std::uint64_t seed) 
   return v;
 }
 
-}  // namespace tptd
+}  // namespace tptd::volume

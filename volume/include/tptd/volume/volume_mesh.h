@@ -25,7 +25,7 @@
 #include "tptd/mesh.h"
 #include "tptd/volume.h"
 
-namespace tptd {
+namespace tptd::volume {
 
 // Case codes in TetMesh::tet_case and in VolumeStats::cells_per_case:
 //   0 5-fold or 6-fold cell; 1..5 TPTD case (i)..(v); 11..14 STD case (i)..(iv).
@@ -84,4 +84,4 @@ std::string case_code_name(int code);
 // samples for 32-bit vertex ids, or a NaN/Inf value.
 void check_volume(const Volume& volume);
 
-}  // namespace tptd
+}  // namespace tptd::volume

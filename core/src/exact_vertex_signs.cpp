@@ -2,12 +2,12 @@
 // value (a + b sqrt(E)) / q of the cell polynomials (exact_cell_polynomials.h) and compared with
 // w = (w + 0 sqrt(E)) / 1 by compare_root_values. The body saddle values are those of
 // core/src/vertex_value_order.cpp (the same formulas, repeated here: that file's are internal).
-#include "exact_vertex_signs.h"
+#include "tptd/exact_vertex_signs.h"
 
 #include <cmath>
 #include <optional>
 
-#include "../exact_cell_polynomials.h"
+#include "exact_cell_polynomials.h"
 
 namespace tptd::detail {
 namespace {

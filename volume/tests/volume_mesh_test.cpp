@@ -5,12 +5,13 @@
 #include <numbers>
 
 #include "mesh_checks.h"
-#include "tptd/synthetic.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/synthetic.h"
+#include "tptd/volume/volume_mesh.h"
 
 namespace {
 
 using namespace tptd;
+using namespace tptd::volume;
 using tptd::test::box_volume;
 using tptd::test::expect_conforming;
 

@@ -1,11 +1,11 @@
-#include "json_writer.h"
+#include "tptd/text/json_writer.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "args.h"
+#include "tptd/text/number.h"
 
-namespace tptd::cli {
+namespace tptd::text {
 
 void JsonWriter::separate() {
   if (after_key_) {
@@ -73,25 +73,28 @@ JsonWriter& JsonWriter::value(std::string_view v) {
   return *this;
 }
 
-void JsonWriter::write_string(std::string_view v) {
-  out_ += '"';
+void JsonWriter::write_string(std::string_view v) { out_ += json_string(v); }
+
+std::string json_string(std::string_view v) {
+  std::string out = "\"";
   for (char c : v) {
     switch (c) {
-      case '"': out_ += "\\\""; break;
-      case '\\': out_ += "\\\\"; break;
-      case '\n': out_ += "\\n"; break;
-      case '\t': out_ += "\\t"; break;
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
           std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out_ += buf;
+          out += buf;
         } else {
-          out_ += c;
+          out += c;
         }
     }
   }
-  out_ += '"';
+  out += '"';
+  return out;
 }
 
-}  // namespace tptd::cli
+}  // namespace tptd::text

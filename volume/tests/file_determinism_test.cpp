@@ -10,8 +10,8 @@
 #include <iterator>
 #include <string>
 
-#include "tptd/synthetic.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/synthetic.h"
+#include "tptd/volume/volume_mesh.h"
 
 #include "mesh_checks.h"
 #include "tptd/io/read_mesh.h"
@@ -26,6 +26,7 @@ std::string slurp(const std::filesystem::path& p) {
 
 TEST(VolumeFiles, ThreadsAndRunsGiveIdenticalFiles) {
   using namespace tptd;
+  using namespace tptd::volume;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("tptd_volume_files_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -56,6 +57,7 @@ TEST(VolumeFiles, ThreadsAndRunsGiveIdenticalFiles) {
 
 TEST(VolumeFiles, WrittenIntervalVolumeReadsBackConforming) {
   using namespace tptd;
+  using namespace tptd::volume;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("tptd_volume_rt_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -6,12 +6,13 @@
 #include <numbers>
 
 #include "mesh_checks.h"
-#include "tptd/synthetic.h"
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/synthetic.h"
+#include "tptd/volume/volume_mesh.h"
 
 namespace {
 
 using namespace tptd;
+using namespace tptd::volume;
 
 // Directed edges: in a closed, consistently oriented surface each directed edge appears once and
 // its reverse once. Edges on the box boundary may be open.

@@ -1,6 +1,6 @@
-#include "tptd/interval_clip.h"
+#include "tptd/volume/interval_clip.h"
 
-namespace tptd {
+namespace tptd::volume {
 namespace {
 
 // Edge index of tet vertices (i, j), i != j.
@@ -141,4 +141,4 @@ int clip_tet(const double f[4], const std::uint64_t key[4], double alpha, double
   return count;
 }
 
-}  // namespace tptd
+}  // namespace tptd::volume

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "../exact_predicates.h"
-#include "exact_vertex_signs.h"
+#include "exact_predicates.h"
+#include "tptd/exact_vertex_signs.h"
 #include "tptd/cube.h"
 #include "tptd/tptd.h"
 

@@ -1,4 +1,4 @@
-#include "tptd/volume_mesh.h"
+#include "tptd/volume/volume_mesh.h"
 
 #include <sys/mman.h>
 
@@ -17,14 +17,14 @@
 
 #include "tptd/cube.h"
 #include "tptd/five_fold.h"
-#include "tptd/interval_clip.h"
+#include "tptd/volume/interval_clip.h"
 #include "tptd/saddles.h"
 #include "tptd/six_fold.h"
 #include "tptd/std_single.h"
 #include "tptd/tptd.h"
-#include "exact_vertex_signs.h"
+#include "tptd/exact_vertex_signs.h"
 
-namespace tptd {
+namespace tptd::volume {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -841,4 +841,4 @@ std::string case_code_name(int code) {
   return "";
 }
 
-}  // namespace tptd
+}  // namespace tptd::volume

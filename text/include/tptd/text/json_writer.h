@@ -1,11 +1,12 @@
 #pragma once
-// A minimal streaming JSON writer for the CLI's --json outputs: keys in the order written,
-// numbers in shortest round-trip form, no trailing whitespace. Deterministic by construction.
+// The one JSON writer of tptd (the CLI's --json outputs, the generated tables, reports): keys in
+// the order written, numbers in shortest round-trip form (text/number.h), no whitespace.
+// Deterministic by construction.
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace tptd::cli {
+namespace tptd::text {
 
 class JsonWriter {
  public:
@@ -31,4 +32,8 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-}  // namespace tptd::cli
+// `s` as a JSON string literal, quotes included: ", \\, \n, \t and the other control characters
+// escaped.
+std::string json_string(std::string_view s);
+
+}  // namespace tptd::text

@@ -15,7 +15,7 @@
 
 #include "tptd/volume.h"
 
-namespace tptd {
+namespace tptd::volume {
 
 struct SyntheticInfo {
   std::string_view name;
@@ -31,4 +31,4 @@ const SyntheticInfo* find_synthetic(std::string_view name);
 // n samples per axis (n >= 2). Throws std::invalid_argument for an unknown name or n < 2.
 Volume make_synthetic(std::string_view name, std::size_t n, std::uint64_t seed = 1);
 
-}  // namespace tptd
+}  // namespace tptd::volume

@@ -1,0 +1,1 @@
+#include <CGAL/Gmpq.h>  // CGAL only in verify

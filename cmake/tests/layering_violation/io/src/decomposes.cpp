@@ -1,0 +1,1 @@
+#include "tptd/tptd.h"  // io sees core types only

@@ -1,0 +1,27 @@
+# io (tptd_io, include/tptd/io/, namespace tptd::io): file formats only. Volume readers (raw,
+# NRRD, NIfTI, MetaImage, VTI) and writers, mesh readers and writers, atomic files. Uses core's
+# plain types (Volume, TetMesh, TriMesh) and nothing else of ours; zlib is private to it.
+find_package(ZLIB REQUIRED)
+add_library(tptd_io STATIC
+  src/atomic_file.cpp
+  src/io_internal.cpp
+  src/read_mesh.cpp
+  src/read_metaimage.cpp
+  src/read_nifti.cpp
+  src/read_nrrd.cpp
+  src/read_volume.cpp
+  src/read_vti.cpp
+  src/vtk_xml.cpp
+  src/write_mesh.cpp
+  src/write_volume.cpp
+  src/xml_scan.cpp)
+target_include_directories(tptd_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tptd_io PUBLIC tptd_core PRIVATE ZLIB::ZLIB)
+
+if(TPTD_BUILD_TESTS)
+  file(GLOB TPTD_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  add_executable(tptd_io_tests ${TPTD_IO_TESTS})
+  # The tests write gzip files of their own to read back.
+  target_link_libraries(tptd_io_tests PRIVATE tptd_io ZLIB::ZLIB GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(tptd_io_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,19 @@
+# volume (tptd_volume, include/tptd/volume/, namespace tptd::volume): whole volumes. The grid
+# sweep (chunks, threads, merge), the shared-vertex table, the per-cell policy (CTD choice, forced
+# faces), emission (tets, Nielson-Sung clip, marching) and the synthetic volumes. Depends on core
+# only; knows no file format.
+find_package(Threads REQUIRED)
+add_library(tptd_volume STATIC
+  src/interval_clip.cpp
+  src/synthetic.cpp
+  src/volume_mesh.cpp)
+target_include_directories(tptd_volume PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tptd_volume PUBLIC tptd_core PRIVATE Threads::Threads)
+
+if(TPTD_BUILD_TESTS)
+  file(GLOB TPTD_VOLUME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  add_executable(tptd_volume_tests ${TPTD_VOLUME_TESTS})
+  # file_determinism_test writes the volume meshes through io/ (a test may join two libraries).
+  target_link_libraries(tptd_volume_tests PRIVATE tptd_volume tptd_io GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(tptd_volume_tests DISCOVERY_TIMEOUT 60)
+endif()
