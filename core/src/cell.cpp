@@ -29,14 +29,6 @@ double trilinear_value(const Cell& cell, const Point3& p) {
   return c0 * (1 - z) + c1 * z;
 }
 
-std::array<double, 3> trilinear_gradient(const Cell& cell, const Point3& p) {
-  const auto c = trilinear_coefficients(cell);
-  const double x = p[0], y = p[1], z = p[2];
-  return {c.cx + c.cxy * y + c.cxz * z + c.cxyz * y * z,
-          c.cy + c.cxy * x + c.cyz * z + c.cxyz * x * z,
-          c.cz + c.cxz * x + c.cyz * y + c.cxyz * x * y};
-}
-
 Cell normalized_cell(const Cell& cell, int* exponent) {
   double largest = 0;
   for (double v : cell.values) largest = std::max(largest, std::abs(v));

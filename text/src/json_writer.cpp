@@ -49,7 +49,13 @@ JsonWriter& JsonWriter::key(std::string_view k) {
 }
 JsonWriter& JsonWriter::value(double v) {
   separate();
-  out_ += std::isfinite(v) ? format_double(v) : std::string("null");
+  if (std::isnan(v)) {
+    out_ += "null";
+  } else if (std::isinf(v)) {
+    out_ += v < 0 ? "\"-inf\"" : "\"inf\"";
+  } else {
+    out_ += format_double(v);
+  }
   return *this;
 }
 JsonWriter& JsonWriter::value(long long v) {

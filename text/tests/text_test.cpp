@@ -48,6 +48,12 @@ TEST(Json, WriterSeparatesElementsAndKeepsKeyOrder) {
   EXPECT_EQ(j.str(), "{\"b\":1,\"a\":[0.5,true,null],\"s\":\"x\",\"nan\":null}");
 }
 
+TEST(Json, InfinitiesAreWrittenAsStringsBecauseJsonHasNoNumberForThem) {
+  JsonWriter j;
+  j.begin_array().value(-INFINITY).value(INFINITY).end_array();
+  EXPECT_EQ(j.str(), "[\"-inf\",\"inf\"]");
+}
+
 TEST(Csv, FieldsAreQuotedOnlyWhenTheyMustBe) {
   EXPECT_EQ(csv_field("plain"), "plain");
   EXPECT_EQ(csv_field("a,b"), "\"a,b\"");

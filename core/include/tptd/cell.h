@@ -24,9 +24,6 @@ TrilinearCoefficients trilinear_coefficients(const Cell& cell);
 // F at p (p need not be inside the cube).
 double trilinear_value(const Cell& cell, const Point3& p);
 
-// dF/dx, dF/dy, dF/dz at p.
-std::array<double, 3> trilinear_gradient(const Cell& cell, const Point3& p);
-
 // True when every value is finite (no NaN/Inf).
 bool all_finite(const Cell& cell);
 // Throws std::invalid_argument("cell values must be finite") unless all_finite(cell). The

@@ -15,7 +15,7 @@ class JsonWriter {
   JsonWriter& begin_array();
   JsonWriter& end_array();
   JsonWriter& key(std::string_view k);
-  JsonWriter& value(double v);  // NaN/Inf are written as null
+  JsonWriter& value(double v);  // +-infinity as the strings "inf" / "-inf", NaN as null
   JsonWriter& value(long long v);
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(bool v);
