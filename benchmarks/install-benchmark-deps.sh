@@ -3,12 +3,16 @@
 #   libvtk9-dev   VTK, for the side-by-side interval volume in benchmarks/vtk (built only if found)
 #   mricron-data  real T1 MRI volumes (templates/ch2.nii.gz 181x217x181, ch2better.nii.gz)
 #   tachyon-doc   a raw 8-bit 256x256x109 MR head (brain.256x256x109 among the example scenes)
+#   python3-vtk9, python3-skimage
+#                 VTK 9.1's Python and scikit-image, for the peer isosurfaces of the audit
+#                 (benchmarks/audit/peer_meshes.py, run with Debian's /usr/bin/python3)
 # Then re-run cmake (or ./setup.sh build) so that the VTK benchmark is configured.
 set -euo pipefail
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 $sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq libvtk9-dev mricron-data tachyon-doc >/dev/null
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq libvtk9-dev mricron-data tachyon-doc \
+  python3-vtk9 python3-skimage >/dev/null
 for p in mricron-data tachyon-doc; do
   dpkg -L "$p" | grep -E 'ch2|brain\.256' || true
 done

@@ -1,17 +1,29 @@
 # io (tptd_io, include/tptd/io/, namespace tptd::io): file formats only. Volume readers (raw,
-# NRRD, NIfTI, MetaImage, VTI) and writers, mesh readers and writers, atomic files. Uses core's
-# plain types (Volume, TetMesh, TriMesh) and nothing else of ours; zlib is private to it.
+# NRRD, NIfTI, MetaImage, VTI) and writers, mesh readers (one file per format) and writers, atomic
+# files. Uses core's plain types (Volume, TetMesh, TriMesh) and nothing else of ours; zlib is private to it.
 find_package(ZLIB REQUIRED)
 add_library(tptd_io STATIC
   src/atomic_file.cpp
   src/io_internal.cpp
+  src/mesh_builder.cpp
+  src/mesh_cursor.cpp
+  src/read_medit.cpp
   src/read_mesh.cpp
   src/read_metaimage.cpp
+  src/read_msh.cpp
   src/read_nifti.cpp
   src/read_nrrd.cpp
+  src/read_obj.cpp
+  src/read_ply.cpp
+  src/read_stl.cpp
   src/read_volume.cpp
   src/read_vti.cpp
+  src/read_vtk_cells.cpp
+  src/read_vtk_legacy.cpp
+  src/read_vtp.cpp
+  src/read_vtu.cpp
   src/vtk_xml.cpp
+  src/vtk_xml_cells.cpp
   src/write_mesh.cpp
   src/write_volume.cpp
   src/xml_scan.cpp)

@@ -29,7 +29,7 @@ TetMesh random_tet_mesh(std::size_t nt) {
 
 TEST(ReadTetMesh, VtuWrittenByTptdReadsBackExactly) {
   TempDir dir;
-  for (std::size_t nt : {0, 1, 500}) {
+  for (std::size_t nt : {1, 500}) {
     const TetMesh m = random_tet_mesh(nt);
     write_tet_mesh(dir.file("m.vtu"), m, TetFormat::vtu);
     const TetMesh r = read_tet_mesh(dir.file("m.vtu"));
@@ -38,6 +38,9 @@ TEST(ReadTetMesh, VtuWrittenByTptdReadsBackExactly) {
     EXPECT_EQ(r.tets, m.tets);
     EXPECT_EQ(r.tet_case, m.tet_case);
   }
+  // a mesh without tets is empty: nothing to read (docs/file-formats.md)
+  write_tet_mesh(dir.file("e.vtu"), random_tet_mesh(0), TetFormat::vtu);
+  EXPECT_THROW(read_tet_mesh(dir.file("e.vtu")), InputError);
 }
 
 TEST(ReadTetMesh, AsciiVtuVersion2WithLeadingZeroOffsets) {
@@ -122,8 +125,10 @@ TEST(ReadTriMesh, AsciiPlyAndObjWithSlashesAndNegativeIndices) {
   write_bytes(dir.file("a.obj"), "o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -3 -2 -1\n");
   const TriMesh o = read_tri_mesh(dir.file("a.obj"));
   EXPECT_EQ(o.triangles, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}, {0, 1, 2}}));
+  // polygons are fanned from their first vertex
   write_bytes(dir.file("q.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n");
-  EXPECT_THROW(read_tri_mesh(dir.file("q.obj")), InputError);
+  EXPECT_EQ(read_tri_mesh(dir.file("q.obj")).triangles,
+            (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 3}, {0, 3, 2}}));
   write_bytes(dir.file("r.obj"), "v 0 0 0\nf 1 2 3\n");
   EXPECT_THROW(read_tri_mesh(dir.file("r.obj")), InputError);
   write_bytes(dir.file("be.ply"), "ply\nformat binary_big_endian 1.0\nend_header\n");

@@ -1,6 +1,11 @@
 #pragma once
-// Reading meshes back, for checks and tools (the oracle, tests of the CLI). Throws InputError
-// ("<path>: <problem>") on anything it cannot read. See docs/file-formats.md.
+// Reading meshes: tptd's own outputs and the files other tools write, for checks and tools (the
+// oracle, `tptd certify`, tests of the CLI). The format is chosen by extension (case-insensitive).
+// Coordinates come back exactly as stored (float32 converted exactly to double), in file order;
+// points are not merged. Throws InputError ("<path>: <problem>", one line) on anything it cannot
+// read: unknown extension, malformed or truncated data, a count larger than the file can hold,
+// NaN/Inf coordinates, negative or out-of-range indices, unsupported cells, an empty mesh.
+// The rules per format: docs/file-formats.md ("Reading meshes").
 #include <string>
 
 #include "tptd/io/errors.h"
@@ -8,14 +13,20 @@
 
 namespace tptd::io {
 
-// .vtu: a VTK XML UnstructuredGrid of tetrahedra (cell type 10 only), one piece, any data format
-// (ascii, binary, appended raw/base64, zlib), either offsets convention. point_values from the
-// point-data array "value" (else the Scalars array, else empty); tet_case from the cell-data
-// array "case" (else empty).
+// .vtu (VTK XML UnstructuredGrid), .vtk (legacy UNSTRUCTURED_GRID), .msh (Gmsh 2.2 / 4.1,
+// ASCII or binary), .mesh (Medit). Linear tetrahedra are read; triangles, quads, lines and
+// points in the file are ignored; any other 3-D cell (hexahedron, prism, quadratic tet, ...)
+// is an error. point_values: a point array "value" where the format has one (else the .vtu /
+// .vtk active scalars), else empty; tet_case: the cell array "case" (.vtu, .msh), else empty.
+// The tets keep the file's vertex order (their orientation is not checked here).
 TetMesh read_tet_mesh(const std::string& path);
 
-// .ply (binary_little_endian or ascii; vertex x y z [value], triangular faces) or .obj (v, f;
-// polygons are an error). OBJ gives no point values.
+// .ply, .obj, .stl, .vtk (POLYDATA or UNSTRUCTURED_GRID), .vtu, .vtp, .msh, .mesh. Triangles are
+// read as stored; polygons and quads become the fan (v0, v_i, v_i+1) of their vertices in order,
+// triangle strips their triangles (orientation kept either way); points and lines are ignored;
+// a tetrahedron or other 3-D cell is an error (read such a file with read_tet_mesh).
+// point_values: the vertex property / point array "value" (else the active scalars of .vtk,
+// .vtu, .vtp), else empty.
 TriMesh read_tri_mesh(const std::string& path);
 
 }  // namespace tptd::io
