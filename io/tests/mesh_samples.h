@@ -1,0 +1,42 @@
+#pragma once
+// The two shapes the mesh-reader tests write by hand in every format: a tetrahedron and the
+// surface of the unit cube (8 corners k = x + 2y + 4z, 6 outward quads), with the meshes a
+// reader must give back, written out here (not computed by the code under test).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tptd/mesh.h"
+
+namespace tptd::io::test {
+
+// Tetrahedron corners (exact in float32 and in short decimals).
+inline const std::vector<Point3> kTetPoints = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.25, 1}};
+inline const std::array<std::uint32_t, 4> kTet = {0, 1, 2, 3};
+
+inline const std::vector<Point3> kCubePoints = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                                                {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+// Outward quads (z=0, z=1, y=0, y=1, x=0, x=1).
+inline const std::vector<std::array<std::uint32_t, 4>> kCubeQuads = {
+    {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+// The quads fanned from their first vertex: what a reader gives back for them.
+inline const std::vector<std::array<std::uint32_t, 3>> kCubeTriangles = {
+    {0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+
+// Shortest decimal text of a double (exact round trip).
+std::string num(double v);
+
+// The cube corners' text "x y z" per line, with `suffix` after each.
+std::string cube_vertex_lines(const std::string& prefix = "", const std::string& suffix = "");
+
+// Expects exactly the cube surface (points in kCubePoints order, kCubeTriangles).
+void expect_cube(const TriMesh& m, const std::string& label);
+// Expects the cube surface with a separate point per triangle corner (STL): the same triangles
+// by position.
+void expect_cube_by_position(const TriMesh& m, const std::string& label);
+// Expects exactly the tetrahedron.
+void expect_tet(const TetMesh& m, const std::string& label);
+
+}  // namespace tptd::io::test
