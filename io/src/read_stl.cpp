@@ -81,8 +81,8 @@ void read_stl(MeshBuilder& b) {
   Cursor c(file, b.path(), "STL");
   b.set_cell_word("facet");
   b.points_complete();  // every facet refers to its own, already added points
-  // A binary file may also start with "solid": its size decides (84 + 50 * count).
-  bool binary = true;
+  // A binary file may also start with "solid": a size of exactly 84 + 50 * count decides.
+  bool binary = false;
   if (file.size() >= 84) {
     std::uint32_t n = 0;
     for (int i = 0; i < 4; ++i) n |= std::uint32_t{static_cast<unsigned char>(file[80 + i])} << (8 * i);

@@ -39,4 +39,22 @@ void expect_cube_by_position(const TriMesh& m, const std::string& label);
 // Expects exactly the tetrahedron.
 void expect_tet(const TetMesh& m, const std::string& label);
 
+// Hand-made files (mesh_sample_files.cpp).
+// Binary PLY cube: coordinates of type `coord` (float, double or short), a double "value" per
+// vertex (0, 0.5, 1, ...), an ignored "edge" element, quads as lists of count_type/index_type.
+std::string binary_ply_cube(bool big, const std::string& coord, const std::string& count_type,
+                            const std::string& index_type);
+std::string stl_ascii_cube();
+// Binary STL of the cube's 12 triangles; the 80-byte header starts with `header`.
+std::string stl_binary_cube(const std::string& header);
+// Binary legacy VTK UNSTRUCTURED_GRID: the tet and a triangle (0 2 1), point SCALARS
+// 1.5 2.5 3.5 4.5; version 5.1 layout (OFFSETS/CONNECTIVITY) or 3.0 (counts).
+std::string vtk_binary_tet(bool v5);
+// Gmsh 2.2: nodes tagged 10..40, a point element, a triangle and the tet (element 104); NodeData
+// "value" 0 0.25 0.5 0.75 and ElementData "case" 17.
+std::string msh22_tet(bool binary);
+// Gmsh 4.1: sparse node tags (2, 4, ...) in two entity blocks; the tet and a triangle, or (with
+// `surface`) the cube's quads.
+std::string msh41(bool binary, bool big, bool surface);
+
 }  // namespace tptd::io::test
