@@ -1,7 +1,8 @@
 # libFuzzer harnesses (docs/sanitizers-and-libfuzzer.md). Built only with -DTPTD_LIBFUZZER=ON
 # (clang), normally together with -DTPTD_SANITIZE=address,undefined; run them with
 # libfuzzer/run.sh. Each harness is one executable linked with -fsanitize=fuzzer.
-set(TPTD_LIBFUZZER_HARNESSES fuzz_read_nifti fuzz_read_nrrd fuzz_read_metaimage fuzz_read_vti)
+set(TPTD_LIBFUZZER_HARNESSES fuzz_read_nifti fuzz_read_nrrd fuzz_read_metaimage fuzz_read_vti
+  fuzz_read_mesh)
 if(TARGET tptd_verify)
   list(APPEND TPTD_LIBFUZZER_HARNESSES fuzz_cell_oracle)
 endif()

@@ -12,7 +12,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
 build=${TPTD_ASAN_BUILD_DIR:-build-asan}
-harnesses=${TPTD_FUZZ_HARNESSES:-fuzz_cell_oracle fuzz_read_nifti fuzz_read_nrrd fuzz_read_metaimage fuzz_read_vti}
+harnesses=${TPTD_FUZZ_HARNESSES:-fuzz_cell_oracle fuzz_read_nifti fuzz_read_nrrd fuzz_read_metaimage fuzz_read_vti
+  fuzz_read_mesh}
 
 ./setup.sh asan-build
 
