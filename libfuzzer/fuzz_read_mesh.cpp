@@ -12,8 +12,9 @@
 
 namespace {
 
-const char* const kNames[12] = {"mesh.ply", "mesh.obj", "mesh.stl", "mesh.vtk", "mesh.vtu", "mesh.vtp",
-                                "mesh.msh", "mesh.mesh", "mesh.vtu", "mesh.vtk", "mesh.msh", "mesh.mesh"};
+const char* const kNames[12] = {"mesh.ply", "mesh.obj", "mesh.stl", "mesh.vtk",
+                                "mesh.vtu", "mesh.vtp", "mesh.msh", "mesh.mesh",
+                                "mesh.vtu", "mesh.vtk", "mesh.msh", "mesh.mesh"};
 
 template <typename Mesh>
 void check_common(const Mesh& m) {
@@ -33,7 +34,8 @@ void check(const tptd::TriMesh& m) {
 
 void check(const tptd::TetMesh& m) {
   check_common(m);
-  if (m.tets.empty() || (!m.tet_case.empty() && m.tet_case.size() != m.tets.size())) __builtin_trap();
+  if (m.tets.empty() || (!m.tet_case.empty() && m.tet_case.size() != m.tets.size()))
+    __builtin_trap();
   for (const auto& t : m.tets)
     for (auto v : t)
       if (v >= m.points.size()) __builtin_trap();
@@ -48,7 +50,7 @@ void remove_staged() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   static const bool registered = [] {
-    tptd_fuzz::temp_dir();      // its removal is registered first, so it runs after ours
+    tptd_fuzz::temp_dir();  // its removal is registered first, so it runs after ours
     std::atexit(remove_staged);
     return true;
   }();
@@ -56,8 +58,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int pick = data[0] % 12;
   const std::string path = tptd_fuzz::stage(data + 1, size - 1, kNames[pick]);
   try {
-    if (pick < 8) check(tptd::io::read_tri_mesh(path));
-    else check(tptd::io::read_tet_mesh(path));
+    if (pick < 8)
+      check(tptd::io::read_tri_mesh(path));
+    else
+      check(tptd::io::read_tet_mesh(path));
   } catch (const tptd::io::InputError&) {
     // the documented rejection
   } catch (...) {

@@ -14,8 +14,20 @@ import struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "corpus", "fuzz_read_mesh")
-PICK = {"ply": 0, "obj": 1, "stl": 2, "vtk": 3, "vtu": 4, "vtp": 5, "msh": 6, "mesh": 7,
-        "tet.vtu": 8, "tet.vtk": 9, "tet.msh": 10, "tet.mesh": 11}
+PICK = {
+    "ply": 0,
+    "obj": 1,
+    "stl": 2,
+    "vtk": 3,
+    "vtu": 4,
+    "vtp": 5,
+    "msh": 6,
+    "mesh": 7,
+    "tet.vtu": 8,
+    "tet.vtk": 9,
+    "tet.msh": 10,
+    "tet.mesh": 11,
+}
 
 TET = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0.5, 0.25, 1)]
 CUBE = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
@@ -28,9 +40,11 @@ def fmt(v):
 
 
 def ply(enc):
-    head = ("ply\nformat %s 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
-            "property float z\nproperty double value\nelement face 6\n"
-            "property list uchar int vertex_indices\nend_header\n" % enc).encode()
+    head = (
+        "ply\nformat %s 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+        "property float z\nproperty double value\nelement face 6\n"
+        "property list uchar int vertex_indices\nend_header\n" % enc
+    ).encode()
     if enc == "ascii":
         body = "".join("%s %s %s %d\n" % (*map(fmt, p), i) for i, p in enumerate(CUBE))
         body += "".join("4 %d %d %d %d\n" % q for q in QUADS)
@@ -64,11 +78,21 @@ def stl(binary):
 
 def vtk(version, binary, tet):
     pts, cells = (TET, [(0, 1, 2, 3)]) if tet else (CUBE, QUADS)
-    s = ("# vtk DataFile Version %s\nx\n%s\nDATASET %s\nPOINTS %d float\n"
-         % (version, "BINARY" if binary else "ASCII", "UNSTRUCTURED_GRID" if tet else "POLYDATA",
-            len(pts))).encode()
+    s = (
+        "# vtk DataFile Version %s\nx\n%s\nDATASET %s\nPOINTS %d float\n"
+        % (
+            version,
+            "BINARY" if binary else "ASCII",
+            "UNSTRUCTURED_GRID" if tet else "POLYDATA",
+            len(pts),
+        )
+    ).encode()
     flat = [c for p in pts for c in p]
-    s += struct.pack(">%df" % len(flat), *flat) if binary else (" ".join(map(fmt, flat)) + "\n").encode()
+    s += (
+        struct.pack(">%df" % len(flat), *flat)
+        if binary
+        else (" ".join(map(fmt, flat)) + "\n").encode()
+    )
     key = "CELLS" if tet else "POLYGONS"
     conn = [v for c in cells for v in c]
     if version.startswith("5"):
@@ -76,44 +100,80 @@ def vtk(version, binary, tet):
         for c in cells:
             offs.append(offs[-1] + len(c))
         s += ("\n%s %d %d\nOFFSETS vtktypeint64\n" % (key, len(offs), len(conn))).encode()
-        s += struct.pack(">%dq" % len(offs), *offs) if binary else (" ".join(map(str, offs)) + "\n").encode()
+        s += (
+            struct.pack(">%dq" % len(offs), *offs)
+            if binary
+            else (" ".join(map(str, offs)) + "\n").encode()
+        )
         s += b"\nCONNECTIVITY vtktypeint64\n"
-        s += struct.pack(">%dq" % len(conn), *conn) if binary else (" ".join(map(str, conn)) + "\n").encode()
+        s += (
+            struct.pack(">%dq" % len(conn), *conn)
+            if binary
+            else (" ".join(map(str, conn)) + "\n").encode()
+        )
     else:
         legacy = [x for c in cells for x in (len(c),) + tuple(c)]
         s += ("\n%s %d %d\n" % (key, len(cells), len(legacy))).encode()
-        s += struct.pack(">%di" % len(legacy), *legacy) if binary else (" ".join(map(str, legacy)) + "\n").encode()
+        s += (
+            struct.pack(">%di" % len(legacy), *legacy)
+            if binary
+            else (" ".join(map(str, legacy)) + "\n").encode()
+        )
     if tet:
         s += b"\nCELL_TYPES 1\n" + (struct.pack(">i", 10) if binary else b"10\n")
     s += ("\nPOINT_DATA %d\nSCALARS value float 1\nLOOKUP_TABLE default\n" % len(pts)).encode()
     vals = list(range(len(pts)))
-    s += struct.pack(">%df" % len(vals), *vals) if binary else (" ".join(map(str, vals)) + "\n").encode()
+    s += (
+        struct.pack(">%df" % len(vals), *vals)
+        if binary
+        else (" ".join(map(str, vals)) + "\n").encode()
+    )
     return s
 
 
 def vtk_xml(kind, tet):
     pts, cells = (TET, [(0, 1, 2, 3)]) if tet else (CUBE, QUADS)
-    arr = lambda t, n, v, c=1: ('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="ascii">%s'
-                                "</DataArray>\n" % (t, n, c, " ".join(map(str, v))))
+    arr = lambda t, n, v, c=1: (
+        '<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="ascii">%s'
+        "</DataArray>\n" % (t, n, c, " ".join(map(str, v)))
+    )
     offs, o = [], 0
     for c in cells:
         o += len(c)
         offs.append(o)
     conn = [v for c in cells for v in c]
     if kind == "vtu":
-        cell_xml = ("<Cells>" + arr("Int32", "connectivity", conn) + arr("Int32", "offsets", offs)
-                    + arr("UInt8", "types", [10 if tet else 9] * len(cells)) + "</Cells>\n")
+        cell_xml = (
+            "<Cells>"
+            + arr("Int32", "connectivity", conn)
+            + arr("Int32", "offsets", offs)
+            + arr("UInt8", "types", [10 if tet else 9] * len(cells))
+            + "</Cells>\n"
+        )
         piece = 'NumberOfPoints="%d" NumberOfCells="%d"' % (len(pts), len(cells))
         dtype = "UnstructuredGrid"
     else:
-        cell_xml = "<Polys>" + arr("Int64", "connectivity", conn) + arr("Int64", "offsets", offs) + "</Polys>\n"
+        cell_xml = (
+            "<Polys>"
+            + arr("Int64", "connectivity", conn)
+            + arr("Int64", "offsets", offs)
+            + "</Polys>\n"
+        )
         piece = 'NumberOfPoints="%d" NumberOfPolys="%d"' % (len(pts), len(cells))
         dtype = "PolyData"
-    body = ('<PointData Scalars="value">' + arr("Float64", "value", range(len(pts))) + "</PointData>\n"
-            + "<Points>" + arr("Float32", "Points", [fmt(c) for p in pts for c in p], 3) + "</Points>\n"
-            + cell_xml)
-    return ('<?xml version="1.0"?>\n<VTKFile type="%s" version="0.1" byte_order="LittleEndian">\n<%s>\n'
-            "<Piece %s>\n%s</Piece>\n</%s>\n</VTKFile>\n" % (dtype, dtype, piece, body, dtype)).encode()
+    body = (
+        '<PointData Scalars="value">'
+        + arr("Float64", "value", range(len(pts)))
+        + "</PointData>\n"
+        + "<Points>"
+        + arr("Float32", "Points", [fmt(c) for p in pts for c in p], 3)
+        + "</Points>\n"
+        + cell_xml
+    )
+    return (
+        '<?xml version="1.0"?>\n<VTKFile type="%s" version="0.1" byte_order="LittleEndian">\n<%s>\n'
+        "<Piece %s>\n%s</Piece>\n</%s>\n</VTKFile>\n" % (dtype, dtype, piece, body, dtype)
+    ).encode()
 
 
 def msh(version, binary, tet):
@@ -125,7 +185,11 @@ def msh(version, binary, tet):
     if version == "2.2":
         s += b"%d\n" % len(pts)
         for i, p in enumerate(pts):
-            s += struct.pack("<i3d", i + 1, *p) if binary else ("%d %s %s %s\n" % (i + 1, *map(fmt, p))).encode()
+            s += (
+                struct.pack("<i3d", i + 1, *p)
+                if binary
+                else ("%d %s %s %s\n" % (i + 1, *map(fmt, p))).encode()
+            )
         s += (b"\n" if binary else b"") + b"$EndNodes\n$Elements\n%d\n" % len(cells)
         if binary:
             s += struct.pack("<3i", etype, len(cells), 2)
@@ -139,20 +203,33 @@ def msh(version, binary, tet):
     n, m = len(pts), len(cells)
     if binary:
         s += struct.pack("<4Q", 1, n, 1, n) + struct.pack("<3iQ", 3, 1, 0, n)
-        s += struct.pack("<%dQ" % n, *range(1, n + 1)) + b"".join(struct.pack("<3d", *p) for p in pts)
-        s += b"\n$EndNodes\n$Elements\n" + struct.pack("<4Q", 1, m, 1, m) + struct.pack("<3iQ", 3, 1, etype, m)
-        s += b"".join(struct.pack("<%dQ" % (1 + len(c)), e + 1, *[v + 1 for v in c]) for e, c in enumerate(cells))
+        s += struct.pack("<%dQ" % n, *range(1, n + 1)) + b"".join(
+            struct.pack("<3d", *p) for p in pts
+        )
+        s += (
+            b"\n$EndNodes\n$Elements\n"
+            + struct.pack("<4Q", 1, m, 1, m)
+            + struct.pack("<3iQ", 3, 1, etype, m)
+        )
+        s += b"".join(
+            struct.pack("<%dQ" % (1 + len(c)), e + 1, *[v + 1 for v in c])
+            for e, c in enumerate(cells)
+        )
         return s + b"\n$EndElements\n"
     s += ("1 %d 1 %d\n3 1 0 %d\n" % (n, n, n)).encode()
     s += "".join("%d\n" % (i + 1) for i in range(n)).encode()
     s += "".join("%s %s %s\n" % tuple(map(fmt, p)) for p in pts).encode()
     s += ("$EndNodes\n$Elements\n1 %d 1 %d\n3 1 %d %d\n" % (m, m, etype, m)).encode()
-    s += "".join("%d %s\n" % (e + 1, " ".join(str(v + 1) for v in c)) for e, c in enumerate(cells)).encode()
+    s += "".join(
+        "%d %s\n" % (e + 1, " ".join(str(v + 1) for v in c)) for e, c in enumerate(cells)
+    ).encode()
     return s + b"$EndElements\n"
 
 
 def medit(tet):
-    pts, cells, key = (TET, [(0, 1, 2, 3)], "Tetrahedra") if tet else (CUBE, QUADS, "Quadrilaterals")
+    pts, cells, key = (
+        (TET, [(0, 1, 2, 3)], "Tetrahedra") if tet else (CUBE, QUADS, "Quadrilaterals")
+    )
     s = "MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(pts)
     s += "".join("%s %s %s 0\n" % tuple(map(fmt, p)) for p in pts)
     s += "Triangles\n1\n1 2 3 0\n%s\n%d\n" % (key, len(cells))
@@ -183,7 +260,9 @@ def seeds():
     yield "medit_quads", "mesh", medit(False)
     yield "medit_tet", "tet.mesh", medit(True)
     # malformed: a huge count, an out-of-range index, an empty mesh
-    yield "bad_ply_count", "ply", ply("ascii").replace(b"element vertex 8", b"element vertex 99999999999")
+    yield "bad_ply_count", "ply", ply("ascii").replace(
+        b"element vertex 8", b"element vertex 99999999999"
+    )
     yield "bad_obj_index", "obj", b"v 0 0 0\nv 1 0 0\nf 1 2 9\n"
     yield "bad_msh_empty", "tet.msh", msh("2.2", False, False)
 

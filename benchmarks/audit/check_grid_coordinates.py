@@ -10,7 +10,8 @@ peer_meshes.py on both, and compares each mesh's vertex bounding box with the bo
 tptd's TPTD isosurface: every coordinate must agree to within 8 float32 rounding units of the
 largest coordinate (the methods place their vertices on the same grid edges by linear
 interpolation, so the extreme vertices coincide up to VTK's and scikit-image's float32 rounding;
-a swapped axis, a missing origin or spacing is off by a spacing or more). Prints the largest difference per method; exit status 1 on any disagreement.
+a swapped axis, a missing origin or spacing is off by a spacing or more). Prints the largest
+difference per method; exit status 1 on any disagreement.
 """
 import argparse
 import json
@@ -49,7 +50,9 @@ def read_ply_points(path):
             props.append(l.split()[1])
     if any(p != "double" for p in props):
         raise ValueError("%s: expected double vertex properties" % path)
-    return np.frombuffer(data, dtype="<f8", count=nv * len(props), offset=end).reshape(nv, len(props))[:, :3]
+    return np.frombuffer(data, dtype="<f8", count=nv * len(props), offset=end).reshape(
+        nv, len(props)
+    )[:, :3]
 
 
 def main():
@@ -61,22 +64,42 @@ def main():
     f = field()
     nrrd = os.path.join(work, "ellipsoid.nrrd")
     with open(nrrd, "wb") as out:
-        out.write(("NRRD0004\ntype: float\ndimension: 3\nsizes: %d %d %d\nencoding: raw\nendian: little\n"
-                   "spacings: %r %r %r\nspace dimension: 3\nspace origin: (%r,%r,%r)\n\n"
-                   % (DIMS + SPACING + ORIGIN)).encode())
+        out.write(
+            (
+                "NRRD0004\ntype: float\ndimension: 3\nsizes: %d %d %d\nencoding: raw\n"
+                "endian: little\nspacings: %r %r %r\nspace dimension: 3\n"
+                "space origin: (%r,%r,%r)\n\n"
+                % (DIMS + SPACING + ORIGIN)
+            ).encode()
+        )
         out.write(f.astype("<f4").tobytes())
     raw = os.path.join(work, "ellipsoid.raw")
     f.astype("<f4").tofile(raw)
     inputs = {
         "nrrd": ([nrrd], np.array(ORIGIN)),
-        "raw": ([raw, "--dims", "%d,%d,%d" % DIMS, "--type", "float32", "--spacing", "%r,%r,%r" % SPACING],
-                np.zeros(3)),
+        "raw": (
+            [
+                raw,
+                "--dims",
+                "%d,%d,%d" % DIMS,
+                "--type",
+                "float32",
+                "--spacing",
+                "%r,%r,%r" % SPACING,
+            ],
+            np.zeros(3),
+        ),
     }
     failed = False
     for name, (args, origin) in inputs.items():
         out = os.path.join(work, name)
-        subprocess.run([sys.executable, os.path.join(HERE, "peer_meshes.py")] + args + ["--iso", "0", "--out", out],
-                       check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(
+            [sys.executable, os.path.join(HERE, "peer_meshes.py")]
+            + args
+            + ["--iso", "0", "--out", out],
+            check=True,
+            stdout=subprocess.DEVNULL,
+        )
         with open(os.path.join(out, "iso-0.0", "meshes.json")) as fj:
             meshes = json.load(fj)["meshes"]
         boxes = {}
@@ -88,20 +111,31 @@ def main():
             pts = read_ply_points(os.path.join(out, "iso-0.0", m["file"]))
             boxes[m["method"]] = (pts.min(axis=0), pts.max(axis=0))
         ref_lo, ref_hi = boxes["tptd-tptd"]
-        tolerance = 8 * 2.0 ** -24 * max(np.abs(ref_lo).max(), np.abs(ref_hi).max())
+        tolerance = 8 * 2.0**-24 * max(np.abs(ref_lo).max(), np.abs(ref_hi).max())
         # the ellipsoid's own extent (centre -+ radii, in world coordinates), for the record
         centre, radii = np.array([9.3, 7.6, 4.7]), np.array([7.1, 5.2, 3.4])
         world = lambda ijk: np.round(origin + np.array(SPACING) * ijk, 3)
-        print("%s: tptd box %s .. %s, ellipsoid %s .. %s, tolerance %.3g"
-              % (name, np.round(ref_lo, 3), np.round(ref_hi, 3), world(centre - radii), world(centre + radii),
-                 tolerance))
+        print(
+            "%s: tptd box %s .. %s, ellipsoid %s .. %s, tolerance %.3g"
+            % (
+                name,
+                np.round(ref_lo, 3),
+                np.round(ref_hi, 3),
+                world(centre - radii),
+                world(centre + radii),
+                tolerance,
+            )
+        )
         for method, (lo, hi) in boxes.items():
             diff = max(np.abs(lo - ref_lo).max(), np.abs(hi - ref_hi).max())
             ok = diff <= tolerance
             failed |= not ok
-            print("  %-20s largest difference %.3g %s" % (method, diff, "ok" if ok else "DISAGREES"))
+            print(
+                "  %-20s largest difference %.3g %s" % (method, diff, "ok" if ok else "DISAGREES")
+            )
     if not a.keep:
         import shutil
+
         shutil.rmtree(work)
     return 1 if failed else 0
 

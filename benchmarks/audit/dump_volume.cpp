@@ -20,8 +20,10 @@ namespace {
 std::vector<std::string> split_commas(const std::string& s) {
   std::vector<std::string> out(1);
   for (char c : s) {
-    if (c == ',') out.emplace_back();
-    else out.back() += c;
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back() += c;
   }
   return out;
 }
@@ -29,14 +31,16 @@ std::vector<std::string> split_commas(const std::string& s) {
 std::size_t to_size(const std::string& s, const char* what) {
   char* end = nullptr;
   const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if (s.empty() || *end || s[0] == '-') throw std::invalid_argument(std::string(what) + ": bad number '" + s + "'");
+  if (s.empty() || *end || s[0] == '-')
+    throw std::invalid_argument(std::string(what) + ": bad number '" + s + "'");
   return static_cast<std::size_t>(v);
 }
 
 double to_double(const std::string& s, const char* what) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end) throw std::invalid_argument(std::string(what) + ": bad number '" + s + "'");
+  if (s.empty() || *end)
+    throw std::invalid_argument(std::string(what) + ": bad number '" + s + "'");
   return v;
 }
 
@@ -50,20 +54,32 @@ tptd::Volume load(const std::vector<std::string>& args, std::string& output) {
       if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
       return args[++i];
     };
-    if (a == "--synthetic") synthetic = value();
-    else if (a == "--size") size = to_size(value(), "--size");
-    else if (a == "--seed") seed = to_size(value(), "--seed");
-    else if (a == "--dims") dims = value();
-    else if (a == "--type") type = value();
-    else if (a == "--spacing") spacing = value();
-    else if (a == "--big-endian") big = true;
-    else if (a == "--header-bytes") header = to_size(value(), "--header-bytes");
-    else if (a == "-o") output = value();
-    else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
-    else input = a;
+    if (a == "--synthetic")
+      synthetic = value();
+    else if (a == "--size")
+      size = to_size(value(), "--size");
+    else if (a == "--seed")
+      seed = to_size(value(), "--seed");
+    else if (a == "--dims")
+      dims = value();
+    else if (a == "--type")
+      type = value();
+    else if (a == "--spacing")
+      spacing = value();
+    else if (a == "--big-endian")
+      big = true;
+    else if (a == "--header-bytes")
+      header = to_size(value(), "--header-bytes");
+    else if (a == "-o")
+      output = value();
+    else if (!a.empty() && a[0] == '-')
+      throw std::invalid_argument("unknown option '" + a + "'");
+    else
+      input = a;
   }
   if (output.empty()) throw std::invalid_argument("-o OUT.nrrd|.vti is required");
-  if (input.empty() == synthetic.empty()) throw std::invalid_argument("give exactly one of INPUT or --synthetic NAME");
+  if (input.empty() == synthetic.empty())
+    throw std::invalid_argument("give exactly one of INPUT or --synthetic NAME");
   tptd::Volume v;
   if (!synthetic.empty()) {
     const auto* info = tptd::volume::find_synthetic(synthetic);
@@ -74,7 +90,8 @@ tptd::Volume load(const std::vector<std::string>& args, std::string& output) {
     const auto d = split_commas(dims);
     if (d.size() != 3) throw std::invalid_argument("--dims: expected NX,NY,NZ");
     for (int k = 0; k < 3; ++k) o.dims[k] = to_size(d[k], "--dims");
-    if (!tptd::io::parse_sample_type(type, o.type)) throw std::invalid_argument("--type: unknown sample type '" + type + "'");
+    if (!tptd::io::parse_sample_type(type, o.type))
+      throw std::invalid_argument("--type: unknown sample type '" + type + "'");
     o.big_endian = big;
     o.header_bytes = header;
     if (!spacing.empty()) {

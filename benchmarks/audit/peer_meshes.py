@@ -30,8 +30,13 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-PEERS = ["vtk-marching-cubes", "vtk-flying-edges", "vtk-contour-filter", "skimage-lewiner",
-         "skimage-lorensen"]
+PEERS = [
+    "vtk-marching-cubes",
+    "vtk-flying-edges",
+    "vtk-contour-filter",
+    "skimage-lewiner",
+    "skimage-lorensen",
+]
 SCHEMES = ["tptd-5fold", "tptd-6fold", "tptd-std", "tptd-tptd"]
 
 
@@ -65,7 +70,11 @@ def read_tptd_nrrd(path):
     for line in data[:end].decode().split("\n")[1:]:
         key, _, value = line.partition(":")
         fields[key.strip()] = value.strip()
-    if fields.get("type") != "double" or fields.get("encoding") != "raw" or fields.get("endian") != "little":
+    if (
+        fields.get("type") != "double"
+        or fields.get("encoding") != "raw"
+        or fields.get("endian") != "little"
+    ):
         raise ValueError("%s: not a volume written by tptd" % path)
     dims = [int(x) for x in fields["sizes"].split()]
     spacing = [float(x) for x in fields["spacings"].split()]
@@ -94,11 +103,16 @@ def write_ply(path, points, polys):
         faces["v"] = tri
         face_bytes, nfaces = faces.tobytes(), len(tri)
     else:
-        face_bytes = b"".join(np.uint8(len(p)).tobytes() + np.asarray(p, dtype="<i4").tobytes() for p in polys)
+        face_bytes = b"".join(
+            np.uint8(len(p)).tobytes() + np.asarray(p, dtype="<i4").tobytes() for p in polys
+        )
         nfaces = len(polys)
-    header = ("ply\nformat binary_little_endian 1.0\ncomment written by benchmarks/audit/peer_meshes.py\n"
-              "element vertex %d\nproperty double x\nproperty double y\nproperty double z\n"
-              "element face %d\nproperty list uchar int vertex_indices\nend_header\n" % (len(points), nfaces))
+    header = (
+        "ply\nformat binary_little_endian 1.0\ncomment written by benchmarks/audit/peer_meshes.py\n"
+        "element vertex %d\nproperty double x\nproperty double y\nproperty double z\n"
+        "element face %d\nproperty list uchar int vertex_indices\nend_header\n"
+        % (len(points), nfaces)
+    )
     tmp = path + ".tmp"
     with open(tmp, "wb") as f:
         f.write(header.encode())
@@ -111,6 +125,7 @@ def write_ply(path, points, polys):
 def vtk_image(dims, spacing, origin, values):
     import vtk
     from vtk.util import numpy_support
+
     image = vtk.vtkImageData()
     image.SetDimensions(*dims)
     image.SetSpacing(*spacing)
@@ -124,8 +139,12 @@ def vtk_image(dims, spacing, origin, values):
 def run_vtk(method, image, iso):
     import vtk
     from vtk.util import numpy_support
-    make = {"vtk-marching-cubes": vtk.vtkMarchingCubes, "vtk-flying-edges": vtk.vtkFlyingEdges3D,
-            "vtk-contour-filter": vtk.vtkContourFilter}[method]
+
+    make = {
+        "vtk-marching-cubes": vtk.vtkMarchingCubes,
+        "vtk-flying-edges": vtk.vtkFlyingEdges3D,
+        "vtk-contour-filter": vtk.vtkContourFilter,
+    }[method]
     f = make()
     f.SetInputData(image)
     f.SetValue(0, iso)
@@ -136,42 +155,70 @@ def run_vtk(method, image, iso):
     f.Update()
     seconds = time.perf_counter() - start
     out = f.GetOutput()
-    points = numpy_support.vtk_to_numpy(out.GetPoints().GetData()) if out.GetNumberOfPoints() else np.zeros((0, 3))
+    points = (
+        numpy_support.vtk_to_numpy(out.GetPoints().GetData())
+        if out.GetNumberOfPoints()
+        else np.zeros((0, 3))
+    )
     cells = out.GetPolys()
     offsets = numpy_support.vtk_to_numpy(cells.GetOffsetsArray())
     conn = numpy_support.vtk_to_numpy(cells.GetConnectivityArray())
     if np.all(np.diff(offsets) == 3):
         polys = conn.reshape(-1, 3)
     else:
-        polys = [conn[offsets[i]:offsets[i + 1]] for i in range(len(offsets) - 1)]
+        polys = [conn[offsets[i] : offsets[i + 1]] for i in range(len(offsets) - 1)]
     return points.astype(np.float64), polys, seconds
 
 
 def run_skimage(method, dims, spacing, origin, values, iso):
     from skimage import measure
+
     grid = np.ascontiguousarray(values.reshape(dims[2], dims[1], dims[0]).transpose(2, 1, 0))
     start = time.perf_counter()
-    verts, faces, _, _ = measure.marching_cubes(grid, level=iso, spacing=tuple(spacing),
-                                                method=method.split("-")[1])
+    verts, faces, _, _ = measure.marching_cubes(
+        grid, level=iso, spacing=tuple(spacing), method=method.split("-")[1]
+    )
     seconds = time.perf_counter() - start
     return verts.astype(np.float64) + np.asarray(origin), faces, seconds
 
 
 def run_tptd(a, scheme, iso, path):
     tptd = a.tptd or os.path.join(ROOT, "build", "tptd")
-    cmd = [tptd, "isosurface"] + volume_args(a) + ["--iso", repr(iso), "--scheme", scheme, "--threads",
-                                                   str(a.threads), "-o", path, "--stats", "json"]
+    cmd = (
+        [tptd, "isosurface"]
+        + volume_args(a)
+        + [
+            "--iso",
+            repr(iso),
+            "--scheme",
+            scheme,
+            "--threads",
+            str(a.threads),
+            "-o",
+            path,
+            "--stats",
+            "json",
+        ]
+    )
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     stats = json.loads(out)
-    return stats["seconds"]["extract"] + stats["seconds"]["merge"], stats["vertices"], stats["triangles"]
+    return (
+        stats["seconds"]["extract"] + stats["seconds"]["merge"],
+        stats["vertices"],
+        stats["triangles"],
+    )
 
 
 def isovalue_list(values, n):
-    """n isovalues between the 5th and 95th percentiles of the samples above the lowest one; each
-    an integer plus 2^-20, which no sample and no face saddle of integer data below 2^18 can equal."""
+    """n isovalues at the 5th..95th percentiles of the samples above the lowest one (the
+    background; n = 1: the median). Integer data: each percentile's floor plus 2^-20, which no
+    sample and no face saddle of integers below 2^18 in magnitude can equal (a face saddle's
+    denominator a+d-b-c is below 2^20). Other data: the percentile to 4 significant digits."""
     above = values[values > values.min()]
-    qs = np.percentile(above if above.size else values, np.linspace(5, 95, n))
-    return [float(np.floor(q)) + 2.0 ** -20 for q in qs]
+    qs = np.percentile(above if above.size else values, np.linspace(5, 95, n) if n > 1 else [50])
+    if np.all(values == np.floor(values)) and np.abs(values).max() < 2**18:
+        return [float(np.floor(q)) + 2.0**-20 for q in qs]
+    return [float("%.4g" % q) for q in qs]
 
 
 def main():
@@ -201,6 +248,7 @@ def main():
             p.error("unknown method %r (choose from %s)" % (m, ", ".join(PEERS + SCHEMES)))
     if a.print_isovalues:
         import tempfile
+
         with tempfile.TemporaryDirectory() as work:
             _, _, _, values = dump_volume(a, work)
         print(" ".join("%r" % w for w in isovalue_list(values, a.print_isovalues)))
@@ -209,7 +257,11 @@ def main():
         p.error("--iso and --out are required")
     os.makedirs(a.out, exist_ok=True)
     dims, spacing, origin, values = dump_volume(a, a.out)
-    image = vtk_image(dims, spacing, origin, values) if any(m.startswith("vtk") for m in methods) else None
+    image = (
+        vtk_image(dims, spacing, origin, values)
+        if any(m.startswith("vtk") for m in methods)
+        else None
+    )
     for iso in [float(w) for w in a.iso.split(",")]:
         where = os.path.join(a.out, "iso-%r" % iso)
         os.makedirs(where, exist_ok=True)
@@ -227,17 +279,43 @@ def main():
                     seconds, nv, nt = run_tptd(a, m.split("-")[1], iso, path)
                 if not m.startswith("tptd"):
                     nv, nt = write_ply(path, points, polys)
-                meshes.append({"method": m, "file": os.path.basename(path), "seconds": seconds,
-                               "vertices": nv, "triangles": nt, "threads": threads})
+                meshes.append(
+                    {
+                        "method": m,
+                        "file": os.path.basename(path),
+                        "seconds": seconds,
+                        "vertices": nv,
+                        "triangles": nt,
+                        "threads": threads,
+                    }
+                )
             except (ValueError, RuntimeError, subprocess.CalledProcessError) as e:
                 detail = getattr(e, "stderr", None) or str(e)
                 meshes.append({"method": m, "error": str(detail).strip()})
             r = meshes[-1]
-            print("%-20s iso %-24r %s" % (m, iso, "error: " + r["error"] if "error" in r else
-                                          "%9d triangles %8.3f s" % (r["triangles"], r["seconds"])))
+            print(
+                "%-20s iso %-24r %s"
+                % (
+                    m,
+                    iso,
+                    "error: " + r["error"]
+                    if "error" in r
+                    else "%9d triangles %8.3f s" % (r["triangles"], r["seconds"]),
+                )
+            )
         with open(os.path.join(where, "meshes.json"), "w") as f:
-            json.dump({"iso": iso, "volume": volume_args(a), "dims": dims, "spacing": spacing,
-                       "origin": origin, "meshes": meshes}, f, indent=1)
+            json.dump(
+                {
+                    "iso": iso,
+                    "volume": volume_args(a),
+                    "dims": dims,
+                    "spacing": spacing,
+                    "origin": origin,
+                    "meshes": meshes,
+                },
+                f,
+                indent=1,
+            )
             f.write("\n")
     return 0
 

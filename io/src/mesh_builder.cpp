@@ -58,27 +58,33 @@ void MeshBuilder::add_polygon(const std::uint64_t* ids, std::size_t n, std::uint
 }
 
 void MeshBuilder::add_strip(const std::uint64_t* ids, std::size_t n, std::uint64_t cell) {
-  if (n < 3) fail(path_, cell_word_ + " " + u(cell) + " is a strip of " + u(n) + " vertices (at least 3)");
+  if (n < 3)
+    fail(path_, cell_word_ + " " + u(cell) + " is a strip of " + u(n) + " vertices (at least 3)");
   for (std::size_t i = 0; i + 2 < n; ++i) {
     const std::uint32_t a = index(ids[i], cell), b = index(ids[i + 1], cell),
                         c = index(ids[i + 2], cell);
     if (kind_ != MeshKind::surface) continue;
-    if (i % 2 == 0) triangles_.push_back({a, b, c});
-    else triangles_.push_back({b, a, c});
+    if (i % 2 == 0)
+      triangles_.push_back({a, b, c});
+    else
+      triangles_.push_back({b, a, c});
   }
 }
 
 void MeshBuilder::add_tet(const std::uint64_t* ids, std::uint64_t cell) {
   if (kind_ == MeshKind::surface)
-    fail(path_, cell_word_ + " " + u(cell) +
-                    " is a tetrahedron: the file holds a volume mesh, read it as a tetrahedral mesh");
-  tets_.push_back({index(ids[0], cell), index(ids[1], cell), index(ids[2], cell), index(ids[3], cell)});
+    fail(path_,
+         cell_word_ + " " + u(cell) +
+             " is a tetrahedron: the file holds a volume mesh, read it as a tetrahedral mesh");
+  tets_.push_back(
+      {index(ids[0], cell), index(ids[1], cell), index(ids[2], cell), index(ids[3], cell)});
 }
 
 void MeshBuilder::unsupported_cell(const std::string& what, std::uint64_t cell) const {
-  fail(path_, cell_word_ + " " + u(cell) + " is " + what +
-                  (kind_ == MeshKind::surface ? " (a surface takes triangles and polygons only)"
-                                              : ", not a tetrahedron (only linear tetrahedra are read)"));
+  fail(path_,
+       cell_word_ + " " + u(cell) + " is " + what +
+           (kind_ == MeshKind::surface ? " (a surface takes triangles and polygons only)"
+                                       : ", not a tetrahedron (only linear tetrahedra are read)"));
 }
 
 void MeshBuilder::check_indices_and_values(std::size_t cells, const char* what) const {
@@ -108,7 +114,8 @@ TetMesh MeshBuilder::finish_tets() {
   for (std::size_t t = 0; t < tets_.size(); ++t)
     for (std::uint32_t v : tets_[t])
       if (v >= points_.size())
-        fail(path_, "tetrahedron " + u(t) + " refers to vertex " + u(v) + " of " + u(points_.size()));
+        fail(path_,
+             "tetrahedron " + u(t) + " refers to vertex " + u(v) + " of " + u(points_.size()));
   TetMesh m;
   m.points = std::move(points_);
   m.point_values = std::move(point_values_);

@@ -8,14 +8,14 @@
 
 namespace tptd::io::detail {
 
-void read_ply(MeshBuilder& builder);          // read_ply.cpp
-void read_obj(MeshBuilder& builder);          // read_obj.cpp
-void read_stl(MeshBuilder& builder);          // read_stl.cpp
-void read_vtk_legacy(MeshBuilder& builder);   // read_vtk_legacy.cpp (.vtk)
-void read_vtu(MeshBuilder& builder);          // read_vtu.cpp (VTK XML UnstructuredGrid)
-void read_vtp(MeshBuilder& builder);          // read_vtp.cpp (VTK XML PolyData)
-void read_msh(MeshBuilder& builder);          // read_msh.cpp (Gmsh 2.2 and 4.1)
-void read_medit(MeshBuilder& builder);        // read_medit.cpp (.mesh)
+void read_ply(MeshBuilder& builder);         // read_ply.cpp
+void read_obj(MeshBuilder& builder);         // read_obj.cpp
+void read_stl(MeshBuilder& builder);         // read_stl.cpp
+void read_vtk_legacy(MeshBuilder& builder);  // read_vtk_legacy.cpp (.vtk)
+void read_vtu(MeshBuilder& builder);         // read_vtu.cpp (VTK XML UnstructuredGrid)
+void read_vtp(MeshBuilder& builder);         // read_vtp.cpp (VTK XML PolyData)
+void read_msh(MeshBuilder& builder);         // read_msh.cpp (Gmsh 2.2 and 4.1)
+void read_medit(MeshBuilder& builder);       // read_medit.cpp (.mesh)
 
 // Shared by the VTK readers (read_vtk_cells.cpp): one VTK cell of type `type` with `n` point
 // ids, added to the builder (0-D/1-D cells ignored, 2-D cells as polygons/strips, tets as tets,
@@ -34,6 +34,7 @@ void read_vtk_xml_points(MeshBuilder& builder, const VtkXml& xml, std::size_t np
 // arrays (either offsets convention), each with its VTK type (from the section's "types" array
 // when `with_types`, else `type`), given to add_vtk_cell with cell numbers from `first_cell`.
 void add_vtk_xml_cells(MeshBuilder& builder, const VtkXml& xml, const std::string& section,
-                       std::size_t ncells, bool with_types, long long type, std::uint64_t first_cell);
+                       std::size_t ncells, bool with_types, long long type,
+                       std::uint64_t first_cell);
 
 }  // namespace tptd::io::detail

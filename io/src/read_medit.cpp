@@ -20,7 +20,8 @@ long long skipped_numbers(const std::string& key) {
       key == "requiredtriangles" || key == "requiredquadrilaterals" || key == "requiredtetrahedra")
     return 1;
   if (key == "normals" || key == "tangents") return 3;
-  if (key == "normalatvertices" || key == "tangentatvertices" || key == "tangentatedgevertices") return 2;
+  if (key == "normalatvertices" || key == "tangentatvertices" || key == "tangentatedgevertices")
+    return 2;
   if (key == "normalattrianglevertices") return 3;
   if (key == "normalatquadrilateralvertices") return 3;
   return -1;
@@ -37,7 +38,8 @@ class MeditReader {
       if (key == "end") break;
       if (key == "meshversionformatted") {
         const long long v = c_.integer("MeshVersionFormatted");
-        if (v < 1 || v > 4) c_.error("MeshVersionFormatted " + std::to_string(v) + " is not supported");
+        if (v < 1 || v > 4)
+          c_.error("MeshVersionFormatted " + std::to_string(v) + " is not supported");
       } else if (key == "dimension") {
         const long long d = c_.integer("Dimension");
         if (d != 3) c_.error("Dimension " + std::to_string(d) + " is not supported (only 3)");
@@ -52,7 +54,8 @@ class MeditReader {
         cells(4, "tetrahedron");
       } else if (key == "hexahedra" || key == "prisms" || key == "pyramids") {
         const std::uint64_t n = c_.count("element count");
-        if (n > 0) b_.unsupported_cell("one of " + std::to_string(n) + " " + std::string(t), element_);
+        if (n > 0)
+          b_.unsupported_cell("one of " + std::to_string(n) + " " + std::string(t), element_);
       } else if (const long long k = skipped_numbers(key); k > 0) {
         const std::uint64_t n = c_.count("item count");
         c_.check_room(n, 2 * static_cast<std::uint64_t>(k), std::string(t), 1);
@@ -97,7 +100,9 @@ class MeditReader {
     for (std::uint64_t i = 0; i < n; ++i, ++element_) {
       for (int q = 0; q < k; ++q) {
         const long long id = c_.integer("vertex index");
-        if (id < 1) c_.error(std::string(what) + " " + std::to_string(i + 1) + " has vertex index " + std::to_string(id) + " (indices start at 1)");
+        if (id < 1)
+          c_.error(std::string(what) + " " + std::to_string(i + 1) + " has vertex index " +
+                   std::to_string(id) + " (indices start at 1)");
         ids[q] = static_cast<std::uint64_t>(id - 1);
       }
       c_.integer("element ref");

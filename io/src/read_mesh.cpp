@@ -12,27 +12,42 @@ using detail::MeshKind;
 
 TetMesh read_tet_mesh(const std::string& path) {
   MeshBuilder b(MeshKind::tetrahedral, path);
-  if (ends_with_ci(path, ".vtu")) detail::read_vtu(b);
-  else if (ends_with_ci(path, ".vtk")) detail::read_vtk_legacy(b);
-  else if (ends_with_ci(path, ".msh")) detail::read_msh(b);
-  else if (ends_with_ci(path, ".mesh")) detail::read_medit(b);
-  else detail::fail(path, "unknown tetrahedral mesh format for reading (expected .vtu, .vtk, .msh or .mesh)");
+  if (ends_with_ci(path, ".vtu"))
+    detail::read_vtu(b);
+  else if (ends_with_ci(path, ".vtk"))
+    detail::read_vtk_legacy(b);
+  else if (ends_with_ci(path, ".msh"))
+    detail::read_msh(b);
+  else if (ends_with_ci(path, ".mesh"))
+    detail::read_medit(b);
+  else
+    detail::fail(
+        path, "unknown tetrahedral mesh format for reading (expected .vtu, .vtk, .msh or .mesh)");
   return b.finish_tets();
 }
 
 TriMesh read_tri_mesh(const std::string& path) {
   MeshBuilder b(MeshKind::surface, path);
-  if (ends_with_ci(path, ".ply")) detail::read_ply(b);
-  else if (ends_with_ci(path, ".obj")) detail::read_obj(b);
-  else if (ends_with_ci(path, ".stl")) detail::read_stl(b);
-  else if (ends_with_ci(path, ".vtk")) detail::read_vtk_legacy(b);
-  else if (ends_with_ci(path, ".vtu")) detail::read_vtu(b);
-  else if (ends_with_ci(path, ".vtp")) detail::read_vtp(b);
-  else if (ends_with_ci(path, ".msh")) detail::read_msh(b);
-  else if (ends_with_ci(path, ".mesh")) detail::read_medit(b);
+  if (ends_with_ci(path, ".ply"))
+    detail::read_ply(b);
+  else if (ends_with_ci(path, ".obj"))
+    detail::read_obj(b);
+  else if (ends_with_ci(path, ".stl"))
+    detail::read_stl(b);
+  else if (ends_with_ci(path, ".vtk"))
+    detail::read_vtk_legacy(b);
+  else if (ends_with_ci(path, ".vtu"))
+    detail::read_vtu(b);
+  else if (ends_with_ci(path, ".vtp"))
+    detail::read_vtp(b);
+  else if (ends_with_ci(path, ".msh"))
+    detail::read_msh(b);
+  else if (ends_with_ci(path, ".mesh"))
+    detail::read_medit(b);
   else
-    detail::fail(path, "unknown surface format for reading (expected .ply, .obj, .stl, .vtk, .vtu, "
-                       ".vtp, .msh or .mesh)");
+    detail::fail(path,
+                 "unknown surface format for reading (expected .ply, .obj, .stl, .vtk, .vtu, "
+                 ".vtp, .msh or .mesh)");
   return b.finish_surface();
 }
 

@@ -21,11 +21,11 @@ struct GmshType {
 };
 
 GmshType gmsh_type(long long type) {
-  static const GmshType kTypes[] = {
-      {0, 0},  {2, 1},  {3, 2},  {4, 2},  {4, 3},   {8, 3},   {6, 3},  {5, 3},  {3, 1},
-      {6, 2},  {9, 2},  {10, 3}, {27, 3}, {18, 3},  {14, 3},  {1, 0},  {8, 2},  {20, 3},
-      {15, 3}, {13, 3}, {9, 2},  {10, 2}, {12, 2},  {15, 2},  {15, 2}, {21, 2}, {4, 1},
-      {5, 1},  {6, 1},  {20, 3}, {35, 3}, {56, 3}};
+  static const GmshType kTypes[] = {{0, 0},  {2, 1},  {3, 2},  {4, 2},  {4, 3},  {8, 3},  {6, 3},
+                                    {5, 3},  {3, 1},  {6, 2},  {9, 2},  {10, 3}, {27, 3}, {18, 3},
+                                    {14, 3}, {1, 0},  {8, 2},  {20, 3}, {15, 3}, {13, 3}, {9, 2},
+                                    {10, 2}, {12, 2}, {15, 2}, {15, 2}, {21, 2}, {4, 1},  {5, 1},
+                                    {6, 1},  {20, 3}, {35, 3}, {56, 3}};
   if (type >= 1 && type < static_cast<long long>(std::size(kTypes))) return kTypes[type];
   if (type == 92) return {64, 3};
   if (type == 93) return {125, 3};
@@ -84,8 +84,10 @@ class TagMap {
   }
   // The index of `tag`, or SIZE_MAX.
   std::size_t find(std::uint64_t tag) const {
-    if (dense_) return tag >= 1 && tag <= tags_.size() ? static_cast<std::size_t>(tag - 1) : SIZE_MAX;
-    const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair{tag, std::size_t{0}});
+    if (dense_)
+      return tag >= 1 && tag <= tags_.size() ? static_cast<std::size_t>(tag - 1) : SIZE_MAX;
+    const auto it =
+        std::lower_bound(sorted_.begin(), sorted_.end(), std::pair{tag, std::size_t{0}});
     return it != sorted_.end() && it->first == tag ? it->second : SIZE_MAX;
   }
 
@@ -112,9 +114,12 @@ class MshReader {
         skip_section(name);
         continue;
       }
-      if (name == "Nodes") v4_ ? nodes4() : nodes2();
-      else if (name == "Elements") v4_ ? elements4() : elements2();
-      else data(name == "NodeData");
+      if (name == "Nodes")
+        v4_ ? nodes4() : nodes2();
+      else if (name == "Elements")
+        v4_ ? elements4() : elements2();
+      else
+        data(name == "NodeData");
       end(name);
     }
     if (!have_nodes_) c_.error("has no $Nodes section");
@@ -123,14 +128,19 @@ class MshReader {
 
  private:
   void read_format() {
-    if (c_.token() != "$MeshFormat") c_.error("magic missing: not a Gmsh MSH file (no $MeshFormat)");
+    if (c_.token() != "$MeshFormat")
+      c_.error("magic missing: not a Gmsh MSH file (no $MeshFormat)");
     const std::string_view version = c_.expect_token("version");
     const long long file_type = c_.integer("file type");
     const long long data_size = c_.integer("data size");
-    if (version == "4.1") v4_ = true;
-    else if (version == "2.2" || version == "2.1" || version == "2" || version == "2.0") v4_ = false;
-    else c_.error("version " + quote(version) + " is not supported (only 2.2 and 4.1)");
-    if (file_type != 0 && file_type != 1) c_.error("file type " + std::to_string(file_type) + " is neither 0 (ASCII) nor 1 (binary)");
+    if (version == "4.1")
+      v4_ = true;
+    else if (version == "2.2" || version == "2.1" || version == "2" || version == "2.0")
+      v4_ = false;
+    else
+      c_.error("version " + quote(version) + " is not supported (only 2.2 and 4.1)");
+    if (file_type != 0 && file_type != 1)
+      c_.error("file type " + std::to_string(file_type) + " is neither 0 (ASCII) nor 1 (binary)");
     const bool binary = file_type == 1;
     if (v4_ ? (data_size != 8 && data_size != 4) : data_size != 8)
       c_.error("data size " + std::to_string(data_size) + " is not supported");
@@ -138,8 +148,10 @@ class MshReader {
     if (binary) {
       c_.line();
       const std::uint32_t one = c_.binary<std::uint32_t>(false, "the byte-order integer");
-      if (one == 0x01000000u) big = true;
-      else if (one != 1) c_.error("binary byte-order integer is " + std::to_string(one) + ", not 1");
+      if (one == 0x01000000u)
+        big = true;
+      else if (one != 1)
+        c_.error("binary byte-order integer is " + std::to_string(one) + ", not 1");
     }
     values_.configure(binary, big, static_cast<int>(data_size));
     end("MeshFormat");
@@ -210,7 +222,8 @@ class MshReader {
       const long long parametric = v.int32("parametric flag");
       const std::uint64_t m = v.size("nodes in block");
       if (dim < 0 || dim > 3) c_.error("node block has entity dimension " + std::to_string(dim));
-      if (m > n - nodes_.size()) c_.error("node blocks hold more than the " + std::to_string(n) + " nodes announced");
+      if (m > n - nodes_.size())
+        c_.error("node blocks hold more than the " + std::to_string(n) + " nodes announced");
       tags.resize(m);
       for (auto& t : tags) t = v.size("node tag");
       for (const std::uint64_t t : tags) {
@@ -221,7 +234,8 @@ class MshReader {
       }
     }
     if (nodes_.size() != n)
-      c_.error("node blocks hold " + std::to_string(nodes_.size()) + " nodes, " + std::to_string(n) + " announced");
+      c_.error("node blocks hold " + std::to_string(nodes_.size()) + " nodes, " +
+               std::to_string(n) + " announced");
     seal_nodes();
   }
 
@@ -230,18 +244,21 @@ class MshReader {
     for (std::size_t i = 0; i < node_tags.size(); ++i) {
       ids_[i] = nodes_.find(node_tags[i]);
       if (ids_[i] == SIZE_MAX)
-        c_.error("element " + std::to_string(tag) + " refers to node " + std::to_string(node_tags[i]) +
-                 ", which is not in $Nodes");
+        c_.error("element " + std::to_string(tag) + " refers to node " +
+                 std::to_string(node_tags[i]) + ", which is not in $Nodes");
     }
     const GmshType g = gmsh_type(type);
     const std::string what = "a Gmsh element of type " + std::to_string(type);
     if (g.dim < 2 || (g.dim == 2 && b_.wants_tets())) return;
-    if (type == 2) b_.add_polygon(ids_.data(), 3, tag);
-    else if (type == 3) b_.add_polygon(ids_.data(), 4, tag);
+    if (type == 2)
+      b_.add_polygon(ids_.data(), 3, tag);
+    else if (type == 3)
+      b_.add_polygon(ids_.data(), 4, tag);
     else if (type == 4) {
       b_.add_tet(ids_.data(), tag);
       tets_.add(tag);
-    } else b_.unsupported_cell(what + (g.dim == 2 ? " (a higher-order face)" : ""), tag);
+    } else
+      b_.unsupported_cell(what + (g.dim == 2 ? " (a higher-order face)" : ""), tag);
   }
 
   GmshType known_type(long long type) {
@@ -282,7 +299,8 @@ class MshReader {
         const long long type = c_.integer("element type");
         const long long ntags = c_.integer("tag count");
         const GmshType g = known_type(type);
-        if (ntags < 0 || ntags > 1000) c_.error("element " + std::to_string(tag) + " has a bad tag count");
+        if (ntags < 0 || ntags > 1000)
+          c_.error("element " + std::to_string(tag) + " has a bad tag count");
         for (long long t = 0; t < ntags; ++t) c_.integer("element tags");
         node_tags.resize(static_cast<std::size_t>(g.nodes));
         for (auto& nt : node_tags) nt = checked_tag(c_.integer("node tag"));
@@ -310,8 +328,10 @@ class MshReader {
       const long long type = v.int32("element type");
       const std::uint64_t m = v.size("elements in block");
       const GmshType g = known_type(type);
-      if (m > n - done) c_.error("element blocks hold more than the " + std::to_string(n) + " elements announced");
-      c_.check_room(m, (1 + static_cast<std::uint64_t>(g.nodes)) * v.size_bytes(), "elements of a block", v.slack());
+      if (m > n - done)
+        c_.error("element blocks hold more than the " + std::to_string(n) + " elements announced");
+      c_.check_room(m, (1 + static_cast<std::uint64_t>(g.nodes)) * v.size_bytes(),
+                    "elements of a block", v.slack());
       for (std::uint64_t e = 0; e < m; ++e) {
         const std::uint64_t tag = v.size("element tag");
         node_tags.resize(static_cast<std::size_t>(g.nodes));
@@ -321,7 +341,8 @@ class MshReader {
       done += m;
     }
     if (done != n)
-      c_.error("element blocks hold " + std::to_string(done) + " elements, " + std::to_string(n) + " announced");
+      c_.error("element blocks hold " + std::to_string(done) + " elements, " + std::to_string(n) +
+               " announced");
     seal_elements();
   }
 
@@ -349,7 +370,8 @@ class MshReader {
   void data(bool nodes) {
     const char* section = nodes ? "NodeData" : "ElementData";
     const long long nstrings = c_.integer("string tag count");
-    if (nstrings < 0 || nstrings > 100) c_.error(std::string(section) + " has a bad string tag count");
+    if (nstrings < 0 || nstrings > 100)
+      c_.error(std::string(section) + " has a bad string tag count");
     std::string name;
     for (long long i = 0; i < nstrings; ++i) {
       std::string s = string_tag();
@@ -366,10 +388,12 @@ class MshReader {
       if (i < 3) ints[i] = t;
     }
     const long long comps = ints[1], count = ints[2];
-    if (comps < 1 || comps > 9 || count < 0) c_.error(std::string(section) + " has bad integer tags");
+    if (comps < 1 || comps > 9 || count < 0)
+      c_.error(std::string(section) + " has bad integer tags");
     MshValues& v = values_;
     if (v.binary()) c_.line();
-    c_.check_room(static_cast<std::uint64_t>(count), v.int_bytes() + comps * v.real_bytes(), section, v.slack());
+    c_.check_room(static_cast<std::uint64_t>(count), v.int_bytes() + comps * v.real_bytes(),
+                  section, v.slack());
     const TagMap& map = nodes ? nodes_ : tets_;
     const bool wanted = comps == 1 && (nodes ? name == "value" : name == "case");
     std::vector<double> out;

@@ -75,7 +75,8 @@ void read_obj(MeshBuilder& b) {
         ids.push_back(static_cast<std::uint64_t>(id - 1));
       }
       if (ids.size() < 3)
-        fail(path, "OBJ face" + where + " has " + std::to_string(ids.size()) + " vertices (at least 3)");
+        fail(path,
+             "OBJ face" + where + " has " + std::to_string(ids.size()) + " vertices (at least 3)");
       b.add_polygon(ids.data(), ids.size(), face++);
     }
     joined.clear();

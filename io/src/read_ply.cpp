@@ -30,9 +30,13 @@ std::optional<PlyType> ply_type(std::string_view t) {
 
 std::size_t type_size(PlyType t) {
   switch (t) {
-    case PlyType::int8: case PlyType::uint8: return 1;
-    case PlyType::int16: case PlyType::uint16: return 2;
-    case PlyType::int32: case PlyType::uint32: case PlyType::float32: return 4;
+    case PlyType::int8:
+    case PlyType::uint8: return 1;
+    case PlyType::int16:
+    case PlyType::uint16: return 2;
+    case PlyType::int32:
+    case PlyType::uint32:
+    case PlyType::float32: return 4;
     case PlyType::float64: return 8;
   }
   return 8;
@@ -111,15 +115,20 @@ Header parse_header(Cursor& c) {
     if (w[0] == "end_header") break;
     if (w[0] == "format") {
       if (w.size() != 3) c.error("format line is malformed: " + quote(line));
-      if (w[1] == "ascii") h.encoding = Encoding::ascii;
-      else if (w[1] == "binary_little_endian") h.encoding = Encoding::little;
-      else if (w[1] == "binary_big_endian") h.encoding = Encoding::big;
-      else c.error("format " + quote(w[1]) + " is not supported");
+      if (w[1] == "ascii")
+        h.encoding = Encoding::ascii;
+      else if (w[1] == "binary_little_endian")
+        h.encoding = Encoding::little;
+      else if (w[1] == "binary_big_endian")
+        h.encoding = Encoding::big;
+      else
+        c.error("format " + quote(w[1]) + " is not supported");
       have_format = true;
     } else if (w[0] == "element") {
       Element e;
       std::size_t n;
-      if (w.size() != 3 || !parse_size(w[2], n)) c.error("element line is malformed: " + quote(line));
+      if (w.size() != 3 || !parse_size(w[2], n))
+        c.error("element line is malformed: " + quote(line));
       e.count = n;
       e.name = std::string(w[1]);
       h.elements.push_back(std::move(e));
@@ -192,13 +201,15 @@ void read_element(PlyReader& r, const Element& e, MeshBuilder& b) {
         if (kk == iy) xyz[1] = v;
         if (kk == iz) xyz[2] = v;
         if (kk == iv) {
-          if (!std::isfinite(v)) c.error("vertex " + std::to_string(i) + " has a value that is not finite");
+          if (!std::isfinite(v))
+            c.error("vertex " + std::to_string(i) + " has a value that is not finite");
           values.push_back(v);
         }
         continue;
       }
       const std::uint64_t n = r.next_index(p.count_type, "list length");
-      c.check_room(n, r.min_bytes(p.type), "list of " + e.name + " " + std::to_string(i), r.slack());
+      c.check_room(n, r.min_bytes(p.type), "list of " + e.name + " " + std::to_string(i),
+                   r.slack());
       if (face && kk == ifaces) {
         ids.resize(n);
         for (std::uint64_t q = 0; q < n; ++q) ids[q] = r.next_index(p.type, "vertex index");
@@ -220,7 +231,8 @@ void read_ply(MeshBuilder& b) {
   const Header h = parse_header(c);
   std::size_t vertex_elements = 0;
   for (const Element& e : h.elements) vertex_elements += e.name == "vertex";
-  if (vertex_elements != 1) c.error("file has " + std::to_string(vertex_elements) + " vertex elements (needs 1)");
+  if (vertex_elements != 1)
+    c.error("file has " + std::to_string(vertex_elements) + " vertex elements (needs 1)");
   b.set_cell_word("face");
   // Faces may come before the vertices; indices are then checked when the mesh is finished.
   PlyReader r(c, h.encoding);

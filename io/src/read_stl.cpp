@@ -16,8 +16,8 @@ void read_binary_stl(Cursor& c, MeshBuilder& b) {
   const std::uint64_t n = c.binary<std::uint32_t>(false, "the facet count");
   c.check_room(n, 50, "facets");
   if (c.remaining() != n * 50)
-    c.error("binary file has " + std::to_string(c.remaining() - n * 50) +
-            " bytes after its " + std::to_string(n) + " facets");
+    c.error("binary file has " + std::to_string(c.remaining() - n * 50) + " bytes after its " +
+            std::to_string(n) + " facets");
   b.reserve_points(3 * n);
   for (std::uint64_t f = 0; f < n; ++f) {
     c.bytes(12, "facet normal");
@@ -85,7 +85,8 @@ void read_stl(MeshBuilder& b) {
   bool binary = false;
   if (file.size() >= 84) {
     std::uint32_t n = 0;
-    for (int i = 0; i < 4; ++i) n |= std::uint32_t{static_cast<unsigned char>(file[80 + i])} << (8 * i);
+    for (int i = 0; i < 4; ++i)
+      n |= std::uint32_t{static_cast<unsigned char>(file[80 + i])} << (8 * i);
     binary = file.size() == 84 + 50 * std::uint64_t{n};
   }
   if (!binary) {
@@ -93,8 +94,10 @@ void read_stl(MeshBuilder& b) {
     while (i < file.size() && is_space(file[i])) ++i;
     binary = lower(std::string_view(file).substr(i, 5)) != "solid";
   }
-  if (binary) read_binary_stl(c, b);
-  else read_ascii_stl(c, b);
+  if (binary)
+    read_binary_stl(c, b);
+  else
+    read_ascii_stl(c, b);
 }
 
 }  // namespace tptd::io::detail

@@ -8,16 +8,17 @@ namespace {
 
 // Dimension of a VTK cell type: 0..3, or -1 for a type VTK does not define.
 int vtk_cell_dimension(long long type) {
-  switch (type) {
-    case 0: case 1: case 2: return 0;                        // empty, vertex, poly-vertex
-    case 3: case 4: case 21: case 35: case 68: case 75: return 1;  // lines and curves
-    case 5: case 6: case 7: case 8: case 9: case 22: case 23: case 28: case 30: case 34:
-    case 36: case 69: case 70: case 76: case 77: return 2;
-    case 10: case 11: case 12: case 13: case 14: case 15: case 16: case 24: case 25: case 26:
-    case 27: case 29: case 31: case 32: case 33: case 37: case 41: case 42: case 71: case 72:
-    case 73: case 74: case 78: case 79: case 80: case 81: return 3;
-    default: return -1;
-  }
+  static constexpr int kByDimension[4][26] = {
+      {0, 1, 2},                                                          // empty, vertices
+      {3, 4, 21, 35, 68, 75},                                             // lines and curves
+      {5, 6, 7, 8, 9, 22, 23, 28, 30, 34, 36, 69, 70, 76, 77},            // faces
+      {10, 11, 12, 13, 14, 15, 16, 24, 25, 26, 27, 29, 31, 32, 33, 37, 41, 42, 71, 72, 73, 74, 78,
+       79, 80, 81}};                                                      // solids
+  static constexpr int kCount[4] = {3, 6, 15, 26};
+  for (int d = 0; d < 4; ++d)
+    for (int k = 0; k < kCount[d]; ++k)
+      if (kByDimension[d][k] == type) return d;
+  return -1;
 }
 
 const char* vtk_cell_name(long long type) {
@@ -46,7 +47,10 @@ void add_vtk_cell(MeshBuilder& b, long long type, const std::uint64_t* ids, std:
                          std::to_string(n) + " points, not " + std::to_string(k));
   };
   switch (type) {
-    case 5: need(3); b.add_polygon(ids, 3, cell); return;
+    case 5:
+      need(3);
+      b.add_polygon(ids, 3, cell);
+      return;
     case 6: b.add_strip(ids, n, cell); return;
     case 7: b.add_polygon(ids, n, cell); return;
     case 8: {  // pixel: corners in x-fastest order, as a polygon 0 1 3 2
@@ -55,8 +59,14 @@ void add_vtk_cell(MeshBuilder& b, long long type, const std::uint64_t* ids, std:
       b.add_polygon(q, 4, cell);
       return;
     }
-    case 9: need(4); b.add_polygon(ids, 4, cell); return;
-    case 10: need(4); b.add_tet(ids, cell); return;
+    case 9:
+      need(4);
+      b.add_polygon(ids, 4, cell);
+      return;
+    case 10:
+      need(4);
+      b.add_tet(ids, cell);
+      return;
     default: break;
   }
   const char* name = vtk_cell_name(type);

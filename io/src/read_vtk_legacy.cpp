@@ -57,7 +57,8 @@ class LegacyReader {
   void values(const ValueType& t, std::uint64_t count, const std::string& what, Sink sink) {
     start_data();
     c_.check_room(count, binary_ ? t.size : 2, what, binary_ ? 0 : 1);
-    for (std::uint64_t i = 0; i < count; ++i) sink(binary_ ? next_binary(t, what) : c_.real(what.c_str()));
+    for (std::uint64_t i = 0; i < count; ++i)
+      sink(binary_ ? next_binary(t, what) : c_.real(what.c_str()));
   }
 
   void skip(const ValueType& t, std::uint64_t count, const std::string& what) {
@@ -67,13 +68,13 @@ class LegacyReader {
     }
     start_data();
     std::uint64_t bytes;
-    if (__builtin_mul_overflow(count, t.size, &bytes) || bytes > c_.remaining())
-      c_.truncated(what);
+    if (__builtin_mul_overflow(count, t.size, &bytes) || bytes > c_.remaining()) c_.truncated(what);
     c_.seek(c_.pos() + bytes);
   }
 
   // Integer array (cell counts, ids, offsets, types), each >= 0.
-  std::vector<std::uint64_t> indices(const ValueType& t, std::uint64_t count, const std::string& what) {
+  std::vector<std::uint64_t> indices(const ValueType& t, std::uint64_t count,
+                                     const std::string& what) {
     if (t.is_float) c_.error(what + " have a floating-point type");
     std::vector<std::uint64_t> out;
     start_data();
@@ -96,14 +97,18 @@ class LegacyReader {
     const char* w = what.c_str();
     if (t.is_float) return t.size == 4 ? c_.binary<float>(true, w) : c_.binary<double>(true, w);
     switch (t.size) {
-      case 1: return t.is_signed ? c_.binary<std::int8_t>(true, w) : c_.binary<std::uint8_t>(true, w);
-      case 2: return t.is_signed ? c_.binary<std::int16_t>(true, w) : c_.binary<std::uint16_t>(true, w);
-      case 4: return t.is_signed ? c_.binary<std::int32_t>(true, w) : c_.binary<std::uint32_t>(true, w);
+      case 1:
+        return t.is_signed ? c_.binary<std::int8_t>(true, w) : c_.binary<std::uint8_t>(true, w);
+      case 2:
+        return t.is_signed ? c_.binary<std::int16_t>(true, w) : c_.binary<std::uint16_t>(true, w);
+      case 4:
+        return t.is_signed ? c_.binary<std::int32_t>(true, w) : c_.binary<std::uint32_t>(true, w);
       default: break;
     }
     if (t.is_signed) {
       const std::int64_t v = c_.binary<std::int64_t>(true, w);
-      if (v > (std::int64_t{1} << 53) || v < -(std::int64_t{1} << 53)) c_.error(what + " has a 64-bit value beyond 2^53");
+      if (v > (std::int64_t{1} << 53) || v < -(std::int64_t{1} << 53))
+        c_.error(what + " has a 64-bit value beyond 2^53");
       return static_cast<double>(v);
     }
     const std::uint64_t v = c_.binary<std::uint64_t>(true, w);
@@ -129,19 +134,25 @@ CellList read_cells(LegacyReader& r, bool new_layout, const std::string& section
     // a = number of offsets (cells + 1, or 0 for no cells), b = connectivity size
     for (const char* name : {"OFFSETS", "CONNECTIVITY"}) {
       const std::string_view key = c.expect_token(name);
-      if (lower(key) != lower(name)) c.error(section + " expects " + name + ", found " + quote(key));
+      if (lower(key) != lower(name))
+        c.error(section + " expects " + name + ", found " + quote(key));
       const ValueType t = r.type(c.expect_token("data type"));
-      if (name[0] == 'O') cells.offsets = r.indices(t, a, section + " offsets");
-      else cells.ids = r.indices(t, b, section + " connectivity");
+      if (name[0] == 'O')
+        cells.offsets = r.indices(t, a, section + " offsets");
+      else
+        cells.ids = r.indices(t, b, section + " connectivity");
     }
     if (cells.offsets.empty()) cells.offsets.push_back(0);
-    if (cells.offsets[0] != 0 || cells.offsets.back() != b) c.error(section + " offsets do not span the connectivity");
+    if (cells.offsets[0] != 0 || cells.offsets.back() != b)
+      c.error(section + " offsets do not span the connectivity");
     for (std::size_t i = 1; i < cells.offsets.size(); ++i)
       if (cells.offsets[i] < cells.offsets[i - 1]) c.error(section + " offsets decrease");
     return cells;
   }
   // a cells, b integers: for each cell its point count then its ids
-  if (b < a) c.error(section + " list of " + std::to_string(b) + " numbers cannot hold " + std::to_string(a) + " cells");
+  if (b < a)
+    c.error(section + " list of " + std::to_string(b) + " numbers cannot hold " +
+            std::to_string(a) + " cells");
   const std::vector<std::uint64_t> raw = r.indices(ValueType{4, false, true}, b, section);
   cells.offsets.reserve(a + 1);
   cells.offsets.push_back(0);
@@ -155,7 +166,8 @@ CellList read_cells(LegacyReader& r, bool new_layout, const std::string& section
     at += 1 + raw[at];
     cells.offsets.push_back(cells.ids.size());
   }
-  if (at != raw.size()) c.error(section + " list has " + std::to_string(raw.size() - at) + " numbers left over");
+  if (at != raw.size())
+    c.error(section + " list has " + std::to_string(raw.size() - at) + " numbers left over");
   return cells;
 }
 
@@ -174,7 +186,8 @@ void read_field(LegacyReader& r, std::uint64_t n, std::optional<std::vector<doub
     const std::uint64_t comps = c.count("components"), tuples = c.count("tuples");
     const ValueType t = r.type(c.expect_token("data type"));
     std::uint64_t total;
-    if (__builtin_mul_overflow(comps, tuples, &total)) c.error("field array " + quote(name) + " is too large");
+    if (__builtin_mul_overflow(comps, tuples, &total))
+      c.error("field array " + quote(name) + " is too large");
     if (point_data && name == "value" && comps == 1 && tuples == n) {
       std::vector<double> v;
       c.check_room(total, r.binary() ? t.size : 2, "field array 'value'", r.binary() ? 0 : 1);
@@ -205,7 +218,8 @@ bool skip_attribute(LegacyReader& r, const std::string& key, std::uint64_t n,
     const std::uint64_t size = c.count("lookup table size");
     std::uint64_t total;
     if (__builtin_mul_overflow(size, 4, &total)) c.error("lookup table is too large");
-    r.skip(r.binary() ? ValueType{1, false, false} : ValueType{4, true, true}, total, "lookup table");
+    r.skip(r.binary() ? ValueType{1, false, false} : ValueType{4, true, true}, total,
+           "lookup table");
     return true;
   }
   if (key == "color_scalars") {
@@ -213,7 +227,8 @@ bool skip_attribute(LegacyReader& r, const std::string& key, std::uint64_t n,
     const std::uint64_t comps = c.count("components");
     std::uint64_t total;
     if (__builtin_mul_overflow(comps, n, &total)) c.error("color scalars are too large");
-    r.skip(r.binary() ? ValueType{1, false, false} : ValueType{4, true, true}, total, "color scalars");
+    r.skip(r.binary() ? ValueType{1, false, false} : ValueType{4, true, true}, total,
+           "color scalars");
     return true;
   }
   std::uint64_t per = 0;
@@ -224,9 +239,11 @@ bool skip_attribute(LegacyReader& r, const std::string& key, std::uint64_t n,
     std::uint64_t comps = 1;
     if (lower(next) != "lookup_table") {
       std::size_t k;
-      if (!parse_size(next, k) || k == 0) c.error("SCALARS has a bad component count " + quote(next));
+      if (!parse_size(next, k) || k == 0)
+        c.error("SCALARS has a bad component count " + quote(next));
       comps = k;
-      if (lower(c.expect_token("LOOKUP_TABLE")) != "lookup_table") c.error("SCALARS lacks LOOKUP_TABLE");
+      if (lower(c.expect_token("LOOKUP_TABLE")) != "lookup_table")
+        c.error("SCALARS lacks LOOKUP_TABLE");
     }
     c.expect_token("lookup table name");
     std::uint64_t total;
@@ -242,10 +259,14 @@ bool skip_attribute(LegacyReader& r, const std::string& key, std::uint64_t n,
     }
     return true;
   }
-  if (key == "vectors" || key == "normals") per = 3;
-  else if (key == "tensors") per = 9;
-  else if (key == "tensors6") per = 6;
-  else if (key == "global_ids" || key == "pedigree_ids") per = 1;
+  if (key == "vectors" || key == "normals")
+    per = 3;
+  else if (key == "tensors")
+    per = 9;
+  else if (key == "tensors6")
+    per = 6;
+  else if (key == "global_ids" || key == "pedigree_ids")
+    per = 1;
   if (key == "texture_coordinates") {
     c.expect_token("name");
     per = c.count("dimension");
@@ -269,12 +290,14 @@ void read_vtk_legacy(MeshBuilder& b) {
   Cursor c(file, b.path(), "VTK");
   const std::string_view first = c.line();
   constexpr std::string_view kMagic = "# vtk DataFile Version";
-  if (lower(first.substr(0, kMagic.size())) != lower(kMagic)) c.error("magic missing: not a legacy VTK file");
+  if (lower(first.substr(0, kMagic.size())) != lower(kMagic))
+    c.error("magic missing: not a legacy VTK file");
   const std::string_view version = trim(first.substr(kMagic.size()));
   const bool new_layout = !version.empty() && version[0] >= '5' && version[0] <= '9';
   c.line();  // title
   const std::string format = lower(c.line());
-  if (format != "ascii" && format != "binary") c.error("format " + quote(format) + " is neither ASCII nor BINARY");
+  if (format != "ascii" && format != "binary")
+    c.error("format " + quote(format) + " is neither ASCII nor BINARY");
   LegacyReader r(c, format == "binary");
   if (lower(c.expect_token("DATASET")) != "dataset") c.error("expects DATASET");
   const std::string dataset = lower(c.expect_token("dataset type"));
@@ -306,7 +329,8 @@ void read_vtk_legacy(MeshBuilder& b) {
       });
       b.points_complete();
       have_points = true;
-    } else if (poly && (key == "vertices" || key == "lines" || key == "polygons" || key == "triangle_strips")) {
+    } else if (poly && (key == "vertices" || key == "lines" || key == "polygons" ||
+                        key == "triangle_strips")) {
       if (!have_points) c.error(key + " before POINTS");
       const CellList cells = read_cells(r, new_layout, std::string(tok));
       const std::size_t ncells = cells.offsets.size() - 1;
@@ -326,7 +350,9 @@ void read_vtk_legacy(MeshBuilder& b) {
     } else if (key == "point_data" || key == "cell_data") {
       const std::uint64_t n = c.count("attribute count");
       point_data = key == "point_data";
-      if (point_data && n != npoints) c.error("POINT_DATA has " + std::to_string(n) + " values for " + std::to_string(npoints) + " points");
+      if (point_data && n != npoints)
+        c.error("POINT_DATA has " + std::to_string(n) + " values for " + std::to_string(npoints) +
+                " points");
       // attribute sections until the next POINT_DATA / CELL_DATA
       for (;;) {
         const std::size_t at = c.pos();
@@ -357,9 +383,11 @@ void read_vtk_legacy(MeshBuilder& b) {
     if (!ug_cells) c.error("UNSTRUCTURED_GRID has no CELLS");
     const std::size_t ncells = ug_cells->offsets.size() - 1;
     if (ug_types.size() != ncells)
-      c.error("has " + std::to_string(ug_types.size()) + " CELL_TYPES for " + std::to_string(ncells) + " cells");
+      c.error("has " + std::to_string(ug_types.size()) + " CELL_TYPES for " +
+              std::to_string(ncells) + " cells");
     for (std::size_t k = 0; k < ncells; ++k)
-      add_vtk_cell(b, static_cast<long long>(ug_types[k]), ug_cells->ids.data() + ug_cells->offsets[k],
+      add_vtk_cell(b, static_cast<long long>(ug_types[k]),
+                   ug_cells->ids.data() + ug_cells->offsets[k],
                    ug_cells->offsets[k + 1] - ug_cells->offsets[k], k);
   }
   if (values) b.set_point_values(std::move(*values));

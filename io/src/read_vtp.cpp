@@ -10,7 +10,8 @@ void read_vtp(MeshBuilder& b) {
   const std::string& path = b.path();
   const VtkXml x = scan_vtk_xml(path, "PolyData");
   if (x.pieces.size() != 1)
-    fail(path, "VTK PolyData with " + std::to_string(x.pieces.size()) + " pieces is not supported (only 1)");
+    fail(path, "VTK PolyData with " + std::to_string(x.pieces.size()) +
+                   " pieces is not supported (only 1)");
   const Tag& piece = x.pieces[0];
   const std::size_t np = vtk_piece_count(piece, "NumberOfPoints", path);
   read_vtk_xml_points(b, x, np);

@@ -17,7 +17,8 @@ std::uint64_t whole(double v, const std::string& path, const std::string& what) 
 }  // namespace
 
 void add_vtk_xml_cells(MeshBuilder& b, const VtkXml& x, const std::string& section,
-                       std::size_t ncells, bool with_types, long long type, std::uint64_t first_cell) {
+                       std::size_t ncells, bool with_types, long long type,
+                       std::uint64_t first_cell) {
   const std::string& path = b.path();
   if (ncells == 0) return;
   const VtkArray* conn = x.find(section, "connectivity");
@@ -28,15 +29,17 @@ void add_vtk_xml_cells(MeshBuilder& b, const VtkXml& x, const std::string& secti
   std::vector<double> t;
   if (with_types) t = decode_vtk_array(x, *types, ncells, 1, section + " types");
   // VTK file version >= 2 writes ncells+1 offsets starting at 0; older versions ncells end offsets.
-  const bool leading_zero = x.version.size() >= 2 && x.version[0] >= '2' && x.version[0] <= '9' &&
-                            x.version[1] == '.';
-  const auto o = decode_vtk_array(x, *offsets, ncells + (leading_zero ? 1 : 0), 1, section + " offsets");
+  const bool leading_zero =
+      x.version.size() >= 2 && x.version[0] >= '2' && x.version[0] <= '9' && x.version[1] == '.';
+  const auto o =
+      decode_vtk_array(x, *offsets, ncells + (leading_zero ? 1 : 0), 1, section + " offsets");
   if (leading_zero && o[0] != 0) fail(path, "VTK " + section + " offsets do not start at 0");
   std::vector<std::uint64_t> ends(ncells);
   std::uint64_t prev = 0;
   for (std::size_t c = 0; c < ncells; ++c) {
     ends[c] = whole(o[c + (leading_zero ? 1 : 0)], path, "VTK " + section + " offsets");
-    if (ends[c] < prev) fail(path, "VTK " + section + " offsets decrease at cell " + std::to_string(first_cell + c));
+    if (ends[c] < prev)
+      fail(path, "VTK " + section + " offsets decrease at cell " + std::to_string(first_cell + c));
     prev = ends[c];
   }
   const auto v = decode_vtk_array(x, *conn, ends.back(), 1, section + " connectivity");
@@ -44,8 +47,10 @@ void add_vtk_xml_cells(MeshBuilder& b, const VtkXml& x, const std::string& secti
   std::uint64_t start = 0;
   for (std::size_t c = 0; c < ncells; ++c) {
     ids.clear();
-    for (std::uint64_t k = start; k < ends[c]; ++k) ids.push_back(whole(v[k], path, "VTK " + section + " connectivity"));
-    const long long ct = with_types ? static_cast<long long>(whole(t[c], path, "VTK cell types")) : type;
+    for (std::uint64_t k = start; k < ends[c]; ++k)
+      ids.push_back(whole(v[k], path, "VTK " + section + " connectivity"));
+    const long long ct =
+        with_types ? static_cast<long long>(whole(t[c], path, "VTK cell types")) : type;
     add_vtk_cell(b, ct, ids.data(), ids.size(), first_cell + c);
     start = ends[c];
   }

@@ -36,16 +36,22 @@ TEST(MeshRoundTrip, TetMeshesInEveryWrittenFormat) {
     TetFormat format;
     bool values, cases;
   };
-  for (const Case& c : {Case{"m.vtu", TetFormat::vtu, true, true}, Case{"m.msh", TetFormat::msh41, true, true},
-                        Case{"m22.msh", TetFormat::msh22, true, true}, Case{"m.mesh", TetFormat::medit, false, false}}) {
+  for (const Case& c :
+       {Case{"m.vtu", TetFormat::vtu, true, true}, Case{"m.msh", TetFormat::msh41, true, true},
+        Case{"m22.msh", TetFormat::msh22, true, true},
+        Case{"m.mesh", TetFormat::medit, false, false}}) {
     write_tet_mesh(dir.file(c.name), m, c.format);
     const TetMesh r = read_tet_mesh(dir.file(c.name));
     EXPECT_EQ(r.points, m.points) << c.name;
     EXPECT_EQ(r.tets, m.tets) << c.name;
-    if (c.values) EXPECT_EQ(r.point_values, m.point_values) << c.name;
-    else EXPECT_TRUE(r.point_values.empty()) << c.name;
-    if (c.cases) EXPECT_EQ(r.tet_case, m.tet_case) << c.name;
-    else EXPECT_TRUE(r.tet_case.empty()) << c.name;
+    if (c.values)
+      EXPECT_EQ(r.point_values, m.point_values) << c.name;
+    else
+      EXPECT_TRUE(r.point_values.empty()) << c.name;
+    if (c.cases)
+      EXPECT_EQ(r.tet_case, m.tet_case) << c.name;
+    else
+      EXPECT_TRUE(r.tet_case.empty()) << c.name;
   }
 }
 
@@ -96,7 +102,8 @@ TEST(MeshRoundTrip, BoundaryOfAWrittenTetMeshIsNotReadAsASurface) {
       read_tri_mesh(dir.file(name));
       ADD_FAILURE() << name;
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("read it as a tetrahedral mesh"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("read it as a tetrahedral mesh"), std::string::npos)
+          << e.what();
     }
   }
 }

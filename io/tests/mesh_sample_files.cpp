@@ -7,28 +7,38 @@ namespace tptd::io::test {
 
 std::string binary_ply_cube(bool big, const std::string& coord, const std::string& count_type,
                             const std::string& index_type) {
-  std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+  std::string s = std::string("ply\nformat ") +
+                  (big ? "binary_big_endian" : "binary_little_endian") +
                   " 1.0\nelement vertex 8\nproperty " + coord + " x\nproperty " + coord +
-                  " y\nproperty " + coord + " z\nproperty double value\nelement edge 1\n"
+                  " y\nproperty " + coord +
+                  " z\nproperty double value\nelement edge 1\n"
                   "property int vertex1\nproperty int vertex2\nelement face 6\nproperty list " +
                   count_type + " " + index_type + " vertex_indices\nend_header\n";
   for (std::size_t i = 0; i < kCubePoints.size(); ++i) {
     for (double c : kCubePoints[i]) {
-      if (coord == "float") put<float>(s, static_cast<float>(c), big);
-      else if (coord == "double") put<double>(s, c, big);
-      else put<std::int16_t>(s, static_cast<std::int16_t>(c), big);
+      if (coord == "float")
+        put<float>(s, static_cast<float>(c), big);
+      else if (coord == "double")
+        put<double>(s, c, big);
+      else
+        put<std::int16_t>(s, static_cast<std::int16_t>(c), big);
     }
     put<double>(s, 0.5 * static_cast<double>(i), big);
   }
   put<std::int32_t>(s, 0, big);
   put<std::int32_t>(s, 1, big);
   for (const auto& q : kCubeQuads) {
-    if (count_type == "uchar") put<std::uint8_t>(s, 4, big);
-    else put<std::uint16_t>(s, 4, big);
+    if (count_type == "uchar")
+      put<std::uint8_t>(s, 4, big);
+    else
+      put<std::uint16_t>(s, 4, big);
     for (std::uint32_t v : q) {
-      if (index_type == "int") put<std::int32_t>(s, static_cast<std::int32_t>(v), big);
-      else if (index_type == "uint") put<std::uint32_t>(s, v, big);
-      else put<std::uint8_t>(s, static_cast<std::uint8_t>(v), big);
+      if (index_type == "int")
+        put<std::int32_t>(s, static_cast<std::int32_t>(v), big);
+      else if (index_type == "uint")
+        put<std::uint32_t>(s, v, big);
+      else
+        put<std::uint8_t>(s, static_cast<std::uint8_t>(v), big);
     }
   }
   return s;
@@ -97,13 +107,15 @@ std::string msh22_tet(bool binary) {
       put<std::int32_t>(s, 10 * (i + 1));
       for (double c : p) put<double>(s, c);
     } else {
-      s += std::to_string(10 * (i + 1)) + " " + num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
+      s +=
+          std::to_string(10 * (i + 1)) + " " + num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
     }
   }
   s += (binary ? "\n" : "") + std::string("$EndNodes\n$Elements\n3\n");
   if (binary) {
-    for (auto [type, nodes] : {std::pair{15, std::vector<int>{10}}, std::pair{2, std::vector<int>{10, 30, 20}},
-                               std::pair{4, std::vector<int>{10, 20, 30, 40}}}) {
+    for (auto [type, nodes] :
+         {std::pair{15, std::vector<int>{10}}, std::pair{2, std::vector<int>{10, 30, 20}},
+          std::pair{4, std::vector<int>{10, 20, 30, 40}}}) {
       put<std::int32_t>(s, type);
       put<std::int32_t>(s, 1);
       put<std::int32_t>(s, 2);
@@ -125,7 +137,8 @@ std::string msh22_tet(bool binary) {
       s += std::to_string(10 * (i + 1)) + " " + num(0.25 * i) + "\n";
     }
   }
-  s += (binary ? "\n" : "") + std::string("$EndNodeData\n$ElementData\n1\n\"case\"\n1\n0\n3\n0\n1\n1\n");
+  s += (binary ? "\n" : "") +
+       std::string("$EndNodeData\n$ElementData\n1\n\"case\"\n1\n0\n3\n0\n1\n1\n");
   if (binary) {
     put<std::int32_t>(s, 104);
     put<double>(s, 17);
@@ -144,14 +157,19 @@ std::string msh41(bool binary, bool big, bool surface) {
     put<std::int32_t>(s, 1, big);
     s += "\n";
   }
-  s += "$EndMeshFormat\n$Entities\n0 0 1 1\n1 0 0 0 1 1 1 0 0\n1 0 0 0 1 1 1 0 1 1\n$EndEntities\n$Nodes\n";
+  s += "$EndMeshFormat\n$Entities\n0 0 1 1\n1 0 0 0 1 1 1 0 0\n1 0 0 0 1 1 1 0 1 "
+       "1\n$EndEntities\n$Nodes\n";
   auto sz = [&](std::uint64_t v) {
-    if (binary) put<std::uint64_t>(s, v, big);
-    else s += std::to_string(v) + " ";
+    if (binary)
+      put<std::uint64_t>(s, v, big);
+    else
+      s += std::to_string(v) + " ";
   };
   auto i32 = [&](std::int32_t v) {
-    if (binary) put<std::int32_t>(s, v, big);
-    else s += std::to_string(v) + " ";
+    if (binary)
+      put<std::int32_t>(s, v, big);
+    else
+      s += std::to_string(v) + " ";
   };
   auto nl = [&] {
     if (!binary) s += "\n";
@@ -163,8 +181,10 @@ std::string msh41(bool binary, bool big, bool surface) {
   sz(2), nl();  // tags 2, 4, 6, ...: sparse
   auto xyz = [&](const Point3& p) {
     for (double c : p) {
-      if (binary) put<double>(s, c, big);
-      else s += num(c) + " ";
+      if (binary)
+        put<double>(s, c, big);
+      else
+        s += num(c) + " ";
     }
     nl();
   };

@@ -29,7 +29,8 @@ void expect_cube_by_position(const TriMesh& m, const std::string& label) {
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       ASSERT_LT(m.triangles[t][k], m.points.size()) << label;
-      EXPECT_EQ(m.points[m.triangles[t][k]], kCubePoints[kCubeTriangles[t][k]]) << label << " " << t;
+      EXPECT_EQ(m.points[m.triangles[t][k]], kCubePoints[kCubeTriangles[t][k]])
+          << label << " " << t;
     }
 }
 

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The audit driver (README.md): for each volume and each of its isovalues, every method's
+# isosurface (peer_meshes.py), then each mesh certified by `tptd certify` when this build has it,
+# then a summary table (audit_summary.py). Usage:
+#   benchmarks/audit/run_audit.sh [--out DIR] [--volumes "ch2 brain sphere ..."] [--isovalues N]
+#                                 [--methods LIST] [--keep-meshes]
+# Volumes: ch2, ch2better (mricron-data), brain (tachyon-doc's raw MR head), and the synthetic
+# sphere, dumbbell, marschner-lobb, tangle; default all of them, 10 isovalues each. Needs a built
+# tree (build/tptd, build/benchmarks/audit/tptd_audit_dump_volume) and
+# benchmarks/install-benchmark-deps.sh. The meshes are deleted after they are certified (they
+# reach 200 MB each on ch2) unless --keep-meshes.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+out=out/audit
+volumes="ch2 ch2better brain sphere dumbbell marschner-lobb tangle"
+count=10
+methods=""
+keep=0
+while [ $# -gt 0 ]; do
+  case $1 in
+    --out) out=$2; shift 2 ;;
+    --volumes) volumes=$2; shift 2 ;;
+    --isovalues) count=$2; shift 2 ;;
+    --methods) methods=$2; shift 2 ;;
+    --keep-meshes) keep=1; shift ;;
+    *) echo "run_audit.sh: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+tptd=${TPTD:-build/tptd}
+py=/usr/bin/python3
+templates=/usr/share/mricron/templates
+brain=/usr/share/doc/tachyon/examples/scenes/vol/brain.256x256x109
+
+volume_args() {
+  case $1 in
+    ch2|ch2better) echo "$templates/$1.nii.gz" ;;
+    brain) echo "$brain --dims 256,256,109 --type uint8" ;;
+    sphere|dumbbell|marschner-lobb|tangle) echo "--synthetic $1" ;;
+    *) echo "run_audit.sh: unknown volume '$1'" >&2; return 2 ;;
+  esac
+}
+
+# The certification step: `tptd certify` comes from the exact global topology work (issue 11,
+# item 3). Until this build has it, the step is skipped with a message and the meshes are kept.
+certify_available=0
+if "$tptd" certify --help >/dev/null 2>&1; then
+  certify_available=1
+else
+  echo "run_audit.sh: '$tptd certify --help' does not work in this build: skipping the" \
+       "certification step (meshes and timings only)" >&2
+fi
+
+mkdir -p "$out"
+for name in $volumes; do
+  read -r -a args <<<"$(volume_args "$name")"
+  isos=$("$py" benchmarks/audit/peer_meshes.py "${args[@]}" --print-isovalues "$count")
+  echo "== $name: isovalues $isos"
+  for iso in $isos; do
+    dir=$out/$name
+    "$py" benchmarks/audit/peer_meshes.py "${args[@]}" --iso "$iso" --out "$dir" \
+      ${methods:+--methods "$methods"}
+    where="$dir/iso-$("$py" -c "print(repr(float('$iso')))")"  # as peer_meshes.py names it
+    # ---- certification: one `tptd certify` per mesh; its exit status (0 match, 1 mismatch,
+    # ---- 2 bad input, 3 non-regular isovalue) and --json report are kept next to the mesh.
+    if [ "$certify_available" -eq 1 ]; then
+      for mesh in "$where"/*.ply; do
+        status=0
+        "$tptd" certify "${args[@]}" --iso "$iso" --mesh "$mesh" --json \
+          >"${mesh%.ply}.certify.json" 2>"${mesh%.ply}.certify.log" || status=$?
+        echo "$status" >"${mesh%.ply}.certify.status"
+        [ "$keep" -eq 1 ] || rm -f "$mesh"
+      done
+    fi
+  done
+done
+"$py" benchmarks/audit/audit_summary.py "$out"
