@@ -1,9 +1,20 @@
-// Single-cell decomposition per scheme (Google Benchmark). Cells: seeded random values, and for
-// TPTD cells drawn per case so that every case's cost shows. Run: build/benchmarks/decompose/
-// tptd_bench_decompose.
+// Single-cell decomposition per scheme (Google Benchmark). Cells: seeded uniform random values in
+// [-1, 1] (BM_*/random: 4096 cells, so every TPTD case occurs as often as in uniform random cells),
+// and for TPTD cells drawn per case so that every case's cost shows. Run:
+//   build/benchmarks/decompose/tptd_bench_decompose
+// TPTD / 6-fold on random cells: BM_AllRandomCells/tptd against BM_AllRandomCells/6fold of the
+// same run (each iteration decomposes all 4096 random cells once, so the cases are weighted exactly
+// as they occur in that set; "time/cell" is the CPU time per cell in seconds).
+//
+// Each decomposition runs in a noinline function (*_one below), so that callgrind can count the
+// instructions of exactly the decompositions (benchmarks/decompose/callgrind_profile.sh):
+//   valgrind --tool=callgrind --toggle-collect='*tptd_one*' build/benchmarks/decompose/
+//     tptd_bench_decompose --benchmark_filter='BM_AllRandomCells/tptd' --benchmark_min_time=0.01
+// (Ir per cell = the collected Ir / (4096 x the iterations printed)).
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "tptd/five_fold.h"
@@ -16,6 +27,9 @@ namespace {
 
 using namespace tptd;
 
+constexpr std::size_t kRandomCells = 4096;
+
+// Uniform random cells; with want_case, only cells of that TPTD case (1..5).
 std::vector<Cell> random_cells(std::size_t n, int want_case = 0) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -32,12 +46,28 @@ std::vector<Cell> random_cells(std::size_t n, int want_case = 0) {
   return cells;
 }
 
+[[gnu::noinline]] void five_fold_one(const Cell& c, int parity, Decomposition& d) {
+  decompose_five_fold(c, parity, d);
+}
+[[gnu::noinline]] void six_fold_one(const Cell& c, Decomposition& d) { decompose_six_fold(c, d); }
+[[gnu::noinline]] void saddles_one(const Cell& c, CellSaddles& s) { s = cell_saddles(c); }
+// The whole TPTD decomposition of a cell as the volume sweep runs it: saddles, then the case.
+[[gnu::noinline]] void tptd_one(const Cell& c, Decomposition& d) {
+  try {
+    decompose_tptd(c, cell_saddles(c), d);
+  } catch (const ImpossibleCaseError&) {
+  }
+}
+[[gnu::noinline]] void std_one(const Cell& c, Decomposition& d) {
+  decompose_std(c, cell_saddles(c), 0.0, d);
+}
+
 void BM_FiveFold(benchmark::State& st) {
-  const auto cells = random_cells(1024);
+  const auto cells = random_cells(kRandomCells);
   Decomposition d;
   std::size_t i = 0;
   for (auto _ : st) {
-    decompose_five_fold(cells[i & 1023], int(i & 1), d);
+    five_fold_one(cells[i % kRandomCells], int(i & 1), d);
     ++i;
     benchmark::DoNotOptimize(d.tets.data());
   }
@@ -45,21 +75,22 @@ void BM_FiveFold(benchmark::State& st) {
 BENCHMARK(BM_FiveFold);
 
 void BM_SixFold(benchmark::State& st) {
-  const auto cells = random_cells(1024);
+  const auto cells = random_cells(kRandomCells);
   Decomposition d;
   std::size_t i = 0;
   for (auto _ : st) {
-    decompose_six_fold(cells[i++ & 1023], d);
+    six_fold_one(cells[i++ % kRandomCells], d);
     benchmark::DoNotOptimize(d.tets.data());
   }
 }
 BENCHMARK(BM_SixFold);
 
 void BM_Saddles(benchmark::State& st) {
-  const auto cells = random_cells(1024);
+  const auto cells = random_cells(kRandomCells);
+  CellSaddles s;
   std::size_t i = 0;
   for (auto _ : st) {
-    CellSaddles s = cell_saddles(cells[i++ & 1023]);
+    saddles_one(cells[i++ % kRandomCells], s);
     benchmark::DoNotOptimize(s);
   }
 }
@@ -67,7 +98,7 @@ BENCHMARK(BM_Saddles);
 
 // Arg: 0 random cells (any case), 1..5 cells of that TPTD case. Includes cell_saddles.
 void BM_Tptd(benchmark::State& st) {
-  const auto cells = random_cells(256, int(st.range(0)));
+  const auto cells = random_cells(st.range(0) == 0 ? kRandomCells : 256, int(st.range(0)));
   if (cells.empty()) {
     st.SkipWithError("no cells of this case");
     return;
@@ -75,11 +106,7 @@ void BM_Tptd(benchmark::State& st) {
   Decomposition d;
   std::size_t i = 0, tets = 0;
   for (auto _ : st) {
-    const Cell& c = cells[i++ % cells.size()];
-    try {
-      decompose_tptd(c, cell_saddles(c), d);
-    } catch (const std::exception&) {
-    }
+    tptd_one(cells[i++ % cells.size()], d);
     tets += d.tets.size();
     benchmark::DoNotOptimize(d.tets.data());
   }
@@ -89,18 +116,35 @@ BENCHMARK(BM_Tptd)->DenseRange(0, 5);
 
 // STD at w = 0 on random cells (includes cell_saddles and, where needed, the TPTD comparison).
 void BM_Std(benchmark::State& st) {
-  const auto cells = random_cells(1024);
+  const auto cells = random_cells(kRandomCells);
   Decomposition d;
   std::size_t i = 0, tets = 0;
   for (auto _ : st) {
-    const Cell& c = cells[i++ & 1023];
-    decompose_std(c, cell_saddles(c), 0.0, d);
+    std_one(cells[i++ % kRandomCells], d);
     tets += d.tets.size();
     benchmark::DoNotOptimize(d.tets.data());
   }
   st.counters["tets/cell"] = benchmark::Counter(double(tets) / double(st.iterations()));
 }
 BENCHMARK(BM_Std);
+
+// Every random cell once per iteration: arg 0 the 6-fold, 1 TPTD (with cell_saddles).
+void BM_AllRandomCells(benchmark::State& st) {
+  const auto cells = random_cells(kRandomCells);
+  const bool tptd = st.range(0) == 1;
+  Decomposition d;
+  for (auto _ : st) {
+    for (const Cell& c : cells) {
+      if (tptd) tptd_one(c, d);
+      else six_fold_one(c, d);
+      benchmark::DoNotOptimize(d.tets.data());
+    }
+  }
+  st.counters["time/cell"] = benchmark::Counter(
+      double(st.iterations()) * double(cells.size()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_AllRandomCells)->ArgName("tptd")->Arg(0)->Arg(1);
 
 }  // namespace
 
