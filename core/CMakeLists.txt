@@ -4,6 +4,7 @@
 add_library(tptd_core STATIC
   src/body_saddle.cpp
   src/body_saddle_exit_face.cpp
+  src/body_saddle_quick.cpp
   src/body_saddle_roots.cpp
   src/cell.cpp
   src/cube.cpp

@@ -74,6 +74,19 @@ bool linear_critical_point(const TrilinearCoefficients& c, Point3& out) {
 
 BodySaddles body_saddles(const Cell& cell) {
   BodySaddles out;
+  // The common cells without a body saddle, decided exactly without the filtered predicates
+  // (body_saddle_quick.cpp); the same answer as the full path below, note included.
+  switch (detail::quick_body_saddle_note(cell)) {
+    case detail::QuickBodyNote::singular_linear: out.note = BodySaddleNote::singular_linear; return out;
+    case detail::QuickBodyNote::negative_discriminant:
+      out.note = BodySaddleNote::negative_discriminant;
+      return out;
+    case detail::QuickBodyNote::zero_discriminant: out.note = BodySaddleNote::zero_discriminant; return out;
+    case detail::QuickBodyNote::critical_point:
+      if (detail::no_critical_point_in_closed_cube(cell)) return out;  // both roots outside: none
+      break;
+    case detail::QuickBodyNote::undecided: break;
+  }
   // Which critical points count: exact (body_saddle_roots.cpp). Everything below only places them.
   const detail::BodySaddleRoots exact = detail::body_saddle_roots(cell);
   if (exact.h_sign == 0 && exact.root[0] == detail::RootPlace::none) {

@@ -25,6 +25,11 @@ class DecompositionBuilder {
 
   // Adds tet (a,b,c,d), swapping two vertices if needed so that it is positively oriented.
   void add_tet(int a, int b, int c, int d);
+  // The same when the sign of (a,b,c,d) at the double positions is known: c and d swapped if < 0.
+  void add_tet_with_sign(int a, int b, int c, int d, int sign) {
+    if (sign < 0) out_.tets.push_back({a, b, d, c});
+    else out_.tets.push_back({a, b, c, d});
+  }
 
   // Cone from `apex` over face `face`, obeying the face rule: four tets over the four triangles at
   // the face saddle if the face has one, else two tets over the triangles of kuhn_face_diagonal.

@@ -5,6 +5,7 @@
 //   face_saddle_order.cpp   which of two face saddle values is smaller
 //   body_saddle_roots.cpp   whether each critical point of F is inside, on or outside the cube
 //   body_saddle_exit_face.cpp  which face a body saddle's partner left by (case v, s_b = 1)
+//   body_saddle_quick.cpp   cheap exact answers for cells without a body saddle
 //   exact_orient3d.cpp      the orientation of four double points (the tiling tests)
 //   vertex_value_order.cpp  the exact order of a decomposition's vertex values (corners, face
 //                           saddles, body saddles), for the PL threshold topology
@@ -51,6 +52,22 @@ struct BodySaddleRoots {
 };
 BodySaddleRoots body_saddle_roots(const Cell& cell);
 BodySaddleRoots body_saddle_roots_exact_only(const Cell& cell);  // for the tests
+
+// True when, along some axis, the four edge differences have one strict sign: then F has no
+// critical point in the closed cube (body_saddle_quick.cpp). Exact (comparisons of the values).
+bool no_critical_point_in_closed_cube(const Cell& cell);
+
+// What body_saddle_roots would say about the existence of critical points, from the signs of h,
+// cxy cyz cxz (h == 0) and A, B, C (h != 0), decided in double with a static error bound; exact
+// where it answers, `undecided` where the bound cannot decide (then use body_saddle_roots).
+enum class QuickBodyNote : unsigned char {
+  undecided,
+  singular_linear,        // h == 0 and cxy cyz cxz == 0: no isolated critical point
+  negative_discriminant,  // h != 0, E < 0
+  zero_discriminant,      // h != 0, E == 0
+  critical_point          // isolated critical points exist (where: body_saddle_roots)
+};
+QuickBodyNote quick_body_saddle_note(const Cell& cell);
 
 // With h != 0 and E > 0: the cube face that the segment from root `inside_root` (0 or 1, strictly
 // inside) to the other root crosses first (body_saddle_exit_face.cpp).

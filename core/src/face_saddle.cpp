@@ -2,20 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tptd/cube.h"
 
 namespace tptd {
+namespace {
+
+// Corners of each face at local (u, v) = (0,0), (1,0), (0,1), (1,1) (as face_corner), and the
+// face's normal axis and free axes, at compile time: this runs for every face of every cell.
+struct FaceLayout {
+  int c00, c10, c01, c11, axis, side, u_axis, v_axis;
+};
+constexpr FaceLayout layout(int face) {
+  const int axis = face / 2, side = face % 2;
+  const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
+  const int base = side << axis;
+  return {base, base | 1 << ua, base | 1 << va, base | 1 << ua | 1 << va, axis, side, ua, va};
+}
+constexpr FaceLayout kFaceLayouts[6] = {layout(0), layout(1), layout(2), layout(3), layout(4), layout(5)};
+
+}  // namespace
 
 FaceSaddle face_saddle(const Cell& original, int face) {
+  const FaceLayout& L = kFaceLayouts[face];
   // Every decision below compares the original values (exact). The arithmetic runs on the face's
   // four values scaled by a power of two so that the largest is in [0.5, 1): the face's own scale,
   // not the cell's, so that a face of values ~1e-308 in a cell with a 1e150 corner does not
   // underflow to zeros and ties (finding F10); both cells sharing the face compute it alike.
-  double g00 = original.values[face_corner(face, 0, 0)];
-  double g10 = original.values[face_corner(face, 1, 0)];
-  double g01 = original.values[face_corner(face, 0, 1)];
-  double g11 = original.values[face_corner(face, 1, 1)];
+  double g00 = original.values[L.c00];
+  double g10 = original.values[L.c10];
+  double g01 = original.values[L.c01];
+  double g11 = original.values[L.c11];
   FaceSaddle s;
   // Strictly inside exactly when the two diagonals are separated: then the four differences below
   // share one sign, which is decided without rounding (comparisons of the inputs), and d is a sum
@@ -23,25 +41,33 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   const double lo_main = std::min(g00, g11), hi_main = std::max(g00, g11);
   const double lo_anti = std::min(g10, g01), hi_anti = std::max(g10, g01);
   const bool separated = lo_main > hi_anti || hi_main < lo_anti;
-  // Touching diagonals (the critical point on the face's boundary, on an edge of two equal
-  // values): ties are broken by corner number, i.e. by global sample order, which every cell
-  // sharing the face sees alike (simulation of simplicity).
-  struct Key {
-    double value;
-    int corner;
-    bool operator<(const Key& o) const { return value < o.value || (value == o.value && corner < o.corner); }
-  };
-  const Key k00{g00, face_corner(face, 0, 0)}, k11{g11, face_corner(face, 1, 1)};
-  const Key k10{g10, face_corner(face, 1, 0)}, k01{g01, face_corner(face, 0, 1)};
-  const Key lo_m = std::min(k00, k11), hi_m = std::max(k00, k11);
-  const Key lo_a = std::min(k10, k01), hi_a = std::max(k10, k01);
-  const bool separated_by_ties = !separated && (hi_a < lo_m || hi_m < lo_a);
-  const bool touching = !separated && (lo_main >= hi_anti || hi_main <= lo_anti);
+  bool separated_by_ties = false, touching = false;
+  if (!separated) {
+    // Touching diagonals (the critical point on the face's boundary, on an edge of two equal
+    // values): ties are broken by corner number, i.e. by global sample order, which every cell
+    // sharing the face sees alike (simulation of simplicity).
+    struct Key {
+      double value;
+      int corner;
+      bool operator<(const Key& o) const {
+        return value < o.value || (value == o.value && corner < o.corner);
+      }
+    };
+    const Key k00{g00, L.c00}, k11{g11, L.c11}, k10{g10, L.c10}, k01{g01, L.c01};
+    const Key lo_m = std::min(k00, k11), hi_m = std::max(k00, k11);
+    const Key lo_a = std::min(k10, k01), hi_a = std::max(k10, k01);
+    separated_by_ties = hi_a < lo_m || hi_m < lo_a;
+    touching = lo_main >= hi_anti || hi_main <= lo_anti;
+  }
   int exponent = 0;
   {
+    // frexp's exponent e (largest = m 2^e, m in [0.5, 1)) is in [-8, 8] exactly when largest is in
+    // [2^-9, 2^8): ordinary magnitudes, nothing to scale (and frexp is not called).
     const double largest = std::max({std::abs(g00), std::abs(g10), std::abs(g01), std::abs(g11)});
-    if (largest > 0 && std::isfinite(largest)) std::frexp(largest, &exponent);
-    if (exponent >= -8 && exponent <= 8) exponent = 0;  // ordinary magnitudes: nothing to scale
+    if (!(largest >= 0x1p-9 && largest < 0x1p8) && largest > 0 && std::isfinite(largest)) {
+      std::frexp(largest, &exponent);
+      if (exponent >= -8 && exponent <= 8) exponent = 0;
+    }
     if (exponent != 0) {
       g00 = std::ldexp(g00, -exponent), g10 = std::ldexp(g10, -exponent);
       g01 = std::ldexp(g01, -exponent), g11 = std::ldexp(g11, -exponent);
@@ -55,8 +81,10 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   s.u = (g00 - g01) / d;
   s.v = (g00 - g10) / d;
   if (separated) {  // keep the rounded position strictly inside the face
-    s.u = std::clamp(s.u, std::nextafter(0.0, 1.0), std::nextafter(1.0, 0.0));
-    s.v = std::clamp(s.v, std::nextafter(0.0, 1.0), std::nextafter(1.0, 0.0));
+    constexpr double kAbove0 = std::numeric_limits<double>::denorm_min();  // nextafter(0, 1)
+    constexpr double kBelow1 = 1 - 0x1p-53;                                // nextafter(1, 0)
+    s.u = std::clamp(s.u, kAbove0, kBelow1);
+    s.v = std::clamp(s.v, kAbove0, kBelow1);
   } else if (separated_by_ties) {
     // The critical point is on the boundary; the vertex goes kFaceSaddleInset inside. Moving only
     // the coordinate that is at the boundary keeps it on the level line through the critical point
@@ -64,8 +92,11 @@ FaceSaddle face_saddle(const Cell& original, int face) {
     s.u = std::clamp(s.u, kFaceSaddleInset, 1 - kFaceSaddleInset);
     s.v = std::clamp(s.v, kFaceSaddleInset, 1 - kFaceSaddleInset);
   }
-  s.value = std::ldexp((g00 * g11 - g10 * g01) / d, exponent);
-  s.position = face_point(face, s.u, s.v);
+  const double value = (g00 * g11 - g10 * g01) / d;
+  s.value = exponent == 0 ? value : std::ldexp(value, exponent);
+  s.position[L.axis] = L.side;
+  s.position[L.u_axis] = s.u;
+  s.position[L.v_axis] = s.v;
   s.status = separated || separated_by_ties ? FaceSaddleStatus::inside
              : touching ? FaceSaddleStatus::on_boundary
                         : FaceSaddleStatus::outside;
