@@ -21,11 +21,107 @@ struct UnionFind {
   }
 };
 
+// Components of the graph `adj` restricted to `set` (bit v: vertex v): each member's label is the
+// smallest vertex of its component (as UnionFind above gives); returns the number of components and
+// in *touching how many contain a vertex of `boundary`.
+int components(std::uint32_t set, const std::uint32_t* adj, std::uint32_t boundary, int* label,
+               int* touching) {
+  int count = 0;
+  *touching = 0;
+  for (std::uint32_t rest = set; rest != 0;) {
+    const int v = __builtin_ctz(rest);
+    std::uint32_t comp = 1u << v, frontier = comp;
+    while (frontier != 0) {
+      std::uint32_t next = 0;
+      for (std::uint32_t f = frontier; f != 0; f &= f - 1) next |= adj[__builtin_ctz(f)];
+      next &= set & ~comp;
+      comp |= next;
+      frontier = next;
+    }
+    for (std::uint32_t m = comp; m != 0; m &= m - 1) label[__builtin_ctz(m)] = v;
+    ++count;
+    *touching += (comp & boundary) != 0;
+    rest &= ~comp;
+  }
+  return count;
+}
+
+// The same as threshold_topology_general for at most 32 vertices, with vertex sets as bit masks and
+// no allocation but the result's rows: the case (iv)/(v) fallbacks compare many candidates.
+ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>& tets,
+                                           const std::vector<double>& values,
+                                           const std::vector<bool>& boundary) {
+  const int n = int(values.size());
+  std::uint32_t adj[32] = {};
+  std::uint32_t boundary_mask = 0;
+  for (int v = 0; v < n; ++v) boundary_mask |= std::uint32_t(boundary[v]) << v;
+  // Triangles and tets as vertex masks; a triangle shared by tets is counted once.
+  std::uint32_t tri[4 * 64], tet[64];
+  int tri_count = 0;
+  const int tet_count = int(tets.size());
+  for (int t = 0; t < tet_count; ++t) {
+    const auto& q = tets[t];
+    tet[t] = 1u << q[0] | 1u << q[1] | 1u << q[2] | 1u << q[3];
+    for (int i = 0; i < 4; ++i) {
+      adj[q[i]] |= tet[t] & ~(1u << q[i]);
+      const std::uint32_t m = tet[t] & ~(1u << q[i]);
+      bool seen = false;
+      for (int k = 0; k < tri_count && !seen; ++k) seen = tri[k] == m;
+      if (!seen) tri[tri_count++] = m;
+    }
+  }
+  std::vector<double> levels(values);
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  ThresholdTopology out;
+  out.rows.reserve(2 * (levels.size() + 1));
+  const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
+  for (std::size_t i = 0; i <= levels.size(); ++i) {
+    const double w = i == 0 ? levels.front() - 1
+                     : i == levels.size() ? levels.back() + 1
+                                          : (levels[i - 1] + levels[i]) / 2;
+    for (int sign : {1, -1}) {
+      std::uint32_t in = 0;
+      for (int v = 0; v < n; ++v) in |= std::uint32_t(sign * (values[v] - w) > 0) << v;
+      const std::uint32_t outside = all & ~in;
+      long V = __builtin_popcount(in), E = 0, F = 0, T = 0;
+      for (std::uint32_t m = in; m != 0; m &= m - 1) E += __builtin_popcount(adj[__builtin_ctz(m)] & in);
+      E /= 2;
+      for (int k = 0; k < tri_count; ++k) F += (tri[k] & in) == tri[k];
+      for (int k = 0; k < tet_count; ++k) T += (tet[k] & in) == tet[k];
+      int up_label[32], rest_label[32], up_touching, rest_touching_boundary;
+      const int b0 = components(in, adj, 0, up_label, &up_touching);
+      const int rest_components = components(outside, adj, boundary_mask, rest_label,
+                                             &rest_touching_boundary);
+      // A component of the complement that misses the boundary is a void of {F > w}.
+      const int b2 = rest_components - rest_touching_boundary;
+      const int b1 = int(b0 + b2 - (V - E + F - T));
+      std::array<int, 3 + 8> row{b0, b1, b2};
+      for (int k = 0; k < 8; ++k) row[3 + k] = (in >> k) & 1 ? up_label[k] : -1;
+      out.rows.push_back(row);
+    }
+  }
+  return out;
+}
+
+ThresholdTopology threshold_topology_general(const std::vector<std::array<int, 4>>& tets,
+                                             const std::vector<double>& values,
+                                             const std::vector<bool>& boundary);
+
 }  // namespace
 
 ThresholdTopology threshold_topology(const std::vector<std::array<int, 4>>& tets,
                                      const std::vector<double>& values,
                                      const std::vector<bool>& boundary) {
+  if (values.size() <= 32 && tets.size() <= 64) return threshold_topology_small(tets, values, boundary);
+  return threshold_topology_general(tets, values, boundary);
+}
+
+namespace {
+
+ThresholdTopology threshold_topology_general(const std::vector<std::array<int, 4>>& tets,
+                                             const std::vector<double>& values,
+                                             const std::vector<bool>& boundary) {
   const int n = int(values.size());
   // Simplices as sorted vertex triples/pairs packed into integers; sort + unique is much cheaper
   // than node-based sets for the few dozen tets of one cell.
@@ -102,6 +198,8 @@ ThresholdTopology threshold_topology(const std::vector<std::array<int, 4>>& tets
   }
   return out;
 }
+
+}  // namespace
 
 ThresholdTopology threshold_topology(const Decomposition& d) {
   std::vector<double> values;

@@ -68,6 +68,81 @@ std::pair<std::uint64_t, int> oriented_key(int a, int b, int c) {
 
 std::uint64_t key_of(int a, int b, int c) { return oriented_key(a, b, c).first; }
 
+// 3. Last, as the most expensive: the orientations at the exact positions.
+bool exact_orientations_positive(const Decomposition& d, const ExactVertexPositions& exact) {
+  for (const auto& q : d.tets)
+    if (exact.orient(q[0], q[1], q[2], q[3]) != 1) return false;
+  return true;
+}
+
+}  // namespace
+
+namespace {
+
+// Step 2 of tets_tile_cube for at most 32 vertices and 128 tets: the same conditions, checked in
+// an open-addressing table on the stack instead of sorted vectors.
+bool boundary_is_face_rule_small(const Decomposition& d, const std::array<int, 6>& face_vertex) {
+  constexpr int kSlots = 1024;  // > 4 * 128 + 24 triangles: the table never fills
+  // Per slot: key + 1 (bits 0-14 hold a << 10 | b << 5 | c, sorted; 0 = empty), count (bits
+  // 16-17, saturating at 3), parity of the first occurrence (bit 18), prescribed (bit 19).
+  std::uint32_t slot[kSlots] = {};
+  auto find = [&](std::uint32_t key) -> std::uint32_t& {
+    std::uint32_t i = (key * 2654435761u) >> 22;
+    while (slot[i] != 0 && (slot[i] & 0xffff) != key + 1) i = (i + 1) & (kSlots - 1);
+    if (slot[i] == 0) slot[i] = key + 1;
+    return slot[i];
+  };
+  auto packed = [](int a, int b, int c, int* parity) {
+    *parity = 0;
+    if (a > b) std::swap(a, b), *parity ^= 1;
+    if (b > c) std::swap(b, c), *parity ^= 1;
+    if (a > b) std::swap(a, b), *parity ^= 1;
+    return std::uint32_t(a) << 10 | std::uint32_t(b) << 5 | std::uint32_t(c);
+  };
+  int prescribed = 0, parity = 0;
+  auto prescribe = [&](int a, int b, int c) {
+    find(packed(a, b, c, &parity)) |= 1u << 19;
+    ++prescribed;
+  };
+  for (int f = 0; f < 6; ++f) {
+    const auto q = face_corners_cyclic(f);
+    if (face_vertex[f] >= 0) {
+      for (int i = 0; i < 4; ++i) prescribe(q[i], q[(i + 1) % 4], face_vertex[f]);
+    } else {
+      prescribe(q[0], q[1], q[2]);
+      prescribe(q[0], q[2], q[3]);
+    }
+  }
+  auto add = [&](int a, int b, int c) {
+    std::uint32_t& e = find(packed(a, b, c, &parity));
+    const std::uint32_t count = (e >> 16) & 3;
+    if (count == 0) e |= std::uint32_t(parity) << 18;
+    else if (count == 1 && int((e >> 18) & 1) == parity) return false;  // same orientation twice
+    if (count < 3) e += 1u << 16;
+    return true;
+  };
+  for (const auto& t : d.tets) {
+    const int a = t[0], b = t[1], c = t[2], e = t[3];
+    if (a == b || a == c || a == e || b == c || b == e || c == e) return false;
+    if (!add(b, c, e) || !add(a, e, c) || !add(a, b, e) || !add(a, c, b)) return false;
+  }
+  int boundary = 0;
+  for (std::uint32_t e : slot) {
+    if (e == 0) continue;
+    const std::uint32_t count = (e >> 16) & 3;
+    const bool is_prescribed = (e >> 19) & 1;
+    if (count == 1) {
+      if (!is_prescribed) return false;
+      ++boundary;
+    } else if (count == 2) {
+      if (is_prescribed) return false;
+    } else if (count != 0) {
+      return false;
+    }
+  }
+  return boundary == prescribed;
+}
+
 }  // namespace
 
 bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
@@ -91,6 +166,10 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
   face_vertex.fill(-1);
   for (int i = 0; i < n; ++i)
     if (d.vertices[i].kind == VertexKind::face_saddle) face_vertex[d.vertices[i].index] = i;
+  if (n <= 32 && d.tets.size() <= 128) {
+    if (!boundary_is_face_rule_small(d, face_vertex)) return false;
+    return !exact || exact_orientations_positive(d, *exact);
+  }
   std::vector<std::uint64_t> prescribed;
   prescribed.reserve(24);
   for (int f = 0; f < 6; ++f) {
@@ -130,12 +209,7 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
     i = j;
   }
   if (boundary != prescribed.size()) return false;
-  // 3. Last, as the most expensive: the orientations at the exact positions.
-  if (exact) {
-    for (const auto& q : d.tets)
-      if (exact->orient(q[0], q[1], q[2], q[3]) != 1) return false;
-  }
-  return true;
+  return !exact || exact_orientations_positive(d, *exact);
 }
 
 }  // namespace tptd::detail
