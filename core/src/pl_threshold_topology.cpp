@@ -21,6 +21,13 @@ struct UnionFind {
   }
 };
 
+// Bits set in x (inline: without -mpopcnt __builtin_popcount is a library call).
+inline int bit_count(std::uint32_t x) {
+  x = x - ((x >> 1) & 0x55555555u);
+  x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
+  return int((((x + (x >> 4)) & 0x0f0f0f0fu) * 0x01010101u) >> 24);
+}
+
 // Components of the graph `adj` restricted to `set` (bit v: vertex v): each member's label is the
 // smallest vertex of its component (as UnionFind above gives); returns the number of components and
 // in *touching how many contain a vertex of `boundary`.
@@ -84,8 +91,8 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
       std::uint32_t in = 0;
       for (int v = 0; v < n; ++v) in |= std::uint32_t(sign * (values[v] - w) > 0) << v;
       const std::uint32_t outside = all & ~in;
-      long V = __builtin_popcount(in), E = 0, F = 0, T = 0;
-      for (std::uint32_t m = in; m != 0; m &= m - 1) E += __builtin_popcount(adj[__builtin_ctz(m)] & in);
+      long V = bit_count(in), E = 0, F = 0, T = 0;
+      for (std::uint32_t m = in; m != 0; m &= m - 1) E += bit_count(adj[__builtin_ctz(m)] & in);
       E /= 2;
       for (int k = 0; k < tri_count; ++k) F += (tri[k] & in) == tri[k];
       for (int k = 0; k < tet_count; ++k) T += (tet[k] & in) == tet[k];

@@ -200,10 +200,13 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   }
   // Corner sets by increasing size, then in numeric order (with the empty set and a face-saddle
   // apex this repeats the plain cones above, harmlessly).
-  std::vector<unsigned> corner_sets;
-  for (int size = 0; size <= 8; ++size)
-    for (unsigned set = 0; set < 256; ++set)
-      if (__builtin_popcount(set) == size) corner_sets.push_back(set);
+  static const std::vector<unsigned> corner_sets = [] {
+    std::vector<unsigned> sets;
+    for (int size = 0; size <= 8; ++size)
+      for (unsigned set = 0; set < 256; ++set)
+        if (__builtin_popcount(set) == size) sets.push_back(set);
+    return sets;
+  }();
   for (unsigned set : corner_sets) {
     // Apexes: the face saddles in rank order, then the corners outside the set.
     for (int r = 0; r < 14; ++r) {
