@@ -91,6 +91,8 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, const char* c
       a.output = value("-o");
     } else if (s == "--msh22") {
       a.msh22 = true;
+    } else if (s == "--compress" && cmd != "isosurface") {
+      a.compress = true;
     } else if (s == "--stats") {
       const std::string& f = value("--stats");
       if (f == "table") a.stats = StatsFormat::table;
@@ -194,7 +196,8 @@ void Progress::finish() {
 
 void check_tet_output(const VolumeArgs& a) {
   if (a.output.empty()) return;
-  (void)io::tet_format_for(a.output, a.msh22);
+  if (io::tet_format_for(a.output, a.msh22) != io::TetFormat::vtu && a.compress)
+    throw UsageError("--compress needs a .vtu output");
   check_output_directory(a.output);
 }
 
@@ -207,14 +210,14 @@ void check_tri_output(const VolumeArgs& a) {
 double write_tets(const VolumeArgs& a, const TetMesh& m) {
   if (a.output.empty()) return 0;
   const double t0 = now();
-  io::write_tet_mesh(a.output, m, io::tet_format_for(a.output, a.msh22));
+  io::write_tet_mesh(a.output, m, io::tet_format_for(a.output, a.msh22), {a.threads, a.compress});
   return now() - t0;
 }
 
 double write_tris(const VolumeArgs& a, const TriMesh& m) {
   if (a.output.empty()) return 0;
   const double t0 = now();
-  io::write_tri_mesh(a.output, m, io::surface_format_for(a.output));
+  io::write_tri_mesh(a.output, m, io::surface_format_for(a.output), {a.threads, false});
   return now() - t0;
 }
 

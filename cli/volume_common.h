@@ -28,6 +28,7 @@ struct VolumeArgs {
   unsigned threads = 0;  // 0: all cores
   std::string output;
   bool msh22 = false;
+  bool compress = false;  // --compress: zlib-compressed .vtu
   StatsFormat stats = StatsFormat::table;
   double alpha = -std::numeric_limits<double>::infinity();
   double beta = std::numeric_limits<double>::infinity();

@@ -2,9 +2,11 @@
 # NRRD, NIfTI, MetaImage, VTI) and writers, mesh readers and writers, atomic files. Uses core's
 # plain types (Volume, TetMesh, TriMesh) and nothing else of ours; zlib is private to it.
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 add_library(tptd_io STATIC
   src/atomic_file.cpp
   src/io_internal.cpp
+  src/parallel_blocks.cpp
   src/read_mesh.cpp
   src/read_metaimage.cpp
   src/read_nifti.cpp
@@ -16,7 +18,7 @@ add_library(tptd_io STATIC
   src/write_volume.cpp
   src/xml_scan.cpp)
 target_include_directories(tptd_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tptd_io PUBLIC tptd_core PRIVATE ZLIB::ZLIB)
+target_link_libraries(tptd_io PUBLIC tptd_core PRIVATE ZLIB::ZLIB Threads::Threads)
 
 if(TPTD_BUILD_TESTS)
   file(GLOB TPTD_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)

@@ -62,15 +62,19 @@ void AtomicFile::fail(const std::string& what) {
   throw OutputError(path_ + ": " + what + (err ? ": " + error_text(err) : std::string()));
 }
 
-void AtomicFile::flush() {
+void AtomicFile::write_through(const char* data, std::size_t size) {
   std::size_t done = 0;
-  while (done < buffer_.size()) {
+  while (done < size) {
     errno = 0;
-    const ssize_t w = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    const ssize_t w = ::write(fd_, data + done, size - done);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) fail("write failed");
     done += static_cast<std::size_t>(w);
   }
+}
+
+void AtomicFile::flush() {
+  write_through(buffer_.data(), buffer_.size());
   buffer_.clear();
 }
 
@@ -79,9 +83,8 @@ void AtomicFile::write(const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
   if (buffer_.size() + size > (1u << 20)) {
     flush();
-    if (size >= (1u << 20)) {
-      buffer_.assign(p, size);
-      flush();
+    if (size >= (1u << 20)) {  // large writes go straight to the file, without a copy
+      write_through(p, size);
       return;
     }
   }

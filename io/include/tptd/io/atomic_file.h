@@ -27,6 +27,7 @@ class AtomicFile {
 
  private:
   void flush();
+  void write_through(const char* data, std::size_t size);
   [[noreturn]] void fail(const std::string& what);
   std::string path_, temp_path_;
   int fd_ = -1;

@@ -18,9 +18,19 @@ TetFormat tet_format_for(const std::string& path, bool msh22 = false);
 // .ply -> ply, .obj -> obj; anything else throws OutputError.
 SurfaceFormat surface_format_for(const std::string& path);
 
+struct WriteOptions {
+  // Threads encoding the mesh in blocks (0: all cores). The file is byte-identical for any count.
+  unsigned threads = 1;
+  // .vtu only: the appended arrays zlib-compressed in blocks (compressor="vtkZLibDataCompressor",
+  // VTK's block header; docs/file-formats.md). Any other format with compress throws OutputError.
+  bool compress = false;
+};
+
 // point_values and tet_case may be empty (then the "value" / "case" arrays are omitted); otherwise
 // they must have one entry per point / tet. Tet indices must be < points.size().
-void write_tet_mesh(const std::string& path, const TetMesh& mesh, TetFormat format);
-void write_tri_mesh(const std::string& path, const TriMesh& mesh, SurfaceFormat format);
+void write_tet_mesh(const std::string& path, const TetMesh& mesh, TetFormat format,
+                    const WriteOptions& options = {});
+void write_tri_mesh(const std::string& path, const TriMesh& mesh, SurfaceFormat format,
+                    const WriteOptions& options = {});
 
 }  // namespace tptd::io

@@ -1,0 +1,23 @@
+#pragma once
+// Internal: encoding a long sequence in fixed blocks on several threads, handing the encoded
+// blocks on in order. Blocks are fixed by the item count, never by the thread count, so the
+// output is the same for any number of threads.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace tptd::io::detail {
+
+// encode(first, last, out): append the encoding of items [first, last) to out (out starts empty;
+// called concurrently for different blocks, so it must only read shared data).
+using EncodeItems = std::function<void(std::uint64_t first, std::uint64_t last, std::string& out)>;
+// sink(block): consumes one encoded block; called on the calling thread, in block order.
+using BlockSink = std::function<void(const std::string& block)>;
+
+// Items [0, count) in blocks of `block_items`; at most `threads` blocks are encoded at once per
+// thread window (threads 0 or 1: everything on the calling thread). Exceptions from `encode` are
+// rethrown on the calling thread.
+void encode_in_blocks(std::uint64_t count, std::uint64_t block_items, unsigned threads,
+                      const EncodeItems& encode, const BlockSink& sink);
+
+}  // namespace tptd::io::detail
