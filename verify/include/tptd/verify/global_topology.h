@@ -1,0 +1,115 @@
+#pragma once
+// The exact global topology of a whole grid of samples (docs/verification.md, "Whole grids").
+//
+// F is the piecewise trilinear interpolant of the samples (each double taken as the exact rational
+// it is) on the closed box B = [0, nx-1] x [0, ny-1] x [0, nz-1]. For an exact rational isovalue w
+// this computes the Betti numbers of U+ = {F >= w}, U- = {F <= w} and S = {F = w}; for A < B those
+// of the interval volume I = {A <= F <= B}. Exact, no epsilon: every sign is decided by verify's
+// exact machinery (interval filter, then GMP), and exact work is done only in the cells whose
+// corners are not all on one side of w.
+//
+// Only a regular w is certified: w must differ from every sample value and from every critical
+// value of every cell whose corner range contains w (face saddles strictly inside a face, body
+// saddles strictly inside a cell, the values of degenerate critical sets). Otherwise the status is
+// `critical`, with the nearest regular rationals on each side, and nothing is certified (unless
+// `nudge` asks for one of them).
+//
+// No CGAL in this header; no printing anywhere.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tptd/verify/topology.h"
+
+namespace tptd::verify {
+
+// Samples nx*ny*nz, x fastest: value(i, j, k) = values[i + nx*(j + ny*k)] (as tptd::Volume).
+struct Grid {
+  std::array<std::size_t, 3> dims{0, 0, 0};
+  std::vector<double> values;
+  double at(std::size_t i, std::size_t j, std::size_t k) const {
+    return values[i + dims[0] * (j + dims[1] * k)];
+  }
+};
+
+// An exact rational, as text: "p/q", "p", or a decimal literal ("150.5", "-1.25e-3"), which is
+// read as the exact decimal it spells (NOT as the double nearest to it). Normalized to "p/q" (q > 0,
+// lowest terms) by normalize_rational; from_double gives the exact value of a double.
+struct Rational {
+  std::string text = "0/1";
+};
+// Throws std::invalid_argument on a malformed text.
+Rational parse_rational(const std::string& text);
+Rational rational_from_double(double value);
+// A double near the value (for printing and approximate work only).
+double rational_approx(const Rational& r);
+// -1, 0, +1: sign of a - b.
+int compare_rationals(const Rational& a, const Rational& b);
+
+enum class Nudge : unsigned char {
+  none,   // a critical isovalue is reported and nothing is certified
+  up,     // a critical isovalue is replaced by the nearest regular rational above it (see below)
+  down,   // ... below it
+};
+
+struct GlobalOptions {
+  Nudge nudge = Nudge::none;
+  bool force_exact = false;  // skip the interval filters (tests of the filter)
+};
+
+enum class GlobalStatus : unsigned char {
+  certified,   // every cell decided, Betti numbers exact
+  critical,    // the isovalue is a critical value: nothing certified
+  undecided,   // some cell could not be decided (a degenerate cell whose level could not be
+               // located, or where neither Morse method M nor MC33 method C decides): nothing certified
+  bad_input,   // dims < 2 on some axis, wrong value count, a NaN or infinite sample
+};
+const char* to_string(GlobalStatus s);
+
+// Where an isovalue is critical: the first critical point found (in cell order).
+struct CriticalWitness {
+  std::string kind;   // "sample", "face saddle", "body saddle", "degenerate critical set"
+  std::array<std::size_t, 3> where{0, 0, 0};  // the sample's index, or the cell's lowest corner
+  int face = -1;      // for a face saddle: the face (0..5, README's numbering) of that cell
+};
+
+struct GlobalTopology {
+  GlobalStatus status = GlobalStatus::bad_input;
+  std::string message;             // why not certified
+  Rational isovalue;               // the value the Betti numbers belong to (after a nudge)
+  Rational requested;              // the value asked for
+  bool nudged = false;
+  Betti plus, minus, surface;      // U+ = {F >= w}, U- = {F <= w}, S = {F = w}
+  // When the requested value is critical: what makes it so, and the nearest regular rationals:
+  // regular_below < w < regular_above, with no critical value of the grid in [regular_below, w)
+  // and none in (w, regular_above] (each is the dyadic rational with the fewest bits that fits,
+  // or a bisection point; empty when w lies below / above every sample).
+  CriticalWitness witness;
+  std::string regular_below, regular_above;
+  // Work done.
+  std::size_t cells = 0;
+  std::size_t crossing_cells = 0;  // cells whose corners are not all on one side of w
+  std::size_t exact_cells = 0;     // cells where some sign needed GMP (the interval filter failed)
+  std::size_t method_c_cells = 0;  // cells decided by method C because method M was undecided
+  std::size_t alternating_faces = 0;
+};
+
+GlobalTopology global_topology(const Grid& grid, const Rational& w, const GlobalOptions& options = {});
+
+struct GlobalIntervalTopology {
+  GlobalStatus status = GlobalStatus::bad_input;
+  std::string message;
+  Betti interval;                  // I = {A <= F <= B}
+  GlobalTopology at_a, at_b;       // the two thresholds (each may be nudged by options.nudge)
+};
+// A < B required (else bad_input). A nudge that would make A >= B is bad_input too.
+GlobalIntervalTopology global_interval_topology(const Grid& grid, const Rational& a, const Rational& b,
+                                                const GlobalOptions& options = {});
+
+// I from the thresholds by Mayer-Vietoris (docs): B = I u ({F <= A} + {F >= B}), I n (...) =
+// S(A) + S(B). Exposed for tests.
+Betti interval_from_thresholds(const GlobalTopology& at_a, const GlobalTopology& at_b);
+
+}  // namespace tptd::verify

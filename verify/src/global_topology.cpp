@@ -1,0 +1,363 @@
+// The exact global topology of a grid (docs/verification.md, "Whole grids: exact global topology").
+//
+//   b0(U+)  union-find over the grid vertices above w: the vertices of one grid edge above w, and
+//           the corners one cell's exact corner partition puts in one component of U+ n C.
+//   chi(U+) additive over the open strata: chi = sum_C chi(U+ n C) + sum_s (1 - n_s) chi_c(U+ n s)
+//           over the vertices, open edges and open faces s, n_s the number of cells containing s.
+//   b2(U+)  the components of the complement {F < w} that contain no vertex on the box boundary;
+//           they are the union-find classes of the vertices below w (same construction for U-).
+//   b1      b0 + b2 - chi.
+//   S       Mayer-Vietoris on B = U+ u U-, U+ n U- = S.
+// Cells whose corners are all on one side of w are decided by signs (F > w on the whole cell, by the
+// maximum principle); every other cell gets verify's exact analysis, w is located among its levels
+// exactly, and its topology is method M's (method C's where M is undecided).
+#include "tptd/verify/global_topology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "global_exact.h"
+#include "tptd/verify/exact_analysis.h"
+
+namespace tptd::verify {
+namespace {
+
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+std::string check_grid(const Grid& g) {
+  for (std::size_t d : g.dims)
+    if (d < 2) return "every grid dimension must be at least 2";
+  const double n = double(g.dims[0]) * double(g.dims[1]) * double(g.dims[2]);
+  if (n > double(std::numeric_limits<std::uint32_t>::max() - 1)) return "grid too large (more than 2^32 samples)";
+  if (g.values.size() != g.dims[0] * g.dims[1] * g.dims[2]) return "sample count does not match the dimensions";
+  for (double v : g.values)
+    if (!std::isfinite(v)) return "samples must be finite";
+  return "";
+}
+
+struct Run {
+  GlobalStatus status = GlobalStatus::certified;
+  std::string message;
+  CriticalWitness witness;
+  Betti plus, minus, surface;
+  std::size_t cells = 0, crossing = 0, exact = 0, method_c = 0, alternating = 0;
+  std::string regular_below, regular_above;
+};
+
+Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
+  Run run;
+  const detail::IsoValue iso(w);
+  const std::size_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+  const std::size_t n = g.values.size();
+  auto id = [&](std::size_t i, std::size_t j, std::size_t k) { return i + nx * (j + ny * k); };
+  std::vector<std::int8_t> side(n);
+  bool sample_critical = false;
+  for (std::size_t v = 0; v < n; ++v) {
+    side[v] = std::int8_t(iso.compare_sample(g.values[v]));
+    if (side[v] == 0 && !sample_critical) {
+      sample_critical = true;
+      run.witness.kind = "sample";
+      run.witness.where = {v % nx, (v / nx) % ny, v / (nx * ny)};
+    }
+  }
+  UnionFind uf(n);
+  long long chi_cells_plus = 0, chi_cells_minus = 0;
+  bool critical = sample_critical, undecided = false;
+  std::vector<Cell> touching;  // cells whose corner range contains w (for the regular neighbours)
+  run.cells = (nx - 1) * (ny - 1) * (nz - 1);
+  for (std::size_t k = 0; k + 1 < nz; ++k)
+    for (std::size_t j = 0; j + 1 < ny; ++j)
+      for (std::size_t i = 0; i + 1 < nx; ++i) {
+        std::array<std::size_t, 8> corner;
+        int pos = 0, neg = 0;
+        for (int c = 0; c < 8; ++c) {
+          corner[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+          pos += side[corner[c]] > 0;
+          neg += side[corner[c]] < 0;
+        }
+        if (pos == 8) {
+          chi_cells_plus += 1;  // U+ n C = C, U- n C empty
+          continue;
+        }
+        if (neg == 8) {
+          chi_cells_minus += 1;
+          continue;
+        }
+        Cell cell;
+        for (int c = 0; c < 8; ++c) cell.values[c] = g.values[corner[c]];
+        touching.push_back(cell);
+        if (pos + neg < 8) continue;  // a corner equals w: critical (reported above)
+        ++run.crossing;
+        AnalysisOptions ao;
+        ao.force_exact = opt.force_exact;
+        ao.validity = false;
+        const ExactAnalysis a = analyze_exact(cell, nullptr, ao);
+        const detail::CellLocation loc = detail::locate_in_cell(iso, cell, a, opt.force_exact);
+        if (loc.exact || !a.filtered) ++run.exact;
+        if (loc.kind == detail::CellLocation::critical) {
+          if (!critical) {
+            critical = true;
+            run.witness.kind = loc.what;
+            run.witness.where = {i, j, k};
+            run.witness.face = loc.face;
+          }
+          continue;
+        }
+        if (loc.kind == detail::CellLocation::unlocated) {
+          if (!undecided) run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+                                        std::to_string(k) + "): " + loc.what;
+          undecided = true;
+          continue;
+        }
+        if (critical) continue;
+        Topology t = morse_topology(a)[loc.interval];
+        if (!t.decided()) {
+          t = mc33_topology(a)[loc.interval];
+          ++run.method_c;
+          if (!t.decided()) {
+            if (!undecided) run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+                                          std::to_string(k) + "): neither method M nor method C decides: " +
+                                          t.reason;
+            undecided = true;
+            continue;
+          }
+        }
+        chi_cells_plus += t.plus.betti.b0 - t.plus.betti.b1 + t.plus.betti.b2;
+        chi_cells_minus += t.minus.betti.b0 - t.minus.betti.b1 + t.minus.betti.b2;
+        for (int c = 0; c < 8; ++c) {
+          if (t.plus.corners[c] >= 0) uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.plus.corners[c]]));
+          if (t.minus.corners[c] >= 0) uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.minus.corners[c]]));
+        }
+      }
+  if (critical) {
+    run.status = GlobalStatus::critical;
+    run.message = "the isovalue is a critical value (" + run.witness.kind + ")";
+    double above = std::numeric_limits<double>::infinity(), below = -above;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (side[v] > 0) above = std::min(above, g.values[v]);
+      if (side[v] < 0) below = std::max(below, g.values[v]);
+    }
+    run.regular_above = detail::regular_neighbour(iso, +1, touching, std::isfinite(above) ? &above : nullptr);
+    run.regular_below = detail::regular_neighbour(iso, -1, touching, std::isfinite(below) ? &below : nullptr);
+    return run;
+  }
+  if (undecided) {
+    run.status = GlobalStatus::undecided;
+    return run;
+  }
+  // Lower strata. Multiplicity of a stratum: 2 per axis along which it is interior (for the axes
+  // it does not span).
+  auto interior = [&](std::size_t x, std::size_t nmax) { return x > 0 && x + 1 < nmax; };
+  long long chi_plus = chi_cells_plus, chi_minus = chi_cells_minus;
+  // vertices
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) {
+        const int mult = (interior(i, nx) ? 2 : 1) * (interior(j, ny) ? 2 : 1) * (interior(k, nz) ? 2 : 1);
+        const std::size_t v = id(i, j, k);
+        (side[v] > 0 ? chi_plus : chi_minus) += 1 - mult;
+      }
+  // edges (chi_c of an open edge inside the set: -1), with the union of their ends
+  const std::array<std::array<std::size_t, 3>, 3> step{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  for (int axis = 0; axis < 3; ++axis)
+    for (std::size_t k = 0; k + step[axis][2] < nz; ++k)
+      for (std::size_t j = 0; j + step[axis][1] < ny; ++j)
+        for (std::size_t i = 0; i + step[axis][0] < nx; ++i) {
+          const std::size_t a = id(i, j, k), b = id(i + step[axis][0], j + step[axis][1], k + step[axis][2]);
+          if (side[a] != side[b]) continue;
+          uf.unite(std::uint32_t(a), std::uint32_t(b));
+          int mult = 1;
+          const std::array<std::size_t, 3> p{i, j, k};
+          for (int o = 0; o < 3; ++o)
+            if (o != axis && interior(p[o], g.dims[o])) mult *= 2;
+          (side[a] > 0 ? chi_plus : chi_minus) += -(1 - mult);
+        }
+  // faces normal to `axis`: chi_c of the open face in the set: +1 when all four corners are, -1
+  // when the corners alternate and the diagonal of that sign is joined (face test), else 0.
+  // Boundary faces have multiplicity 1 and contribute nothing.
+  for (int axis = 0; axis < 3; ++axis) {
+    const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
+    for (std::size_t k = 0; k + (axis != 2) < nz; ++k)
+      for (std::size_t j = 0; j + (axis != 1) < ny; ++j)
+        for (std::size_t i = 0; i + (axis != 0) < nx; ++i) {
+          const std::array<std::size_t, 3> p{i, j, k};
+          if (!interior(p[axis], g.dims[axis])) continue;
+          auto at = [&](int du, int dv) {
+            std::array<std::size_t, 3> q = p;
+            q[ua] += du;
+            q[va] += dv;
+            return id(q[0], q[1], q[2]);
+          };
+          const std::size_t c00 = at(0, 0), c10 = at(1, 0), c11 = at(1, 1), c01 = at(0, 1);
+          const int s00 = side[c00], s10 = side[c10], s11 = side[c11], s01 = side[c01];
+          if (s00 == s10 && s10 == s11 && s11 == s01) {
+            (s00 > 0 ? chi_plus : chi_minus) += -1;  // (1 - 2) * (+1)
+            continue;
+          }
+          if (!(s00 == s11 && s10 == s01 && s00 != s10)) continue;
+          ++run.alternating;
+          bool exact = false;
+          const int s = detail::face_saddle_vs(iso, g.values[c00], g.values[c10], g.values[c11], g.values[c01],
+                                               opt.force_exact, &exact);
+          if (s == 0) throw std::logic_error("face saddle at w in a cell located as regular");
+          (s > 0 ? chi_plus : chi_minus) += 1;  // (1 - 2) * (-1)
+        }
+  }
+  // components
+  std::vector<std::uint8_t> root_flags(n, 0);  // 1: a root of a class; 2: the class reaches the boundary
+  auto on_boundary = [&](std::size_t v) {
+    const std::size_t i = v % nx, j = (v / nx) % ny, k = v / (nx * ny);
+    return i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny || k + 1 == nz;
+  };
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::uint32_t r = uf.find(std::uint32_t(v));
+    root_flags[r] |= 1;
+    if (on_boundary(v)) root_flags[r] |= 2;
+  }
+  long long b0p = 0, b0m = 0, inner_p = 0, inner_m = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!(root_flags[v] & 1)) continue;
+    const bool inner = !(root_flags[v] & 2);
+    if (side[v] > 0) {
+      ++b0p;
+      inner_p += inner;
+    } else {
+      ++b0m;
+      inner_m += inner;
+    }
+  }
+  run.plus = {int(b0p), int(b0p + inner_m - chi_plus), int(inner_m)};
+  run.minus = {int(b0m), int(b0m + inner_p - chi_minus), int(inner_p)};
+  if (run.plus.b1 < 0 || run.minus.b1 < 0) throw std::logic_error("global_topology: negative b1");
+  if (b0p == 0 || b0m == 0) {
+    run.surface = {};
+  } else {
+    run.surface = {run.plus.b0 + run.minus.b0 - 1, run.plus.b1 + run.minus.b1, run.plus.b2 + run.minus.b2};
+  }
+  return run;
+}
+
+void fill(GlobalTopology& out, const Run& run) {
+  out.status = run.status;
+  out.message = run.message;
+  out.witness = run.witness;
+  out.plus = run.plus;
+  out.minus = run.minus;
+  out.surface = run.surface;
+  out.cells = run.cells;
+  out.crossing_cells = run.crossing;
+  out.exact_cells = run.exact;
+  out.method_c_cells = run.method_c;
+  out.alternating_faces = run.alternating;
+  out.regular_below = run.regular_below;
+  out.regular_above = run.regular_above;
+}
+
+}  // namespace
+
+const char* to_string(GlobalStatus s) {
+  switch (s) {
+    case GlobalStatus::certified: return "certified";
+    case GlobalStatus::critical: return "critical";
+    case GlobalStatus::undecided: return "undecided";
+    case GlobalStatus::bad_input: return "bad_input";
+  }
+  return "?";
+}
+
+GlobalTopology global_topology(const Grid& grid, const Rational& w, const GlobalOptions& options) {
+  GlobalTopology out;
+  try {
+    out.requested = parse_rational(w.text);
+  } catch (const std::invalid_argument& e) {
+    out.status = GlobalStatus::bad_input;
+    out.message = e.what();
+    return out;
+  }
+  out.isovalue = out.requested;
+  if (const std::string why = check_grid(grid); !why.empty()) {
+    out.status = GlobalStatus::bad_input;
+    out.message = why;
+    return out;
+  }
+  try {
+    Run run = compute(grid, out.requested, options);
+    if (run.status == GlobalStatus::critical && options.nudge != Nudge::none) {
+      const bool up = options.nudge == Nudge::up;
+      std::string target = up ? run.regular_above : run.regular_below;
+      // Beyond the data range every value is regular: one unit past w.
+      if (target.empty()) target = detail::rational_plus(out.requested, up ? 1 : -1);
+      const Rational nudged{target};
+      Run second = compute(grid, nudged, options);
+      if (second.status == GlobalStatus::critical)
+        throw std::logic_error("the nudged isovalue is critical");
+      second.witness = run.witness;
+      second.regular_below = run.regular_below;
+      second.regular_above = run.regular_above;
+      fill(out, second);
+      out.isovalue = nudged;
+      out.nudged = true;
+      return out;
+    }
+    fill(out, run);
+  } catch (const std::invalid_argument& e) {
+    out.status = GlobalStatus::bad_input;
+    out.message = e.what();
+  }
+  return out;
+}
+
+Betti interval_from_thresholds(const GlobalTopology& at_a, const GlobalTopology& at_b) {
+  // H~(S(A) + S(B)) = H~(I) + H~({F <= A} + {F >= B}) (disjoint unions; reduced Mayer-Vietoris with
+  // the box contractible). Empty S(A) and S(B) with both outer sets empty: I is the box.
+  const Betti& sa = at_a.surface;
+  const Betti& sb = at_b.surface;
+  const Betti& ca = at_a.minus;
+  const Betti& cb = at_b.plus;
+  const int s0 = sa.b0 + sb.b0, c0 = ca.b0 + cb.b0;
+  if (s0 == 0) return c0 == 0 ? Betti{1, 0, 0} : Betti{};
+  return Betti{s0 - c0 + 1, sa.b1 + sb.b1 - ca.b1 - cb.b1, sa.b2 + sb.b2 - ca.b2 - cb.b2};
+}
+
+GlobalIntervalTopology global_interval_topology(const Grid& grid, const Rational& a, const Rational& b,
+                                                const GlobalOptions& options) {
+  GlobalIntervalTopology out;
+  out.at_a = global_topology(grid, a, options);
+  out.at_b = global_topology(grid, b, options);
+  auto rank = [](GlobalStatus s) {
+    return s == GlobalStatus::bad_input ? 3 : s == GlobalStatus::critical ? 2 : s == GlobalStatus::undecided ? 1 : 0;
+  };
+  const bool a_worse = rank(out.at_a.status) >= rank(out.at_b.status);
+  const GlobalTopology& worst = a_worse ? out.at_a : out.at_b;
+  if (worst.status != GlobalStatus::certified) {
+    out.status = worst.status;
+    out.message = std::string(a_worse ? "A: " : "B: ") + worst.message;
+    return out;
+  }
+  if (compare_rationals(out.at_a.isovalue, out.at_b.isovalue) >= 0) {
+    out.status = GlobalStatus::bad_input;
+    out.message = "the interval needs A < B";
+    return out;
+  }
+  out.status = GlobalStatus::certified;
+  out.interval = interval_from_thresholds(out.at_a, out.at_b);
+  return out;
+}
+
+}  // namespace tptd::verify
