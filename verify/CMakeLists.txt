@@ -19,6 +19,13 @@ if(TPTD_BUILD_TESTS)
   add_executable(tptd_verify_tests ${TPTD_VERIFY_TESTS})
   target_link_libraries(tptd_verify_tests PRIVATE tptd_verify tptd_core GTest::gtest GTest::gtest_main)
   gtest_discover_tests(tptd_verify_tests DISCOVERY_TIMEOUT 60)
+  # The whole-grid topology against the brute-force reference (tests/reference/, no code shared
+  # with the method); uses the fuzzer's distributions and the case catalogue (defined later).
+  add_executable(tptd_global_reference_tests tests/reference/brute_force_reference.cpp
+                 tests/reference/global_reference_test.cpp)
+  target_link_libraries(tptd_global_reference_tests PRIVATE tptd_verify tptd_fuzz tptd_cases GTest::gtest
+                        GTest::gtest_main)
+  gtest_discover_tests(tptd_global_reference_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 
 # The command line: exit status 0 (certified), 1 (a mismatch), 2 (bad input), and --json keys.
