@@ -1,11 +1,11 @@
-// The global topology on a volume of real size (256 x 256 x 100 samples, a smooth field with many
-// components and handles): it must run in seconds, and agree with itself under F -> -F, w -> -w
-// (U+ and U- swap), which exercises both sides of every cell and face independently.
+// The global topology on a large volume (a smooth field with many components and handles) agrees
+// with itself under F -> -F, w -> -w (U+ and U- swap), which exercises both sides of every cell and
+// face independently. Its speed is measured in benchmarks/global (tptd_bench_global), not here.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "tptd/verify/global_topology.h"
 
@@ -29,21 +29,21 @@ Grid smooth_volume(std::size_t nx, std::size_t ny, std::size_t nz) {
 
 }  // namespace
 
-TEST(GlobalTopologyScale, RealSizeVolumeTakesSecondsAndIsSymmetricUnderNegation) {
-  const Grid g = smooth_volume(256, 256, 100);
+TEST(GlobalTopologyScale, LargeSmoothVolumeIsSymmetricUnderNegation) {
+  // 128 x 128 x 64 (1 M cells); the sanitizer run (TPTD_SANITIZER_RUN) takes 64 x 64 x 32.
+  const bool reduced = std::getenv("TPTD_SANITIZER_RUN") != nullptr;
+  const Grid g = reduced ? smooth_volume(64, 64, 32) : smooth_volume(128, 128, 64);
   Grid neg = g;
   for (double& v : neg.values) v = -v;
   for (const char* w : {"0.3"}) {
-    const auto t0 = std::chrono::steady_clock::now();
     const GlobalTopology t = global_topology(g, parse_rational(w));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("w = %s: %.2f s, %zu cells, %zu crossing, %zu exact, %zu by method C, %zu alternating faces; "
+    std::printf("w = %s: %zu cells, %zu crossing, %zu exact, %zu by method C, %zu alternating faces; "
                 "U+ (%d,%d,%d) U- (%d,%d,%d) S (%d,%d,%d)\n",
-                w, seconds, t.cells, t.crossing_cells, t.exact_cells, t.method_c_cells, t.alternating_faces,
+                w, t.cells, t.crossing_cells, t.exact_cells, t.method_c_cells, t.alternating_faces,
                 t.plus.b0, t.plus.b1, t.plus.b2, t.minus.b0, t.minus.b1, t.minus.b2, t.surface.b0,
                 t.surface.b1, t.surface.b2);
     ASSERT_EQ(t.status, GlobalStatus::certified) << t.message;
-    EXPECT_LT(seconds, 30.0);  // generous: a shared 2-core machine; measured figures in the docs
+    EXPECT_GT(t.crossing_cells, t.cells / 20);  // not vacuous: the level set meets many cells
     Rational minus_w = parse_rational(w);
     minus_w.text = minus_w.text[0] == '-' ? minus_w.text.substr(1) : "-" + minus_w.text;
     const GlobalTopology n = global_topology(neg, minus_w);

@@ -70,6 +70,14 @@ long env_or(const char* name, long fallback) {
   return s ? std::atol(s) : fallback;
 }
 
+// The sanitizer run (./setup.sh sanitize sets TPTD_SANITIZER_RUN, ~10-20x slower) takes a reduced
+// budget of every test below; it says so in its output.
+bool sanitizer_run() {
+  const bool reduced = std::getenv("TPTD_SANITIZER_RUN") != nullptr;
+  if (reduced) std::printf("TPTD_SANITIZER_RUN: reduced budget\n");
+  return reduced;
+}
+
 struct Tally {
   long comparisons = 0, agreements = 0, disagreements = 0;
   long discarded = 0;          // the reference did not converge (r = 8 vs 16) or hit w exactly
@@ -261,18 +269,27 @@ TEST(GlobalReference, ReferenceSeesTheHandDerivedTopology) {
 
 TEST(GlobalReference, HandBuiltTunnelAndCavityGridsAgree) {
   Tally t;
-  for (const Grid& g : {ring(), cavity(), torus_cavity(), wavy(5)}) {
+  const bool reduced = sanitizer_run();
+  std::vector<Grid> grids{ring(), cavity()};
+  if (!reduced) {
+    grids.push_back(torus_cavity());
+    grids.push_back(wavy(5));
+  }
+  for (const Grid& g : grids) {
     for (double w : {0.1, -0.3, 0.7, -1.05, 1.2}) compare_level(g, w, t);
     compare_interval(g, -0.5, 0.5, t);
     compare_interval(g, -1.2, 0.1, t);
   }
   report(t, "hand-built grids");
-  EXPECT_GE(t.comparisons, 20);  // not vacuous (the rest is discarded, counted above)
+  EXPECT_GE(t.comparisons, reduced ? 8 : 20);  // not vacuous (the rest is discarded, counted above)
 }
 
 TEST(GlobalReference, CatalogueCellsAsSingleCellGridsAgree) {
   Tally t;
+  const std::size_t stride = sanitizer_run() ? 4 : 1;
+  std::size_t index = 0;
   for (const auto& entry : cases::catalogue_cells()) {
+    if (index++ % stride != 0) continue;
     Grid g;
     g.dims = {2, 2, 2};
     g.values.assign(entry.cell.values.begin(), entry.cell.values.end());
@@ -284,11 +301,11 @@ TEST(GlobalReference, CatalogueCellsAsSingleCellGridsAgree) {
     }
   }
   report(t, "catalogue cells");
-  EXPECT_GE(t.comparisons, 300);  // not vacuous: thin slivers are discarded, counted above
+  EXPECT_GE(t.comparisons, 300 / long(stride));  // not vacuous: thin slivers are discarded, counted above
 }
 
 TEST(GlobalReference, RandomGridsFromTheFuzzerDistributionsAgree) {
-  const long grids = env_or("TPTD_REFERENCE_GRIDS", 60);
+  const long grids = env_or("TPTD_REFERENCE_GRIDS", sanitizer_run() ? 10 : 60);
   const std::uint64_t seed = std::uint64_t(env_or("TPTD_REFERENCE_SEED", 1));
   // Every distribution of the cell fuzzer except `extreme` (magnitudes the reference's integer
   // scaling cannot hold). Grid samples are the fuzzer's cell values, eight per cell, in order.

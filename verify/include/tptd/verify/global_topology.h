@@ -22,17 +22,12 @@
 #include <vector>
 
 #include "tptd/verify/topology.h"
+#include "tptd/volume.h"
 
 namespace tptd::verify {
 
-// Samples nx*ny*nz, x fastest: value(i, j, k) = values[i + nx*(j + ny*k)] (as tptd::Volume).
-struct Grid {
-  std::array<std::size_t, 3> dims{0, 0, 0};
-  std::vector<double> values;
-  double at(std::size_t i, std::size_t j, std::size_t k) const {
-    return values[i + dims[0] * (j + dims[1] * k)];
-  }
-};
+// The samples: core's plain Volume (x fastest; spacing and origin do not change the topology).
+using Grid = ::tptd::Volume;
 
 // An exact rational, as text: "p/q", "p", or a decimal literal ("150.5", "-1.25e-3"), which is
 // read as the exact decimal it spells (NOT as the double nearest to it). Normalized to "p/q" (q > 0,
