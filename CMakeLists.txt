@@ -10,6 +10,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# Warnings as errors: on in the builds setup.sh makes (so CI's), off by default for other compilers.
+option(TPTD_WERROR "Treat compiler warnings as errors" OFF)
+if(TPTD_WERROR)
+  add_compile_options(-Werror)
+endif()
 # GCC 12 reports -Wrestrict inside libstdc++'s std::string concatenation at -O2 (GCC bug 105329),
 # a false positive in the standard library's own code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

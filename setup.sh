@@ -31,7 +31,7 @@ install_dependencies() {
 build() {
   local dir=${TPTD_BUILD_DIR:-build}
   if [ ! -f "$dir/build.ninja" ]; then
-    cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release
+    cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTPTD_WERROR=ON
   fi
   cmake --build "$dir" -j "$(nproc)"
 }
