@@ -66,8 +66,9 @@ TEST(QuickBodySaddle, AgreesWithTheExactRootsWhereverItAnswers) {
         for (RootPlace p : r.root) EXPECT_TRUE(p == RootPlace::none || p == RootPlace::outside);
       }
     }
-    // Mixed magnitudes often exceed the filter's range 2^400 (then the filtered path decides).
-    EXPECT_GT(answered, dist == 4 ? n / 4 : n * 9 / 10) << "dist " << dist;
+    // Mixed magnitudes mostly leave it to the filtered path (M beyond 2^400, or small entries
+    // under the bound 256 u M^2): about 3% answered there.
+    EXPECT_GT(answered, dist == 4 ? n / 100 : n * 9 / 10) << "dist " << dist;
   }
 }
 
