@@ -146,9 +146,14 @@ TEST(CompressedVtu, ReadsBackThroughTheReaderAndIsIdenticalForAnyThreadCount) {
 TEST(CompressedVtu, EmptyMeshReadsBackAndOtherFormatsRefuseCompression) {
   TempDir dir;
   write_tet_mesh(dir.file("e.vtu"), TetMesh{}, TetFormat::vtu, {2, true});
-  const TetMesh back = read_tet_mesh(dir.file("e.vtu"));
-  EXPECT_TRUE(back.points.empty());
-  EXPECT_TRUE(back.tets.empty());
+  // the reader parses the whole file, then refuses it for being empty (read_mesh.h)
+  try {
+    read_tet_mesh(dir.file("e.vtu"));
+    ADD_FAILURE() << "an empty mesh read without an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("empty mesh: no tetrahedra (0 points)"), std::string::npos)
+        << e.what();
+  }
   const TetMesh m = big_tet_mesh(10);
   EXPECT_THROW(write_tet_mesh(dir.file("m.msh"), m, TetFormat::msh41, {1, true}), OutputError);
   EXPECT_THROW(write_tri_mesh(dir.file("s.ply"), big_tri_mesh(3), SurfaceFormat::ply, {1, true}),
