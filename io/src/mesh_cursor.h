@@ -64,6 +64,11 @@ class Cursor {
   // needs no separator after it).
   void check_room(std::uint64_t needed, std::uint64_t unit, const std::string& what,
                   std::uint64_t slack = 0) const;
+  // The test of check_room alone (for loops, where building the message each time would cost).
+  bool has_room(std::uint64_t needed, std::uint64_t unit, std::uint64_t slack = 0) const {
+    std::uint64_t bytes;
+    return !__builtin_mul_overflow(needed, unit, &bytes) && bytes <= remaining() + slack;
+  }
 
  private:
   std::string_view data_;

@@ -208,8 +208,9 @@ void read_element(PlyReader& r, const Element& e, MeshBuilder& b) {
         continue;
       }
       const std::uint64_t n = r.next_index(p.count_type, "list length");
-      c.check_room(n, r.min_bytes(p.type), "list of " + e.name + " " + std::to_string(i),
-                   r.slack());
+      if (!c.has_room(n, r.min_bytes(p.type), r.slack()))  // the message only when needed
+        c.check_room(n, r.min_bytes(p.type), "list of " + e.name + " " + std::to_string(i),
+                     r.slack());
       if (face && kk == ifaces) {
         ids.resize(n);
         for (std::uint64_t q = 0; q < n; ++q) ids[q] = r.next_index(p.type, "vertex index");

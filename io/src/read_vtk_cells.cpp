@@ -9,11 +9,11 @@ namespace {
 // Dimension of a VTK cell type: 0..3, or -1 for a type VTK does not define.
 int vtk_cell_dimension(long long type) {
   static constexpr int kByDimension[4][26] = {
-      {0, 1, 2},                                                          // empty, vertices
-      {3, 4, 21, 35, 68, 75},                                             // lines and curves
-      {5, 6, 7, 8, 9, 22, 23, 28, 30, 34, 36, 69, 70, 76, 77},            // faces
-      {10, 11, 12, 13, 14, 15, 16, 24, 25, 26, 27, 29, 31, 32, 33, 37, 41, 42, 71, 72, 73, 74, 78,
-       79, 80, 81}};                                                      // solids
+      {0, 1, 2},                                                // empty, vertices
+      {3, 4, 21, 35, 68, 75},                                   // lines and curves
+      {5, 6, 7, 8, 9, 22, 23, 28, 30, 34, 36, 69, 70, 76, 77},  // faces
+      {10, 11, 12, 13, 14, 15, 16, 24, 25, 26, 27, 29, 31,
+       32, 33, 37, 41, 42, 71, 72, 73, 74, 78, 79, 80, 81}};  // solids
   static constexpr int kCount[4] = {3, 6, 15, 26};
   for (int d = 0; d < 4; ++d)
     for (int k = 0; k < kCount[d]; ++k)
@@ -38,12 +38,12 @@ const char* vtk_cell_name(long long type) {
 void add_vtk_cell(MeshBuilder& b, long long type, const std::uint64_t* ids, std::size_t n,
                   std::uint64_t cell) {
   const int dim = vtk_cell_dimension(type);
-  const std::string type_text = "VTK type " + std::to_string(type);
-  if (dim < 0) fail(b.path(), "cell " + std::to_string(cell) + " has unknown " + type_text);
+  auto type_text = [type] { return "VTK type " + std::to_string(type); };  // for messages only
+  if (dim < 0) fail(b.path(), "cell " + std::to_string(cell) + " has unknown " + type_text());
   if (dim < 2 || (dim == 2 && b.wants_tets())) return;  // ignored
   auto need = [&](std::size_t k) {
     if (n != k)
-      fail(b.path(), "cell " + std::to_string(cell) + " of " + type_text + " has " +
+      fail(b.path(), "cell " + std::to_string(cell) + " of " + type_text() + " has " +
                          std::to_string(n) + " points, not " + std::to_string(k));
   };
   switch (type) {
@@ -70,7 +70,7 @@ void add_vtk_cell(MeshBuilder& b, long long type, const std::uint64_t* ids, std:
     default: break;
   }
   const char* name = vtk_cell_name(type);
-  b.unsupported_cell(name ? name : "a nonlinear or 3-D cell of " + type_text, cell);
+  b.unsupported_cell(name ? name : "a nonlinear or 3-D cell of " + type_text(), cell);
 }
 
 }  // namespace tptd::io::detail

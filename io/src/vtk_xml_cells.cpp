@@ -9,8 +9,10 @@ namespace tptd::io::detail {
 
 namespace {
 
-std::uint64_t whole(double v, const std::string& path, const std::string& what) {
-  if (!(v >= 0) || v != std::floor(v)) fail(path, what + " has a bad value " + std::to_string(v));
+std::uint64_t whole(double v, const std::string& path, const std::string& section,
+                    const char* what) {
+  if (!(v >= 0) || v != std::floor(v))
+    fail(path, "VTK " + section + " " + what + " has a bad value " + std::to_string(v));
   return static_cast<std::uint64_t>(v);
 }
 
@@ -37,7 +39,7 @@ void add_vtk_xml_cells(MeshBuilder& b, const VtkXml& x, const std::string& secti
   std::vector<std::uint64_t> ends(ncells);
   std::uint64_t prev = 0;
   for (std::size_t c = 0; c < ncells; ++c) {
-    ends[c] = whole(o[c + (leading_zero ? 1 : 0)], path, "VTK " + section + " offsets");
+    ends[c] = whole(o[c + (leading_zero ? 1 : 0)], path, section, "offsets");
     if (ends[c] < prev)
       fail(path, "VTK " + section + " offsets decrease at cell " + std::to_string(first_cell + c));
     prev = ends[c];
@@ -48,9 +50,9 @@ void add_vtk_xml_cells(MeshBuilder& b, const VtkXml& x, const std::string& secti
   for (std::size_t c = 0; c < ncells; ++c) {
     ids.clear();
     for (std::uint64_t k = start; k < ends[c]; ++k)
-      ids.push_back(whole(v[k], path, "VTK " + section + " connectivity"));
+      ids.push_back(whole(v[k], path, section, "connectivity"));
     const long long ct =
-        with_types ? static_cast<long long>(whole(t[c], path, "VTK cell types")) : type;
+        with_types ? static_cast<long long>(whole(t[c], path, section, "types")) : type;
     add_vtk_cell(b, ct, ids.data(), ids.size(), first_cell + c);
     start = ends[c];
   }
