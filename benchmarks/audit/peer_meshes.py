@@ -13,10 +13,11 @@ VOLUME_ARGS are tptd's: INPUT (.nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vti), o
 exactly the samples, spacing and origin `tptd isosurface` sees, and every mesh is written in the
 coordinates `tptd isosurface` writes: origin + spacing * (grid index), x fastest.
 
-Writes DIR/iso-<W>/<method>.ply and DIR/iso-<W>/meshes.json ({"iso", "volume", "meshes": [{"method",
-"file", "seconds", "vertices", "triangles", "threads"}]}). Methods: vtk-marching-cubes,
-vtk-flying-edges, vtk-contour-filter, skimage-lewiner, skimage-lorensen (the peers, with their
-default options), and tptd-5fold, tptd-6fold, tptd-std, tptd-tptd (`tptd isosurface --scheme`).
+Writes DIR/iso-<W>/<method>.ply and DIR/iso-<W>/meshes.json ({"iso", "volume", "dims", "spacing",
+"origin", "versions": {"vtk", "skimage"}, "meshes": [{"method", "file", "seconds", "vertices",
+"triangles", "threads"}]}). Methods: vtk-marching-cubes, vtk-flying-edges, vtk-contour-filter,
+skimage-lewiner, skimage-lorensen (the peers, with their default options), and tptd-5fold,
+tptd-6fold, tptd-std, tptd-tptd (`tptd isosurface --scheme`).
 Seconds: the extraction alone (a peer's filter or function call; tptd's "extract" + "merge").
 """
 import argparse
@@ -209,6 +210,21 @@ def run_tptd(a, scheme, iso, path):
     )
 
 
+def peer_versions(methods):
+    """The versions of the peer libraries used (Debian's VTK 9.1 and scikit-image 0.19 are the
+    ones benchmarks/install-benchmark-deps.sh installs; another `vtk` module may shadow them)."""
+    out = {}
+    if any(m.startswith("vtk") for m in methods):
+        import vtk
+
+        out["vtk"] = vtk.vtkVersion.GetVTKVersion()
+    if any(m.startswith("skimage") for m in methods):
+        import skimage
+
+        out["skimage"] = skimage.__version__
+    return out
+
+
 def isovalue_list(values, n):
     """n isovalues at the 5th..95th percentiles of the samples above the lowest one (the
     background; n = 1: the median). Integer data: each percentile's floor plus 2^-20, which no
@@ -311,6 +327,7 @@ def main():
                     "dims": dims,
                     "spacing": spacing,
                     "origin": origin,
+                    "versions": peer_versions(methods),
                     "meshes": meshes,
                 },
                 f,
