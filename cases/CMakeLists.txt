@@ -8,6 +8,8 @@ add_library(tptd_cases STATIC
   src/symmetry.cpp
   src/mc33.cpp
   src/text.cpp
+  src/cell_stream.cpp
+  src/cell_checks.cpp
   src/catalogue.cpp
   src/tables.cpp
   src/prove.cpp

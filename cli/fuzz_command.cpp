@@ -86,7 +86,7 @@ int run_replay(const std::string& path) {
     const std::string why = fuzz::replay(e, &got);
     if (why.empty()) {
       std::printf("ok   %s (%s, %s%s%s)\n", files[i].c_str(), e.status.c_str(),
-                  got.kind.empty() ? "certified" : got.kind.c_str(), e.finding.empty() ? "" : ", ",
+                  std::string(cases::to_string(got.kind)).c_str(), e.finding.empty() ? "" : ", ",
                   e.finding.c_str());
     } else {
       ++bad;

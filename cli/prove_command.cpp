@@ -6,6 +6,7 @@
 
 #include "args.h"
 #include "command.h"
+#include "prove_report.h"
 #include "tptd/cases/prove.h"
 
 namespace tptd::cli {
@@ -103,7 +104,8 @@ int run_prove(const std::vector<std::string>& args) {
     }
   }
   const auto r = cases::prove(o);
-  std::fputs((json ? cases::prove_json(r) : markdown ? cases::prove_markdown(r) : cases::prove_text(r)).c_str(), stdout);
+  const std::string report = json ? prove_json(r) : markdown ? prove_markdown(r) : prove_text(r);
+  std::fputs(report.c_str(), stdout);
   return r.exit_status();
 }
 

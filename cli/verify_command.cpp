@@ -3,12 +3,12 @@
 #include <chrono>
 #include <map>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "args.h"
 #include "command.h"
+#include "tptd/cases/cell_stream.h"
 #include "tptd/verify/certificate.h"
 
 namespace tptd::cli {
@@ -35,16 +35,13 @@ void print_verify_help() {
 }
 
 int run_fuzz(long n, unsigned long seed, Scheme scheme, bool exact) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> dist(-1.0, 1.0);
   verify::CertifyOptions opt;
   opt.force_exact = exact;
   long certified = 0, failed = 0, undecided = 0, mc_disagree = 0, intervals = 0;
   std::map<std::string, std::array<long, 2>> by_case;  // exact case (+fallback) -> {cells, failed}
   const auto t0 = std::chrono::steady_clock::now();
   for (long i = 0; i < n; ++i) {
-    Cell c;
-    for (double& v : c.values) v = dist(rng);
+    const Cell c = cases::random_cell(seed, std::uint64_t(i));  // as tptd prove --random
     const auto cert = verify::certify(c, scheme, opt);
     intervals += long(cert.rows.size());
     if (!cert.mc33_agrees) {

@@ -7,12 +7,14 @@
 #include <set>
 #include <sstream>
 
+#include "tptd/cases/cell_stream.h"
 #include "tptd/cases/mc33.h"
 #include "tptd/cases/symmetry.h"
 #include "tptd/cases/text.h"
 #include "tptd/example_cells.h"
 #include "tptd/saddles.h"
 #include "tptd/std_single.h"
+#include "tptd/text/number.h"
 #include "tptd/tptd.h"
 #include "tptd/verify/certificate.h"
 
@@ -354,7 +356,7 @@ std::string cell_init(const Cell& c) {
   std::string s = "{{";
   for (int k = 0; k < 8; ++k) {
     if (k) s += ", ";
-    s += shortest(c.values[k]);
+    s += text::format_double_fixed(c.values[k]);
   }
   return s + "}}";
 }
@@ -375,7 +377,7 @@ std::string catalogue_source(const SearchReport& r, std::uint64_t seed, long bud
     os << "{\"" << id_of("tptd", f.label) << "\", \"tptd\", \"" << f.label << "\", " << cell_init(f.cell) << ", 0},\n";
   for (const auto& f : r.std_cells)
     os << "{\"" << id_of("std", f.label) << "\", \"std\", \"" << f.label << "\", " << cell_init(f.cell) << ", "
-       << shortest(f.isovalue) << "},\n";
+       << text::format_double_fixed(f.isovalue) << "},\n";
   for (const auto& f : r.known_gaps)
     os << "{\"" << id_of("gap", f.label) << "\", \"known_gap\", \"" << f.label << "\", " << cell_init(f.cell)
        << ", 0},\n";

@@ -25,12 +25,15 @@
 #include <sstream>
 
 #include "tptd/cases/catalogue.h"
+#include "tptd/cases/cell_checks.h"
+#include "tptd/cases/cell_stream.h"
 #include "tptd/cases/mc33.h"
-#include "tptd/cases/prove.h"
 #include "tptd/cases/text.h"
 #include "tptd/cube.h"
 #include "tptd/saddles.h"
 #include "tptd/std_single.h"
+#include "tptd/text/csv.h"
+#include "tptd/text/number.h"
 #include "tptd/tptd.h"
 #include "tptd/verify/certificate.h"
 #include "tptd/volume/volume_mesh.h"
@@ -194,13 +197,13 @@ std::string ctd_choice(const Cell& cell, double alpha, double beta) {
   return std::string(a ? "std(alpha) " : "std(beta) ") + std_case_name(r.std_case);
 }
 
-std::string ctd_cell_check(const Cell& cell, double alpha, double beta) {
+CheckResult ctd_cell_check(const Cell& cell, double alpha, double beta) {
   const auto a = verify::analyze_exact(cell, nullptr, kCellOnly);
-  if (!a.degeneracies.empty()) return "degenerate cell";
+  if (!a.degeneracies.empty()) return {CheckKind::undecided, "degenerate cell"};
   const int j1 = interval_of(a, alpha), j2 = interval_of(a, beta);
-  if (j1 < 0 || j2 < 0) return "a threshold is too near a critical value";
+  if (j1 < 0 || j2 < 0) return {CheckKind::undecided, "a threshold is too near a critical value"};
   if (j1 == j2 || a.isovalue[j1] != alpha || a.isovalue[j2] != beta)
-    return "thresholds must be the exact isovalues of two different intervals";
+    return {CheckKind::error, "thresholds must be the exact isovalues of two different intervals"};
   return ctd_check(cell, j1, j2);
 }
 
@@ -411,7 +414,7 @@ std::string search_ctd(std::uint64_t seed, long budget, const std::function<void
         const int dec = decimals_of(a) + decimals_of(b);
         Best& best = cells[label];
         if (!better(best, sc, dec)) continue;
-        if (!ctd_cell_check(cell, a, b).empty()) continue;  // a representative must certify
+        if (!ctd_cell_check(cell, a, b).certified()) continue;  // a representative must certify
         best.set = true;
         best.s = sc;
         best.dec = dec;
@@ -465,7 +468,9 @@ std::string search_ctd(std::uint64_t seed, long budget, const std::function<void
         if (!bc.applicable) continue;  // B degenerate, or a threshold at one of B's critical values
         ++checked;
         if (!bc.problem.empty()) {
-          if (++failed <= 5) say("block check failed: " + label + " alpha " + shortest(a) + " beta " + shortest(b) + ": " + bc.problem);
+          if (++failed <= 5)
+            say("block check failed: " + label + " alpha " + text::format_double_fixed(a) +
+                " beta " + text::format_double_fixed(b) + ": " + bc.problem);
           continue;
         }
         if (bc.pyramid_fixes < 1) continue;
@@ -493,16 +498,16 @@ std::string search_ctd(std::uint64_t seed, long budget, const std::function<void
   };
   auto values = [](const std::array<double, 12>& v, int n) {
     std::string s = "{";
-    for (int i = 0; i < n; ++i) s += (i ? ", " : "") + shortest(v[i]);
+    for (int i = 0; i < n; ++i) s += (i ? ", " : "") + text::format_double_fixed(v[i]);
     return s + "}";
   };
   for (const auto& [label, b] : cells)
     if (b.set) os << "{\"" << id_of("ctd", label) << "\", \"ctd\", \"" << label << "\", " << values(b.v, 8) << ", "
-       << shortest(b.a) << ", " << shortest(b.b) << "},\n";
+       << text::format_double_fixed(b.a) << ", " << text::format_double_fixed(b.b) << "},\n";
   for (const auto& [label, b] : blocks) {
     if (!b.set) continue;
     os << "{\"" << id_of("block", label) << "\", \"ctd_block\", \"" << label << "\", " << values(b.v, 12) << ", "
-       << shortest(b.a) << ", " << shortest(b.b) << "},\n";
+       << text::format_double_fixed(b.a) << ", " << text::format_double_fixed(b.b) << "},\n";
   }
   return os.str();
 }
@@ -513,17 +518,17 @@ std::string ctd_csv() {
   for (const auto& e : ctd_entries()) {
     std::string vals;
     const int n = std::strcmp(e.kind, "ctd_block") == 0 ? 12 : 8;
-    for (int i = 0; i < n; ++i) vals += (i ? " " : "") + shortest(e.values[i]);
-    os << e.id << "," << e.kind << "," << csv_field(e.label) << "," << vals << "," << shortest(e.alpha) << ","
-       << shortest(e.beta) << ",";
+    for (int i = 0; i < n; ++i) vals += (i ? " " : "") + text::format_double_fixed(e.values[i]);
+    os << e.id << "," << e.kind << "," << text::csv_field(e.label) << "," << vals << ","
+       << text::format_double_fixed(e.alpha) << "," << text::format_double_fixed(e.beta) << ",";
     if (n == 8) {
-      const std::string why = ctd_cell_check(ctd_entry_cell(e), e.alpha, e.beta);
-      os << csv_field(why.empty() ? "ok" : why) << ",,,\n";
+      const CheckResult check = ctd_cell_check(ctd_entry_cell(e), e.alpha, e.beta);
+      os << text::csv_field(check.certified() ? "ok" : check.detail) << ",,,\n";
     } else {
       const BlockCheck b = check_block(e.values, e.alpha, e.beta);
-      os << csv_field(b.problem.empty() ? "ok" : b.problem) << "," << b.pyramid_fixes << ",(" << b.pl.b0 << " "
-         << b.pl.b1 << " " << b.pl.b2 << "),(" << b.trilinear.b0 << " " << b.trilinear.b1 << " " << b.trilinear.b2
-         << ")\n";
+      os << text::csv_field(b.problem.empty() ? "ok" : b.problem) << "," << b.pyramid_fixes << ",("
+         << b.pl.b0 << " " << b.pl.b1 << " " << b.pl.b2 << "),(" << b.trilinear.b0 << " "
+         << b.trilinear.b1 << " " << b.trilinear.b2 << ")\n";
     }
   }
   return os.str();
@@ -542,9 +547,10 @@ std::string ctd_markdown() {
         "| CTD choice | corner values | alpha | beta | check |\n|---|---|---|---|---|\n";
   for (const auto& e : ctd_entries()) {
     if (std::strcmp(e.kind, "ctd") != 0) continue;
-    const std::string why = ctd_cell_check(ctd_entry_cell(e), e.alpha, e.beta);
-    os << "| " << e.label << " | `" << values_text(ctd_entry_cell(e)) << "` | " << shortest(e.alpha) << " | "
-       << shortest(e.beta) << " | " << (why.empty() ? "ok" : why) << " |\n";
+    const CheckResult check = ctd_cell_check(ctd_entry_cell(e), e.alpha, e.beta);
+    os << "| " << e.label << " | `" << values_text(ctd_entry_cell(e)) << "` | "
+       << text::format_double_fixed(e.alpha) << " | " << text::format_double_fixed(e.beta) << " | "
+       << (check.certified() ? "ok" : check.detail) << " |\n";
   }
   os << "\n**Blocks** (the pyramid fix): two cells sharing a face, as a 3x2x2 sample volume with values\n"
         "listed in sample order `i + 3 (j + 2 k)`; cell A is x in [0, 1] and holds both boundary\n"
@@ -567,12 +573,13 @@ std::string ctd_markdown() {
     if (std::strcmp(e.kind, "ctd_block") != 0) continue;
     const BlockCheck b = check_block(e.values, e.alpha, e.beta);
     std::string vals;
-    for (int i = 0; i < 12; ++i) vals += (i ? " " : "") + shortest(e.values[i]);
+    for (int i = 0; i < 12; ++i) vals += (i ? " " : "") + text::format_double_fixed(e.values[i]);
     std::string label;  // "A | B": the bar escaped for the table
     for (const char* ch = e.label; *ch; ++ch) label += *ch == '|' ? std::string("\\|") : std::string(1, *ch);
-    os << "| " << label << " | `" << vals << "` | " << shortest(e.alpha) << " | " << shortest(e.beta) << " | "
-       << b.pyramid_fixes << " | (" << b.pl.b0 << "," << b.pl.b1 << "," << b.pl.b2 << ") | "
-       << verify::format_betti(b.trilinear) << " | " << (b.problem.empty() ? "ok" : b.problem) << " |\n";
+    os << "| " << label << " | `" << vals << "` | " << text::format_double_fixed(e.alpha) << " | "
+       << text::format_double_fixed(e.beta) << " | " << b.pyramid_fixes << " | (" << b.pl.b0 << ","
+       << b.pl.b1 << "," << b.pl.b2 << ") | " << verify::format_betti(b.trilinear) << " | "
+       << (b.problem.empty() ? "ok" : b.problem) << " |\n";
   }
   return os.str();
 }

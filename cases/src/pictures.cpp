@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "tptd/cases/text.h"
 #include "tptd/cube.h"
 #include "tptd/saddles.h"
+#include "tptd/text/number.h"
 #include "tptd/tptd.h"
 
 namespace tptd::cases {
@@ -99,7 +99,7 @@ std::string corners(const Cell& cell, double w, int panel) {
     s += "<circle cx=\"" + fmt(p.u) + "\" cy=\"" + fmt(p.v) + "\" r=\"4.5\" fill=\"" + (up ? "#d33" : "#36c") +
          "\" stroke=\"#000\" stroke-width=\"0.6\"/>\n";
     s += "<text x=\"" + fmt(p.u + 6) + "\" y=\"" + fmt(p.v - 5) + "\" font-size=\"9\" font-family=\"sans-serif\">" +
-         std::to_string(k) + ": " + shortest(cell.values[k]) + "</text>\n";
+         std::to_string(k) + ": " + text::format_double_fixed(cell.values[k]) + "</text>\n";
   }
   return s;
 }
@@ -111,8 +111,8 @@ std::string cell_svg(const Cell& cell, double w, const std::string& title) {
   const Decomposition d = decompose_tptd(cell);
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"750\" height=\"260\" viewBox=\"0 0 750 260\">\n"
                   "<rect width=\"750\" height=\"260\" fill=\"#fff\"/>\n";
-  s += "<text x=\"8\" y=\"14\" font-size=\"11\" font-family=\"sans-serif\">" + title + " (isovalue " + shortest(w) +
-       "; red: above, blue: below)</text>\n";
+  s += "<text x=\"8\" y=\"14\" font-size=\"11\" font-family=\"sans-serif\">" + title +
+       " (isovalue " + text::format_double_fixed(w) + "; red: above, blue: below)</text>\n";
   const char* captions[3] = {"cube, saddles, TPTD tets", "PL isosurface (TPTD)", "trilinear isosurface"};
   for (int panel = 0; panel < 3; ++panel)
     s += "<text x=\"" + fmt(kOx + panel * kPanel) + "\" y=\"252\" font-size=\"10\" font-family=\"sans-serif\">" +

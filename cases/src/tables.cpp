@@ -6,13 +6,17 @@
 #include <sstream>
 
 #include "tptd/cases/catalogue.h"
+#include "tptd/cases/cell_checks.h"
+#include "tptd/cases/cell_stream.h"
 #include "tptd/cases/ctd.h"
 #include "tptd/cases/mc33.h"
 #include "tptd/cases/pictures.h"
-#include "tptd/cases/prove.h"
 #include "tptd/cases/symmetry.h"
 #include "tptd/cases/text.h"
 #include "tptd/saddles.h"
+#include "tptd/text/csv.h"
+#include "tptd/text/json_writer.h"
+#include "tptd/text/number.h"
 #include "tptd/verify/certificate.h"
 
 namespace tptd::cases {
@@ -75,7 +79,7 @@ std::string census_csv(const Census& c) {
     for (int f = 0; f <= 6; ++f)
       for (int b = 0; b <= 2; ++b) {
         if (!c.exact[fam][f][b] && !c.dbl[fam][f][b] && !impossible_counts(f, b)) continue;
-        os << csv_field(kFamily[fam]) << "," << f << "," << b << ","
+        os << text::csv_field(kFamily[fam]) << "," << f << "," << b << ","
            << (impossible_counts(f, b) ? "impossible" : "possible") << "," << c.exact[fam][f][b] << ","
            << c.exact_nondegenerate[fam][f][b] << ","
            << c.dbl[fam][f][b] << "\n";
@@ -155,8 +159,9 @@ EntryFacts facts(const CatalogueCell& e) {
   } else if (std::string(e.kind) == "std") {
     f.picture_isovalue = e.isovalue;
     const int j = interval_containing(a, e.isovalue);
-    const std::string why = j < 0 ? "isovalue at a critical value" : std_check(e.cell, j);
-    f.std_result = why.empty() ? "ok" : why;
+    const CheckResult check = j < 0 ? CheckResult{CheckKind::undecided, "isovalue at a critical value"}
+                                    : std_check(e.cell, j);
+    f.std_result = check.certified() ? "ok" : check.detail;
   } else {
     int best = -1;
     const auto m = verify::morse_topology(a);
@@ -196,10 +201,11 @@ std::string sign_classes_csv() {
   const auto& b = sign_classes(SignGroup::full48_complement);
   const auto& c = sign_classes(SignGroup::rotations_complement);
   for (int m = 0; m < 256; ++m) {
-    os << m << "," << csv_field(corner_list(m)) << "," << a[m].class_index << "," << a[m].representative << ","
-       << a[m].to_representative.symmetry << "," << b[m].class_index << "," << b[m].representative << ","
-       << b[m].to_representative.symmetry << "," << int(b[m].to_representative.complement) << ","
-       << lorensen_case(m) << "," << c[m].representative << "," << c[m].to_representative.symmetry << ","
+    os << m << "," << text::csv_field(corner_list(m)) << "," << a[m].class_index << ","
+       << a[m].representative << "," << a[m].to_representative.symmetry << "," << b[m].class_index
+       << "," << b[m].representative << "," << b[m].to_representative.symmetry << ","
+       << int(b[m].to_representative.complement) << "," << lorensen_case(m) << ","
+       << c[m].representative << "," << c[m].to_representative.symmetry << ","
        << int(c[m].to_representative.complement) << "\n";
   }
   return os.str();
@@ -212,15 +218,17 @@ std::string catalogue_csv(const std::vector<EntryFacts>& all) {
   for (const auto& f : all) {
     const bool mc = std::string(f.entry->kind) == "mc33";
     const bool st = std::string(f.entry->kind) == "std";
-    os << f.entry->id << "," << f.entry->kind << "," << csv_field(f.entry->label) << ","
-       << values_text(f.entry->cell) << "," << (mc || st ? shortest(f.entry->isovalue) : "") << ","
-       << (mc ? f.mc.name : "") << "," << (mc ? csv_field(betti(f.mc.topology.plus.betti)) : "") << ","
-       << (mc ? csv_field(betti(f.mc.topology.minus.betti)) : "") << ","
-       << (mc ? csv_field(betti(f.mc.topology.surface)) : "") << "," << f.s_f << "," << f.s_b << ","
-       << f.exact_case << "," << csv_field(f.variant);
+    os << f.entry->id << "," << f.entry->kind << "," << text::csv_field(f.entry->label) << ","
+       << values_text(f.entry->cell) << ","
+       << (mc || st ? text::format_double_fixed(f.entry->isovalue) : "") << ","
+       << (mc ? f.mc.name : "") << ","
+       << (mc ? text::csv_field(betti(f.mc.topology.plus.betti)) : "") << ","
+       << (mc ? text::csv_field(betti(f.mc.topology.minus.betti)) : "") << ","
+       << (mc ? text::csv_field(betti(f.mc.topology.surface)) : "") << "," << f.s_f << "," << f.s_b
+       << "," << f.exact_case << "," << text::csv_field(f.variant);
     for (const auto& s : f.schemes) os << "," << s.tets;
     for (const auto& s : f.schemes) os << "," << s.result;
-    os << "," << csv_field(f.std_result) << "\n";
+    os << "," << text::csv_field(f.std_result) << "\n";
   }
   return os.str();
 }
@@ -231,26 +239,33 @@ std::string catalogue_json(const std::vector<EntryFacts>& all) {
   bool first = true;
   for (const auto& f : all) {
     const bool mc = std::string(f.entry->kind) == "mc33";
-    os << (first ? "\n" : ",\n") << "{\"id\":" << json_escape(f.entry->id) << ",\"kind\":" << json_escape(f.entry->kind)
-       << ",\"label\":" << json_escape(f.entry->label) << ",\"values\":[";
+    os << (first ? "\n" : ",\n") << "{\"id\":" << text::json_string(f.entry->id)
+       << ",\"kind\":" << text::json_string(f.entry->kind)
+       << ",\"label\":" << text::json_string(f.entry->label) << ",\"values\":[";
     first = false;
-    for (int k = 0; k < 8; ++k) os << (k ? "," : "") << shortest(f.entry->cell.values[k]);
+    for (int k = 0; k < 8; ++k)
+      os << (k ? "," : "") << text::format_double_fixed(f.entry->cell.values[k]);
     os << "]";
     if (mc) {
-      os << ",\"isovalue\":" << shortest(f.entry->isovalue) << ",\"configuration\":" << json_escape(f.mc.name)
-         << ",\"confirmed_by_method_m\":" << (f.mc.confirmed ? "true" : "false") << ",\"betti\":{\"plus\":["
-         << f.mc.topology.plus.betti.b0 << "," << f.mc.topology.plus.betti.b1 << "," << f.mc.topology.plus.betti.b2
-         << "],\"minus\":[" << f.mc.topology.minus.betti.b0 << "," << f.mc.topology.minus.betti.b1 << ","
+      os << ",\"isovalue\":" << text::format_double_fixed(f.entry->isovalue)
+         << ",\"configuration\":" << text::json_string(f.mc.name)
+         << ",\"confirmed_by_method_m\":" << (f.mc.confirmed ? "true" : "false")
+         << ",\"betti\":{\"plus\":[" << f.mc.topology.plus.betti.b0 << ","
+         << f.mc.topology.plus.betti.b1 << "," << f.mc.topology.plus.betti.b2 << "],\"minus\":["
+         << f.mc.topology.minus.betti.b0 << "," << f.mc.topology.minus.betti.b1 << ","
          << f.mc.topology.minus.betti.b2 << "],\"surface\":[" << f.mc.topology.surface.b0 << ","
          << f.mc.topology.surface.b1 << "," << f.mc.topology.surface.b2 << "]}";
     }
     if (std::string(f.entry->kind) == "std")
-      os << ",\"isovalue\":" << shortest(f.entry->isovalue) << ",\"std_certificate\":" << json_escape(f.std_result);
-    os << ",\"s_f\":" << f.s_f << ",\"s_b\":" << f.s_b << ",\"tptd_case\":" << json_escape(f.exact_case)
-       << ",\"tptd_variant\":" << json_escape(f.variant) << ",\"schemes\":{";
+      os << ",\"isovalue\":" << text::format_double_fixed(f.entry->isovalue)
+         << ",\"std_certificate\":" << text::json_string(f.std_result);
+    os << ",\"s_f\":" << f.s_f << ",\"s_b\":" << f.s_b
+       << ",\"tptd_case\":" << text::json_string(f.exact_case)
+       << ",\"tptd_variant\":" << text::json_string(f.variant) << ",\"schemes\":{";
     for (size_t i = 0; i < f.schemes.size(); ++i)
-      os << (i ? "," : "") << json_escape(f.schemes[i].scheme) << ":{\"tets\":" << f.schemes[i].tets
-         << ",\"certificate\":" << json_escape(f.schemes[i].result) << "}";
+      os << (i ? "," : "") << text::json_string(f.schemes[i].scheme)
+         << ":{\"tets\":" << f.schemes[i].tets
+         << ",\"certificate\":" << text::json_string(f.schemes[i].result) << "}";
     os << "}}";
   }
   os << "\n]}\n";
@@ -355,8 +370,9 @@ std::string cases_md(const std::vector<EntryFacts>& all, const Census& cen) {
         "| STD case | corner values | isovalue | TPTD case | STD at w |\n|---|---|---|---|---|\n";
   for (const auto& f : all) {
     if (std::string(f.entry->kind) != "std") continue;
-    os << "| " << f.entry->label << " | " << md_cell(f.entry->cell) << " | " << shortest(f.entry->isovalue) << " | "
-       << f.exact_case << " | " << f.std_result << " |\n";
+    os << "| " << f.entry->label << " | " << md_cell(f.entry->cell) << " | "
+       << text::format_double_fixed(f.entry->isovalue) << " | " << f.exact_case << " | "
+       << f.std_result << " |\n";
   }
   os << ctd_markdown();
   os << "\nKnown gaps are cells of the documented gap (docs/decomposition.md, \"When the paper's\n"

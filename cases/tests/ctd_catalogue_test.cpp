@@ -19,7 +19,8 @@ TEST(CtdCatalogue, EveryChoiceHasAnEntryAndEveryEntryPasses) {
     if (std::strcmp(e.kind, "ctd") == 0) {
       labels.insert(e.label);
       EXPECT_EQ(ctd_choice(ctd_entry_cell(e), e.alpha, e.beta), e.label) << e.id;
-      EXPECT_EQ(ctd_cell_check(ctd_entry_cell(e), e.alpha, e.beta), "") << e.id;
+      const CheckResult check = ctd_cell_check(ctd_entry_cell(e), e.alpha, e.beta);
+      EXPECT_TRUE(check.certified()) << e.id << ": " << check.detail;
     } else {
       ASSERT_STREQ(e.kind, "ctd_block");
       ++blocks;

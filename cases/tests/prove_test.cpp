@@ -3,6 +3,7 @@
 
 #include "tptd/cases/prove.h"
 #include "tptd/cases/catalogue.h"
+#include "tptd/cases/cell_stream.h"
 #include "tptd/cases/text.h"
 #include "tptd/verify/certificate.h"
 
@@ -102,7 +103,7 @@ TEST(Prove, FailuresOfARequiredSchemeAreListedAndShrunk) {
   for (int i = 0; i < 2; ++i) {
     const auto& f = r.failures[i];
     EXPECT_EQ(f.scheme, "6fold");
-    EXPECT_FALSE(f.intervals.empty());
+    EXPECT_FALSE(f.rows.empty());
     EXPECT_TRUE(simplicity(f.shrunk) < simplicity(f.cell)) << values_text(f.shrunk);
     EXPECT_FALSE(tptd::verify::certify(f.shrunk, tptd::Scheme::six_fold).certified());
   }

@@ -4,7 +4,7 @@
 // regressions, and the ctest cases.prove_std_ctd requires STD and CTD in every proof run.
 #include <gtest/gtest.h>
 
-#include "tptd/cases/prove.h"
+#include "tptd/cases/cell_checks.h"
 #include "tptd/verify/exact_analysis.h"
 #include "tptd/verify/topology.h"
 
@@ -17,7 +17,7 @@ namespace {
 int first_std_failure(const Cell& c) {
   const auto a = verify::analyze_exact(c, nullptr, {false, false, false});
   for (int j = 0; j <= a.level_count; ++j)
-    if (a.isovalue_text[j].empty() && !std_check(c, j).empty()) return j;
+    if (a.isovalue_text[j].empty() && !std_check(c, j).certified()) return j;
   return -1;
 }
 
@@ -44,7 +44,7 @@ TEST(StdCtdRegressions, StdVolumeIsValidOnFormerlyInvalidCell) {
   const auto a = verify::analyze_exact(c, nullptr, {false, false, false});
   bool invalid = false;
   for (int j = 0; j <= a.level_count; ++j)
-    if (a.isovalue_text[j].empty()) invalid |= std_check(c, j).find("invalid") != std::string::npos;
+    if (a.isovalue_text[j].empty()) invalid |= std_check(c, j).kind == CheckKind::invalid;
   EXPECT_FALSE(invalid) << "STD's decomposition of this cell is invalid again";
 }
 
@@ -58,7 +58,8 @@ TEST(StdCtdRegressions, CtdIntervalVolumeRightOnFormerFailures) {
     bool any = false;
     for (int j1 = 0; j1 <= a.level_count && !any; ++j1)
       for (int j2 = j1 + 1; j2 <= a.level_count && !any; ++j2)
-        if (a.isovalue_text[j1].empty() && a.isovalue_text[j2].empty()) any = !ctd_check(c, j1, j2).empty();
+        if (a.isovalue_text[j1].empty() && a.isovalue_text[j2].empty())
+          any = !ctd_check(c, j1, j2).certified();
     failing += any;
   }
   EXPECT_EQ(failing, 0) << "CTD fails again on some of these cells";
@@ -70,10 +71,10 @@ TEST(StdCtdFindings, StdAndCtdCertifyOnOrdinaryCells) {
   const auto a = verify::analyze_exact(c, nullptr, {false, false, false});
   for (int j = 0; j <= a.level_count; ++j) {
     if (!a.isovalue_text[j].empty()) continue;
-    EXPECT_EQ(std_check(c, j), "") << j;
+    EXPECT_TRUE(std_check(c, j).certified()) << j << ": " << std_check(c, j).detail;
     for (int j2 = j + 1; j2 <= a.level_count; ++j2)
       if (a.isovalue_text[j2].empty()) {
-        EXPECT_EQ(ctd_check(c, j, j2), "") << j << "," << j2;
+        EXPECT_TRUE(ctd_check(c, j, j2).certified()) << j << "," << j2;
       }
   }
 }
@@ -91,12 +92,12 @@ TEST(StdCtdFindings, StdCheckFindsTheIsovaluesIntervalExactly) {
   for (const Item& it : {Item{{{-1, 2, -1.0000000000000007, 6, -0.9999999999999997, 6, 2, -1}}, 5},
                          Item{{{2, 7, 7, -1, 6.999999999999997, -0.9999999999999997, -1, -2}}, 6},
                          Item{{{4, 1.7976931348623157e+308, -4, 4, 2, 0, 1.7976931348623157e+308, 8}}, 8}}) {
-    EXPECT_EQ(std_check(it.cell, it.j), "") << it.j;
+    EXPECT_TRUE(std_check(it.cell, it.j).certified()) << it.j << ": " << std_check(it.cell, it.j).detail;
     // Every interval of the cell is placed (decided one way or the other, never "no interval").
     const auto a = verify::analyze_exact(it.cell, nullptr, {false, false, false});
     for (int j = 0; j <= a.level_count; ++j)
       if (a.isovalue_text[j].empty()) {
-        EXPECT_EQ(std_check(it.cell, j).rfind("undecided", 0), std::string::npos) << j << ": " << std_check(it.cell, j);
+        EXPECT_NE(std_check(it.cell, j).kind, CheckKind::undecided) << j << ": " << std_check(it.cell, j).detail;
       }
   }
 }
@@ -115,7 +116,7 @@ TEST(StdCtdFindings, CtdCheckTakesMethodCWhereMethodMIsUndecided) {
     m_undecided += !m[j1].decided();
     for (int j2 = j1 + 1; j2 <= a.level_count; ++j2)
       if (a.isovalue_text[j2].empty()) {
-        EXPECT_EQ(ctd_check(c, j1, j2), "") << j1 << "," << j2;
+        EXPECT_TRUE(ctd_check(c, j1, j2).certified()) << j1 << "," << j2 << ": " << ctd_check(c, j1, j2).detail;
         ++pairs;
       }
   }

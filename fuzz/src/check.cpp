@@ -1,10 +1,10 @@
 #include "tptd/fuzz/check.h"
 
 #include <exception>
+#include <utility>
 
 #include "tptd/cases/catalogue.h"
-#include "tptd/cases/homology.h"
-#include "tptd/cases/prove.h"
+#include "tptd/cases/cell_checks.h"
 #include "tptd/verify/certificate.h"
 #include "tptd/verify/exact_analysis.h"
 #include "tptd/verify/topology.h"
@@ -13,16 +13,7 @@
 namespace tptd::fuzz {
 namespace {
 
-// The kind of a std_check / ctd_check report.
-std::string kind_of_report(const std::string& why) {
-  if (why.empty()) return "";
-  auto starts = [&](const char* p) { return why.rfind(p, 0) == 0; };
-  if (starts("invalid")) return "invalid";
-  if (starts("wrong topology") || starts("interval-volume tets have Betti")) return "wrong topology";
-  if (starts("undecided")) return "undecided";
-  if (why.find("threw") != std::string::npos) return "exception";
-  return "error";
-}
+using cases::CheckKind;
 
 bool degenerate_cell(const Cell& cell) {
   try {
@@ -44,12 +35,12 @@ Outcome check_tptd(const Cell& cell) {
     o.exact_case = c.exact_case;
     o.intervals = c.failing_rows();
     if (!c.validity.ok()) {
-      o.kind = "invalid";
+      o.kind = CheckKind::invalid;
       for (const auto& p : c.validity.problems) o.detail += (o.detail.empty() ? "" : "; ") + p;
       if (!c.validity.double_positions.all_positive) o.detail += " [non-positive at the emitted positions]";
       if (!c.validity.exact_positions.all_positive) o.detail += " [non-positive at the exact positions]";
     } else if (!o.intervals.empty()) {
-      o.kind = "wrong topology";
+      o.kind = CheckKind::wrong_topology;
       for (int j : o.intervals) {
         const auto& r = c.rows[size_t(j)];
         o.detail += (o.detail.empty() ? "" : "; ") + std::to_string(j) + ": trilinear U+ " +
@@ -57,18 +48,18 @@ Outcome check_tptd(const Cell& cell) {
                     ", pl U+ " + verify::format_betti(r.pl.plus.betti) + " U- " + verify::format_betti(r.pl.minus.betti);
       }
     } else if (!c.all_decided) {
-      o.kind = "undecided";
+      o.kind = CheckKind::undecided;
       for (const auto& r : c.rows)
         if (!r.decided) {
           o.intervals.push_back(r.index);
           if (o.detail.empty()) o.detail = r.note;
         }
     } else if (!c.mc33_agrees) {
-      o.kind = "mc disagreement";
+      o.kind = CheckKind::mc_disagreement;
       o.detail = "methods M and C of the oracle differ";
     }
   } catch (const std::exception& e) {
-    o.kind = "exception";
+    o.kind = CheckKind::exception;
     o.detail = e.what();
   }
   return o;
@@ -109,10 +100,11 @@ Outcome check_std(const Cell& cell, int j) {
   o.intervals = {j};
   try {
     fill_isovalues(cell, &o);
-    o.detail = cases::std_check(cell, j);
-    o.kind = kind_of_report(o.detail);
+    cases::CheckResult r = cases::std_check(cell, j);
+    o.kind = r.kind;
+    o.detail = std::move(r.detail);
   } catch (const std::exception& e) {
-    o.kind = "exception";
+    o.kind = CheckKind::exception;
     o.detail = e.what();
   }
   if (o.failed()) o.degenerate = degenerate_cell(cell);
@@ -131,15 +123,16 @@ Outcome check_ctd(const Cell& cell, int j1, int j2) {
     o.degenerate = !a.degeneracies.empty();
     if (j1 < 0 || j2 <= j1 || j2 > a.level_count || !a.isovalue_text[size_t(j1)].empty() ||
         !a.isovalue_text[size_t(j2)].empty()) {
-      o.kind = "error";
+      o.kind = CheckKind::error;
       o.detail = "no such intervals";
       return o;
     }
     o.isovalues = {a.isovalue[size_t(j1)], a.isovalue[size_t(j2)]};
-    o.detail = cases::ctd_check(cell, j1, j2);
-    o.kind = kind_of_report(o.detail);
+    cases::CheckResult r = cases::ctd_check(cell, j1, j2);
+    o.kind = r.kind;
+    o.detail = std::move(r.detail);
   } catch (const std::exception& e) {
-    o.kind = "exception";
+    o.kind = CheckKind::exception;
     o.detail = e.what();
   }
   return o;

@@ -10,6 +10,7 @@
 
 #include "tptd/cases/text.h"
 #include "tptd/io/atomic_file.h"
+#include "tptd/text/number.h"
 
 namespace tptd::fuzz {
 namespace {
@@ -66,10 +67,10 @@ std::string to_text(const CorpusEntry& e) {
   }
   if (!e.isovalues.empty()) {
     os << "isovalues";
-    for (double w : e.isovalues) os << " " << cases::shortest(w);
+    for (double w : e.isovalues) os << " " << text::format_double_fixed(w);
     os << "\n";
   }
-  os << "kind " << (e.kind.empty() ? "certified" : e.kind) << "\n";
+  os << "kind " << cases::to_string(e.kind) << "\n";
   os << "status " << e.status << "\n";
   if (!e.finding.empty()) os << "finding " << e.finding << "\n";
   if (!e.from.empty()) os << "from " << e.from << "\n";
@@ -110,7 +111,8 @@ CorpusEntry parse_entry(const std::string& text) {
     } else if (key == "isovalues") {
       for (const auto& w : words(rest)) e.isovalues.push_back(parse_double(w, no));
     } else if (key == "kind") {
-      e.kind = rest == "certified" ? "" : rest;
+      if (!cases::parse_check_kind(rest, e.kind))
+        throw std::runtime_error("line " + std::to_string(no) + ": unknown kind '" + rest + "'");
       have_kind = true;
     } else if (key == "status") {
       if (rest != "open" && rest != "fixed") throw std::runtime_error("line " + std::to_string(no) + ": status must be open or fixed");
@@ -182,14 +184,16 @@ std::string replay(const CorpusEntry& e, Outcome* got) {
     default: o = check_tptd(e.cell); break;
   }
   if (got) *got = o;
-  const std::string now = o.kind.empty() ? "certified" : o.kind;
+  const std::string now(cases::to_string(o.kind));
   if (e.status == "fixed") {
     if (!o.failed()) return "";
     return "status fixed, but it fails again: " + now + " (" + o.detail + ")";
   }
   if (!o.failed())
     return "status open, but it now certifies: the failure is fixed; change \"status open\" to \"status fixed\"";
-  if (o.kind != e.kind) return "status open, recorded kind '" + e.kind + "', now '" + now + "' (" + o.detail + ")";
+  if (o.kind != e.kind)
+    return "status open, recorded kind '" + std::string(cases::to_string(e.kind)) + "', now '" +
+           now + "' (" + o.detail + ")";
   if (e.scheme == Scheme::tptd && o.intervals != e.intervals) {
     std::string a, b;
     for (int j : e.intervals) a += " " + std::to_string(j);

@@ -4,25 +4,23 @@
 #include <limits>
 
 #include "tptd/cases/catalogue.h"
-#include "tptd/cases/text.h"
+#include "tptd/cases/cell_stream.h"
 
 namespace tptd::fuzz {
 namespace {
 
 using cases::splitmix64;
+using cases::CellStream;
 
-// Counter-based stream: draw n of a cell is splitmix64 of (key, n).
-struct Stream {
-  std::uint64_t key;
-  std::uint64_t n = 0;
-  std::uint64_t next() { return splitmix64(key ^ (0xd1b54a32d192ed03ull * ++n)); }
-  double unit() { return double(next() >> 11) * 0x1.0p-53; }          // [0, 1)
-  double sym() { return 2 * unit() - 1; }                             // [-1, 1)
-  long range(long lo, long hi) { return lo + long(next() % std::uint64_t(hi - lo + 1)); }  // [lo, hi]
-  bool coin() { return next() & 1; }
-};
+constexpr std::uint64_t dist_tag(Dist d) {
+  return 0x66757a7a00000000ull + std::uint64_t(d) * 0x10001ull;
+}
 
-constexpr std::uint64_t dist_tag(Dist d) { return 0x66757a7a00000000ull + std::uint64_t(d) * 0x10001ull; }
+// The campaign of distribution d for `seed`: the seed itself for uniform (whose cells are then
+// those of `tptd prove --random` and `tptd verify --fuzz`), a mix of seed and d for the others.
+std::uint64_t campaign(Dist d, std::uint64_t seed) {
+  return d == Dist::uniform ? seed : splitmix64(seed ^ dist_tag(d));
+}
 
 double max_abs(const Cell& c) {
   double m = 0;
@@ -63,7 +61,7 @@ double bilinear_on_face(const Cell& c, int f, double u, double v) {
 
 // A small offset: 0 (one in eight: the boundary itself, up to rounding) or +-10^-e, e in [4, 17]
 // (three in four of the rest) or [1, 3].
-double offset(Stream& r, std::string* label) {
+double offset(CellStream& r, std::string* label) {
   if (r.next() % 8 == 0) {
     *label += " 0";
     return 0;
@@ -73,14 +71,14 @@ double offset(Stream& r, std::string* label) {
   return (r.coin() ? 1 : -1) * std::pow(10.0, -e);
 }
 
-Cell base_cell(Stream& r) {
+Cell base_cell(CellStream& r) {
   Cell c;
   const bool decimal = r.coin();
   for (double& v : c.values) v = decimal ? double(r.range(-9, 9)) / 10 : r.sym();
   return c;
 }
 
-FuzzCell boundary_cell(Stream& r) {
+FuzzCell boundary_cell(CellStream& r) {
   FuzzCell out;
   const int mode = int(r.next() % 4);
   for (int attempt = 0; attempt < 64; ++attempt) {
@@ -158,7 +156,7 @@ FuzzCell boundary_cell(Stream& r) {
   return out;
 }
 
-FuzzCell extreme_cell(Stream& r) {
+FuzzCell extreme_cell(CellStream& r) {
   FuzzCell out;
   Cell& c = out.cell;
   constexpr double kMax = std::numeric_limits<double>::max();
@@ -204,7 +202,7 @@ FuzzCell extreme_cell(Stream& r) {
   return out;
 }
 
-FuzzCell perturbed_cell(Stream& r) {
+FuzzCell perturbed_cell(CellStream& r) {
   FuzzCell out;
   const auto cat = cases::catalogue_cells();
   const auto& e = cat[r.next() % cat.size()];
@@ -265,11 +263,11 @@ std::uint64_t cell_key(Dist d, std::uint64_t seed, std::uint64_t index, std::uin
 }
 
 FuzzCell fuzz_cell(Dist d, std::uint64_t seed, std::uint64_t index) {
-  Stream r{cell_key(d, seed, index, 0)};
+  CellStream r(campaign(d, seed), index);
   FuzzCell out;
   switch (d) {
     case Dist::uniform:
-      for (double& v : out.cell.values) v = r.sym();
+      out.cell = cases::random_cell(seed, index);
       out.variant = "uniform";
       break;
     case Dist::ints: {

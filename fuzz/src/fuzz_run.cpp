@@ -2,7 +2,6 @@
 #include <exception>
 #include <map>
 
-#include "tptd/cases/catalogue.h"
 #include "tptd/cases/text.h"
 #include "tptd/fuzz/corpus.h"
 #include "tptd/fuzz/run.h"
@@ -100,20 +99,21 @@ RunSummary run(const RunOptions& o) {
       }
       ++cnt.failures;
       ++s.failures;
-      const std::string kind_key = std::string(to_string(sc)) + " " + out.kind;
-      ++dc.failure_kinds[kind_key];
+      ++dc.failure_kinds[{sc, out.kind}];
       cnt.seconds += since(ts);
       // Shrinking is bounded: per run, and to two per (distribution, scheme, kind, ...) so that one
       // frequent failure does not eat the budget of the others. Failures to shrink are always
       // listed; the others while the list has room.
       // For tptd the key also holds the exact case and what the first decision disagreement is
       // about ("case (ii)", "body saddles", ...), so that different findings get shrunk.
-      std::string shrink_key = std::string(to_string(d)) + " " + kind_key;
+      std::string shrink_key = std::string(to_string(d)) + " " + std::string(to_string(sc)) + " " +
+                               std::string(cases::to_string(out.kind));
       if (sc == Scheme::tptd) {
         shrink_key += " " + out.exact_case;
         if (!out.disagreements.empty()) shrink_key += " " + out.disagreements.front().substr(0, out.disagreements.front().find(':'));
       }
-      const bool to_shrink = shrunk_total < o.max_shrink && shrunk_per_kind[shrink_key] < 2 && out.kind != "exception";
+      const bool to_shrink = shrunk_total < o.max_shrink && shrunk_per_kind[shrink_key] < 2 &&
+                             out.kind != cases::CheckKind::exception;
       if (!to_shrink && long(s.listed.size()) >= o.max_listed) continue;
       Failure f;
       f.dist = d;

@@ -1,7 +1,7 @@
 // The per-cell checks.
 #include <gtest/gtest.h>
 
-#include "tptd/cases/prove.h"
+#include "tptd/cases/cell_checks.h"
 #include "tptd/fuzz/check.h"
 
 using namespace tptd;
@@ -20,9 +20,10 @@ TEST(Check, CtdOnADegenerateCellUsesMethodCWhereMIsUndecided) {
   for (size_t a = 0; a < js.size(); ++a)
     for (size_t b = a + 1; b < js.size(); ++b) {
       const Outcome o = check_ctd(c, js[a], js[b]);
-      EXPECT_FALSE(o.failed()) << js[a] << "," << js[b] << ": " << o.kind << " " << o.detail;
+      EXPECT_FALSE(o.failed()) << js[a] << "," << js[b] << ": " << cases::to_string(o.kind) << " "
+                               << o.detail;
       EXPECT_TRUE(o.degenerate);
-      EXPECT_EQ(cases::ctd_check(c, js[a], js[b]), "") << js[a] << "," << js[b];
+      EXPECT_TRUE(cases::ctd_check(c, js[a], js[b]).certified()) << js[a] << "," << js[b];
     }
 }
 
@@ -33,8 +34,8 @@ TEST(Check, KindsOfTheThreeSchemes) {
   ASSERT_GE(js.size(), 2u);
   EXPECT_FALSE(check_std(good, js[1]).failed());
   EXPECT_FALSE(check_ctd(good, js[0], js[1]).failed());
-  EXPECT_EQ(check_std(good, 999).kind, "error");
-  EXPECT_EQ(check_ctd(good, js[1], js[0]).kind, "error");
+  EXPECT_EQ(check_std(good, 999).kind, cases::CheckKind::error);
+  EXPECT_EQ(check_ctd(good, js[1], js[0]).kind, cases::CheckKind::error);
   const Outcome s = check_std(good, js[1]);
   ASSERT_EQ(s.isovalues.size(), 1u);
 }

@@ -20,7 +20,7 @@ CorpusEntry sample() {
   e.cell.values = {0.1, -0.2, 0.30000000000000004, 1e-300, 5, -6, 4.9406564584124654e-324, -1.7976931348623157e308};
   e.intervals = {1, 4};
   e.isovalues = {-0.125, 3};
-  e.kind = "wrong topology";
+  e.kind = cases::CheckKind::wrong_topology;
   e.status = "open";
   e.finding = "F7";
   e.from = "decimal seed 1 index 7";
@@ -63,6 +63,7 @@ TEST(Corpus, MalformedEntriesAreRejected) {
   EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\nstatus maybe\n"), std::runtime_error);
   EXPECT_THROW(parse_entry("scheme std\nvalues 1 2 3 4 5 6 7 8\nkind invalid\n"), std::runtime_error);
   EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\ncolour red\n"), std::runtime_error);
+  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind wrong\n"), std::runtime_error);
 }
 
 TEST(Corpus, WritesOnceAtomicallyWithAStableName) {
@@ -89,7 +90,7 @@ TEST(Corpus, ReplayNoticesAChangeEitherWay) {
   CorpusEntry good;  // certifies
   good.scheme = Scheme::tptd;
   good.cell.values = {1, -1.1, -1.2, -1.3, -1.4, -1.5, -1.6, 1.05};
-  good.kind = "wrong topology";
+  good.kind = cases::CheckKind::wrong_topology;
   good.status = "open";
   EXPECT_NE(replay(good).find("now certifies"), std::string::npos);
   good.status = "fixed";

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tptd/cell.h"
+#include "tptd/cases/cell_checks.h"
 #include "tptd/cases/homology.h"
 #include "tptd/verify/topology.h"
 
@@ -39,9 +40,9 @@ Cell block_cell(const std::array<double, 12>& values, int which);
 // without forced faces): "tptd <case>", "std(alpha) <case>", "std(beta) <case>", "6fold".
 std::string ctd_choice(const Cell& cell, double alpha, double beta);
 
-// One-cell entry check (as `tptd prove` runs it): "" when the interval-volume tets CTD +
-// Nielson-Sung produce have the Betti numbers of the trilinear V(alpha, beta), else why.
-std::string ctd_cell_check(const Cell& cell, double alpha, double beta);
+// One-cell entry check (as `tptd prove` runs it): ctd_check (cell_checks.h) on the intervals whose
+// exact isovalues are alpha and beta; undecided or error when there are no such intervals.
+CheckResult ctd_cell_check(const Cell& cell, double alpha, double beta);
 
 struct BlockCheck {
   std::string labels[2];         // per cell: the case the volume code used ("tptd ii", "std iii", ...)

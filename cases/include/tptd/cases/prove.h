@@ -1,7 +1,8 @@
 #pragma once
 // The proof-of-correctness run: exact certificates (verify/) of TPTD on every catalogue entry and on
 // N seeded random cells, with 5-fold (both parities) and 6-fold measured on the same cells, failure
-// rates per MC33 configuration, and every TPTD failure shrunk to a small counterexample.
+// rates per MC33 configuration, and every TPTD failure shrunk to a small counterexample. Returns
+// the tallies and the failures; the CLI formats them (cli/prove_report.h).
 #include <array>
 #include <cstdint>
 #include <map>
@@ -10,6 +11,7 @@
 
 #include "tptd/cell.h"
 #include "tptd/decomposition.h"
+#include "tptd/verify/certificate.h"
 
 namespace tptd::cases {
 
@@ -59,13 +61,26 @@ struct ConfigStats {
 };
 
 struct ProveFailure {
-  std::string source;           // catalogue id or "random #i"
-  std::string scheme;
-  Cell cell;
+  std::string source;           // catalogue id, "random #i" or "random block #i"
+  std::string scheme;           // "tptd", "6fold", "5fold/0", "5fold/1", "std", "ctd", "ctd block"
+  Cell cell;                    // ctd blocks: cell A
   Cell shrunk;                  // == cell when not shrunk
-  std::string variant;          // TPTD variant of the cell
+  std::string variant;          // TPTD variant of the cell ("" for the CTD catalogue and blocks)
   bool known_gap = false;       // a documented gap: fallback without a matching alternative
-  std::vector<std::string> intervals;  // "k: (lo, hi) trilinear ... pl ..."
+  // tptd, 6fold, 5fold/*: the certificate's rows that are undecided or do not match, and whether
+  // the decomposition is invalid.
+  std::vector<verify::IntervalRow> rows;
+  bool invalid = false;
+  // std: {w}, the isovalue checked; ctd and ctd blocks: {alpha, beta}.
+  std::vector<double> isovalues;
+  std::vector<double> block_values;  // random ctd blocks: the 12 samples (catalogue ones: by id)
+  std::string detail;           // std, ctd, ctd blocks: what the check found
+};
+
+// A cell on which the oracle's methods M and C disagree (on the TPTD certificate).
+struct McDisagreement {
+  std::string source;
+  Cell cell;
 };
 
 struct ProveResult {
@@ -90,8 +105,8 @@ struct ProveResult {
   SchemeStats ctd_block_stats;
   long ctd_random_block_fixes = 0;           // pyramid fixes in the checked random blocks
   long ctd_random_blocks_skipped = 0;        // random blocks the exact block check does not apply to
-  long mc_disagreements = 0;
-  std::vector<std::string> mc_disagreement_cells;
+  long mc_disagreements = 0;                 // intervals
+  std::vector<McDisagreement> mc_disagreement_cells;  // the first 20
   double seconds = 0;
   bool must_pass(size_t scheme) const;
   bool must_pass(const std::string& name) const;
@@ -100,16 +115,5 @@ struct ProveResult {
 };
 
 ProveResult prove(const ProveOptions& options);
-
-// One STD check at the exact isovalue of interval j of the cell ("" when it certifies, else why),
-// and one CTD interval-volume check on the intervals j1 < j2 (as `tptd prove` does them).
-std::string std_check(const Cell& cell, int interval);
-std::string ctd_check(const Cell& cell, int interval_a, int interval_b);
-std::string prove_text(const ProveResult& r);
-std::string prove_json(const ProveResult& r);
-// Markdown tables (per scheme; per configuration) for docs/proof.md.
-std::string prove_markdown(const ProveResult& r);
-// Markdown table of the per-configuration failure rates (docs/proof.md).
-std::string prove_configuration_markdown(const ProveResult& r);
 
 }  // namespace tptd::cases

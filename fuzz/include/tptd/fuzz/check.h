@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tptd/cases/cell_checks.h"
 #include "tptd/cell.h"
 #include "tptd/decomposition.h"
 
@@ -17,16 +18,16 @@ namespace tptd::fuzz {
 
 struct Outcome {
   Scheme scheme = Scheme::tptd;
-  // "" when certified; else "invalid", "wrong topology", "undecided", "mc disagreement" (methods M
-  // and C of the oracle differ), "exception" (something threw), "error" (any other report).
-  std::string kind;
-  std::string detail;                       // the first lines of what the check reported
+  // certified, or what failed: invalid, wrong_topology, undecided, mc_disagreement (methods M and
+  // C of the oracle differ), exception (something threw), error (the check does not apply).
+  cases::CheckKind kind = cases::CheckKind::certified;
+  std::string detail;                       // what the check reported, in words
   std::vector<int> intervals;               // tptd: the failing rows; std: {j}; ctd: {j1, j2}
   std::vector<double> isovalues;            // std/ctd: the exact isovalues of those intervals
   std::vector<std::string> disagreements;   // tptd: double vs exact decisions
   bool degenerate = false;                  // the oracle reports a degeneracy of the cell
   std::string exact_case;                   // tptd: the exact case ("i".."v")
-  bool failed() const { return !kind.empty(); }
+  bool failed() const { return kind != cases::CheckKind::certified; }
 };
 
 Outcome check_tptd(const Cell& cell);

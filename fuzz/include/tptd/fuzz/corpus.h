@@ -27,7 +27,7 @@ struct CorpusEntry {
   Cell cell;
   std::vector<int> intervals;
   std::vector<double> isovalues;
-  std::string kind;
+  cases::CheckKind kind = cases::CheckKind::certified;
   std::string status = "open";
   std::string finding;
   std::string from;

@@ -1,7 +1,8 @@
 #pragma once
-// The fuzzer's cell distributions. Cell `index` of (seed, distribution) comes from a counter-based
-// generator (splitmix64 of seed, distribution and index), so it never depends on which other cells
-// were drawn: shards, --start and --replay reproduce it exactly.
+// The fuzzer's cell distributions. Cell `index` of (seed, distribution) is drawn from
+// cases::CellStream (cases/cell_stream.h) of a campaign made of seed and distribution, so it never
+// depends on which other cells were drawn: shards, --start and --replay reproduce it exactly. The
+// uniform cells are cases::random_cell(seed, index): those of `tptd prove --random --seed S`.
 #include <cstdint>
 #include <string>
 #include <string_view>

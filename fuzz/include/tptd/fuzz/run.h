@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tptd/fuzz/check.h"
@@ -44,7 +45,7 @@ struct DistCounts {
   long cells = 0;
   double seconds = 0;          // checking time, shrinking left out
   std::map<Scheme, SchemeCounts> schemes;
-  std::map<std::string, long> failure_kinds;  // "tptd wrong topology" -> count
+  std::map<std::pair<Scheme, cases::CheckKind>, long> failure_kinds;  // failures per scheme, kind
 };
 
 struct Failure {
