@@ -53,12 +53,20 @@ TEST(Prove, ShardsCoverExactlyTheUnshardedRun) {
   for (const auto& [k, v] : whole.configurations) EXPECT_EQ(config_intervals[k], v.intervals) << k;
 }
 
-TEST(Prove, RandomCellsDependOnlyOnSeedAndIndex) {
-  EXPECT_EQ(random_cell(3, 10).values, random_cell(3, 10).values);
-  EXPECT_NE(random_cell(3, 10).values, random_cell(4, 10).values);
-  for (double v : random_cell(1, 0).values) {
-    EXPECT_GE(v, -1);
-    EXPECT_LT(v, 1);
+// Random item i is the stream's cell i (cases/cell_stream.h, tested there).
+TEST(Prove, RandomItemsAreTheCellStream) {
+  ProveOptions o;
+  o.catalogue = false;
+  o.random = 12;
+  o.seed = 5;
+  o.shrink = false;
+  o.std_single = o.ctd = false;
+  o.must_pass = {"6fold"};
+  const auto r = prove(o);
+  ASSERT_FALSE(r.failures.empty());
+  for (const auto& f : r.failures) {
+    ASSERT_EQ(f.source.rfind("random #", 0), 0u) << f.source;
+    EXPECT_EQ(f.cell.values, random_cell(5, std::stoul(f.source.substr(8))).values) << f.source;
   }
 }
 
@@ -103,7 +111,8 @@ TEST(Prove, FailuresOfARequiredSchemeAreListedAndShrunk) {
   for (int i = 0; i < 2; ++i) {
     const auto& f = r.failures[i];
     EXPECT_EQ(f.scheme, "6fold");
-    EXPECT_FALSE(f.rows.empty());
+    ASSERT_FALSE(f.rows.empty());
+    for (const auto& row : f.rows) EXPECT_TRUE(!row.decided || !row.match) << row.index;
     EXPECT_TRUE(simplicity(f.shrunk) < simplicity(f.cell)) << values_text(f.shrunk);
     EXPECT_FALSE(tptd::verify::certify(f.shrunk, tptd::Scheme::six_fold).certified());
   }

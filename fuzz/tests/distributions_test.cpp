@@ -6,6 +6,7 @@
 #include <set>
 
 #include "tptd/cases/catalogue.h"
+#include "tptd/cases/cell_stream.h"
 #include "tptd/cases/text.h"
 #include "tptd/fuzz/distributions.h"
 #include "tptd/verify/exact_analysis.h"
@@ -38,6 +39,15 @@ TEST(Distributions, CellDependsOnlyOnSeedDistAndIndex) {
     for (std::uint64_t i = 0; i < 50; ++i) differ += fuzz_cell(d, 5, i).cell.values != fuzz_cell(d, 6, i).cell.values;
     EXPECT_GT(differ, 40) << to_string(d);
   }
+}
+
+// One seeded cell stream: the fuzzer's uniform cells are `tptd prove --random`'s (and
+// `tptd verify --fuzz`'s) for the same seed.
+TEST(Distributions, UniformCellsAreTheProofRunsCells) {
+  for (std::uint64_t seed : {1u, 5u})
+    for (std::uint64_t i = 0; i < 100; ++i)
+      EXPECT_EQ(fuzz_cell(Dist::uniform, seed, i).cell.values, cases::random_cell(seed, i).values)
+          << seed << " #" << i;
 }
 
 TEST(Distributions, IntsHaveTiesAndPlateaus) {
