@@ -159,8 +159,9 @@ EntryFacts facts(const CatalogueCell& e) {
   } else if (std::string(e.kind) == "std") {
     f.picture_isovalue = e.isovalue;
     const int j = interval_containing(a, e.isovalue);
-    const CheckResult check = j < 0 ? CheckResult{CheckKind::undecided, "isovalue at a critical value"}
-                                    : std_check(e.cell, j);
+    const CheckResult check =
+        j < 0 ? CheckResult{CheckKind::undecided, "isovalue at a critical value"}
+              : std_check(e.cell, j);
     f.std_result = check.certified() ? "ok" : check.detail;
   } else {
     int best = -1;

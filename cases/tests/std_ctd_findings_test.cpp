@@ -92,12 +92,14 @@ TEST(StdCtdFindings, StdCheckFindsTheIsovaluesIntervalExactly) {
   for (const Item& it : {Item{{{-1, 2, -1.0000000000000007, 6, -0.9999999999999997, 6, 2, -1}}, 5},
                          Item{{{2, 7, 7, -1, 6.999999999999997, -0.9999999999999997, -1, -2}}, 6},
                          Item{{{4, 1.7976931348623157e+308, -4, 4, 2, 0, 1.7976931348623157e+308, 8}}, 8}}) {
-    EXPECT_TRUE(std_check(it.cell, it.j).certified()) << it.j << ": " << std_check(it.cell, it.j).detail;
+    const CheckResult r = std_check(it.cell, it.j);
+    EXPECT_TRUE(r.certified()) << it.j << ": " << r.detail;
     // Every interval of the cell is placed (decided one way or the other, never "no interval").
     const auto a = verify::analyze_exact(it.cell, nullptr, {false, false, false});
     for (int j = 0; j <= a.level_count; ++j)
       if (a.isovalue_text[j].empty()) {
-        EXPECT_NE(std_check(it.cell, j).kind, CheckKind::undecided) << j << ": " << std_check(it.cell, j).detail;
+        const CheckResult rj = std_check(it.cell, j);
+        EXPECT_NE(rj.kind, CheckKind::undecided) << j << ": " << rj.detail;
       }
   }
 }
@@ -116,7 +118,8 @@ TEST(StdCtdFindings, CtdCheckTakesMethodCWhereMethodMIsUndecided) {
     m_undecided += !m[j1].decided();
     for (int j2 = j1 + 1; j2 <= a.level_count; ++j2)
       if (a.isovalue_text[j2].empty()) {
-        EXPECT_TRUE(ctd_check(c, j1, j2).certified()) << j1 << "," << j2 << ": " << ctd_check(c, j1, j2).detail;
+        const CheckResult r = ctd_check(c, j1, j2);
+        EXPECT_TRUE(r.certified()) << j1 << "," << j2 << ": " << r.detail;
         ++pairs;
       }
   }

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -9,8 +10,6 @@
 
 namespace tptd::fuzz {
 namespace {
-
-using text::json_string;
 
 std::string kind_text(cases::CheckKind k) { return std::string(cases::to_string(k)); }
 
@@ -38,24 +37,6 @@ std::string schemes_text(const RunOptions& o) {
   std::string t;
   for (Scheme s : o.schemes) t += (t.empty() ? "" : ",") + std::string(to_string(s));
   return t;
-}
-
-std::string values_json(const Cell& c) {
-  std::string t = "[";
-  for (size_t k = 0; k < 8; ++k) t += (k ? "," : "") + text::format_double_fixed(c.values[k]);
-  return t + "]";
-}
-
-std::string ints_json(const std::vector<int>& v) {
-  std::string t = "[";
-  for (size_t k = 0; k < v.size(); ++k) t += (k ? "," : "") + std::to_string(v[k]);
-  return t + "]";
-}
-
-std::string doubles_json(const std::vector<double>& v) {
-  std::string t = "[";
-  for (size_t k = 0; k < v.size(); ++k) t += (k ? "," : "") + text::format_double_fixed(v[k]);
-  return t + "]";
 }
 
 }  // namespace
@@ -124,59 +105,80 @@ std::string summary_text(const RunSummary& s, bool timing) {
 }
 
 std::string summary_json(const RunSummary& s, bool timing) {
-  std::ostringstream os;
   const auto& o = s.options;
-  os << "{\"seed\":" << o.seed << ",\"schemes\":" << json_string(schemes_text(o)) << ",\"shard\":"
-     << json_string(std::to_string(o.shard) + "/" + std::to_string(o.shards)) << ",\"start\":" << o.start
-     << ",\"last_item\":" << s.last_item << ",\"cells\":" << s.cells << ",\"failures\":" << s.failures;
-  os << ",\"shrunk\":" << s.shrunk;
+  using ll = long long;
+  // Times to 0.01 s, rates to whole cells per second (as the text table).
+  auto seconds = [](double t) { return std::round(t * 100) / 100; };
+  auto per_second = [](long n, double t) { return t > 0 ? std::round(n / t) : 0.0; };
+  text::JsonWriter j;
+  j.begin_object()
+      .key("seed").value(ll(o.seed))
+      .key("schemes").value(schemes_text(o))
+      .key("shard").value(std::to_string(o.shard) + "/" + std::to_string(o.shards))
+      .key("start").value(ll(o.start))
+      .key("last_item").value(ll(s.last_item))
+      .key("cells").value(ll(s.cells))
+      .key("failures").value(ll(s.failures))
+      .key("shrunk").value(s.shrunk);
   if (timing)
-    os << ",\"seconds\":" << seconds_text(s.seconds) << ",\"cells_per_second\":" << rate(s.cells, s.seconds)
-       << ",\"shrink_seconds\":" << seconds_text(s.shrink_seconds);
-  os << ",\"distributions\":[";
-  bool first = true;
+    j.key("seconds").value(seconds(s.seconds))
+        .key("cells_per_second").value(per_second(s.cells, s.seconds))
+        .key("shrink_seconds").value(seconds(s.shrink_seconds));
+  j.key("distributions").begin_array();
   for (const auto& [d, dc] : s.dists) {
-    os << (first ? "" : ",") << "{\"name\":" << json_string(to_string(d)) << ",\"cells\":" << dc.cells;
-    first = false;
-    if (timing) os << ",\"seconds\":" << seconds_text(dc.seconds) << ",\"cells_per_second\":" << rate(dc.cells, dc.seconds);
-    os << ",\"schemes\":[";
-    bool f2 = true;
+    j.begin_object().key("name").value(to_string(d)).key("cells").value(ll(dc.cells));
+    if (timing)
+      j.key("seconds").value(seconds(dc.seconds))
+          .key("cells_per_second").value(per_second(dc.cells, dc.seconds));
+    j.key("schemes").begin_array();
     for (const auto& [sc, c] : dc.schemes) {
-      os << (f2 ? "" : ",") << "{\"scheme\":" << json_string(to_string(sc)) << ",\"checked\":" << c.checked
-         << ",\"certified\":" << c.certified << ",\"failures\":" << c.failures << ",\"disagreements\":" << c.disagreements
-         << ",\"disagreements_certified\":" << c.disagreements_certified << ",\"skipped\":" << c.skipped;
-      if (timing) os << ",\"checks_per_second\":" << rate(c.checked, c.seconds);
-      os << "}";
-      f2 = false;
+      j.begin_object()
+          .key("scheme").value(to_string(sc))
+          .key("checked").value(ll(c.checked))
+          .key("certified").value(ll(c.certified))
+          .key("failures").value(ll(c.failures))
+          .key("disagreements").value(ll(c.disagreements))
+          .key("disagreements_certified").value(ll(c.disagreements_certified))
+          .key("skipped").value(ll(c.skipped));
+      if (timing) j.key("checks_per_second").value(per_second(c.checked, c.seconds));
+      j.end_object();
     }
-    os << "],\"failure_kinds\":{";
-    f2 = true;
-    for (const auto& [k, n] : failure_kind_names(dc)) {
-      os << (f2 ? "" : ",") << json_string(k) << ":" << n;
-      f2 = false;
-    }
-    os << "}}";
+    j.end_array().key("failure_kinds").begin_object();
+    for (const auto& [k, n] : failure_kind_names(dc)) j.key(k).value(ll(n));
+    j.end_object().end_object();
   }
-  os << "],\"listed\":[";
-  first = true;
+  j.end_array().key("listed").begin_array();
+  auto values = [&j](const Cell& c) {
+    j.begin_array();
+    for (double v : c.values) j.value(v);
+    j.end_array();
+  };
   for (const auto& f : s.listed) {
-    os << (first ? "" : ",") << "{\"scheme\":" << json_string(to_string(f.outcome.scheme))
-       << ",\"kind\":" << json_string(kind_text(f.outcome.kind)) << ",\"dist\":" << json_string(to_string(f.dist))
-       << ",\"index\":" << f.index << ",\"variant\":" << json_string(f.variant) << ",\"values\":" << values_json(f.cell)
-       << ",\"shrunk\":" << values_json(f.shrunk_cell) << ",\"shrunk_kind\":" << json_string(kind_text(f.shrunk_outcome.kind))
-       << ",\"intervals\":" << ints_json(f.shrunk_outcome.intervals)
-       << ",\"isovalues\":" << doubles_json(f.shrunk_outcome.isovalues) << ",\"detail\":" << json_string(f.shrunk_outcome.detail)
-       << ",\"file\":" << json_string(f.file) << ",\"command\":" << json_string(f.command) << "}";
-    first = false;
+    j.begin_object()
+        .key("scheme").value(to_string(f.outcome.scheme))
+        .key("kind").value(cases::to_string(f.outcome.kind))
+        .key("dist").value(to_string(f.dist))
+        .key("index").value(ll(f.index))
+        .key("variant").value(f.variant)
+        .key("values");
+    values(f.cell);
+    j.key("shrunk");
+    values(f.shrunk_cell);
+    j.key("shrunk_kind").value(cases::to_string(f.shrunk_outcome.kind)).key("intervals");
+    j.begin_array();
+    for (int k : f.shrunk_outcome.intervals) j.value(k);
+    j.end_array().key("isovalues").begin_array();
+    for (double w : f.shrunk_outcome.isovalues) j.value(w);
+    j.end_array()
+        .key("detail").value(f.shrunk_outcome.detail)
+        .key("file").value(f.file)
+        .key("command").value(f.command)
+        .end_object();
   }
-  os << "],\"disagreement_examples\":[";
-  first = true;
-  for (const auto& e : s.disagreement_examples) {
-    os << (first ? "" : ",") << json_string(e);
-    first = false;
-  }
-  os << "]}\n";
-  return os.str();
+  j.end_array().key("disagreement_examples").begin_array();
+  for (const auto& e : s.disagreement_examples) j.value(e);
+  j.end_array().end_object();
+  return j.str() + "\n";
 }
 
 }  // namespace tptd::fuzz

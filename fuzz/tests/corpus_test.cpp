@@ -63,7 +63,8 @@ TEST(Corpus, MalformedEntriesAreRejected) {
   EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\nstatus maybe\n"), std::runtime_error);
   EXPECT_THROW(parse_entry("scheme std\nvalues 1 2 3 4 5 6 7 8\nkind invalid\n"), std::runtime_error);
   EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\ncolour red\n"), std::runtime_error);
-  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind wrong\n"), std::runtime_error);
+  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind wrong\n"),
+               std::runtime_error);  // not a check kind
 }
 
 TEST(Corpus, WritesOnceAtomicallyWithAStableName) {

@@ -20,7 +20,8 @@ namespace tptd::cases {
 
 enum class CheckKind : unsigned char {
   certified,
-  invalid,          // not a valid decomposition (face rule, tiling, positivity, volume), or it threw
+  invalid,          // not a valid decomposition (face rule, tiling, positivity, volume), or
+                    // decompose_std threw
   wrong_topology,   // valid, but the PL topology differs from the trilinear one
   undecided,        // the exact comparison cannot be made (degenerate, an isovalue at a critical
                     // value, the trilinear topology undecided)
