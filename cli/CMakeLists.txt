@@ -11,7 +11,8 @@ set(TPTD_CLI_SOURCES
   volume_common.cpp)
 set(TPTD_CLI_LIBRARIES tptd_volume tptd_io tptd_core tptd_text)
 if(TARGET tptd_verify)
-  list(APPEND TPTD_CLI_SOURCES verify_command.cpp prove_command.cpp cases_command.cpp)
+  list(APPEND TPTD_CLI_SOURCES
+    certificate_report.cpp verify_command.cpp prove_command.cpp cases_command.cpp)
   list(APPEND TPTD_CLI_LIBRARIES tptd_cases tptd_verify)
 endif()
 if(TARGET tptd_fuzz)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "args.h"
+#include "certificate_report.h"
 #include "command.h"
 #include "tptd/verify/certificate.h"
 
@@ -133,8 +134,8 @@ int run_verify(const std::vector<std::string>& args) {
   opt.exact_volume = true;
   opt.five_fold_parity = parity;
   const auto cert = verify::certify(cell, scheme, opt);
-  if (json) std::printf("%s\n", verify::to_json(cert).c_str());
-  else std::printf("%s", verify::to_text(cert, tets).c_str());
+  if (json) std::printf("%s\n", certificate_json(cert).c_str());
+  else std::printf("%s", certificate_text(cert, tets).c_str());
   return cert.certified() && cert.mc33_agrees ? 0 : 1;
 }
 

@@ -9,7 +9,11 @@ add_library(tptd_verify STATIC
   src/pl_topology.cpp
   src/morse.cpp
   src/mc33.cpp
-  src/certificate.cpp)
+  src/mc33_configuration.cpp
+  src/combinatorial_validity.cpp
+  src/tptd_decisions.cpp
+  src/certificate.cpp
+  src/method_comparison.cpp)
 target_include_directories(tptd_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tptd_verify PUBLIC tptd_core tptd_text)
 # CGAL (header-only) + GMP/MPFR only for the exact translation unit.

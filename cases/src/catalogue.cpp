@@ -100,7 +100,7 @@ Mc33AtIsovalue mc33_at(const Cell& cell, double w, const verify::ExactAnalysis& 
   if (!tc.decided() || !m[r.interval].decided()) return r;
   r.topology = tc;
   r.confirmed = m[r.interval].same_as(tc);
-  r.name = mc33_configuration(a, r.interval, tc).name;
+  r.name = verify::mc33_configuration(a, r.interval, tc).name;
   return r;
 }
 
@@ -198,7 +198,7 @@ SearchReport search_catalogue(std::uint64_t seed, long budget, const std::functi
   // counterexamples / known gaps.
   for (int c = 1; c <= 14; ++c) {
     std::vector<std::string> want;
-    for (const auto& n : mc33_configuration_names())
+    for (const auto& n : verify::mc33_configuration_names())
       if (case_of_name(n) == c) want.push_back(n);
     const int mask = lorensen_representative(c);
     for (int digits = 0; digits <= 2; ++digits) {
@@ -367,7 +367,7 @@ std::string catalogue_source(const SearchReport& r, std::uint64_t seed, long bud
      << " --write` (cases/src/catalogue.cpp). Do not edit.\n"
      << "// {id, kind, label, corner values, isovalue}\n";
   // MC33 in the conventional order.
-  for (const auto& n : mc33_configuration_names())
+  for (const auto& n : verify::mc33_configuration_names())
     for (const auto& f : r.mc33)
       if (f.label == n)
         os << "{\"" << id_of("mc33", n) << "\", \"mc33\", \"" << n << "\", " << cell_init(f.cell) << ", 0},\n";

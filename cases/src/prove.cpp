@@ -228,7 +228,7 @@ ProveResult prove(const ProveOptions& o) {
           }
           continue;
         }
-        const std::string name = mc33_configuration(c.analysis, r.index, r.trilinear).name;
+        const std::string name = verify::mc33_configuration(c.analysis, r.index, r.trilinear).name;
         if (s == 0 && r.isovalue_text.empty()) {
           tptd_rows.push_back({r.isovalue, name});
           tptd_topo.push_back(r.trilinear);
@@ -726,7 +726,7 @@ std::string prove_configuration_markdown(const ProveResult& r) {
   char buf[64];
   for (const auto& name : [&] {
          std::vector<std::string> n{"0"};
-         for (const auto& m : mc33_configuration_names()) n.push_back(m);
+         for (const auto& m : verify::mc33_configuration_names()) n.push_back(m);
          for (const auto& [k, v] : r.configurations)
            if (std::find(n.begin(), n.end(), k) == n.end()) n.push_back(k);
          return n;

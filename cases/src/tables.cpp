@@ -298,7 +298,7 @@ std::string cases_md(const std::vector<EntryFacts>& all, const Census& cen) {
         "| configuration | corner values (isovalue 0) | U+ | U- | S | TPTD case | 5-fold | 6-fold | TPTD |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   int found = 0;
-  for (const auto& n : mc33_configuration_names()) {
+  for (const auto& n : verify::mc33_configuration_names()) {
     const EntryFacts* hit = nullptr;
     for (const auto& f : all)
       if (std::string(f.entry->kind) == "mc33" && f.entry->label == n) hit = &f;
@@ -312,7 +312,7 @@ std::string cases_md(const std::vector<EntryFacts>& all, const Census& cen) {
        << betti(hit->mc.topology.surface) << " | " << hit->exact_case << " | " << hit->schemes[0].result << " | "
        << hit->schemes[1].result << " | " << hit->schemes[2].result << " |\n";
   }
-  os << "\n" << found << " of " << mc33_configuration_names().size() << " configurations have a representative.\n";
+  os << "\n" << found << " of " << verify::mc33_configuration_names().size() << " configurations have a representative.\n";
   os << "\n## TPTD cases and sub-choices\n\n"
         "One cell per TPTD case, exact `(s_f, s_b)` combination and sub-choice (case (iv): the diamond's\n"
         "axis or the fallback; case (v): one or two body saddles, whether the partner critical point of a\n"

@@ -3,11 +3,11 @@
 // the kept failures still fail (so that fixing one shows up here).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 #include <set>
 
 #include "tptd/cases/catalogue.h"
-#include "tptd/cases/mc33.h"
 #include "tptd/cases/symmetry.h"
 #include "tptd/verify/certificate.h"
 
@@ -21,10 +21,10 @@ TEST(Catalogue, EveryMc33ConfigurationHasAConfirmedRepresentative) {
     const auto r = mc33_at(e.cell, e.isovalue);
     EXPECT_EQ(r.name, e.label) << e.id;
     EXPECT_TRUE(r.confirmed) << e.id;
-    EXPECT_EQ(r.topology.surface, mc33_expected_surface(e.label)) << e.id;
+    EXPECT_EQ(r.topology.surface, verify::mc33_expected_surface(e.label)) << e.id;
     found.insert(e.label);
   }
-  for (const auto& n : mc33_configuration_names()) EXPECT_TRUE(found.count(n)) << "missing " << n;
+  for (const auto& n : verify::mc33_configuration_names()) EXPECT_TRUE(found.count(n)) << "missing " << n;
 }
 
 TEST(Catalogue, Mc33LabelsInvariantUnderRotationsAndComplement) {
@@ -48,7 +48,17 @@ TEST(Catalogue, Mc33LabelsInvariantUnderRotationsAndComplement) {
   }
 }
 
-TEST(Catalogue, Mc33CaseAgreesWithTheOracleOnRandomCells) {
+// The oracle's namer classifies sign patterns with its own rotation table; cases' symmetry group
+// (symmetry.cpp) is built independently: they must agree on all 256 patterns.
+TEST(Catalogue, OracleLorensenCaseAgreesWithTheSymmetryClasses) {
+  verify::Topology none;  // the surface does not enter the Lorensen case
+  const std::array<int, 6> no_ambiguous_face{-1, -1, -1, -1, -1, -1};
+  for (int m = 0; m < 256; ++m)
+    EXPECT_EQ(verify::mc33_configuration(m, no_ambiguous_face, none).lorensen, lorensen_case(m))
+        << "mask " << m;
+}
+
+TEST(Catalogue, OracleNamesEveryIntervalOfRandomCells) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> d(-1, 1);
   int listed = 0;
@@ -59,9 +69,7 @@ TEST(Catalogue, Mc33CaseAgreesWithTheOracleOnRandomCells) {
     const auto tc = verify::mc33_topology(a);
     const auto tm = verify::morse_topology(a);
     for (int j = 0; j <= a.level_count; ++j) {
-      const auto m = mc33_configuration(a, j, tc[j]);
-      const std::string oracle = verify::mc33_configuration(a, j);
-      EXPECT_EQ(oracle.rfind("case " + std::to_string(m.lorensen), 0), 0u) << oracle;
+      const auto m = verify::mc33_configuration(a, j, tc[j]);
       EXPECT_TRUE(m.listed()) << m.name;
       listed += m.listed();
       EXPECT_TRUE(tm[j].same_as(tc[j]));

@@ -1,6 +1,7 @@
 // The exact analysis of one cell: every sign the oracle needs, computed once as a template over
 // the interval kernel (fast, throws when a sign is undecided) and the exact kernel (Gmpq and
-// Q(sqrt(D))). The ONLY translation unit of the oracle that includes CGAL (with exact_texts).
+// Q(sqrt(D))). It includes CGAL through exact_number.h, as method C (mc33.cpp) does; no other
+// unit of the oracle sees CGAL.
 #include "tptd/verify/exact_analysis.h"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cube_faces.h"
 #include "exact_number.h"
 
 namespace tptd::verify {
@@ -19,18 +21,6 @@ namespace {
 
 constexpr int kEdges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
                                {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-
-// Face f: fixed axis f/2 at side f%2; free axes (u, v) in increasing order; corners cyclic
-// (u,v) = (0,0), (1,0), (1,1), (0,1).  (Recomputed here, not taken from core.)
-std::array<int, 2> free_axes(int f) {
-  const int a = f / 2;
-  return a == 0 ? std::array<int, 2>{1, 2} : a == 1 ? std::array<int, 2>{0, 2} : std::array<int, 2>{0, 1};
-}
-int face_corner_at(int f, int u, int v) {
-  const int a = f / 2, side = f % 2;
-  const auto fa = free_axes(f);
-  return (side << a) | (u << fa[0]) | (v << fa[1]);
-}
 
 template <class K>
 struct Analyzer {

@@ -4,7 +4,7 @@
 //  1. Corner signs at w, and the exact FACE TEST on every ambiguous face (asymptotic decider: the
 //     two positive corners of a face diagonal are joined on the face iff the face saddle value
 //     is > w). They give the boundary regions of U+ and U- on the cube's surface (P and N of them)
-//     and the MC33 case of the sign pattern (Lorensen's 15 classes, up to symmetry/complement).
+//     (and, with 3., the MC33 configuration's name: mc33_configuration.cpp).
 //  2. The exact INTERIOR TEST, generalised from the cross-section test of Chernyaev (1995) and
 //     Lopes & Brodlie (2003): the cross-sections z = t are bilinear functions of (x, y) whose
 //     corner values run linearly along the four vertical edges. Between consecutive events (an
@@ -21,39 +21,22 @@
 #include <map>
 #include <string>
 
+#include "cube_faces.h"
 #include "exact_number.h"
 #include "tptd/verify/topology.h"
+#include "union_find.h"
 
 namespace tptd::verify {
 namespace {
 
+using detail::face_cycle;
 using detail::IA;
 using detail::Q;
 using detail::sign_of;
+using detail::UnionFind;
 
 struct Undecided {
   std::string why;
-};
-
-// Face corners (own numbering): (u,v) = (0,0),(1,0),(1,1),(0,1).
-std::array<int, 4> face_cycle(int f) {
-  const int a = f / 2, side = f % 2;
-  const int ua = a == 0 ? 1 : 0, va = a == 2 ? 1 : 2;
-  auto c = [&](int u, int v) { return (side << a) | (u << ua) | (v << va); };
-  return {c(0, 0), c(1, 0), c(1, 1), c(0, 1)};
-}
-
-struct UF {
-  std::vector<int> p;
-  int add() {
-    p.push_back(int(p.size()));
-    return int(p.size()) - 1;
-  }
-  int find(int x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void unite(int a, int b) { p[find(a)] = find(b); }
 };
 
 template <class FT>
@@ -93,26 +76,17 @@ struct Slab {
 // The positive / negative components of one cross-section: label per edge (square corner).
 struct SliceStructure {
   std::array<int, 4> sign;    // +1 / -1 per edge
-  std::array<int, 4> label;   // component label (edge index of the smallest edge in it)
+  std::array<int, 4> label;   // component label (equal labels: one component)
 };
 
 SliceStructure slice_structure(const std::array<int, 4>& s, int qsign) {
   SliceStructure r;
   r.sign = s;
-  std::array<int, 4> p{0, 1, 2, 3};
-  auto find = [&](int x) {
-    while (p[x] != x) x = p[x];
-    return x;
-  };
-  auto unite = [&](int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) p[std::max(a, b)] = std::min(a, b);
-  };
+  UnionFind uf(4);
   // square sides: 0-1, 1-3, 3-2, 2-0
   const int sides[4][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}};
   for (auto& sd : sides)
-    if (s[sd[0]] == s[sd[1]]) unite(sd[0], sd[1]);
+    if (s[sd[0]] == s[sd[1]]) uf.unite(sd[0], sd[1]);
   const bool ambiguous = s[0] == s[3] && s[1] == s[2] && s[0] != s[1];
   if (ambiguous) {
     // q > 0: diagonal {0,3} of the positive... q = A D - B C; if A, D > 0 the positive diagonal
@@ -120,10 +94,10 @@ SliceStructure slice_structure(const std::array<int, 4>& s, int qsign) {
     // The other diagonal (negative) is joined exactly when the positive one is not.
     // Either way {0,3} is the joined diagonal exactly when q > 0.
     const bool join03 = qsign > 0;
-    if (join03) unite(0, 3);
-    else unite(1, 2);
+    if (join03) uf.unite(0, 3);
+    else uf.unite(1, 2);
   }
-  for (int e = 0; e < 4; ++e) r.label[e] = find(e);
+  for (int e = 0; e < 4; ++e) r.label[e] = uf.find(e);
   return r;
 }
 
@@ -184,7 +158,7 @@ McResult<FT> interior(const std::array<double, 8>& v, const FT& w) {
   // Union-find over (piece, component) for each sign.
   McResult<FT> r;
   for (int sign : {+1, -1}) {
-    UF uf;
+    UnionFind uf;
     std::vector<std::array<int, 4>> node(pieces.size());
     for (size_t p = 0; p < pieces.size(); ++p) {
       std::map<int, int> by_label;
@@ -205,10 +179,7 @@ McResult<FT> interior(const std::array<double, 8>& v, const FT& w) {
       if (node.front()[e] >= 0) cls[e] = uf.find(node.front()[e]);
       if (node.back()[e] >= 0) cls[e + 4] = uf.find(node.back()[e]);
     }
-    int comps = 0;
-    for (int x = 0; x < int(uf.p.size()); ++x)
-      if (uf.find(x) == x) ++comps;
-    (sign > 0 ? r.plus_components : r.minus_components) = comps;
+    (sign > 0 ? r.plus_components : r.minus_components) = uf.count();
   }
   return r;
 }
@@ -228,18 +199,13 @@ CornerPartition canonical(const std::array<int, 8>& cls) {
 
 // Boundary regions from corner signs and the exact face tests.
 int boundary_regions(const ExactAnalysis& a, int j, int sign) {
-  std::array<int, 8> p;
-  for (int k = 0; k < 8; ++k) p[k] = k;
-  auto find = [&](int x) {
-    while (p[x] != x) x = p[x];
-    return x;
-  };
+  UnionFind uf(8);
   auto up = [&](int k) { return a.corner_level[k] >= j ? 1 : -1; };
   for (int f = 0; f < 6; ++f) {
     const auto c = face_cycle(f);
     for (int i = 0; i < 4; ++i) {
       const int x = c[i], y = c[(i + 1) % 4];
-      if (up(x) == sign && up(y) == sign) p[find(x)] = find(y);
+      if (up(x) == sign && up(y) == sign) uf.unite(x, y);
     }
     const bool ambiguous = up(c[0]) == up(c[2]) && up(c[1]) == up(c[3]) && up(c[0]) != up(c[1]);
     if (ambiguous) {
@@ -247,13 +213,13 @@ int boundary_regions(const ExactAnalysis& a, int j, int sign) {
       // otherwise the negative one is.
       const bool pos_joined = a.face[f].level >= j;
       const int pos = up(c[0]) > 0 ? 0 : 1;
-      if (sign > 0 && pos_joined) p[find(c[pos])] = find(c[pos + 2]);
-      if (sign < 0 && !pos_joined) p[find(c[1 - pos])] = find(c[1 - pos + 2]);
+      if (sign > 0 && pos_joined) uf.unite(c[pos], c[pos + 2]);
+      if (sign < 0 && !pos_joined) uf.unite(c[1 - pos], c[1 - pos + 2]);
     }
   }
   int n = 0;
   for (int k = 0; k < 8; ++k)
-    if (up(k) == sign && find(k) == k) ++n;
+    if (up(k) == sign && uf.find(k) == k) ++n;
   return n;
 }
 
@@ -276,9 +242,7 @@ Topology classify(const ExactAnalysis& a, const Cell& cell, int j, const FT& w) 
   return t;
 }
 
-}  // namespace
-
-std::vector<Topology> mc33_topology_for(const ExactAnalysis& a, const Cell& cell) {
+std::vector<Topology> topology_of_every_interval(const ExactAnalysis& a, const Cell& cell) {
   const detail::FenvGuard fenv_guard;
   std::vector<Topology> rows(a.level_count + 1);
   for (int j = 0; j <= a.level_count; ++j) {
@@ -303,73 +267,12 @@ std::vector<Topology> mc33_topology_for(const ExactAnalysis& a, const Cell& cell
   return rows;
 }
 
+}  // namespace
+
 std::vector<Topology> mc33_topology(const ExactAnalysis& a) {
   Cell cell;
   cell.values = a.corner_values;
-  return mc33_topology_for(a, cell);
-}
-
-namespace {
-
-// Lorensen's 15 sign classes: the orbit of the positive-corner mask under the 48 symmetries of the
-// cube and complementation, named by representatives.
-std::array<int, 256> make_case_table() {
-  std::array<int, 256> table;
-  table.fill(-1);
-  // symmetries: permutations of axes and reflections
-  std::vector<std::array<int, 8>> syms;
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  const int perm_parity[6] = {0, 1, 1, 0, 0, 1};
-  for (int pi = 0; pi < 6; ++pi)
-    for (int refl = 0; refl < 8; ++refl) {
-      // proper rotations only (11 and 14 are mirror images)
-      if ((perm_parity[pi] + __builtin_popcount(refl)) % 2) continue;
-      const auto& pm = perms[pi];
-      std::array<int, 8> s;
-      for (int k = 0; k < 8; ++k) {
-        int img = 0;
-        for (int i = 0; i < 3; ++i) img |= (((k >> pm[i]) & 1) ^ ((refl >> i) & 1)) << i;
-        s[k] = img;
-      }
-      syms.push_back(s);
-    }
-  // Representatives (corner k = x + 2y + 4z) of Lorensen's cases 0..14.
-  const int reps[15] = {0x00, 0x01, 0x03, 0x09, 0x81, 0x07, 0x83, 0x16, 0x0f,
-                        0x17, 0xc3, 0x47, 0x1e, 0x69, 0x8b};
-  for (int c = 0; c < 15; ++c) {
-    for (int comp = 0; comp < 2; ++comp)
-      for (const auto& s : syms) {
-        int m = 0;
-        for (int k = 0; k < 8; ++k)
-          if (reps[c] >> k & 1) m |= 1 << s[k];
-        if (comp) m ^= 0xff;
-        if (table[m] < 0) table[m] = c;
-      }
-  }
-  return table;
-}
-
-}  // namespace
-
-std::string mc33_configuration(const ExactAnalysis& a, int j) {
-  static const std::array<int, 256> table = make_case_table();
-  int mask = 0, ambiguous = 0, joined = 0;
-  for (int k = 0; k < 8; ++k)
-    if (a.corner_level[k] >= j) mask |= 1 << k;
-  for (int f = 0; f < 6; ++f) {
-    const auto c = face_cycle(f);
-    auto up = [&](int k) { return mask >> k & 1; };
-    if (up(c[0]) == up(c[2]) && up(c[1]) == up(c[3]) && up(c[0]) != up(c[1])) {
-      ++ambiguous;
-      // joined for the minority sign of the cell (the sign MC33's tables draw)
-      const bool plus_minority = __builtin_popcount(mask) <= 4;
-      const bool plus_joined = a.face[f].level >= j;
-      if (plus_joined == plus_minority) ++joined;
-    }
-  }
-  std::string s = "case " + std::to_string(table[mask]);
-  if (ambiguous) s += " (" + std::to_string(joined) + "/" + std::to_string(ambiguous) + " faces joined)";
-  return s;
+  return topology_of_every_interval(a, cell);
 }
 
 }  // namespace tptd::verify

@@ -16,6 +16,7 @@
 #include <algorithm>
 
 #include "tptd/verify/topology.h"
+#include "union_find.h"
 
 namespace tptd::verify {
 namespace {
@@ -24,23 +25,11 @@ constexpr int kNeighbours[8][3] = {{1, 2, 4}, {0, 3, 5}, {3, 0, 6}, {2, 1, 7},
                                    {5, 6, 0}, {4, 7, 1}, {7, 4, 2}, {6, 5, 3}};
 
 struct Sweep {
-  std::array<int, 8> parent;
+  detail::UnionFind corners{8};
   std::array<bool, 8> present{};
   int components = 0, chi = 0;
-  Sweep() {
-    for (int i = 0; i < 8; ++i) parent[i] = i;
-  }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
   void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) {
-      parent[a] = b;
-      --components;
-    }
+    if (corners.unite(a, b)) --components;
   }
   SetTopology record() {
     SetTopology t;
@@ -51,7 +40,7 @@ struct Sweep {
     first.fill(-1);
     for (int k = 0; k < 8; ++k) {
       if (!present[k]) continue;
-      const int r = find(k);
+      const int r = corners.find(k);
       if (first[r] < 0) first[r] = k;
       t.corners[k] = std::int8_t(first[r]);
     }

@@ -12,27 +12,12 @@
 #include <stdexcept>
 
 #include "tptd/verify/topology.h"
+#include "union_find.h"
 
 namespace tptd::verify {
 namespace {
 
-struct UnionFind {
-  std::array<std::int8_t, 32> parent;
-  explicit UnionFind(int n) {
-    for (int i = 0; i < n; ++i) parent[i] = std::int8_t(i);
-  }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent[a] = std::int8_t(b);
-    return true;
-  }
-};
+using detail::UnionFind;
 
 int lowest_bit(std::uint32_t m) { return __builtin_ctz(m); }
 int popcount(std::uint32_t m) { return __builtin_popcount(m); }

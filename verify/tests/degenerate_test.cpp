@@ -94,7 +94,7 @@ TEST(Degenerate, ZeroXyzSingularHessian) {
   Cell cell;
   for (int k = 0; k < 8; ++k) cell.values[k] = F(k & 1, (k >> 1) & 1, (k >> 2) & 1);
   const auto c = certify(cell, Scheme::tptd);
-  EXPECT_FALSE(c.analysis.degeneracies.empty()) << to_text(c);
+  EXPECT_FALSE(c.analysis.degeneracies.empty()) << test::summary(c);
   EXPECT_TRUE(c.rows.front().trilinear_by_c);
 }
 

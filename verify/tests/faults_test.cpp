@@ -44,7 +44,7 @@ TEST(Faults, FiveFoldFailsOnAmbiguousCell) {
     CertifyOptions o;
     o.five_fold_parity = parity;
     const auto c = certify(kSeparated, Scheme::five_fold, o);
-    EXPECT_TRUE(c.validity.ok()) << to_text(c);
+    EXPECT_TRUE(c.validity.ok()) << test::summary(c);
     EXPECT_FALSE(c.certified());
     EXPECT_FALSE(c.failing_rows().empty());
   }

@@ -27,9 +27,9 @@ TEST(KnownTopology, Mc33Case411TwoDisks) {
   EXPECT_EQ(r->trilinear.surface, (Betti{2, 0, 0}));
   EXPECT_EQ(r->trilinear.plus.corners, (CornerPartition{0, -1, -1, -1, -1, -1, -1, 7}));
   EXPECT_TRUE(r->mc33_agrees);
-  EXPECT_EQ(r->mc33_configuration, "case 4");
+  EXPECT_EQ(r->mc33_configuration, "4.1.1");
   EXPECT_TRUE(r->match);
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
 }
 
 TEST(KnownTopology, Mc33Case412Annulus) {
@@ -41,8 +41,30 @@ TEST(KnownTopology, Mc33Case412Annulus) {
   EXPECT_EQ(r->trilinear.surface, (Betti{1, 1, 0}));
   EXPECT_EQ(r->trilinear.plus.corners, (CornerPartition{0, -1, -1, -1, -1, -1, -1, 0}));
   EXPECT_TRUE(r->mc33_agrees);
+  EXPECT_EQ(r->mc33_configuration, "4.1.2");
   EXPECT_TRUE(r->match);
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
+}
+
+// MC33 case 3: corners 0 and 3, a diagonal of face 4 (z = 0), positive at w = 0, the others
+// negative. The face's bilinear saddle value (v0 v3 - v1 v2) / (v0 + v3 - v1 - v2) decides: above
+// w the two positive corners are joined on the face (3.2, S one disk), below they are not (3.1,
+// S two disks).
+TEST(KnownTopology, Mc33Case3IsNamedByTheFaceTest) {
+  const Cell joined{{1, -0.5, -0.6, 1.05, -1.1, -1.2, -1.3, -1.4}};     // saddle 0.75/3.15 > 0
+  const Cell separate{{1, -2.0, -2.1, 1.05, -1.1, -1.2, -1.3, -1.4}};   // saddle -3.15/6.15 < 0
+  const auto cj = certify(joined, Scheme::tptd);
+  const auto cs = certify(separate, Scheme::tptd);
+  const IntervalRow* rj = row_at(cj, 0.0);
+  const IntervalRow* rs = row_at(cs, 0.0);
+  ASSERT_NE(rj, nullptr);
+  ASSERT_NE(rs, nullptr);
+  EXPECT_EQ(rj->mc33_configuration, "3.2");
+  EXPECT_EQ(rj->trilinear.surface, (Betti{1, 0, 0}));
+  EXPECT_EQ(rs->mc33_configuration, "3.1");
+  EXPECT_EQ(rs->trilinear.surface, (Betti{2, 0, 0}));
+  // Below every corner value nothing is negative: no surface, configuration 0.
+  EXPECT_EQ(cj.rows.front().mc33_configuration, "0");
 }
 
 TEST(KnownTopology, BelowAndAboveEverything) {
@@ -102,7 +124,7 @@ TEST(KnownTopology, OneCubePerTptdCaseCertifies) {
     EXPECT_TRUE(c.validity.ok());
     EXPECT_TRUE(c.disagreements.empty());
     EXPECT_TRUE(c.mc33_agrees);
-    EXPECT_TRUE(c.certified()) << to_text(c);
+    EXPECT_TRUE(c.certified()) << test::summary(c);
     // the exact-only path gives the same certificate
     CertifyOptions exact;
     exact.force_exact = true;

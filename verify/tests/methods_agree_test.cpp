@@ -3,6 +3,9 @@
 // random cubes in four shards (ctest runs them in parallel) plus short-decimal cubes.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 #include "test_util.h"
 
 using namespace tptd;
@@ -10,13 +13,36 @@ using namespace tptd::verify;
 
 namespace {
 
+std::string describe(const Cell& cell, const MethodDisagreement& d) {
+  std::string s = "M != C " + std::string(d.decided_half_only ? "on the decided half of" : "at") +
+                  " interval " + std::to_string(d.interval) + " (isovalue " +
+                  std::to_string(d.isovalue) + ", config " + d.mc33_configuration + "): M U+ " +
+                  format_betti(d.morse.plus.betti) + " U- " + format_betti(d.morse.minus.betti) +
+                  " S " + format_betti(d.morse.surface) + "; C U+ " +
+                  format_betti(d.mc33.plus.betti) + " U- " + format_betti(d.mc33.minus.betti) +
+                  " S " + format_betti(d.mc33.surface) + "; cell";
+  char buf[32];
+  for (double v : cell.values) {
+    std::snprintf(buf, sizeof buf, " %.17g", v);
+    s += buf;
+  }
+  return s;
+}
+
+// Compares the methods on `cell`; adds a description of every disagreement to `problems`.
+int compare(const Cell& cell, std::vector<std::string>& problems, bool force_exact = false) {
+  const MethodComparison r = compare_methods(cell, force_exact);
+  for (const auto& d : r.disagreements) problems.push_back(describe(cell, d));
+  return r.compared;
+}
+
 void run_shard(std::uint64_t seed, int cells, bool short_decimals) {
   std::mt19937_64 rng(seed);
   long intervals = 0;
   std::vector<std::string> problems;
   for (int i = 0; i < cells; ++i) {
     const Cell c = short_decimals ? test::short_decimal_cell(rng) : test::random_cell(rng);
-    intervals += compare_methods(c, &problems);
+    intervals += compare(c, problems);
     ASSERT_LE(problems.size(), 5u) << problems.front();
   }
   for (const auto& p : problems) ADD_FAILURE() << p;
@@ -34,7 +60,7 @@ TEST(MethodsAgree, ShortDecimals) { run_shard(2000, 30000, true); }
 TEST(MethodsAgree, ExactOnlyPath) {
   std::mt19937_64 rng(3000);
   std::vector<std::string> problems;
-  for (int i = 0; i < 1000; ++i) compare_methods(test::random_cell(rng), &problems, true);
+  for (int i = 0; i < 1000; ++i) compare(test::random_cell(rng), problems, true);
   for (const auto& p : problems) ADD_FAILURE() << p;
 }
 

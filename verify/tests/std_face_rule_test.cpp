@@ -27,7 +27,7 @@ CertifyOptions at(double w) {
 
 TEST(StdFaceRule, CoreStdSplitsTheAmbiguousFace) {
   const auto c = certify(kCell, Scheme::std_single, at(0.5));
-  EXPECT_TRUE(c.validity.combinatorial) << to_text(c);
+  EXPECT_TRUE(c.validity.combinatorial) << test::summary(c);
   EXPECT_EQ(c.validity.face_rule[4], 'a');
   for (int f : {0, 1, 2, 3, 5}) EXPECT_EQ(c.validity.face_rule[f], 'k') << f;
   const auto* r = test::row_at(c, 0.5);
@@ -43,7 +43,7 @@ TEST(StdFaceRule, UnsplitAmbiguousFaceFails) {
   bool mentions = false;
   for (const auto& p : c.validity.problems) mentions |= p.find("face 4") != std::string::npos ||
                                                          p.find("STD") != std::string::npos;
-  EXPECT_TRUE(mentions) << to_text(c);
+  EXPECT_TRUE(mentions) << test::summary(c);
 }
 
 TEST(StdFaceRule, SplitUnambiguousFaceFails) {
@@ -60,7 +60,7 @@ TEST(StdFaceRule, ForcedFaces) {
   CertifyOptions o = at(5);
   o.std_forced[4] = true;
   const auto c = certify(kCell, Scheme::std_single, o);  // decompose_std with face 4 forced
-  EXPECT_TRUE(c.validity.combinatorial) << to_text(c);
+  EXPECT_TRUE(c.validity.combinatorial) << test::summary(c);
   EXPECT_EQ(c.validity.face_rule[4], 'f');
   // The forced split is required: an unsplit face 4 fails.
   EXPECT_FALSE(certify(kCell, decompose_six_fold(kCell), Scheme::std_single, o).validity.combinatorial);
@@ -68,7 +68,7 @@ TEST(StdFaceRule, ForcedFaces) {
   o.std_forced = {};
   o.std_forced[0] = true;
   const auto k = certify(kCell, decompose_six_fold(kCell), Scheme::std_single, o);
-  EXPECT_TRUE(k.validity.combinatorial) << to_text(k);
+  EXPECT_TRUE(k.validity.combinatorial) << test::summary(k);
   EXPECT_EQ(k.validity.face_rule[0], 'k');
 }
 
@@ -82,7 +82,7 @@ TEST(StdFaceRule, RandomCellsAndIsovalues) {
     for (int f = 0; f < 6; ++f) o.std_forced[f] = (rng() & 3) == 0;
     o.method_c = false;
     const auto c = certify(cell, Scheme::std_single, o);
-    EXPECT_TRUE(c.validity.combinatorial) << to_text(c);
+    EXPECT_TRUE(c.validity.combinatorial) << test::summary(c);
     for (char r : c.validity.face_rule) ambiguous += r == 'a', forced += r == 'f';
   }
   EXPECT_GT(ambiguous, 0);
@@ -110,7 +110,7 @@ TEST(StdFaceRule, ShortDecimalCells) {
     for (int f = 0; f < 6; ++f) o.std_forced[f] = (rng() & 3) == 0;
     o.method_c = false;
     const auto c = certify(cell, Scheme::std_single, o);
-    EXPECT_TRUE(c.validity.combinatorial) << to_text(c);
+    EXPECT_TRUE(c.validity.combinatorial) << test::summary(c);
     ++checked;
   }
   EXPECT_EQ(checked, 400);

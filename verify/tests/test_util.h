@@ -1,5 +1,6 @@
 #pragma once
 #include <random>
+#include <string>
 
 #include "tptd/verify/certificate.h"
 
@@ -10,6 +11,24 @@ inline const IntervalRow* row_at(const Certificate& c, double w) {
   for (const auto& r : c.rows)
     if (r.lower < w && w < r.upper) return &r;
   return nullptr;
+}
+
+// What a failed expectation on a certificate prints: the cell, the problems, disagreements,
+// degeneracies and notes, and every failing or undecided row. (The full report is the CLI's.)
+inline std::string summary(const Certificate& c) {
+  std::string s = "cell";
+  for (double v : c.cell.values) s += " " + std::to_string(v);
+  s += ", scheme " + std::string(to_string(c.scheme)) + ", exact case " + c.exact_case + "\n";
+  for (const auto& p : c.validity.problems) s += "problem: " + p + "\n";
+  for (const auto& d : c.disagreements) s += "disagreement: " + d + "\n";
+  for (const auto& d : c.analysis.degeneracies) s += "degenerate: " + d.reason + "\n";
+  for (const auto& n : c.analysis.notes) s += "note: " + n + "\n";
+  for (const auto& r : c.rows)
+    if (!r.decided || !r.match || !r.mc33_agrees)
+      s += "row " + std::to_string(r.index) + " [" + r.mc33_configuration + "]: trilinear " +
+           format_betti(r.trilinear.plus.betti) + format_betti(r.trilinear.minus.betti) + " pl " +
+           format_betti(r.pl.plus.betti) + format_betti(r.pl.minus.betti) + " " + r.note + "\n";
+  return s;
 }
 
 inline Cell random_cell(std::mt19937_64& rng) {

@@ -44,7 +44,7 @@ TEST(TptdRegression, FormerFindingsCertify) {
   };
   for (const Cell& cell : cells) {
     const auto c = tptd_cert(cell);
-    EXPECT_TRUE(c.certified()) << to_text(c);
+    EXPECT_TRUE(c.certified()) << test::summary(c);
   }
 }
 
@@ -59,7 +59,7 @@ TEST(TptdRegression, F5_CaseIiNearTieApexIsTheExactSecondBiggest) {
   EXPECT_EQ(c.exact_case, "ii");
   EXPECT_EQ(c.analysis.face_count, 4);
   EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
 }
 
 
@@ -72,7 +72,7 @@ TEST(TptdRegression, F7_CaseIvNearTieFallbackCertifies) {
   const auto c = tptd_cert(cell);
   EXPECT_EQ(c.exact_case, "iv");
   EXPECT_TRUE(c.validity.ok());
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
   EXPECT_TRUE(c.mc33_agrees);
 }
 
@@ -86,7 +86,7 @@ TEST(TptdRegression, F8_BodySaddleNextToAFaceCounts) {
   EXPECT_EQ(c.exact_case, "v");
   EXPECT_EQ(c.analysis.body_count, 1);
   EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
 }
 
 // F9 (fixed): case (v), s_b = 2, two body saddle values ~1e-17 apart and four face saddles tied in
@@ -101,7 +101,7 @@ TEST(TptdRegression, F9_CaseVNearTiesCertify) {
   EXPECT_EQ(c.decomposition.decisions.small_corner, 7);
   EXPECT_EQ(c.decomposition.decisions.big_corner, 0);
   EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
 }
 
 // F12 (fixed): case (v), a body saddle ~1e-17 inside face x = 0 and ~1e-17 from that face's saddle
@@ -120,7 +120,7 @@ TEST(TptdRegression, F12_BodySaddleAtAFaceSaddleCertifies) {
     EXPECT_EQ(c.analysis.body_count, 2);
     EXPECT_FALSE(c.decomposition.decisions.fallback);
     EXPECT_TRUE(c.validity.ok());
-    EXPECT_TRUE(c.certified()) << to_text(c);
+    EXPECT_TRUE(c.certified()) << test::summary(c);
   }
 }
 
@@ -135,7 +135,7 @@ TEST(TptdRandom, EveryRandomCellCertifies) {
     const std::string key = c.exact_case + (c.decomposition.decisions.fallback ? "-fallback" : "");
     ++by_case[key][0];
     if (!c.certified()) ++by_case[key][1];
-    EXPECT_TRUE(c.certified()) << to_text(c);
+    EXPECT_TRUE(c.certified()) << test::summary(c);
     EXPECT_TRUE(c.mc33_agrees);
   }
   for (const auto& [k, v] : by_case) std::printf("case %-12s %6d cells, %5d not certified\n", k.c_str(), v[0], v[1]);
@@ -149,7 +149,7 @@ TEST(TptdRandom, TwoHundredThousandRandomCellsCertify) {
   if (n != 200000) std::printf("TPTD_SANITIZER_RUN: %d cells instead of 200,000\n", n);
   for (int i = 0; i < n; ++i) {
     const auto c = tptd_cert(test::random_cell(rng));
-    EXPECT_TRUE(c.certified()) << to_text(c);
+    EXPECT_TRUE(c.certified()) << test::summary(c);
   }
 }
 
@@ -184,7 +184,7 @@ TEST(TptdRegression, F10_ValuesAtTheTopOfTheDoubleRangeCertify) {
   EXPECT_EQ(c.exact_case, "iii");
   EXPECT_EQ(c.analysis.face_count, 3);
   EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
   EXPECT_FALSE(c.rows.front().isovalue_text.empty());
   EXPECT_TRUE(c.mc33_agrees);
 }
@@ -211,12 +211,12 @@ TEST(TptdHandBuilt, EveryExampleCellCertifies) {
   for (const auto& e : tptd::example_cells()) {
     SCOPED_TRACE(std::string(e.name));
     const auto c = tptd_cert(e.cell);
-    EXPECT_TRUE(c.validity.ok()) << to_text(c);
+    EXPECT_TRUE(c.validity.ok()) << test::summary(c);
     EXPECT_TRUE(c.mc33_agrees);
-    EXPECT_TRUE(c.all_match) << to_text(c);
+    EXPECT_TRUE(c.all_match) << test::summary(c);
     if (c.certified()) ++certified;
     else if (!c.all_decided) ++undecided;
-    EXPECT_TRUE(c.certified()) << to_text(c);
+    EXPECT_TRUE(c.certified()) << test::summary(c);
   }
   std::printf("%d example cells certified, %d with undecided (degenerate) intervals\n", certified, undecided);
 }
@@ -243,7 +243,7 @@ TEST(TptdRegression, F11_FaceSaddleOnAnEdgeCertifiesWithTiesBroken) {
   EXPECT_EQ(r->trilinear.plus.betti, (Betti{2, 0, 0}));
   EXPECT_EQ(r->pl.plus.betti, (Betti{2, 0, 0}));
   EXPECT_TRUE(c.mc33_agrees);
-  EXPECT_TRUE(c.certified()) << to_text(c);
+  EXPECT_TRUE(c.certified()) << test::summary(c);
   EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
 }
 

@@ -42,7 +42,7 @@ struct IntervalRow {
   Topology pl;                       // the decomposition
   bool mc33_checked = false;
   bool mc33_agrees = true;           // method C == method M (when both decided)
-  std::string mc33_configuration;
+  std::string mc33_configuration;    // method C's MC33 configuration, "4.1.2" (Mc33Configuration)
   bool decided = true;
   bool match = false;                // decided and PL == trilinear
   std::string note;                  // why undecided / what differs
@@ -89,13 +89,19 @@ Certificate certify(const Cell& cell, Scheme scheme, const CertifyOptions& optio
 Certificate certify(const Cell& cell, const Decomposition& decomposition, Scheme scheme,
                     const CertifyOptions& options = {});
 
-// Method M vs method C on every interval of a cell (no decomposition). Returns the number of
-// intervals compared; pushes a description of every disagreement into `problems`.
-int compare_methods(const Cell& cell, std::vector<std::string>* problems, bool force_exact = false);
-
-// Reports.
-std::string format_betti(const Betti& b);
-std::string to_json(const Certificate& c);
-std::string to_text(const Certificate& c, bool with_decomposition = false);
+// One interval on which method M and method C disagree.
+struct MethodDisagreement {
+  int interval = 0;
+  double isovalue = 0;             // exact dyadic, or an approximation of the exact "p/q"
+  bool decided_half_only = false;  // M undecided (degenerate Morse data): the half M decided differs
+  Topology morse, mc33;            // M's and C's answers
+  std::string mc33_configuration;  // the interval's MC33 configuration (from C)
+};
+struct MethodComparison {
+  int compared = 0;                // intervals compared (wholly, or the half M decides)
+  std::vector<MethodDisagreement> disagreements;
+};
+// Method M vs method C on every interval of a cell (no decomposition).
+MethodComparison compare_methods(const Cell& cell, bool force_exact = false);
 
 }  // namespace tptd::verify

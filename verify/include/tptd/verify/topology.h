@@ -1,8 +1,9 @@
 #pragma once
 // Topology of the sets U+ = {F > w}, U- = {F < w} and S = {F = w} of one cell at a non-critical
 // isovalue w, for the trilinear F (method M: stratified Morse theory; method C: Marching Cubes 33
-// classification) and for the piecewise-linear F_PL of a decomposition. No CGAL here: everything
-// works on the levels (exact ranks) of an ExactAnalysis.
+// classification) and for the piecewise-linear F_PL of a decomposition, and the names of the MC33
+// configurations. Everything here works on the levels (exact ranks) of an ExactAnalysis; method C's
+// cross-section test computes with exact numbers inside mc33.cpp.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -17,6 +18,11 @@ struct Betti {
   int b0 = 0, b1 = 0, b2 = 0;
   bool operator==(const Betti&) const = default;
 };
+
+// "(b0,b1,b2)", for messages.
+inline std::string format_betti(const Betti& b) {
+  return "(" + std::to_string(b.b0) + "," + std::to_string(b.b1) + "," + std::to_string(b.b2) + ")";
+}
 
 // label[k] = the smallest corner in corner k's component, -1 when corner k is not in the set.
 using CornerPartition = std::array<std::int8_t, 8>;
@@ -52,9 +58,34 @@ std::vector<Topology> morse_topology(const ExactAnalysis& analysis);
 
 // Method C (MC33 classification), one Topology per interval.
 std::vector<Topology> mc33_topology(const ExactAnalysis& analysis);
-// The MC33 configuration name ("4.1.2", "13.5.1", ...) of interval j (after the usual
-// complementation/rotation to a representative), for reports.
-std::string mc33_configuration(const ExactAnalysis& analysis, int interval);
+
+// The Marching Cubes 33 configuration (Chernyaev 1995) of one isovalue interval. Configurations are
+// counted up to the 24 rotations and complement: 11/14 and 12.2/12.3 are mirror images.
+struct Mc33Configuration {
+  int lorensen = 0;            // 0..14 (sign pattern class under rotations and complement)
+  std::string name;            // "4.1.2", "13.5.1", ...; "0" for no surface; "?..." if unlisted
+  int ambiguous_faces = 0;
+  int joined_faces = 0;        // ambiguous faces where the marked (minority sign) corners are joined
+  Betti surface;               // method C's S
+  bool listed() const { return !name.empty() && name[0] != '?'; }
+};
+
+// The 32 configurations with a surface (case 0 has none), in the conventional order.
+const std::vector<std::string>& mc33_configuration_names();
+
+// The S Betti numbers (b0, b1) each configuration name has.
+Betti mc33_expected_surface(const std::string& name);
+
+// From the corner signs (bit k of mask: corner k above the isovalue), the face tests (joined[f]:
+// 1 when the two corners above the isovalue on ambiguous face f are joined on the face, 0 when not,
+// -1 when face f is not ambiguous) and method C's topology (its S tells 4.1.1 from 4.1.2 and the
+// like). A name that disagrees with method C's S, or an undecided method C, gives "?...".
+Mc33Configuration mc33_configuration(int mask, const std::array<int, 6>& joined,
+                                     const Topology& method_c);
+
+// For interval j of an exact analysis: signs and face tests from its levels.
+Mc33Configuration mc33_configuration(const ExactAnalysis& analysis, int interval,
+                                     const Topology& method_c);
 
 // The piecewise-linear side: a decomposition's simplices as vertex bit masks.
 struct PlMesh {
