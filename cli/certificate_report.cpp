@@ -116,9 +116,9 @@ void print_saddles(std::ostringstream& os, const verify::ExactTexts& t) {
 }
 
 void print_row(std::ostringstream& os, const IntervalRow& r) {
-  const std::string interval = "(" + (std::isinf(r.lower) ? std::string("-inf") : approx8(r.lower)) +
-                               ", " + (std::isinf(r.upper) ? std::string("inf") : approx8(r.upper)) +
-                               ")";
+  const std::string interval =
+      "(" + (std::isinf(r.lower) ? std::string("-inf") : approx8(r.lower)) + ", " +
+      (std::isinf(r.upper) ? std::string("inf") : approx8(r.upper)) + ")";
   char line[512];
   std::snprintf(line, sizeof line, "%3d %-40s %-22s %-29s %-28s %-6s %s%s", r.index,
                 interval.c_str(), iso_text(r).c_str(), topology_columns(r.trilinear).c_str(),
@@ -190,10 +190,10 @@ std::string certificate_text(const verify::Certificate& c, bool with_decompositi
      << (c.analysis.filtered ? "" : " [exact path]") << "\n";
   os << "validity: " << (v.ok() ? "valid" : "INVALID") << " (combinatorial "
      << (v.combinatorial ? "ok" : "FAIL") << "; exact positions: "
-     << (v.exact_positions.all_positive ? "all tets positive" : "NON-POSITIVE TETS")
-     << ", volume " << volume_text(v.exact_positions) << "; double positions: "
-     << (v.double_positions.all_positive ? "all tets positive" : "NON-POSITIVE TETS")
-     << ", volume " << volume_text(v.double_positions) << ")\n";
+     << (v.exact_positions.all_positive ? "all tets positive" : "NON-POSITIVE TETS") << ", volume "
+     << volume_text(v.exact_positions) << "; double positions: "
+     << (v.double_positions.all_positive ? "all tets positive" : "NON-POSITIVE TETS") << ", volume "
+     << volume_text(v.double_positions) << ")\n";
   print_saddles(os, verify::exact_texts(c.cell));
   for (const auto& p : v.problems) os << "  problem: " << p << "\n";
   for (const auto& d : c.disagreements) os << "disagreement: " << d << "\n";

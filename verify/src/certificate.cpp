@@ -47,7 +47,8 @@ Certificate certify(const Cell& cell, Scheme scheme, const CertifyOptions& optio
   return certify(cell, d, scheme, options);
 }
 
-Certificate certify(const Cell& cell, const Decomposition& d, Scheme scheme, const CertifyOptions& options) {
+Certificate certify(const Cell& cell, const Decomposition& d, Scheme scheme,
+                    const CertifyOptions& options) {
   Certificate c;
   c.cell = cell;
   c.scheme = scheme;
@@ -97,7 +98,8 @@ Certificate certify(const Cell& cell, const Decomposition& d, Scheme scheme, con
       // Implied: positive tets glued in pairs along interior triangles with the cube's faces tiled
       // on the boundary have degree 1 everywhere, so their volumes sum to exactly 1.
       ev->volume_is_one = c.validity.combinatorial && ev->all_positive;
-      ev->volume_text = ev->volume_is_one ? "1 (implied by the exact tiling checks)" : "not implied";
+      ev->volume_text =
+          ev->volume_is_one ? "1 (implied by the exact tiling checks)" : "not implied";
     }
   }
   if (scheme == Scheme::tptd) check_decisions(d, a, c);
@@ -105,8 +107,9 @@ Certificate certify(const Cell& cell, const Decomposition& d, Scheme scheme, con
   const PlMesh mesh = build_pl_mesh(d);
   for (int v = 0; v < mesh.vertex_count; ++v)
     if (!(mesh.used_vertices >> v & 1))
-      c.analysis.notes.push_back("vertex " + std::to_string(v) + " (" + std::string(to_string(d.vertices[v].kind)) +
-                                 " " + std::to_string(d.vertices[v].index) + ") is in no tet");
+      c.analysis.notes.push_back("vertex " + std::to_string(v) + " (" +
+                                 std::string(to_string(d.vertices[v].kind)) + " " +
+                                 std::to_string(d.vertices[v].index) + ") is in no tet");
   const std::vector<Topology> tri = morse_topology(a);
   bool m_complete = true;
   for (const auto& t : tri) m_complete &= t.decided();
@@ -131,7 +134,8 @@ Certificate certify(const Cell& cell, const Decomposition& d, Scheme scheme, con
     if (!r.trilinear.decided() && j < int(mc.size()) && mc[j].decided()) {
       // cross-check the half M did decide, then take C's answer
       const Topology& m = tri[j];
-      if ((m.plus.decided && !(m.plus == mc[j].plus)) || (m.minus.decided && !(m.minus == mc[j].minus))) {
+      if ((m.plus.decided && !(m.plus == mc[j].plus)) ||
+          (m.minus.decided && !(m.minus == mc[j].minus))) {
         r.mc33_agrees = false;
         c.mc33_agrees = false;
       }

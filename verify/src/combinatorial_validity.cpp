@@ -27,22 +27,26 @@ std::uint64_t tri_key(Tri t) {
 }
 std::string tri_text(std::uint64_t k) {
   const std::uint64_t mask = (1u << 21) - 1;
-  return "(" + std::to_string(k >> 42) + "," + std::to_string((k >> 21) & mask) + "," + std::to_string(k & mask) + ")";
+  return "(" + std::to_string(k >> 42) + "," + std::to_string((k >> 21) & mask) + "," +
+         std::to_string(k & mask) + ")";
 }
 
 // The oracle's own STD face rule: ambiguous at w = exact face saddle strictly inside and corners
 // alternating in sign at w (exact double comparisons, F >= w is +).
 bool std_face_ambiguous(const ExactAnalysis& a, int f, double w, std::string* problem) {
   if (std::isnan(w)) return false;
-  const double q0 = a.corner_values[face_corner_at(f, 0, 0)], q1 = a.corner_values[face_corner_at(f, 1, 0)],
-               q2 = a.corner_values[face_corner_at(f, 1, 1)], q3 = a.corner_values[face_corner_at(f, 0, 1)];
+  const double q0 = a.corner_values[face_corner_at(f, 0, 0)],
+               q1 = a.corner_values[face_corner_at(f, 1, 0)],
+               q2 = a.corner_values[face_corner_at(f, 1, 1)],
+               q3 = a.corner_values[face_corner_at(f, 0, 1)];
   const bool s0 = q0 >= w, s1 = q1 >= w, s2 = q2 >= w, s3 = q3 >= w;
   const bool alternating = s0 == s2 && s1 == s3 && s0 != s1;
   const bool inside = a.face[f].status == FaceStatus::inside;
   // Alternating corners force the bilinear critical point strictly inside: anything else is an
   // inconsistency of the exact analysis itself.
   if (alternating && !inside && problem)
-    *problem = "face " + std::to_string(f) + ": corners alternate at the isovalue but the exact face saddle is not inside";
+    *problem = "face " + std::to_string(f) +
+               ": corners alternate at the isovalue but the exact face saddle is not inside";
   return alternating && inside;
 }
 
@@ -64,10 +68,15 @@ void check_combinatorics(const Decomposition& d, Scheme scheme, const CertifyOpt
   std::vector<std::pair<int, int>> others;
   for (int i = 0; i < n; ++i) {
     const Vertex& vx = d.vertices[i];
-    const int base = vx.kind == VertexKind::corner ? 0 : vx.kind == VertexKind::face_saddle ? 8 : 14;
-    const int count = vx.kind == VertexKind::corner ? 8 : vx.kind == VertexKind::face_saddle ? 6 : 2;
+    const int base = vx.kind == VertexKind::corner        ? 0
+                     : vx.kind == VertexKind::face_saddle ? 8
+                                                          : 14;
+    const int count = vx.kind == VertexKind::corner        ? 8
+                      : vx.kind == VertexKind::face_saddle ? 6
+                                                           : 2;
     if (vx.index >= 0 && vx.index < count) {
-      if (id[base + vx.index] >= 0) problem("two vertices with the same identity (vertex " + std::to_string(i) + ")");
+      if (id[base + vx.index] >= 0)
+        problem("two vertices with the same identity (vertex " + std::to_string(i) + ")");
       id[base + vx.index] = i;
     } else {
       const std::pair<int, int> key{int(vx.kind), vx.index};
@@ -100,16 +109,19 @@ void check_combinatorics(const Decomposition& d, Scheme scheme, const CertifyOpt
   // Prescribed boundary triangles.
   std::vector<std::pair<std::uint64_t, int>> prescribed;  // (sorted triangle, face)
   for (int f = 0; f < 6; ++f) {
-    const int q0 = face_corner_at(f, 0, 0), q1 = face_corner_at(f, 1, 0), q2 = face_corner_at(f, 1, 1),
-              q3 = face_corner_at(f, 0, 1);
+    const int q0 = face_corner_at(f, 0, 0), q1 = face_corner_at(f, 1, 0),
+              q2 = face_corner_at(f, 1, 1), q3 = face_corner_at(f, 0, 1);
     bool split = false;
-    if (scheme == Scheme::tptd) split = a.face[f].status == FaceStatus::inside || a.face[f].inside_by_ties;  // exact face rule (ties broken by corner number)
+    if (scheme == Scheme::tptd)
+      split = a.face[f].status == FaceStatus::inside ||
+              a.face[f].inside_by_ties;  // exact face rule (ties broken by corner number)
     char rule = split ? 's' : 'k';
     if (scheme == Scheme::std_single) {
       std::string inconsistent;
       const bool amb = std_face_ambiguous(a, f, opt.std_isovalue, &inconsistent);
       if (!inconsistent.empty()) problem(inconsistent);
-      const bool forced = opt.std_forced[f] && (a.face[f].status == FaceStatus::inside || a.face[f].inside_by_ties);
+      const bool forced =
+          opt.std_forced[f] && (a.face[f].status == FaceStatus::inside || a.face[f].inside_by_ties);
       split = amb || forced;
       rule = amb ? 'a' : forced ? 'f' : 'k';
     }
@@ -123,10 +135,12 @@ void check_combinatorics(const Decomposition& d, Scheme scheme, const CertifyOpt
     if (split) {
       const int s = id[8 + f];
       if (s < 0) {
-        problem("face " + std::to_string(f) + " has a face saddle (exact) but the decomposition lacks it");
+        problem("face " + std::to_string(f) +
+                " has a face saddle (exact) but the decomposition lacks it");
         continue;
       }
-      for (Tri t : {Tri{s, q0, q1}, Tri{s, q1, q2}, Tri{s, q2, q3}, Tri{s, q3, q0}}) prescribed.push_back({tri_key(t), f});
+      for (Tri t : {Tri{s, q0, q1}, Tri{s, q1, q2}, Tri{s, q2, q3}, Tri{s, q3, q0}})
+        prescribed.push_back({tri_key(t), f});
     } else if (kuhn) {
       prescribed.push_back({tri_key({q0, q1, q2}), f});
       prescribed.push_back({tri_key({q0, q2, q3}), f});
@@ -145,10 +159,12 @@ void check_combinatorics(const Decomposition& d, Scheme scheme, const CertifyOpt
     while (j < tris.size() && tris[j].first == tris[i].first) ++j;
     const std::uint64_t k = tris[i].first;
     if (j - i == 1) {
-      if (!is_prescribed(k)) problem("boundary triangle " + tri_text(k) + " is not prescribed by the face rule" +
-                                     (scheme == Scheme::std_single ? " (STD at the isovalue)" : ""));
+      if (!is_prescribed(k))
+        problem("boundary triangle " + tri_text(k) + " is not prescribed by the face rule" +
+                (scheme == Scheme::std_single ? " (STD at the isovalue)" : ""));
     } else if (j - i == 2) {
-      if (tris[i].second == tris[i + 1].second) problem("an interior triangle is seen twice with the same orientation");
+      if (tris[i].second == tris[i + 1].second)
+        problem("an interior triangle is seen twice with the same orientation");
       if (is_prescribed(k)) problem("a prescribed face triangle is interior");
     } else {
       problem("a triangle is shared by " + std::to_string(j - i) + " tets");
@@ -157,21 +173,26 @@ void check_combinatorics(const Decomposition& d, Scheme scheme, const CertifyOpt
   }
   for (const auto& [k, f] : prescribed) {
     const auto it = std::lower_bound(tris.begin(), tris.end(), std::make_pair(k, -2));
-    const bool once = it != tris.end() && it->first == k && (it + 1 == tris.end() || (it + 1)->first != k);
-    if (!once) problem("prescribed triangle on face " + std::to_string(f) + " is not a boundary triangle");
+    const bool once =
+        it != tris.end() && it->first == k && (it + 1 == tris.end() || (it + 1)->first != k);
+    if (!once)
+      problem("prescribed triangle on face " + std::to_string(f) + " is not a boundary triangle");
   }
   // Double positions of boundary vertices: on their face plane, face saddles strictly inside the
   // face (so that the prescribed triangles tile the face and the volume sum is implied).
   for (const Vertex& vx : d.vertices) {
     if (vx.kind == VertexKind::corner) {
       for (int i = 0; i < 3; ++i)
-        if (vx.position[i] != double((vx.index >> i) & 1)) problem("a corner's double position is not the corner");
+        if (vx.position[i] != double((vx.index >> i) & 1))
+          problem("a corner's double position is not the corner");
     } else if (vx.kind == VertexKind::face_saddle && vx.index >= 0 && vx.index < 6) {
       const int f = vx.index;
       const auto fa = free_axes(f);
-      if (vx.position[f / 2] != double(f % 2) || !(vx.position[fa[0]] > 0 && vx.position[fa[0]] < 1) ||
+      if (vx.position[f / 2] != double(f % 2) ||
+          !(vx.position[fa[0]] > 0 && vx.position[fa[0]] < 1) ||
           !(vx.position[fa[1]] > 0 && vx.position[fa[1]] < 1))
-        problem("face saddle " + std::to_string(f) + ": double position not strictly inside its face");
+        problem("face saddle " + std::to_string(f) +
+                ": double position not strictly inside its face");
     }
   }
 }

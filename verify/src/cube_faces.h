@@ -9,8 +9,9 @@ namespace tptd::verify::detail {
 
 inline std::array<int, 2> free_axes(int f) {
   const int a = f / 2;
-  return a == 0 ? std::array<int, 2>{1, 2}
-                : a == 1 ? std::array<int, 2>{0, 2} : std::array<int, 2>{0, 1};
+  return a == 0   ? std::array<int, 2>{1, 2}
+         : a == 1 ? std::array<int, 2>{0, 2}
+                  : std::array<int, 2>{0, 1};
 }
 
 // The corner of face f at local (u, v) in {0,1}^2.

@@ -131,10 +131,10 @@ std::string name_13(int marked, const std::array<int, 6>& j, int b0) {
 
 const std::vector<std::string>& mc33_configuration_names() {
   static const std::vector<std::string> names = {
-      "1",      "2",      "3.1",    "3.2",    "4.1.1",  "4.1.2",  "5",      "6.1.1",
-      "6.1.2",  "6.2",    "7.1",    "7.2",    "7.3",    "7.4.1",  "7.4.2",  "8",
-      "9",      "10.1.1", "10.1.2", "10.2",   "11",     "12.1.1", "12.1.2", "12.2",
-      "12.3",   "13.1",   "13.2",   "13.3",   "13.4",   "13.5.1", "13.5.2", "14"};
+      "1",     "2",      "3.1",    "3.2",  "4.1.1", "4.1.2",  "5",      "6.1.1",
+      "6.1.2", "6.2",    "7.1",    "7.2",  "7.3",   "7.4.1",  "7.4.2",  "8",
+      "9",     "10.1.1", "10.1.2", "10.2", "11",    "12.1.1", "12.1.2", "12.2",
+      "12.3",  "13.1",   "13.2",   "13.3", "13.4",  "13.5.1", "13.5.2", "14"};
   return names;
 }
 
@@ -188,8 +188,8 @@ Mc33Configuration mc33_configuration(int mask, const std::array<int, 6>& joined,
     default: n = r.lorensen >= 0 ? std::to_string(r.lorensen) : "?"; break;
   }
   if (n[0] != '?' && n != "0" && !(mc33_expected_surface(n) == c.surface))
-    n = "?" + n + " with S b0=" + std::to_string(c.surface.b0) + " b1=" +
-        std::to_string(c.surface.b1);
+    n = "?" + n + " with S b0=" + std::to_string(c.surface.b0) +
+        " b1=" + std::to_string(c.surface.b1);
   r.name = n;
   return r;
 }

@@ -22,7 +22,8 @@ void check_decisions(const Decomposition& d, const ExactAnalysis& a, Certificate
   // Faces whose critical point is on the boundary but which core's tie-break counts as inside.
   int by_ties = 0;
   for (int f = 0; f < 6; ++f) by_ties += a.face[f].inside_by_ties;
-  const std::string expected_case = by_ties ? exact_case_of(a.face_count + by_ties, a.body_count) : c.exact_case;
+  const std::string expected_case =
+      by_ties ? exact_case_of(a.face_count + by_ties, a.body_count) : c.exact_case;
   if (core_case != expected_case)
     out.push_back("case: double code chose (" + core_case + "), exact is (" + expected_case + ")" +
                   (by_ties ? " with ties broken by corner number" : ""));
@@ -50,10 +51,12 @@ void check_decisions(const Decomposition& d, const ExactAnalysis& a, Certificate
       double dist[2];
       for (int b = 0; b < 2; ++b) {
         dist[b] = 0;
-        for (int i = 0; i < 3; ++i) dist[b] += std::abs(v.position[i] - t.body_position_approx[b][i]);
+        for (int i = 0; i < 3; ++i)
+          dist[b] += std::abs(v.position[i] - t.body_position_approx[b][i]);
       }
       if (dist[1 - v.index] < dist[v.index])
-        out.push_back("body saddle " + std::to_string(v.index) + ": the double position is nearer the exact " +
+        out.push_back("body saddle " + std::to_string(v.index) +
+                      ": the double position is nearer the exact " +
                       (v.index == 0 ? "big" : "small") + " saddle (small/big swapped?)");
     }
   }
@@ -66,12 +69,14 @@ void check_decisions(const Decomposition& d, const ExactAnalysis& a, Certificate
   const int n = int(faces.size());
   auto tie = [&](int i, int j) { return a.face[faces[i]].level == a.face[faces[j]].level; };
   if (expected_case == "ii" && core_case == "ii") {
-    // The face saddles as core counts them (the face rule's convention, F11): strictly inside, or on
-    // the face's boundary and kept by the tie-break by corner number (ExactFace::inside_by_ties).
-    // Such a critical point lies on an edge whose two corners are equal, and its value is theirs.
+    // The face saddles as core counts them (the face rule's convention, F11): strictly inside, or
+    // on the face's boundary and kept by the tie-break by corner number
+    // (ExactFace::inside_by_ties). Such a critical point lies on an edge whose two corners are
+    // equal, and its value is theirs.
     auto level_ii = [&](int f) {
       if (a.face[f].status == FaceStatus::inside) return a.face[f].level;
-      static constexpr int kEdges[4][4] = {{0, 0, 1, 0}, {0, 1, 1, 1}, {0, 0, 0, 1}, {1, 0, 1, 1}};  // (u, v) pairs
+      static constexpr int kEdges[4][4] = {
+          {0, 0, 1, 0}, {0, 1, 1, 1}, {0, 0, 0, 1}, {1, 0, 1, 1}};  // (u, v) pairs
       for (const auto& e : kEdges) {
         const int p = face_corner_at(f, e[0], e[1]), q = face_corner_at(f, e[2], e[3]);
         if (a.corner_values[p] == a.corner_values[q]) return a.corner_level[p];
@@ -81,17 +86,20 @@ void check_decisions(const Decomposition& d, const ExactAnalysis& a, Certificate
     std::vector<int> kept;
     for (int f = 0; f < 6; ++f)
       if (a.face[f].status == FaceStatus::inside || a.face[f].inside_by_ties) kept.push_back(f);
-    std::stable_sort(kept.begin(), kept.end(), [&](int x, int y) { return level_ii(x) < level_ii(y); });
+    std::stable_sort(kept.begin(), kept.end(),
+                     [&](int x, int y) { return level_ii(x) < level_ii(y); });
     const int m = int(kept.size());
     auto tie_ii = [&](int i, int j) { return level_ii(kept[i]) == level_ii(kept[j]); };
     const int apex = d.decisions.apex_face;
     if (m >= 3) {
       const int want = kept[m - 2];
       if (apex != want && !(tie_ii(m - 2, m - 1) || tie_ii(m - 2, m - 3)))
-        out.push_back("case (ii): apex face " + std::to_string(apex) + ", exact second biggest face saddle is on face " +
-                      std::to_string(want) + (by_ties ? " (ties broken by corner number)" : ""));
+        out.push_back("case (ii): apex face " + std::to_string(apex) +
+                      ", exact second biggest face saddle is on face " + std::to_string(want) +
+                      (by_ties ? " (ties broken by corner number)" : ""));
     } else if (apex < 0 || std::find(kept.begin(), kept.end(), apex) == kept.end()) {
-      out.push_back("case (ii): apex face has no exact face saddle (nor one kept by the tie-break)");
+      out.push_back(
+          "case (ii): apex face has no exact face saddle (nor one kept by the tie-break)");
     }
   }
   if (c.exact_case == "iv" && core_case == "iv" && n == 6 && d.decisions.diamond_axis >= 0) {
@@ -118,19 +126,22 @@ void check_decisions(const Decomposition& d, const ExactAnalysis& a, Certificate
       c.analysis.notes.push_back("case (v): the three smallest face saddles are not one per axis");
     } else {
       if (d.decisions.small_corner != small)
-        out.push_back("case (v): small corner " + std::to_string(d.decisions.small_corner) + ", exact " +
-                      std::to_string(small));
+        out.push_back("case (v): small corner " + std::to_string(d.decisions.small_corner) +
+                      ", exact " + std::to_string(small));
       if (d.decisions.big_corner != big)
-        out.push_back("case (v): big corner " + std::to_string(d.decisions.big_corner) + ", exact " +
-                      std::to_string(big));
+        out.push_back("case (v): big corner " + std::to_string(d.decisions.big_corner) +
+                      ", exact " + std::to_string(big));
     }
     // The paper: the two pyramid faces are parallel, the small one among the three smallest
     // face saddles and the big one among the three biggest.
     const int spf = d.decisions.small_pyramid_face, bpf = d.decisions.big_pyramid_face;
     if (spf >= 0 && bpf >= 0) {
-      auto rank = [&](int f) { return int(std::find(faces.begin(), faces.end(), f) - faces.begin()); };
-      if ((spf ^ 1) != bpf) out.push_back("case (v): pyramid faces " + std::to_string(spf) + " and " +
-                                          std::to_string(bpf) + " are not parallel");
+      auto rank = [&](int f) {
+        return int(std::find(faces.begin(), faces.end(), f) - faces.begin());
+      };
+      if ((spf ^ 1) != bpf)
+        out.push_back("case (v): pyramid faces " + std::to_string(spf) + " and " +
+                      std::to_string(bpf) + " are not parallel");
       else if (rank(spf) > 2 || rank(bpf) < 3)
         out.push_back("case (v) paper rule: small pyramid face " + std::to_string(spf) +
                       " should carry one of the three smallest face saddles and big pyramid face " +
@@ -144,6 +155,5 @@ void check_decisions(const Decomposition& d, const ExactAnalysis& a, Certificate
     }
   }
 }
-
 
 }  // namespace tptd::verify::detail
