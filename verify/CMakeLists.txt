@@ -42,6 +42,19 @@ if(TPTD_BUILD_TESTS)
     "\"intervals\":\\[\\{\"index\":0.*\"isovalue\":\"-3/1\".*\"trilinear\".*\"pl\".*\"match\":true")
   add_test(NAME verify_cli.json_keys COMMAND tptd verify 10 -1.1 -1.2 -1.3 -1.4 -1.5 -1.6 10.5 --json)
   set_tests_properties(verify_cli.json_keys PROPERTIES PASS_REGULAR_EXPRESSION "\"valid\":true.*\"disagreements\":\\[\\]")
+  # The MC33 column names the full configuration: the tunnel cell is 4.1.2 at w = 0 (its isovalue
+  # 0/1), 4.1.1 just below the two positive corners (8/1).
+  set(tunnel_cell 10 -1.1 -1.2 -1.3 -1.4 -1.5 -1.6 10.5)
+  set(other_fields "(\"[a-z]+\":(\\{[^}]*\\}|[a-z]+),)*")  # the keys between isovalue and mc33
+  string(CONCAT mc33_json_regex
+    "\"isovalue\":\"0/1\",${other_fields}\"mc33\":\"4\\.1\\.2\".*"
+    "\"isovalue\":\"8/1\",${other_fields}\"mc33\":\"4\\.1\\.1\"")
+  add_test(NAME verify_cli.mc33_names_json COMMAND tptd verify ${tunnel_cell} --json)
+  set_tests_properties(verify_cli.mc33_names_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "${mc33_json_regex}")
+  add_test(NAME verify_cli.mc33_names_text COMMAND tptd verify ${tunnel_cell})
+  set_tests_properties(verify_cli.mc33_names_text PROPERTIES PASS_REGULAR_EXPRESSION
+    "\n +9 [^\n]* 0/1 [^\n]* yes +4\\.1\\.2\n +10 [^\n]* 8/1 [^\n]* yes +4\\.1\\.1\n")
   add_test(NAME verify_cli.help COMMAND tptd verify --help)
   add_test(NAME verify_cli.fuzz COMMAND tptd verify --fuzz 300 --seed 3 --scheme 6fold)
   set_tests_properties(verify_cli.fuzz PROPERTIES WILL_FAIL TRUE)
