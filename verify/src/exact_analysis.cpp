@@ -1,7 +1,6 @@
 // The exact analysis of one cell: every sign the oracle needs, computed once as a template over
 // the interval kernel (fast, throws when a sign is undecided) and the exact kernel (Gmpq and
-// Q(sqrt(D))). It includes CGAL through exact_number.h, as method C (mc33.cpp) does; no other
-// unit of the oracle sees CGAL.
+// Q(sqrt(D))). CGAL comes in through exact_number.h: only the units that include it see CGAL.
 #include "tptd/verify/exact_analysis.h"
 
 #include <algorithm>

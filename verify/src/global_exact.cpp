@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cube_faces.h"
 #include "exact_number.h"
 
 namespace tptd::verify::detail {
@@ -49,17 +50,6 @@ int sign_root(const Q& a, const Q& b, const Q& D, bool root) {
   if (sa == 0 || sa == sb) return sb;
   const int c = int(CGAL::compare(a * a, b * b * D));
   return c > 0 ? sa : (c < 0 ? sb : 0);
-}
-
-// Face f: fixed axis f/2 at side f%2; free axes (u, v) ascending; corners cyclic (0,0),(1,0),(1,1),(0,1).
-std::array<int, 2> free_axes(int f) {
-  const int a = f / 2;
-  return a == 0 ? std::array<int, 2>{1, 2} : a == 1 ? std::array<int, 2>{0, 2} : std::array<int, 2>{0, 1};
-}
-int face_corner_at(int f, int u, int v) {
-  const int a = f / 2, side = f % 2;
-  const auto fa = free_axes(f);
-  return (side << a) | (u << fa[0]) | (v << fa[1]);
 }
 
 struct IntervalNumbers {

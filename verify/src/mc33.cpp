@@ -97,7 +97,7 @@ SliceStructure slice_structure(const std::array<int, 4>& s, int qsign) {
     if (join03) uf.unite(0, 3);
     else uf.unite(1, 2);
   }
-  for (int e = 0; e < 4; ++e) r.label[e] = uf.find(e);
+  for (int e = 0; e < 4; ++e) r.label[e] = int(uf.find(e));
   return r;
 }
 
@@ -166,7 +166,7 @@ McResult<FT> interior(const std::array<double, 8>& v, const FT& w) {
         node[p][e] = -1;
         if (pieces[p].sign[e] != sign) continue;
         auto it = by_label.find(pieces[p].label[e]);
-        if (it == by_label.end()) it = by_label.emplace(pieces[p].label[e], uf.add()).first;
+        if (it == by_label.end()) it = by_label.emplace(pieces[p].label[e], int(uf.add())).first;
         node[p][e] = it->second;
       }
       if (p > 0)
@@ -176,10 +176,10 @@ McResult<FT> interior(const std::array<double, 8>& v, const FT& w) {
     auto& cls = sign > 0 ? r.plus_class : r.minus_class;
     cls.fill(-1);
     for (int e = 0; e < 4; ++e) {
-      if (node.front()[e] >= 0) cls[e] = uf.find(node.front()[e]);
-      if (node.back()[e] >= 0) cls[e + 4] = uf.find(node.back()[e]);
+      if (node.front()[e] >= 0) cls[e] = int(uf.find(node.front()[e]));
+      if (node.back()[e] >= 0) cls[e + 4] = int(uf.find(node.back()[e]));
     }
-    (sign > 0 ? r.plus_components : r.minus_components) = uf.count();
+    (sign > 0 ? r.plus_components : r.minus_components) = int(uf.count());
   }
   return r;
 }
@@ -219,7 +219,7 @@ int boundary_regions(const ExactAnalysis& a, int j, int sign) {
   }
   int n = 0;
   for (int k = 0; k < 8; ++k)
-    if (up(k) == sign && uf.find(k) == k) ++n;
+    if (up(k) == sign && int(uf.find(k)) == k) ++n;
   return n;
 }
 

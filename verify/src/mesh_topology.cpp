@@ -5,29 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <vector>
 
 #include "global_exact.h"
+#include "union_find.h"
 
 namespace tptd::verify {
 namespace {
 
-struct UF {
-  std::vector<std::size_t> p;
-  explicit UF(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), std::size_t(0)); }
-  std::size_t find(std::size_t x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  bool unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    p[a] = b;
-    return true;
-  }
-};
+using detail::UnionFind;
 
 // Merge points by exact coordinates. Returns the merged index per input point.
 std::vector<std::size_t> merge(const std::vector<Point3>& pts, MeshTopology& out, std::vector<Point3>& merged) {
@@ -89,7 +75,7 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
   out.triangles = tris.size();
   std::map<std::pair<std::size_t, std::size_t>, int> edge_count;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> link(pts.size());
-  UF uf(pts.size());
+  UnionFind uf(pts.size());
   for (const auto& t : tris)
     for (int k = 0; k < 3; ++k) {
       const std::size_t a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
@@ -114,7 +100,7 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
       local.emplace(a, local.size());
       local.emplace(b, local.size());
     }
-    UF l(local.size());
+    UnionFind l(local.size());
     std::size_t comps = local.size();
     for (const auto& [a, b] : link[v])
       if (l.unite(local[a], local[b])) --comps;
@@ -154,7 +140,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
   std::map<std::array<std::size_t, 3>, int> tri_count;
   std::map<std::pair<std::size_t, std::size_t>, int> edges;
   std::vector<std::vector<std::array<std::size_t, 3>>> link(pts.size());
-  UF uf(pts.size());
+  UnionFind uf(pts.size());
   for (const auto& t : tets) {
     for (int k = 0; k < 4; ++k) {
       std::array<std::size_t, 3> f{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]};
@@ -170,7 +156,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
   }
   out.edges = edges.size();
   out.triangles = tri_count.size();
-  UF boundary(pts.size());
+  UnionFind boundary(pts.size());
   std::vector<bool> on_boundary(pts.size(), false);
   for (const auto& [f, n] : tri_count) {
     if (n == 1) {
@@ -194,7 +180,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
         for (int b = a + 1; b < 3; ++b) by_edge[{f[a], f[b]}].push_back(i);
       }
     }
-    UF l(link[v].size());
+    UnionFind l(link[v].size());
     std::size_t comps = link[v].size();
     bool link_boundary = false;
     for (const auto& [e, fs] : by_edge) {

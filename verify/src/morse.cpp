@@ -40,7 +40,7 @@ struct Sweep {
     first.fill(-1);
     for (int k = 0; k < 8; ++k) {
       if (!present[k]) continue;
-      const int r = corners.find(k);
+      const int r = int(corners.find(k));
       if (first[r] < 0) first[r] = k;
       t.corners[k] = std::int8_t(first[r]);
     }

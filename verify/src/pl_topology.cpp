@@ -62,7 +62,7 @@ CornerPartition partition(const PlMesh& m, std::uint32_t set, UnionFind& uf) {
   for (int k = 0; k < 8; ++k) {
     const int v = m.corner_vertex[k];
     if (v < 0 || !(set >> v & 1)) continue;
-    const int r = uf.find(v);
+    const int r = int(uf.find(v));
     if (first[r] < 0) first[r] = k;
     p[k] = std::int8_t(first[r]);
   }

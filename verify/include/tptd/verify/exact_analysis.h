@@ -2,7 +2,7 @@
 // The exact facts about one cell (and optionally one decomposition of it) that the rest of the
 // oracle needs, computed in exact arithmetic (with an interval filter in front) by
 // exact_analysis.cpp. CGAL stays behind this header: only the units that include
-// src/exact_number.h (exact_analysis.cpp, mc33.cpp) see it. Everything here is combinatorial:
+// src/exact_number.h see it. Everything here is combinatorial:
 // signs, comparisons and ranks ("levels"), plus approximations and exact texts for printing.
 //
 // Levels: every number that matters (corner values, the values of face saddles strictly inside
