@@ -1,8 +1,8 @@
 #pragma once
 // Internal to verify/: the one union-find of the oracle (components of corner sets in method M, of
 // cross-section pieces and boundary regions in method C, of PL subcomplexes, of the vertices of a
-// grid or a mesh). Path halving, no ranks. The first 64 elements live inline, so the many small
-// sets of the per-cell code never allocate; larger sets (grids, meshes) spill into a vector.
+// grid or a mesh). Path halving, no ranks. Up to 64 elements live inline, so the many small sets
+// of the per-cell code never allocate; larger sets (grids, meshes) live in a vector.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -16,25 +16,33 @@ class UnionFind {
  public:
   // Elements 0 .. n-1, each in a set of its own.
   explicit UnionFind(std::size_t n = 0) {
-    if (n > kInline) heap_.reserve(n - kInline);
-    for (std::size_t i = 0; i < n; ++i) add();
+    check_size(n);
+    if (n > kInline) {
+      heap_.resize(n);
+      data_ = heap_.data();
+    }
+    for (std::size_t i = 0; i < n; ++i) data_[i] = std::uint32_t(i);
+    size_ = n;
   }
+  UnionFind(const UnionFind&) = delete;  // data_ points into this object
+  UnionFind& operator=(const UnionFind&) = delete;
+
   // A new element in a set of its own; returns it.
   std::size_t add() {
-    if (size_ == std::numeric_limits<std::uint32_t>::max())
-      throw std::length_error("union-find: more than 2^32 - 1 elements");
+    check_size(size_ + 1);
     const auto x = std::uint32_t(size_);
-    if (size_ < kInline) inline_[size_] = x;
-    else heap_.push_back(x);
+    if (data_ == inline_.data() && size_ < kInline) {
+      inline_[size_] = x;
+    } else {
+      if (data_ == inline_.data()) heap_.assign(inline_.begin(), inline_.end());
+      heap_.push_back(x);
+      data_ = heap_.data();
+    }
     return size_++;
   }
   std::size_t size() const { return size_; }
   std::size_t find(std::size_t x) {
-    while (parent(x) != x) {
-      std::uint32_t& p = parent(x);
-      p = parent(p);
-      x = p;
-    }
+    while (data_[x] != x) x = data_[x] = data_[data_[x]];
     return x;
   }
   // Merges the sets of a and b; false when they were one set already.
@@ -42,7 +50,7 @@ class UnionFind {
     a = find(a);
     b = find(b);
     if (a == b) return false;
-    parent(a) = std::uint32_t(b);
+    data_[a] = std::uint32_t(b);
     return true;
   }
   // The number of sets.
@@ -54,9 +62,13 @@ class UnionFind {
 
  private:
   static constexpr std::size_t kInline = 64;
-  std::uint32_t& parent(std::size_t x) { return x < kInline ? inline_[x] : heap_[x - kInline]; }
+  static void check_size(std::size_t n) {
+    if (n > std::numeric_limits<std::uint32_t>::max())
+      throw std::length_error("union-find: more than 2^32 - 1 elements");
+  }
   std::array<std::uint32_t, kInline> inline_;
-  std::vector<std::uint32_t> heap_;  // the parents of elements kInline, kInline + 1, ...
+  std::vector<std::uint32_t> heap_;  // every parent, once there are more than kInline elements
+  std::uint32_t* data_ = inline_.data();
   std::size_t size_ = 0;
 };
 
