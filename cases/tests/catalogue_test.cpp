@@ -24,7 +24,8 @@ TEST(Catalogue, EveryMc33ConfigurationHasAConfirmedRepresentative) {
     EXPECT_EQ(r.topology.surface, verify::mc33_expected_surface(e.label)) << e.id;
     found.insert(e.label);
   }
-  for (const auto& n : verify::mc33_configuration_names()) EXPECT_TRUE(found.count(n)) << "missing " << n;
+  for (const auto& n : verify::mc33_configuration_names())
+    EXPECT_TRUE(found.count(n)) << "missing " << n;
 }
 
 TEST(Catalogue, Mc33LabelsInvariantUnderRotationsAndComplement) {
