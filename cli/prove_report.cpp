@@ -8,10 +8,10 @@
 
 #include "tptd/cases/catalogue.h"
 #include "tptd/cases/cell_checks.h"
-#include "tptd/cases/mc33.h"
 #include "tptd/cases/text.h"
 #include "tptd/text/json_writer.h"
 #include "tptd/text/number.h"
+#include "tptd/verify/topology.h"
 
 namespace tptd::cli {
 namespace {
@@ -59,7 +59,7 @@ std::string configuration_markdown(const ProveResult& r) {
   for (size_t s = 0; s < sch.size(); ++s) os << "---|";
   os << "\n";
   std::vector<std::string> names{"0"};
-  for (const auto& m : cases::mc33_configuration_names()) names.push_back(m);
+  for (const auto& m : verify::mc33_configuration_names()) names.push_back(m);
   for (const auto& [k, v] : r.configurations)
     if (std::find(names.begin(), names.end(), k) == names.end()) names.push_back(k);
   char buf[64];

@@ -9,8 +9,8 @@
 #include "tptd/cases/cell_checks.h"
 #include "tptd/cases/cell_stream.h"
 #include "tptd/cases/ctd.h"
-#include "tptd/cases/mc33.h"
 #include "tptd/verify/certificate.h"
+#include "tptd/verify/topology.h"
 
 namespace tptd::cases {
 
@@ -131,7 +131,7 @@ void tally_certificate(const verify::Certificate& c, size_t s, const Item& item,
       }
       continue;
     }
-    const std::string name = mc33_configuration(c.analysis, r.index, r.trilinear).name;
+    const std::string name = verify::mc33_configuration(c.analysis, r.index, r.trilinear).name;
     if (s == 0 && r.isovalue_text.empty()) {
       tptd.isovalue.push_back(r.isovalue);
       tptd.configuration.push_back(name);
