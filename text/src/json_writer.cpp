@@ -13,7 +13,7 @@ void JsonWriter::separate() {
     return;
   }
   if (!first_.empty()) {
-    if (!first_.back()) out_ += ',';
+    if (!first_.back()) out_ += spaced_ ? ", " : ",";
     first_.back() = false;
   }
 }
@@ -43,7 +43,7 @@ JsonWriter& JsonWriter::end_array() {
 JsonWriter& JsonWriter::key(std::string_view k) {
   separate();
   write_string(k);
-  out_ += ':';
+  out_ += spaced_ ? ": " : ":";
   after_key_ = true;
   return *this;
 }

@@ -48,6 +48,13 @@ TEST(Json, WriterSeparatesElementsAndKeepsKeyOrder) {
   EXPECT_EQ(j.str(), "{\"b\":1,\"a\":[0.5,true,null],\"s\":\"x\",\"nan\":null}");
 }
 
+TEST(Json, SpacedWriterPutsASpaceAfterEveryCommaAndColonOutsideStrings) {
+  JsonWriter j(JsonWriter::Spacing::spaced);
+  j.begin_object().key("a").begin_array().value(1).value(2).end_array().key("o").begin_object();
+  j.end_object().key("s").value("x, y: z").end_object();
+  EXPECT_EQ(j.str(), "{\"a\": [1, 2], \"o\": {}, \"s\": \"x, y: z\"}");
+}
+
 TEST(Json, InfinitiesAreWrittenAsStringsBecauseJsonHasNoNumberForThem) {
   JsonWriter j;
   j.begin_array().value(-INFINITY).value(INFINITY).end_array();

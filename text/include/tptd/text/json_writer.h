@@ -1,7 +1,8 @@
 #pragma once
 // The one JSON writer of tptd (the CLI's --json outputs, the generated tables, reports): keys in
-// the order written, numbers in shortest round-trip form (text/number.h), no whitespace.
-// Deterministic by construction.
+// the order written, numbers in shortest round-trip form (text/number.h), no whitespace unless
+// asked for (Spacing::spaced: ", " between elements and ": " after keys, as the volume
+// commands' --stats json). Deterministic by construction.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,6 +11,8 @@ namespace tptd::text {
 
 class JsonWriter {
  public:
+  enum class Spacing { compact, spaced };
+  explicit JsonWriter(Spacing spacing = Spacing::compact) : spaced_(spacing == Spacing::spaced) {}
   JsonWriter& begin_object();
   JsonWriter& end_object();
   JsonWriter& begin_array();
@@ -30,6 +33,7 @@ class JsonWriter {
   std::string out_;
   std::vector<bool> first_;  // per open container: no element written yet
   bool after_key_ = false;
+  bool spaced_;
 };
 
 // `s` as a JSON string literal, quotes included: ", \\, \n, \t and the other control characters
