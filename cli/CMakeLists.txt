@@ -1,15 +1,24 @@
 # cli: the `tptd` program, a thin layer that parses arguments and formats what the libraries
 # return. May depend on every library. Each *_command.cpp registers one subcommand.
-set(TPTD_CLI_SOURCES
+
+# Argument parsing and the volume commands' shared flow (volume_run.h), apart from the commands so
+# that the cli tests link them too.
+add_library(tptd_cli_common STATIC
   args.cpp
+  volume_common.cpp
+  volume_run.cpp
+  volume_stats.cpp)
+target_include_directories(tptd_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tptd_cli_common PUBLIC tptd_volume tptd_io tptd_core tptd_text)
+
+set(TPTD_CLI_SOURCES
   cell_command.cpp
   decompose_command.cpp
   demo_command.cpp
   intervol_command.cpp
   isosurface_command.cpp
-  main.cpp
-  volume_common.cpp)
-set(TPTD_CLI_LIBRARIES tptd_volume tptd_io tptd_core tptd_text)
+  main.cpp)
+set(TPTD_CLI_LIBRARIES tptd_cli_common tptd_volume tptd_io tptd_core tptd_text)
 if(TARGET tptd_verify)
   list(APPEND TPTD_CLI_SOURCES verify_command.cpp prove_command.cpp cases_command.cpp)
   list(APPEND TPTD_CLI_LIBRARIES tptd_cases tptd_verify)
@@ -23,6 +32,10 @@ target_link_libraries(tptd PRIVATE ${TPTD_CLI_LIBRARIES})
 set_target_properties(tptd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(TPTD_BUILD_TESTS)
+  file(GLOB TPTD_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+  add_executable(tptd_cli_tests ${TPTD_CLI_TESTS})
+  target_link_libraries(tptd_cli_tests PRIVATE tptd_cli_common GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(tptd_cli_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli.single_cell_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:tptd>)
   add_test(NAME cli.volume_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/volume_cli_test.sh $<TARGET_FILE:tptd>)
 endif()

@@ -21,6 +21,13 @@ double parse_finite_double(std::string_view text, std::string_view what) {
   return value;
 }
 
+long parse_count(std::string_view text, std::string_view what) {
+  const double v = parse_finite_double(text, what);
+  if (v < 0 || v >= 0x1p63 || v != double(long(v)))
+    throw UsageError(std::string(what) + ": expected a non-negative integer");
+  return long(v);
+}
+
 bool is_help(std::string_view arg) { return arg == "-h" || arg == "--help"; }
 
 const std::string& option_value(const std::vector<std::string>& args, std::size_t& i, std::string_view what) {

@@ -18,6 +18,9 @@ class UsageError : public std::runtime_error {
 // A finite double, the whole string consumed; throws UsageError naming `what` otherwise.
 double parse_finite_double(std::string_view text, std::string_view what);
 
+// A non-negative integer written as a number ("20000", "2e4"); throws UsageError naming `what`.
+long parse_count(std::string_view text, std::string_view what);
+
 // The value after option args[i] (advancing i to it); UsageError "<what> needs a value" when
 // args[i] is the last argument.
 const std::string& option_value(const std::vector<std::string>& args, std::size_t& i, std::string_view what);

@@ -46,12 +46,6 @@ constexpr const char* kHelp =
     "                must certify, status open ones must fail exactly as recorded\n"
     "exit status: 0 no failure (replay: every entry as recorded), 1 otherwise, 2 bad arguments\n";
 
-long parse_count(const std::string& s, const char* what) {
-  const double v = parse_finite_double(s, what);
-  if (v < 0 || v != double(long(v))) throw UsageError(std::string(what) + ": expected a non-negative integer");
-  return long(v);
-}
-
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
   size_t p = 0;

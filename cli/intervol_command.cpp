@@ -1,10 +1,7 @@
 // tptd intervol: the tetrahedral mesh of the interval volume alpha <= F <= beta.
-#include <cstdio>
-
-#include "args.h"
 #include "command.h"
 #include "tptd/volume/synthetic.h"
-#include "volume_common.h"
+#include "volume_run.h"
 
 namespace tptd::cli {
 namespace {
@@ -24,40 +21,26 @@ const char* kHelp =
     "--threads N: worker threads (default: all cores); the output does not depend on N.\n"
     "Without -o nothing is written (the stats only).\n";
 
-int run_intervol(const std::vector<std::string>& args) {
-  for (const auto& a : args)
-    if (is_help(a)) {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
-  VolumeArgs a = parse_volume_args(args, "intervol");
-  if (!a.synthetic.empty()) {
-    const volume::SyntheticInfo* s = volume::find_synthetic(a.synthetic);
-    if (!a.have_alpha && !a.have_beta) a.alpha = s->alpha, a.beta = s->beta;
-  }
-  if (a.alpha > a.beta) throw UsageError("--alpha is greater than --beta");
-  check_tet_output(a);
-  double t_read = 0;
-  const Volume v = load_volume(a, t_read);
-  volume::VolumeOptions o;
-  o.scheme = a.scheme;
-  o.threads = a.threads;
-  Progress bar("intervol");
-  o.progress = [&](double f) { bar(f); };
-  volume::VolumeStats s;
-  const TetMesh m = volume::interval_volume(v, a.alpha, a.beta, o, &s);
-  bar.finish();
-  const double t_write = write_tets(a, m);
-  if (s.tptd_fallbacks)
-    std::fprintf(stderr, "tptd intervol: warning: TPTD failed in %llu cells (centre fallback)\n",
-                 static_cast<unsigned long long>(s.tptd_fallbacks));
-  print_stats("intervol", a, v, s, t_read, t_write);
-  return 0;
+// A synthetic volume without --alpha and --beta: its own interval.
+void complete(VolumeArgs& a) {
+  if (a.synthetic.empty() || a.have_alpha || a.have_beta) return;
+  const volume::SyntheticInfo* s = volume::find_synthetic(a.synthetic);
+  a.alpha = s->alpha;
+  a.beta = s->beta;
 }
+
+VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOptions& o,
+                   volume::VolumeStats& s) {
+  return volume::interval_volume(v, a.alpha, a.beta, o, &s);
+}
+
+const VolumeCommand kIntervol{"intervol", kHelp, {.interval = true, .iso = false},
+                              MeshKind::tets, /*show_interval=*/true, complete, extract};
+
+int run(const std::vector<std::string>& args) { return run_volume_command(kIntervol, args); }
 
 }  // namespace
 
-TPTD_COMMAND("intervol", "interval volume alpha <= F <= beta of a volume as a tet mesh",
-             run_intervol);
+TPTD_COMMAND("intervol", "interval volume alpha <= F <= beta of a volume as a tet mesh", run);
 
 }  // namespace tptd::cli

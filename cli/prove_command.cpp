@@ -43,12 +43,6 @@ constexpr const char* kHelp =
     "exit status: 0 every required scheme certified on every cell (and methods M and C agree),\n"
     "1 otherwise, 2 bad arguments\n";
 
-long parse_count(const std::string& s, const char* what) {
-  const double v = parse_finite_double(s, what);
-  if (v < 0 || v != double(long(v))) throw UsageError(std::string(what) + ": expected a non-negative integer");
-  return long(v);
-}
-
 int run_prove(const std::vector<std::string>& args) {
   cases::ProveOptions o;
   bool json = false, markdown = false;

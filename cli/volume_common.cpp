@@ -1,26 +1,18 @@
 #include "volume_common.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <sstream>
-#include <string_view>
+#include <stdexcept>
 
 #include "args.h"
-#include "tptd/volume/synthetic.h"
-
+#include "tptd/io/atomic_file.h"
 #include "tptd/io/read_volume.h"
 #include "tptd/io/write_mesh.h"
+#include "tptd/volume/synthetic.h"
+#include "tptd/volume/volume_mesh.h"
 
 namespace tptd::cli {
 namespace {
-
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 std::size_t parse_size(const std::string& text, const char* what) {
   std::size_t v = 0;
@@ -48,16 +40,12 @@ std::vector<std::string> split_commas(const std::string& s) {
   return out;
 }
 
-// Fails early (before any work) when the output's directory is missing or not writable; the
-// writer still reports anything else.
-void check_output_directory(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-  if (access(dir.c_str(), W_OK | X_OK) != 0)
-    throw std::runtime_error(path + ": cannot write into directory '" + dir + "'");
-}
-
 }  // namespace
+
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 
 double parse_bound(const std::string& text, const char* what) {
   if (text == "-inf" || text == "-infinity") return -INFINITY;
@@ -65,15 +53,12 @@ double parse_bound(const std::string& text, const char* what) {
   return parse_finite_double(text, what);
 }
 
-VolumeArgs parse_volume_args(const std::vector<std::string>& args, const char* command) {
+VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_view command,
+                             AcceptedOptions accepted) {
   VolumeArgs a;
-  const std::string_view cmd = command;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
-    auto value = [&](const char* name) -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(std::string(name) + " needs a value");
-      return args[++i];
-    };
+    auto value = [&](const char* name) -> const std::string& { return option_value(args, i, name); };
     if (s == "--synthetic") a.synthetic = value("--synthetic");
     else if (s == "--size") a.size = parse_size(value("--size"), "--size");
     else if (s == "--seed") a.seed = parse_size(value("--seed"), "--seed");
@@ -97,20 +82,20 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, const char* c
       else if (f == "json") a.stats = StatsFormat::json;
       else if (f == "none") a.stats = StatsFormat::none;
       else throw UsageError("--stats: expected table, json or none, got '" + f + "'");
-    } else if ((s == "--alpha") && cmd != "isosurface") {
+    } else if (s == "--alpha" && accepted.interval) {
       a.alpha = parse_bound(value("--alpha"), "--alpha");
       a.have_alpha = true;
-    } else if ((s == "--beta") && cmd != "isosurface") {
+    } else if (s == "--beta" && accepted.interval) {
       a.beta = parse_bound(value("--beta"), "--beta");
       a.have_beta = true;
-    } else if (s == "--iso" && cmd != "intervol") {
+    } else if (s == "--iso" && accepted.iso) {
       a.iso = parse_finite_double(value("--iso"), "--iso");
       a.have_iso = true;
     } else if (!s.empty() && s[0] == '-' && s != "-") {
       std::string msg = "unknown option '";
       msg += s;
       msg += "' (tptd ";
-      msg += cmd;
+      msg += command;
       msg += " --help)";
       throw UsageError(msg);
     } else {
@@ -143,7 +128,7 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, const char* c
 }
 
 Volume load_volume(const VolumeArgs& a, double& seconds) {
-  const double t0 = now();
+  const double t0 = seconds_now();
   Volume v;
   if (!a.synthetic.empty()) {
     v = volume::make_synthetic(a.synthetic, a.size, a.seed);
@@ -172,141 +157,29 @@ Volume load_volume(const VolumeArgs& a, double& seconds) {
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error((a.input.empty() ? a.synthetic : a.input) + ": " + e.what());
   }
-  seconds = now() - t0;
+  seconds = seconds_now() - t0;
   return v;
 }
 
-Progress::Progress(const char* label) : label_(label), start_(now()), tty_(isatty(2) != 0) {}
-Progress::~Progress() { finish(); }
-void Progress::operator()(double fraction) {
-  if (!tty_ || now() - start_ < 1.0) return;
-  const int width = 40, filled = static_cast<int>(fraction * width + 0.5);
-  std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_, filled,
-               "########################################", width - filled, "",
-               static_cast<int>(fraction * 100 + 0.5));
-  std::fflush(stderr);
-  shown_ = true;
-}
-void Progress::finish() {
-  if (shown_) std::fprintf(stderr, "\r%*s\r", 60, "");
-  shown_ = false;
-}
-
-void check_tet_output(const VolumeArgs& a) {
+void check_output(const VolumeArgs& a, MeshKind kind) {
   if (a.output.empty()) return;
-  (void)io::tet_format_for(a.output, a.msh22);
-  check_output_directory(a.output);
+  if (kind == MeshKind::tets) (void)io::tet_format_for(a.output, a.msh22);
+  else (void)io::surface_format_for(a.output);
+  io::check_output_writable(a.output);
 }
 
-void check_tri_output(const VolumeArgs& a) {
-  if (a.output.empty()) return;
-  (void)io::surface_format_for(a.output);
-  check_output_directory(a.output);
-}
-
-double write_tets(const VolumeArgs& a, const TetMesh& m) {
+double write_mesh(const VolumeArgs& a, const TetMesh& m) {
   if (a.output.empty()) return 0;
-  const double t0 = now();
+  const double t0 = seconds_now();
   io::write_tet_mesh(a.output, m, io::tet_format_for(a.output, a.msh22));
-  return now() - t0;
+  return seconds_now() - t0;
 }
 
-double write_tris(const VolumeArgs& a, const TriMesh& m) {
+double write_mesh(const VolumeArgs& a, const TriMesh& m) {
   if (a.output.empty()) return 0;
-  const double t0 = now();
+  const double t0 = seconds_now();
   io::write_tri_mesh(a.output, m, io::surface_format_for(a.output));
-  return now() - t0;
-}
-
-void print_stats(const char* command, const VolumeArgs& a, const Volume& v, const volume::VolumeStats& s,
-                 double seconds_read, double seconds_write) {
-  const std::string source = a.synthetic.empty() ? a.input : "synthetic:" + a.synthetic;
-  const std::string cmd = command;
-  if (a.stats == StatsFormat::none) return;
-  if (a.stats == StatsFormat::json) {
-    std::ostringstream o;
-    o << "{\"command\": \"" << cmd << "\", \"input\": \"";
-    for (char c : source) {
-      if (c == '"' || c == '\\') o << '\\';
-      o << c;
-    }
-    o << "\", \"dims\": [" << v.dims[0] << ", " << v.dims[1] << ", " << v.dims[2]
-      << "], \"scheme\": \"" << to_string(a.scheme) << "\"";
-    auto num = [](double x) {
-      if (std::isinf(x)) return std::string(x < 0 ? "\"-inf\"" : "\"inf\"");
-      return format_double(x);
-    };
-    if (cmd == "intervol") o << ", \"alpha\": " << num(a.alpha) << ", \"beta\": " << num(a.beta);
-    if (a.have_iso) o << ", \"iso\": " << num(a.iso);
-    o << ", \"threads\": " << s.threads << ", \"cells\": " << s.cells
-      << ", \"cells_met\": " << s.cells_met << ", \"cells_per_case\": {";
-    bool first = true;
-    for (int c = 0; c < volume::kCaseCodes; ++c) {
-      if (volume::case_code_name(c).empty() || s.cells_per_case[c] == 0) continue;
-      o << (first ? "" : ", ") << "\"" << volume::case_code_name(c) << "\": " << s.cells_per_case[c];
-      first = false;
-    }
-    o << "}, \"tets\": " << s.tets << ", \"triangles\": " << s.triangles
-      << ", \"vertices\": " << s.vertices << ", \"tptd_fallbacks\": " << s.tptd_fallbacks
-      << ", \"std_unmatched\": " << s.std_unmatched << ", \"pyramid_fixes\": " << s.pyramid_fixes
-      << ", \"cells_no_surface\": " << s.cells_no_surface << ", \"std_forced_apex\": " << s.std_forced_apex
-      << ", \"seconds\": {\"read\": " << format_double(seconds_read)
-      << ", \"extract\": " << format_double(s.seconds_extract)
-      << ", \"merge\": " << format_double(s.seconds_merge)
-      << ", \"write\": " << format_double(seconds_write) << "}";
-    if (!a.output.empty()) {
-      o << ", \"output\": \"";
-      for (char c : a.output) {
-        if (c == '"' || c == '\\') o << '\\';
-        o << c;
-      }
-      o << "\"";
-    }
-    o << "}\n";
-    std::fputs(o.str().c_str(), stdout);
-    return;
-  }
-  std::printf("tptd %s: %s, %zux%zux%zu samples, scheme %s", command, source.c_str(), v.dims[0],
-              v.dims[1], v.dims[2], std::string(to_string(a.scheme)).c_str());
-  if (cmd == "intervol")
-    std::printf(", interval [%s, %s]", format_double(a.alpha).c_str(),
-                format_double(a.beta).c_str());
-  if (a.have_iso) std::printf(", iso %s", format_double(a.iso).c_str());
-  std::printf("\n\n  %-10s %12s %8s\n", "case", "cells", "share");
-  for (int c = 0; c < volume::kCaseCodes; ++c) {
-    if (volume::case_code_name(c).empty() || s.cells_per_case[c] == 0) continue;
-    std::printf("  %-10s %12llu %7.2f%%\n", volume::case_code_name(c).c_str(),
-                static_cast<unsigned long long>(s.cells_per_case[c]),
-                s.cells_met ? 100.0 * double(s.cells_per_case[c]) / double(s.cells_met) : 0.0);
-  }
-  std::printf("  %-10s %12llu %7.2f%%   (of %llu cells)\n\n", "met",
-              static_cast<unsigned long long>(s.cells_met),
-              s.cells ? 100.0 * double(s.cells_met) / double(s.cells) : 0.0,
-              static_cast<unsigned long long>(s.cells));
-  if (s.tets) std::printf("  tets       %12llu\n", static_cast<unsigned long long>(s.tets));
-  if (s.triangles)
-    std::printf("  triangles  %12llu\n", static_cast<unsigned long long>(s.triangles));
-  std::printf("  vertices   %12llu\n", static_cast<unsigned long long>(s.vertices));
-  if (s.pyramid_fixes)
-    std::printf("  CTD pyramid fixes %5llu\n", static_cast<unsigned long long>(s.pyramid_fixes));
-  if (s.std_forced_apex)
-    std::printf("  STD cells built from a forced face's saddle %llu\n",
-                static_cast<unsigned long long>(s.std_forced_apex));
-  if (s.cells_no_surface)
-    std::printf("  std i cells holding no boundary surface (6-fold) %llu\n",
-                static_cast<unsigned long long>(s.cells_no_surface));
-  if (s.std_unmatched)
-    std::printf("  STD cells without a TPTD-matching candidate %llu\n",
-                static_cast<unsigned long long>(s.std_unmatched));
-  if (s.tptd_fallbacks)
-    std::printf("  WARNING: %llu cells where TPTD failed, decomposed by the centre fallback\n",
-                static_cast<unsigned long long>(s.tptd_fallbacks));
-  std::printf("\n  time: read %.3f s, extract %.3f s (%u threads), merge %.3f s, write %.3f s\n",
-              seconds_read, s.seconds_extract, s.threads, s.seconds_merge, seconds_write);
-  const double t = s.seconds_extract + s.seconds_merge;
-  if (t > 0 && s.tets)
-    std::printf("  %.2f million tets/s\n", double(s.tets) / t / 1e6);
-  if (!a.output.empty()) std::printf("  wrote %s\n", a.output.c_str());
+  return seconds_now() - t0;
 }
 
 }  // namespace tptd::cli

@@ -1,17 +1,29 @@
 #pragma once
-// Shared by `tptd intervol`, `tptd isosurface` and `tptd decompose`: the input volume (a file or a
-// built-in --synthetic one), the scheme, threads, output, progress bar and the stats report.
+// The arguments, input and output of `tptd intervol`, `tptd isosurface` and `tptd decompose`: the
+// volume (a file or a built-in --synthetic one), the scheme, threads and the output file. The flow
+// that uses them is volume_run.h.
+#include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tptd/decomposition.h"
+#include "tptd/mesh.h"
 #include "tptd/volume.h"
-#include "tptd/volume/volume_mesh.h"
 
 namespace tptd::cli {
 
 enum class StatsFormat { table, json, none };
+
+// What a command writes: tets (.vtu, .msh, .mesh) or triangles (.ply, .obj).
+enum class MeshKind { tets, triangles };
+
+// Which of the command-specific options a command accepts.
+struct AcceptedOptions {
+  bool interval = false;  // --alpha A, --beta B
+  bool iso = false;       // --iso W
+};
 
 struct VolumeArgs {
   std::string input;      // a file, or empty with --synthetic
@@ -36,35 +48,27 @@ struct VolumeArgs {
   bool have_iso = false;
 };
 
-// Parses the common flags; `extra` handles command-specific ones (returns true if it used
-// args[i], advancing i past any values). Throws UsageError.
-VolumeArgs parse_volume_args(const std::vector<std::string>& args, const char* command);
+// Parses the common flags and those of `accepted`; `command` names the command in the message
+// about an unknown option. Throws UsageError.
+VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_view command,
+                             AcceptedOptions accepted);
 
 // -inf, inf, +inf or a finite number.
 double parse_bound(const std::string& text, const char* what);
 
+// Reads or synthesizes the volume and checks it (throws on a bad file or sample); `seconds` gets
+// the time taken.
 Volume load_volume(const VolumeArgs& a, double& seconds);
 
-// A progress bar on stderr when it is a terminal and the run lasts over a second.
-class Progress {
- public:
-  explicit Progress(const char* label);
-  ~Progress();
-  void operator()(double fraction);
-  void finish();
+// Before any work: the output's format is known for `kind` and its directory is writable
+// (throws io::OutputError otherwise). Nothing to check without -o.
+void check_output(const VolumeArgs& a, MeshKind kind);
 
- private:
-  const char* label_;
-  double start_;
-  bool tty_, shown_ = false;
-};
+// Writes the mesh to a.output (nothing without -o); returns the seconds taken.
+double write_mesh(const VolumeArgs& a, const TetMesh& m);
+double write_mesh(const VolumeArgs& a, const TriMesh& m);
 
-void check_tet_output(const VolumeArgs& a);  // format known, before any work
-void check_tri_output(const VolumeArgs& a);
-double write_tets(const VolumeArgs& a, const TetMesh& m);  // returns seconds
-double write_tris(const VolumeArgs& a, const TriMesh& m);
-
-void print_stats(const char* command, const VolumeArgs& a, const Volume& v, const volume::VolumeStats& s,
-                 double seconds_read, double seconds_write);
+// Seconds on a steady clock, for the stats' timings.
+double seconds_now();
 
 }  // namespace tptd::cli
