@@ -25,21 +25,78 @@ nothing_written() {
   [ -z "$left" ] || { echo "FAIL: $1 left files behind: $left"; fail=1; }
 }
 mkdir -p "$dir/o"
-for cmd in intervol isosurface decompose; do expect 0 "$cmd --help" "$tptd" $cmd --help; done
-expect 2 "alpha > beta" "$tptd" intervol --synthetic sphere --size 8 --alpha 1 --beta 0 -o "$dir/o/m.vtu"
-nothing_written "alpha > beta"
-expect 2 "alpha is NaN" "$tptd" intervol --synthetic sphere --size 8 --alpha nan --beta 0 -o "$dir/o/m.vtu"
-expect 2 "unknown synthetic volume" "$tptd" intervol --synthetic nope -o "$dir/o/m.vtu"
-expect 2 "missing input file" "$tptd" intervol "$dir/none.nii" --alpha 0 --beta 1 -o "$dir/o/m.vtu"
-expect 2 "unwritable output directory" "$tptd" intervol --synthetic sphere --size 8 -o "$dir/no/such/m.vtu"
-expect 2 "unknown output extension" "$tptd" intervol --synthetic sphere --size 8 -o "$dir/o/m.xyz"
+for cmd in intervol isosurface decompose; do
+  expect 0 "$cmd --help" "$tptd" $cmd --help
+  head -n 1 "$dir/out.txt" | grep -q "^usage: tptd $cmd " \
+    || { echo "FAIL: $cmd --help does not start with its usage"; fail=1; }
+done
+
+# The three commands share one flow (cli/volume_run.h): every bad input gives each of them the same
+# one-line error (up to the command's name and the output's extension), exit status 2 and no file.
 printf 'abc' >"$dir/short.raw"
-expect 2 "truncated raw data" "$tptd" intervol "$dir/short.raw" --dims 4,4,4 --type uint8 -o "$dir/o/m.vtu"
 # Seven float32 zeros, then a NaN (little-endian 0x7fc00000).
 printf '\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\xc0\x7f' >"$dir/nan.raw"
-expect 2 "NaN sample" "$tptd" intervol "$dir/nan.raw" --dims 2,2,2 --type float32 -o "$dir/o/m.vtu"
-nothing_written "bad inputs"
+mkdir -p "$dir/d/dir.vtu" "$dir/d/dir.ply"
+# same_error [--tets-only] description arguments...: OUT.EXT stands for the output file with the
+# command's extension (.vtu, or .ply for isosurface); --tets-only compares the message only between
+# intervol and decompose (isosurface names the surface formats instead).
+same_error() {
+  local compare="intervol isosurface decompose"
+  [ "$1" = --tets-only ] && { compare="intervol decompose"; shift; }
+  local what=$1; shift
+  local cmd ext arg first="" msg
+  for cmd in intervol isosurface decompose; do
+    ext=vtu; [ $cmd = isosurface ] && ext=ply
+    local argv=()
+    # isosurface needs --iso for a file input; the others take their defaults.
+    [ $cmd = isosurface ] && argv+=(--iso 0)
+    for arg in "$@"; do arg=${arg//OUT/$dir/o/m}; argv+=("${arg//.EXT/.$ext}"); done
+    expect 2 "$cmd: $what" "$tptd" $cmd "${argv[@]}"
+    case " $compare " in *" $cmd "*) ;; *) continue ;; esac
+    msg=$(sed -e "s/tptd $cmd/tptd CMD/g" -e "s/\.$ext/.EXT/g" "$dir/err.txt")
+    if [ -z "$first" ]; then
+      first=$msg
+    elif [ "$msg" != "$first" ]; then
+      echo "FAIL: $what: $cmd says '$msg', intervol '$first'"; fail=1
+    fi
+  done
+  nothing_written "$what"
+}
+syn=(--synthetic sphere --size 8)
+same_error "unknown option" "${syn[@]}" --bogus -o OUT.EXT
+same_error "option without its value" "${syn[@]}" -o
+same_error "unknown scheme" "${syn[@]}" --scheme 7fold -o OUT.EXT
+same_error "unknown stats format" "${syn[@]}" --stats xml -o OUT.EXT
+same_error "size out of range" --synthetic sphere --size 1 -o OUT.EXT
+same_error "size not a number" --synthetic sphere --size 8.5 -o OUT.EXT
+same_error "unknown synthetic volume" --synthetic nope -o OUT.EXT
+same_error "no input" -o OUT.EXT
+same_error "input file and synthetic volume" "$dir/a.nii" "${syn[@]}" -o OUT.EXT
+same_error "two input files" "$dir/a.nii" "$dir/b.nii" -o OUT.EXT
+same_error "raw input without --dims" "$dir/short.raw" --type uint8 -o OUT.EXT
+same_error "missing input file" "$dir/none.nii" -o OUT.EXT
+same_error "unknown input extension" "$dir/short.raw" -o OUT.EXT
+same_error "truncated raw data" "$dir/short.raw" --dims 4,4,4 --type uint8 -o OUT.EXT
+same_error "NaN sample" "$dir/nan.raw" --dims 2,2,2 --type float32 -o OUT.EXT
+same_error "unwritable output directory" "${syn[@]}" -o "$dir/no/such/m.EXT"
+same_error --tets-only "unknown output extension" "${syn[@]}" -o OUT.xyz
+same_error "output is a directory" "${syn[@]}" -o "$dir/d/dir.EXT"
+
+# The TPTD fallback warning (VolumeStats::tptd_fallbacks) is printed by the shared flow for every
+# command (tested in cli/tests/volume_run_test.cpp with a library call that reports fallbacks). No
+# finite volume is known to reach it: decompose_tptd throws only for saddle counts the paper rules
+# out, and core counts saddles exactly (docs/volumes.md).
+
+# What only one command checks.
+expect 2 "alpha > beta" "$tptd" intervol --synthetic sphere --size 8 --alpha 1 --beta 0 -o "$dir/o/m.vtu"
+expect 2 "alpha is NaN" "$tptd" intervol --synthetic sphere --size 8 --alpha nan --beta 0 -o "$dir/o/m.vtu"
+expect 2 "intervol rejects --iso" "$tptd" intervol --synthetic sphere --size 8 --iso 0
+expect 2 "isosurface rejects --alpha" "$tptd" isosurface --synthetic sphere --size 8 --alpha 0
 expect 2 "isosurface without --iso value" "$tptd" isosurface --synthetic sphere --size 8 --iso -o "$dir/o/s.ply"
+expect 2 "isosurface of a file without --iso" "$tptd" isosurface "$dir/nan.raw" --dims 2,2,2 --type float32
+grep -q -- "--iso W is required" "$dir/err.txt" || { echo "FAIL: no '--iso W is required'"; fail=1; }
+expect 2 "decompose --scheme std without --iso" "$tptd" decompose --synthetic sphere --size 8 --scheme std
+nothing_written "one command's checks"
 
 expect 0 "intervol, 1 thread" "$tptd" intervol --synthetic tangle --size 12 --threads 1 -o "$dir/o/t1.vtu" --stats none
 expect 0 "intervol, 2 threads" "$tptd" intervol --synthetic tangle --size 12 --threads 2 -o "$dir/o/t2.vtu" --stats none
