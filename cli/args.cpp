@@ -30,7 +30,8 @@ long parse_count(std::string_view text, std::string_view what) {
 
 bool is_help(std::string_view arg) { return arg == "-h" || arg == "--help"; }
 
-const std::string& option_value(const std::vector<std::string>& args, std::size_t& i, std::string_view what) {
+const std::string& option_value(const std::vector<std::string>& args, std::size_t& i,
+                                std::string_view what) {
   if (i + 1 >= args.size()) throw UsageError(std::string(what) + " needs a value");
   return args[++i];
 }

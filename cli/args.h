@@ -23,7 +23,8 @@ long parse_count(std::string_view text, std::string_view what);
 
 // The value after option args[i] (advancing i to it); UsageError "<what> needs a value" when
 // args[i] is the last argument.
-const std::string& option_value(const std::vector<std::string>& args, std::size_t& i, std::string_view what);
+const std::string& option_value(const std::vector<std::string>& args, std::size_t& i,
+                                std::string_view what);
 
 // True when `arg` is "-h" or "--help".
 bool is_help(std::string_view arg);

@@ -9,7 +9,8 @@ namespace {
 const char* kHelp =
     "usage: tptd intervol (INPUT | --synthetic NAME [--size N] [--seed S])\n"
     "                     [--alpha A] [--beta B] [--scheme tptd|ctd|std|6fold|5fold]\n"
-    "                     [--threads N] [-o OUT.vtu|.msh|.mesh] [--msh22] [--stats table|json|none]\n"
+    "                     [--threads N] [-o OUT.vtu|.msh|.mesh] [--msh22]"
+    " [--stats table|json|none]\n"
     "\n"
     "The interval volume V(A, B) = {A <= F <= B} of the trilinear field, as one conforming\n"
     "tetrahedral mesh (Nielson-Sung clipping of the chosen cell decomposition; default tptd).\n"

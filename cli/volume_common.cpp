@@ -58,7 +58,9 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
   VolumeArgs a;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
-    auto value = [&](const char* name) -> const std::string& { return option_value(args, i, name); };
+    auto value = [&](const char* name) -> const std::string& {
+      return option_value(args, i, name);
+    };
     if (s == "--synthetic") a.synthetic = value("--synthetic");
     else if (s == "--size") a.size = parse_size(value("--size"), "--size");
     else if (s == "--seed") a.seed = parse_size(value("--seed"), "--seed");
@@ -69,7 +71,8 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
     else if (s == "--header-bytes") a.header_bytes = parse_size(value("--header-bytes"), s.c_str());
     else if (s == "--scheme") {
       if (!parse_scheme(value("--scheme"), a.scheme))
-        throw UsageError("--scheme: expected tptd, ctd, std, 6fold or 5fold, got '" + args[i] + "'");
+        throw UsageError("--scheme: expected tptd, ctd, std, 6fold or 5fold, got '" + args[i] +
+                         "'");
     } else if (s == "--threads" || s == "-j") {
       a.threads = static_cast<unsigned>(parse_size(value("--threads"), "--threads"));
     } else if (s == "-o" || s == "--output") {
@@ -117,7 +120,8 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
     msg += names;
     throw UsageError(msg);
   }
-  if (!a.synthetic.empty() && a.size == 0) a.size = volume::find_synthetic(a.synthetic)->default_size;
+  if (!a.synthetic.empty() && a.size == 0)
+    a.size = volume::find_synthetic(a.synthetic)->default_size;
   if (!a.synthetic.empty() && (a.size < 2 || a.size > 1024))
     throw UsageError("--size must be in 2..1024");
   if (a.raw && a.raw_dims.empty()) throw UsageError("raw input needs --dims NX,NY,NZ");

@@ -62,25 +62,25 @@ same_error() {
   done
   nothing_written "$what"
 }
-syn=(--synthetic sphere --size 8)
-same_error "unknown option" "${syn[@]}" --bogus -o OUT.EXT
-same_error "option without its value" "${syn[@]}" -o
-same_error "unknown scheme" "${syn[@]}" --scheme 7fold -o OUT.EXT
-same_error "unknown stats format" "${syn[@]}" --stats xml -o OUT.EXT
+sphere=(--synthetic sphere --size 8)
+same_error "unknown option" "${sphere[@]}" --bogus -o OUT.EXT
+same_error "option without its value" "${sphere[@]}" -o
+same_error "unknown scheme" "${sphere[@]}" --scheme 7fold -o OUT.EXT
+same_error "unknown stats format" "${sphere[@]}" --stats xml -o OUT.EXT
 same_error "size out of range" --synthetic sphere --size 1 -o OUT.EXT
 same_error "size not a number" --synthetic sphere --size 8.5 -o OUT.EXT
 same_error "unknown synthetic volume" --synthetic nope -o OUT.EXT
 same_error "no input" -o OUT.EXT
-same_error "input file and synthetic volume" "$dir/a.nii" "${syn[@]}" -o OUT.EXT
+same_error "input file and synthetic volume" "$dir/a.nii" "${sphere[@]}" -o OUT.EXT
 same_error "two input files" "$dir/a.nii" "$dir/b.nii" -o OUT.EXT
 same_error "raw input without --dims" "$dir/short.raw" --type uint8 -o OUT.EXT
 same_error "missing input file" "$dir/none.nii" -o OUT.EXT
 same_error "unknown input extension" "$dir/short.raw" -o OUT.EXT
 same_error "truncated raw data" "$dir/short.raw" --dims 4,4,4 --type uint8 -o OUT.EXT
 same_error "NaN sample" "$dir/nan.raw" --dims 2,2,2 --type float32 -o OUT.EXT
-same_error "unwritable output directory" "${syn[@]}" -o "$dir/no/such/m.EXT"
-same_error --tets-only "unknown output extension" "${syn[@]}" -o OUT.xyz
-same_error "output is a directory" "${syn[@]}" -o "$dir/d/dir.EXT"
+same_error "unwritable output directory" "${sphere[@]}" -o "$dir/no/such/m.EXT"
+same_error --tets-only "unknown output extension" "${sphere[@]}" -o OUT.xyz
+same_error "output is a directory" "${sphere[@]}" -o "$dir/d/dir.EXT"
 
 # The TPTD fallback warning (VolumeStats::tptd_fallbacks) is printed by the shared flow for every
 # command (tested in cli/tests/volume_run_test.cpp with a library call that reports fallbacks). No
@@ -88,14 +88,16 @@ same_error "output is a directory" "${syn[@]}" -o "$dir/d/dir.EXT"
 # out, and core counts saddles exactly (docs/volumes.md).
 
 # What only one command checks.
-expect 2 "alpha > beta" "$tptd" intervol --synthetic sphere --size 8 --alpha 1 --beta 0 -o "$dir/o/m.vtu"
-expect 2 "alpha is NaN" "$tptd" intervol --synthetic sphere --size 8 --alpha nan --beta 0 -o "$dir/o/m.vtu"
-expect 2 "intervol rejects --iso" "$tptd" intervol --synthetic sphere --size 8 --iso 0
-expect 2 "isosurface rejects --alpha" "$tptd" isosurface --synthetic sphere --size 8 --alpha 0
-expect 2 "isosurface without --iso value" "$tptd" isosurface --synthetic sphere --size 8 --iso -o "$dir/o/s.ply"
-expect 2 "isosurface of a file without --iso" "$tptd" isosurface "$dir/nan.raw" --dims 2,2,2 --type float32
-grep -q -- "--iso W is required" "$dir/err.txt" || { echo "FAIL: no '--iso W is required'"; fail=1; }
-expect 2 "decompose --scheme std without --iso" "$tptd" decompose --synthetic sphere --size 8 --scheme std
+expect 2 "alpha > beta" "$tptd" intervol "${sphere[@]}" --alpha 1 --beta 0 -o "$dir/o/m.vtu"
+expect 2 "alpha is NaN" "$tptd" intervol "${sphere[@]}" --alpha nan --beta 0 -o "$dir/o/m.vtu"
+expect 2 "intervol rejects --iso" "$tptd" intervol "${sphere[@]}" --iso 0
+expect 2 "isosurface rejects --alpha" "$tptd" isosurface "${sphere[@]}" --alpha 0
+expect 2 "isosurface without --iso value" "$tptd" isosurface "${sphere[@]}" --iso -o "$dir/o/s.ply"
+expect 2 "isosurface of a file without --iso" \
+  "$tptd" isosurface "$dir/nan.raw" --dims 2,2,2 --type float32
+grep -q -- "--iso W is required" "$dir/err.txt" \
+  || { echo "FAIL: no '--iso W is required'"; fail=1; }
+expect 2 "decompose --scheme std without --iso" "$tptd" decompose "${sphere[@]}" --scheme std
 nothing_written "one command's checks"
 
 expect 0 "intervol, 1 thread" "$tptd" intervol --synthetic tangle --size 12 --threads 1 -o "$dir/o/t1.vtu" --stats none
