@@ -27,8 +27,9 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
 }
 
 // --alpha and --beta are accepted (and checked, alpha <= beta) but unused, as they always were.
-const VolumeCommand kDecompose{"decompose", kHelp, {.interval = true, .iso = true},
-                               MeshKind::tets, /*show_interval=*/false, complete, extract};
+constexpr AcceptedOptions kOptions{.interval = true, .iso = true, .compress = true};
+const VolumeCommand kDecompose{"decompose", kHelp, kOptions, MeshKind::tets,
+                               /*show_interval=*/false, complete, extract};
 
 int run(const std::vector<std::string>& args) { return run_volume_command(kDecompose, args); }
 

@@ -35,8 +35,9 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
   return volume::interval_volume(v, a.alpha, a.beta, o, &s);
 }
 
-const VolumeCommand kIntervol{"intervol", kHelp, {.interval = true, .iso = false},
-                              MeshKind::tets, /*show_interval=*/true, complete, extract};
+constexpr AcceptedOptions kOptions{.interval = true, .iso = false, .compress = true};
+const VolumeCommand kIntervol{"intervol", kHelp, kOptions, MeshKind::tets,
+                              /*show_interval=*/true, complete, extract};
 
 int run(const std::vector<std::string>& args) { return run_volume_command(kIntervol, args); }
 

@@ -34,8 +34,9 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
   return volume::isosurface(v, a.iso, o, &s);
 }
 
-const VolumeCommand kIsosurface{"isosurface", kHelp, {.interval = false, .iso = true},
-                                MeshKind::triangles, /*show_interval=*/false, complete, extract};
+constexpr AcceptedOptions kOptions{.interval = false, .iso = true};
+const VolumeCommand kIsosurface{"isosurface", kHelp, kOptions, MeshKind::triangles,
+                                /*show_interval=*/false, complete, extract};
 
 int run(const std::vector<std::string>& args) { return run_volume_command(kIsosurface, args); }
 

@@ -79,6 +79,8 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
       a.output = value("-o");
     } else if (s == "--msh22") {
       a.msh22 = true;
+    } else if (s == "--compress" && accepted.compress) {
+      a.compress = true;
     } else if (s == "--stats") {
       const std::string& f = value("--stats");
       if (f == "table") a.stats = StatsFormat::table;
@@ -167,22 +169,25 @@ Volume load_volume(const VolumeArgs& a, double& seconds) {
 
 void check_output(const VolumeArgs& a, MeshKind kind) {
   if (a.output.empty()) return;
-  if (kind == MeshKind::tets) (void)io::tet_format_for(a.output, a.msh22);
-  else (void)io::surface_format_for(a.output);
+  if (kind == MeshKind::triangles) {
+    (void)io::surface_format_for(a.output);
+  } else if (io::tet_format_for(a.output, a.msh22) != io::TetFormat::vtu && a.compress) {
+    throw UsageError("--compress needs a .vtu output");
+  }
   io::check_output_writable(a.output);
 }
 
 double write_mesh(const VolumeArgs& a, const TetMesh& m) {
   if (a.output.empty()) return 0;
   const double t0 = seconds_now();
-  io::write_tet_mesh(a.output, m, io::tet_format_for(a.output, a.msh22));
+  io::write_tet_mesh(a.output, m, io::tet_format_for(a.output, a.msh22), {a.threads, a.compress});
   return seconds_now() - t0;
 }
 
 double write_mesh(const VolumeArgs& a, const TriMesh& m) {
   if (a.output.empty()) return 0;
   const double t0 = seconds_now();
-  io::write_tri_mesh(a.output, m, io::surface_format_for(a.output));
+  io::write_tri_mesh(a.output, m, io::surface_format_for(a.output), {a.threads, false});
   return seconds_now() - t0;
 }
 

@@ -23,6 +23,7 @@ enum class MeshKind { tets, triangles };
 struct AcceptedOptions {
   bool interval = false;  // --alpha A, --beta B
   bool iso = false;       // --iso W
+  bool compress = false;  // --compress (a zlib-compressed .vtu)
 };
 
 struct VolumeArgs {
@@ -40,6 +41,7 @@ struct VolumeArgs {
   unsigned threads = 0;  // 0: all cores
   std::string output;
   bool msh22 = false;
+  bool compress = false;  // --compress: zlib-compressed .vtu
   StatsFormat stats = StatsFormat::table;
   double alpha = -std::numeric_limits<double>::infinity();
   double beta = std::numeric_limits<double>::infinity();

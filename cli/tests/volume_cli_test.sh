@@ -98,6 +98,12 @@ expect 2 "isosurface of a file without --iso" \
 grep -q -- "--iso W is required" "$dir/err.txt" \
   || { echo "FAIL: no '--iso W is required'"; fail=1; }
 expect 2 "decompose --scheme std without --iso" "$tptd" decompose "${sphere[@]}" --scheme std
+expect 2 "isosurface rejects --compress" "$tptd" isosurface "${sphere[@]}" --compress
+for cmd in intervol decompose; do
+  expect 2 "$cmd --compress into .msh" "$tptd" $cmd "${sphere[@]}" --compress -o "$dir/o/m.msh"
+  grep -q -- "--compress needs a .vtu output" "$dir/err.txt" \
+    || { echo "FAIL: $cmd: no '--compress needs a .vtu output'"; fail=1; }
+done
 nothing_written "one command's checks"
 
 expect 0 "intervol, 1 thread" "$tptd" intervol --synthetic tangle --size 12 --threads 1 -o "$dir/o/t1.vtu" --stats none
