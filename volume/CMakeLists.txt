@@ -3,9 +3,24 @@
 # faces), emission (tets, Nielson-Sung clip, marching) and the synthetic volumes. Depends on core
 # only; knows no file format.
 find_package(Threads REQUIRED)
+# volume_mesh.cpp: the public API; grid_sweep: the traversal (chunks, threads) and chunk_merge the
+# join; *_cells: the per-cell functor of each algorithm; cell_policy: scheme choice and forced
+# faces; cell_vertices, chunk_vertices, vertex_table: global keys and shared vertex ids.
 add_library(tptd_volume STATIC
+  src/cell_policy.cpp
+  src/cell_vertices.cpp
+  src/chunk_merge.cpp
+  src/chunk_mesh.cpp
+  src/chunk_vertices.cpp
+  src/decompose_cells.cpp
+  src/exact_sides.cpp
+  src/grid_sweep.cpp
+  src/huge_pages.cpp
+  src/interval_cells.cpp
   src/interval_clip.cpp
+  src/isosurface_cells.cpp
   src/synthetic.cpp
+  src/vertex_table.cpp
   src/volume_mesh.cpp)
 target_include_directories(tptd_volume PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tptd_volume PUBLIC tptd_core PRIVATE Threads::Threads)

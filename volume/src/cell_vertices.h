@@ -1,0 +1,90 @@
+#pragma once
+// The vertices of one decomposed cell as the whole volume sees them: world position, global key,
+// value and plane flags (the "base vertices"), and their ids in the chunk's mesh, made on first
+// use, as are those of the cut points on the segments between them.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "chunk_vertices.h"
+#include "grid_cell.h"
+#include "tptd/decomposition.h"
+#include "tptd/geometry.h"
+#include "tptd/volume.h"
+#include "vertex_table.h"
+
+namespace tptd::volume {
+
+class CellVertices {
+ public:
+  explicit CellVertices(const Volume& volume);
+
+  // Base vertices of decomposition `d` of `cell`; forgets the ids of the previous cell.
+  void build(const GridCell& cell, const Decomposition& d);
+
+  std::size_t size() const { return base_.size(); }
+  double value(int t) const { return base_[t].value; }
+  double& value(int t) { return base_[t].value; }  // for the snapping to exact sides
+  std::uint64_t key(int t) const { return base_[t].key; }
+
+  // The id of base vertex t.
+  std::uint32_t id(int t, ChunkVertices& out) {
+    Base& v = base_[t];
+    if (v.id >= 0) return static_cast<std::uint32_t>(v.id);
+    if (v.key < kFaceTag) {
+      v.id = out.corner(v.key, v.pos, v.value);
+    } else {
+      v.id = out.shared(VertexKey{v.key, ~0ull}, v.flags, v.value, [&v] { return v.pos; });
+    }
+    return static_cast<std::uint32_t>(v.id);
+  }
+
+  // The id of the point where F = value on segment (a, b) of base vertices, at `level` (0 or 1:
+  // which of the two levels of an interval volume; 0 for an isosurface).
+  std::uint32_t cut(int a, int b, int level, double value, ChunkVertices& out) {
+    if (base_[b].key < base_[a].key) std::swap(a, b);
+    std::uint32_t* cached = nullptr;
+    if (a < kCache && b < kCache) {
+      cached = &cut_cache_[a][b][level];
+      if (cut_stamp_[a][b][level] == stamp_) return *cached;
+      cut_stamp_[a][b][level] = stamp_;
+    }
+    const std::uint32_t id = cut_id(base_[a], base_[b], level, value, out);
+    if (cached) *cached = id;
+    return id;
+  }
+
+ private:
+  struct Base {
+    std::uint64_t key;
+    Point3 pos;
+    double value;
+    std::uint8_t flags;
+    std::int64_t id;  // id in the chunk's mesh, -1 until used
+  };
+
+  // Computed from the endpoints in key order, so every cell gets the identical point.
+  static std::uint32_t cut_id(const Base& a, const Base& b, int level, double value,
+                              ChunkVertices& out) {
+    const VertexKey key{a.key, (b.key << 1) | std::uint64_t(level)};
+    return out.shared(key, a.flags & b.flags, value, [&] {
+      const double t = (value - a.value) / (b.value - a.value);
+      return Point3{a.pos[0] + t * (b.pos[0] - a.pos[0]), a.pos[1] + t * (b.pos[1] - a.pos[1]),
+                    a.pos[2] + t * (b.pos[2] - a.pos[2])};
+    });
+  }
+
+  const Volume& volume_;
+  std::size_t nx_, ny_, samples_;
+  std::vector<Base> base_;
+  // Cut ids of this cell by (vertex, vertex, level) for its first kCache vertices; an entry is
+  // valid when its stamp is the cell's.
+  static constexpr int kCache = 16;
+  std::uint32_t cut_cache_[kCache][kCache][2];
+  std::uint32_t cut_stamp_[kCache][kCache][2] = {};
+  std::uint32_t stamp_ = 0;
+};
+
+}  // namespace tptd::volume

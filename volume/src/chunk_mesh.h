@@ -1,0 +1,37 @@
+#pragma once
+// One chunk's piece of the output: the mesh of a run of z layers with chunk-local vertex ids, and
+// the vertices on its bottom and top planes by global key, which the merge uses to join chunks.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "tptd/geometry.h"
+#include "tptd/volume/volume_mesh.h"
+#include "vertex_table.h"
+
+namespace tptd::volume {
+
+struct ChunkMesh {
+  std::vector<Point3> points;
+  std::vector<double> values;
+  std::vector<std::array<std::uint32_t, 4>> tets;
+  std::vector<std::uint8_t> cases;  // per tet, the case code of its cell
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  KeyedIds bottom, top;  // vertices on the chunk's bottom / top plane
+  VolumeStats stats;     // per-cell counts only (cells_met, cells_per_case and the STD/CTD ones)
+};
+
+// Adds the per-cell counts of `from` into `into`.
+void add_cell_counts(VolumeStats& into, const VolumeStats& from);
+
+// Capacity for `mesh`'s arrays grown to `scale` times their present sizes (an estimate of the
+// chunk's final sizes; reserving is cheap: pages that are never written are never resident).
+void reserve_scaled(ChunkMesh& mesh, double scale);
+
+// Capacity for a chunk of `layers` layers from the sizes per layer seen so far: `points` vertices
+// and `elements` tets (or triangles) over `layers_seen` layers.
+void reserve_from_rate(ChunkMesh& mesh, bool tets, std::size_t layers, std::uint64_t layers_seen,
+                       std::uint64_t points, std::uint64_t elements);
+
+}  // namespace tptd::volume

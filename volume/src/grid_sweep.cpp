@@ -1,0 +1,110 @@
+#include "grid_sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace tptd::volume {
+
+void sweep_chunks(const Volume& volume, const std::function<ChunkSweep()>& make_sweep,
+                  MeshOutput out, Parallel parallel, VolumeStats* stats) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const std::size_t layers = volume.dims[2] - 1;
+  unsigned threads = parallel.threads ? parallel.threads
+                                      : std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, layers));
+  // Chunks of layers, taken in order; the result does not depend on the split.
+  const std::size_t chunks = threads == 1 ? 1 : std::min<std::size_t>(layers, threads * 4);
+  std::vector<ChunkMesh> meshes(chunks);
+  std::vector<char> finished(chunks, 0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::uint64_t> cells_done{0};
+  std::atomic<std::uint64_t> layers_done{0}, points_done{0}, elements_done{0};
+  unsigned running = threads;
+  std::exception_ptr error;
+  std::mutex mutex;
+  std::condition_variable cv;
+  auto work = [&] {
+    try {
+      ChunkSweep sweep = make_sweep();
+      for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
+        const LayerRange range{layers * c / chunks, layers * (c + 1) / chunks};
+        // Capacity from the sizes per layer of the chunks finished so far (capacity only: the
+        // output does not depend on it).
+        reserve_from_rate(meshes[c], out.tets != nullptr, range.end - range.begin,
+                          layers_done.load(), points_done.load(), elements_done.load());
+        sweep(range, meshes[c], cells_done);
+        points_done += meshes[c].points.size();
+        elements_done += meshes[c].tets.size() + meshes[c].tris.size();
+        layers_done += range.end - range.begin;
+        std::lock_guard<std::mutex> lock(mutex);
+        finished[c] = 1;
+        cv.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      next = chunks;
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    --running;
+    cv.notify_all();
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+
+  VolumeStats s;
+  s.cells = std::uint64_t(volume.dims[0] - 1) * (volume.dims[1] - 1) * layers;
+  s.threads = threads;
+  ChunkMerger merger(out, chunks);
+  const double total = double(s.cells);
+  auto t1 = t0;
+  bool extract_done = false;
+  std::size_t merged = 0;
+  try {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (merged < chunks) {
+      if (error) break;
+      if (!extract_done && running == 0) {
+        extract_done = true;
+        t1 = Clock::now();
+      }
+      if (finished[merged] && chunks > 1) {
+        lock.unlock();
+        merger.add(merged, meshes[merged], s);
+        ++merged;
+        lock.lock();
+        continue;
+      }
+      if (running == 0 && chunks == 1) break;
+      cv.wait_for(lock, std::chrono::milliseconds(100));
+      if (parallel.progress && *parallel.progress && running > 0) {
+        lock.unlock();
+        (*parallel.progress)(double(cells_done.load()) / total);
+        lock.lock();
+      }
+    }
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!error) error = std::current_exception();
+    next = chunks;
+  }
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  if (!extract_done) t1 = Clock::now();
+  if (chunks == 1) merger.take_whole(meshes[0], s);  // nothing to join
+  s.vertices = merger.vertices();
+  s.tets = out.tets ? out.tets->tets.size() : 0;
+  s.triangles = out.tris ? out.tris->triangles.size() : 0;
+  const auto t2 = Clock::now();
+  s.seconds_extract = std::chrono::duration<double>(t1 - t0).count();
+  s.seconds_merge = std::chrono::duration<double>(t2 - t1).count();
+  if (stats) *stats = s;
+}
+
+}  // namespace tptd::volume

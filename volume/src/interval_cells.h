@@ -1,0 +1,42 @@
+#pragma once
+// The per-cell functor of interval_volume: the cell's tets inside [alpha, beta] as they are, the
+// others clipped to the slab by the Nielson-Sung rule (interval_clip.h) after snapping the saddle
+// values to their exact sides of alpha and beta.
+#include <array>
+#include <cstddef>
+
+#include "cell_policy.h"
+#include "cell_vertices.h"
+#include "chunk_vertices.h"
+#include "grid_cell.h"
+#include "tptd/decomposition.h"
+#include "tptd/volume.h"
+#include "tptd/volume/interval_clip.h"
+
+namespace tptd::volume {
+
+class IntervalCells {
+ public:
+  // alpha < beta; alpha may be -inf, beta +inf.
+  IntervalCells(const Volume& volume, Scheme scheme, double alpha, double beta)
+      : volume_(volume),
+        alpha_(alpha),
+        beta_(beta),
+        policy_(volume, scheme, {alpha, beta}),
+        vertices_(volume) {}
+
+  void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
+
+ private:
+  void clip(ChunkVertices& out);
+
+  const Volume& volume_;
+  double alpha_, beta_;
+  CellPolicy policy_;
+  GridCell cell_;
+  CellDecomposition dec_;
+  CellVertices vertices_;
+  std::array<ClipRef, 4> pieces_[kMaxClipTets];
+};
+
+}  // namespace tptd::volume

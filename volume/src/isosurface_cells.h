@@ -1,0 +1,35 @@
+#pragma once
+// The per-cell functor of isosurface: marching tetrahedra at w over the cell's decomposition, after
+// snapping the saddle values to their exact sides of w. Triangles point towards larger F.
+#include <array>
+#include <cstddef>
+
+#include "cell_policy.h"
+#include "cell_vertices.h"
+#include "chunk_vertices.h"
+#include "grid_cell.h"
+#include "tptd/decomposition.h"
+#include "tptd/volume.h"
+
+namespace tptd::volume {
+
+class IsosurfaceCells {
+ public:
+  // w finite.
+  IsosurfaceCells(const Volume& volume, Scheme scheme, double w)
+      : volume_(volume), w_(w), policy_(volume, scheme, {w, NAN}), vertices_(volume) {}
+
+  void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
+
+ private:
+  void march(const std::array<int, 4>& tet, ChunkVertices& out);
+
+  const Volume& volume_;
+  double w_;
+  CellPolicy policy_;
+  GridCell cell_;
+  CellDecomposition dec_;
+  CellVertices vertices_;
+};
+
+}  // namespace tptd::volume
