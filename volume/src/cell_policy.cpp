@@ -78,10 +78,10 @@ bool CellPolicy::forced_faces(const GridCell& cell, const CellSaddles& saddles, 
     const int axis = face_axis(f), side = face_side(f);
     std::size_t n[3] = {cell.index[0], cell.index[1], cell.index[2]};
     if (side == 0 && n[axis] == 0) continue;
-    if (side == 1 && n[axis] + 2 >= volume_.dims[axis]) continue;
+    if (side == 1 && n[axis] + 2 >= cells_.volume().dims[axis]) continue;
     n[axis] = side == 0 ? n[axis] - 1 : n[axis] + 1;
     double nmin, nmax;
-    cell_range(volume_, n[0], n[1], n[2], nmin, nmax);
+    cells_.range(n[0], n[1], n[2], nmin, nmax);
     const Mode theirs_mode = mode(nmin, nmax);
     const bool theirs = theirs_mode.kind == Mode::tptd ||
                         (theirs_mode.kind == Mode::std_at_w &&

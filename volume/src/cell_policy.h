@@ -35,7 +35,7 @@ struct CellDecomposition {
 class CellPolicy {
  public:
   CellPolicy(const Volume& volume, Scheme scheme, PolicyLevels levels)
-      : volume_(volume), scheme_(scheme), levels_(levels) {}
+      : cells_(volume), scheme_(scheme), levels_(levels) {}
 
   // Decomposes `cell` into `out`; counts STD cells with no matching candidate and TPTD fallbacks
   // in `stats` (std_unmatched, tptd_fallbacks).
@@ -59,7 +59,7 @@ class CellPolicy {
                     std::array<bool, 6>& force) const;
   void decompose_tptd_cell(const Cell& cell, CellDecomposition& out, VolumeStats& stats) const;
 
-  const Volume& volume_;
+  GridCells cells_;
   Scheme scheme_;
   PolicyLevels levels_;
 };

@@ -15,16 +15,21 @@ CellVertices::CellVertices(const Volume& volume)
 // Keys: a corner is its sample index; a face saddle is (face axis, sample index of the face's
 // corner (0, 0)), so both cells at the face agree; a body saddle is (cell, small / big). A saddle's
 // value is clamped to the range of the corners it comes from.
-void CellVertices::build(const GridCell& cell, const Decomposition& d) {
+void CellVertices::build(const GridCell& cell, const Decomposition& d, ChunkVertices& out) {
+  out_ = &out;
   if (++stamp_ == 0) {  // wrapped: forget every cached cut point
     for (auto& x : cut_stamp_)
       for (auto& y : x) y[0] = y[1] = 0;
     stamp_ = 1;
   }
-  const std::size_t* idx = cell.index;
-  const std::size_t s0 = idx[0] + nx_ * (idx[1] + ny_ * idx[2]);
+  // Locals, so that the stores into base_ cannot be taken to change them.
+  const std::size_t nx = nx_, nxy = nx_ * ny_;
+  const std::size_t s0 = cell.index[0] + nx * cell.index[1] + nxy * cell.index[2];
+  const double origin[3] = {volume_.origin[0], volume_.origin[1], volume_.origin[2]};
+  const double spacing[3] = {volume_.spacing[0], volume_.spacing[1], volume_.spacing[2]};
+  const double at[3] = {double(cell.index[0]), double(cell.index[1]), double(cell.index[2])};
   auto sample_of = [&](int q) -> std::uint64_t {
-    return s0 + (q & 1) + nx_ * (((q >> 1) & 1) + ny_ * ((q >> 2) & 1));
+    return s0 + (q & 1) + nx * ((q >> 1) & 1) + nxy * ((q >> 2) & 1);
   };
   base_.resize(d.vertices.size());
   for (std::size_t t = 0; t < d.vertices.size(); ++t) {
@@ -32,7 +37,7 @@ void CellVertices::build(const GridCell& cell, const Decomposition& d) {
     Base& b = base_[t];
     b.id = -1;
     for (int a = 0; a < 3; ++a)
-      b.pos[a] = volume_.origin[a] + volume_.spacing[a] * (double(idx[a]) + v.position[a]);
+      b.pos[a] = origin[a] + spacing[a] * (at[a] + v.position[a]);
     switch (v.kind) {
       case VertexKind::corner: {
         const int q = v.index;

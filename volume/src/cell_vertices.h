@@ -21,8 +21,9 @@ class CellVertices {
  public:
   explicit CellVertices(const Volume& volume);
 
-  // Base vertices of decomposition `d` of `cell`; forgets the ids of the previous cell.
-  void build(const GridCell& cell, const Decomposition& d);
+  // Base vertices of decomposition `d` of `cell`, their ids to come from `out`; forgets the ids of
+  // the previous cell.
+  void build(const GridCell& cell, const Decomposition& d, ChunkVertices& out);
 
   std::size_t size() const { return base_.size(); }
   double value(int t) const { return base_[t].value; }
@@ -30,20 +31,20 @@ class CellVertices {
   std::uint64_t key(int t) const { return base_[t].key; }
 
   // The id of base vertex t.
-  std::uint32_t id(int t, ChunkVertices& out) {
+  std::uint32_t id(int t) {
     Base& v = base_[t];
     if (v.id >= 0) return static_cast<std::uint32_t>(v.id);
     if (v.key < kFaceTag) {
-      v.id = out.corner(v.key, v.pos, v.value);
+      v.id = out_->corner(v.key, v.pos, v.value);
     } else {
-      v.id = out.shared(VertexKey{v.key, ~0ull}, v.flags, v.value, [&v] { return v.pos; });
+      v.id = out_->shared(VertexKey{v.key, ~0ull}, v.flags, v.value, [&v] { return v.pos; });
     }
     return static_cast<std::uint32_t>(v.id);
   }
 
   // The id of the point where F = value on segment (a, b) of base vertices, at `level` (0 or 1:
   // which of the two levels of an interval volume; 0 for an isosurface).
-  std::uint32_t cut(int a, int b, int level, double value, ChunkVertices& out) {
+  std::uint32_t cut(int a, int b, int level, double value) {
     if (base_[b].key < base_[a].key) std::swap(a, b);
     std::uint32_t* cached = nullptr;
     if (a < kCache && b < kCache) {
@@ -51,7 +52,7 @@ class CellVertices {
       if (cut_stamp_[a][b][level] == stamp_) return *cached;
       cut_stamp_[a][b][level] = stamp_;
     }
-    const std::uint32_t id = cut_id(base_[a], base_[b], level, value, out);
+    const std::uint32_t id = cut_id(base_[a], base_[b], level, value);
     if (cached) *cached = id;
     return id;
   }
@@ -66,10 +67,9 @@ class CellVertices {
   };
 
   // Computed from the endpoints in key order, so every cell gets the identical point.
-  static std::uint32_t cut_id(const Base& a, const Base& b, int level, double value,
-                              ChunkVertices& out) {
+  std::uint32_t cut_id(const Base& a, const Base& b, int level, double value) {
     const VertexKey key{a.key, (b.key << 1) | std::uint64_t(level)};
-    return out.shared(key, a.flags & b.flags, value, [&] {
+    return out_->shared(key, a.flags & b.flags, value, [&] {
       const double t = (value - a.value) / (b.value - a.value);
       return Point3{a.pos[0] + t * (b.pos[0] - a.pos[0]), a.pos[1] + t * (b.pos[1] - a.pos[1]),
                     a.pos[2] + t * (b.pos[2] - a.pos[2])};
@@ -79,6 +79,7 @@ class CellVertices {
   const Volume& volume_;
   std::size_t nx_, ny_, samples_;
   std::vector<Base> base_;
+  ChunkVertices* out_ = nullptr;
   // Cut ids of this cell by (vertex, vertex, level) for its first kCache vertices; an entry is
   // valid when its stamp is the cell's.
   static constexpr int kCache = 16;

@@ -15,12 +15,12 @@ class DecomposeCells {
  public:
   // iso: the isovalue STD/CTD keep (NaN: none).
   DecomposeCells(const Volume& volume, Scheme scheme, double iso)
-      : volume_(volume), policy_(volume, scheme, {iso, NAN}), vertices_(volume) {}
+      : cells_(volume), policy_(volume, scheme, {iso, NAN}), vertices_(volume) {}
 
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 
  private:
-  const Volume& volume_;
+  GridCells cells_;
   CellPolicy policy_;
   GridCell cell_;
   CellDecomposition dec_;

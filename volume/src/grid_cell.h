@@ -1,6 +1,6 @@
 #pragma once
-// One cell of the sample grid: cell (i, j, k) spans samples (i..i+1, j..j+1, k..k+1); its corner
-// q = x + 2y + 4z is sample (i + x, j + y, k + z).
+// The cells of a volume's sample grid: cell (i, j, k) spans samples (i..i+1, j..j+1, k..k+1); its
+// corner q = x + 2y + 4z is sample (i + x, j + y, k + z).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -16,34 +16,45 @@ struct GridCell {
   double min = INFINITY, max = -INFINITY;
 };
 
-inline double corner_sample(const Volume& v, std::size_t i, std::size_t j, std::size_t k, int q) {
-  return v.at(i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1));
-}
-
-inline void load_cell(const Volume& v, std::size_t i, std::size_t j, std::size_t k, GridCell& out) {
-  out.index[0] = i;
-  out.index[1] = j;
-  out.index[2] = k;
-  out.min = INFINITY;
-  out.max = -INFINITY;
-  for (int q = 0; q < 8; ++q) {
-    const double x = corner_sample(v, i, j, k, q);
-    out.cell.values[q] = x;
-    out.min = std::min(out.min, x);
-    out.max = std::max(out.max, x);
+class GridCells {
+ public:
+  explicit GridCells(const Volume& volume) : volume_(volume) {
+    const std::size_t nx = volume.dims[0], nxy = volume.dims[0] * volume.dims[1];
+    for (int q = 0; q < 8; ++q) offset_[q] = (q & 1) + nx * ((q >> 1) & 1) + nxy * ((q >> 2) & 1);
   }
-}
 
-// The smallest and largest corner value of cell (i, j, k).
-inline void cell_range(const Volume& v, std::size_t i, std::size_t j, std::size_t k, double& min,
-                       double& max) {
-  min = INFINITY;
-  max = -INFINITY;
-  for (int q = 0; q < 8; ++q) {
-    const double x = corner_sample(v, i, j, k, q);
-    min = std::min(min, x);
-    max = std::max(max, x);
+  const Volume& volume() const { return volume_; }
+
+  void load(std::size_t i, std::size_t j, std::size_t k, GridCell& out) const {
+    out.index[0] = i;
+    out.index[1] = j;
+    out.index[2] = k;
+    const double* corner0 = volume_.values.data() + volume_.index(i, j, k);
+    double min = INFINITY, max = -INFINITY;
+    for (int q = 0; q < 8; ++q) {
+      const double x = corner0[offset_[q]];
+      out.cell.values[q] = x;
+      min = std::min(min, x);
+      max = std::max(max, x);
+    }
+    out.min = min;
+    out.max = max;
   }
-}
+
+  // The smallest and largest corner value of cell (i, j, k).
+  void range(std::size_t i, std::size_t j, std::size_t k, double& min, double& max) const {
+    const double* corner0 = volume_.values.data() + volume_.index(i, j, k);
+    min = INFINITY;
+    max = -INFINITY;
+    for (int q = 0; q < 8; ++q) {
+      min = std::min(min, corner0[offset_[q]]);
+      max = std::max(max, corner0[offset_[q]]);
+    }
+  }
+
+ private:
+  const Volume& volume_;
+  std::size_t offset_[8];  // of corner q's sample from corner 0's in Volume::values
+};
 
 }  // namespace tptd::volume

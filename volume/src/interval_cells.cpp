@@ -7,28 +7,27 @@
 namespace tptd::volume {
 
 void IntervalCells::operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out) {
-  load_cell(volume_, i, j, k, cell_);
+  cells_.load(i, j, k, cell_);
   if (cell_.max < alpha_ || cell_.min > beta_) return;
   const bool inside = alpha_ <= cell_.min && cell_.max <= beta_;
   ChunkMesh& mesh = out.mesh();
   policy_.decompose(cell_, dec_, mesh.stats);
-  vertices_.build(cell_, dec_.d);
+  vertices_.build(cell_, dec_.d, out);
   const std::size_t before = mesh.tets.size();
   if (inside) {
     for (const auto& t : dec_.d.tets) {
-      mesh.tets.push_back({vertices_.id(t[0], out), vertices_.id(t[1], out),
-                           vertices_.id(t[2], out), vertices_.id(t[3], out)});
+      mesh.tets.push_back(
+          {vertices_.id(t[0]), vertices_.id(t[1]), vertices_.id(t[2]), vertices_.id(t[3])});
       mesh.cases.push_back(dec_.code);
     }
   } else {
     snap_to_exact_sides_for_clip(cell_.cell, dec_, alpha_, beta_, vertices_);
-    clip(out);
+    clip(mesh);
   }
   if (mesh.tets.size() > before) policy_.count_met(dec_, mesh.stats);
 }
 
-void IntervalCells::clip(ChunkVertices& out) {
-  ChunkMesh& mesh = out.mesh();
+void IntervalCells::clip(ChunkMesh& mesh) {
   for (const auto& t : dec_.d.tets) {
     double f[4];
     std::uint64_t key[4];
@@ -41,9 +40,8 @@ void IntervalCells::clip(ChunkVertices& out) {
       std::array<std::uint32_t, 4> tet;
       for (int q = 0; q < 4; ++q) {
         const ClipRef& r = pieces_[e][q];
-        tet[q] = r.i == r.j ? vertices_.id(t[r.i], out)
-                            : vertices_.cut(t[r.i], t[r.j], r.level,
-                                            r.level == 0 ? alpha_ : beta_, out);
+        const double w = r.level == 0 ? alpha_ : beta_;
+        tet[q] = r.i == r.j ? vertices_.id(t[r.i]) : vertices_.cut(t[r.i], t[r.j], r.level, w);
       }
       mesh.tets.push_back(tet);
       mesh.cases.push_back(dec_.code);

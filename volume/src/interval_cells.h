@@ -19,7 +19,7 @@ class IntervalCells {
  public:
   // alpha < beta; alpha may be -inf, beta +inf.
   IntervalCells(const Volume& volume, Scheme scheme, double alpha, double beta)
-      : volume_(volume),
+      : cells_(volume),
         alpha_(alpha),
         beta_(beta),
         policy_(volume, scheme, {alpha, beta}),
@@ -28,9 +28,9 @@ class IntervalCells {
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 
  private:
-  void clip(ChunkVertices& out);
+  void clip(ChunkMesh& mesh);  // the cell's tets clipped to [alpha, beta], into mesh
 
-  const Volume& volume_;
+  GridCells cells_;
   double alpha_, beta_;
   CellPolicy policy_;
   GridCell cell_;

@@ -8,24 +8,24 @@
 namespace tptd::volume {
 
 void IsosurfaceCells::operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out) {
-  load_cell(volume_, i, j, k, cell_);
+  cells_.load(i, j, k, cell_);
   if (!(cell_.min < w_ && w_ <= cell_.max)) return;
   ChunkMesh& mesh = out.mesh();
   policy_.decompose(cell_, dec_, mesh.stats);
-  vertices_.build(cell_, dec_.d);
+  vertices_.build(cell_, dec_.d, out);
   snap_to_exact_sides_for_march(cell_.cell, dec_, w_, vertices_);
   const std::size_t before = mesh.tris.size();
-  for (const auto& t : dec_.d.tets) march(t, out);
+  for (const auto& t : dec_.d.tets) march(t, mesh.tris);
   if (mesh.tris.size() > before) policy_.count_met(dec_, mesh.stats);
 }
 
-void IsosurfaceCells::march(const std::array<int, 4>& t, ChunkVertices& out) {
-  std::vector<std::array<std::uint32_t, 3>>& tris = out.mesh().tris;
+void IsosurfaceCells::march(const std::array<int, 4>& t,
+                            std::vector<std::array<std::uint32_t, 3>>& tris) {
   int mask = 0;
   for (int q = 0; q < 4; ++q) mask |= (vertices_.value(t[q]) >= w_ ? 1 : 0) << q;
   const int n = __builtin_popcount(unsigned(mask));
   if (n == 0 || n == 4) return;
-  auto x = [&](int a, int b) { return vertices_.cut(t[a], t[b], 0, w_, out); };
+  auto x = [&](int a, int b) { return vertices_.cut(t[a], t[b], 0, w_); };
   if (n == 1 || n == 3) {
     static constexpr int kPerm[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
     int a = 0;

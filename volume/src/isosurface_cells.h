@@ -3,6 +3,8 @@
 // snapping the saddle values to their exact sides of w. Triangles point towards larger F.
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "cell_policy.h"
 #include "cell_vertices.h"
@@ -17,14 +19,15 @@ class IsosurfaceCells {
  public:
   // w finite.
   IsosurfaceCells(const Volume& volume, Scheme scheme, double w)
-      : volume_(volume), w_(w), policy_(volume, scheme, {w, NAN}), vertices_(volume) {}
+      : cells_(volume), w_(w), policy_(volume, scheme, {w, NAN}), vertices_(volume) {}
 
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 
  private:
-  void march(const std::array<int, 4>& tet, ChunkVertices& out);
+  // The isosurface triangles in `tet` (base vertex indices), into tris.
+  void march(const std::array<int, 4>& tet, std::vector<std::array<std::uint32_t, 3>>& tris);
 
-  const Volume& volume_;
+  GridCells cells_;
   double w_;
   CellPolicy policy_;
   GridCell cell_;
