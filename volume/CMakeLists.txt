@@ -28,6 +28,8 @@ target_link_libraries(tptd_volume PUBLIC tptd_core PRIVATE Threads::Threads)
 if(TPTD_BUILD_TESTS)
   file(GLOB TPTD_VOLUME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(tptd_volume_tests ${TPTD_VOLUME_TESTS})
+  # The tests of the internal pieces (vertex table, cell policy, grid sweep) include src/ headers.
+  target_include_directories(tptd_volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   # file_determinism_test writes the volume meshes through io/ (a test may join two libraries).
   target_link_libraries(tptd_volume_tests PRIVATE tptd_volume tptd_io GTest::gtest GTest::gtest_main)
   gtest_discover_tests(tptd_volume_tests DISCOVERY_TIMEOUT 60)

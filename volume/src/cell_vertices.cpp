@@ -48,7 +48,8 @@ void CellVertices::build(const GridCell& cell, const Decomposition& d, ChunkVert
       }
       case VertexKind::face_saddle: {
         const int f = v.index;
-        b.key = kFaceTag | (std::uint64_t(face_axis(f)) * samples_ + sample_of(face_corner(f, 0, 0)));
+        const std::uint64_t corner = sample_of(face_corner(f, 0, 0));
+        b.key = kFaceTag | (std::uint64_t(face_axis(f)) * samples_ + corner);
         const auto qc = face_corners_cyclic(f);
         double fmin = cell.cell.values[qc[0]], fmax = fmin;
         for (int e = 1; e < 4; ++e) {

@@ -51,7 +51,8 @@ void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
   if (out_.tets) {
     ensure(out_.tets->tets, chunk.tets.size());
     ensure(out_.tets->tet_case, chunk.tets.size());
-    for (const auto& t : chunk.tets) out_.tets->tets.push_back({r[t[0]], r[t[1]], r[t[2]], r[t[3]]});
+    for (const auto& t : chunk.tets)
+      out_.tets->tets.push_back({r[t[0]], r[t[1]], r[t[2]], r[t[3]]});
     out_.tets->tet_case.insert(out_.tets->tet_case.end(), chunk.cases.begin(), chunk.cases.end());
   } else {
     ensure(out_.tris->triangles, chunk.tris.size());

@@ -42,7 +42,8 @@ class ChunkMerger {
   MeshOutput out_;
   std::size_t chunks_;
   std::vector<std::uint32_t> remap_;  // chunk-local id -> output id
-  std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> below_;  // top plane of the last chunk
+  // The output ids of the vertices on the top plane of the chunk added last.
+  std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> below_;
 };
 
 }  // namespace tptd::volume
