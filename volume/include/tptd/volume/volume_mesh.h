@@ -77,7 +77,7 @@ TetMesh interval_volume(const Volume& volume, double alpha, double beta,
 TriMesh isosurface(const Volume& volume, double w, const VolumeOptions& options,
                    VolumeStats* stats = nullptr);
 
-// "tptd i" ... "std iv", "6fold" for a case code; "" for unused codes.
+// "tptd i" ... "std iv", "5/6fold" (code 0) for a case code; "" for unused codes.
 std::string case_code_name(int code);
 
 // Throws std::invalid_argument when the volume has fewer than 2 samples along an axis, too many
