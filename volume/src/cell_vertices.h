@@ -25,7 +25,6 @@ class CellVertices {
   // the previous cell.
   void build(const GridCell& cell, const Decomposition& d, ChunkVertices& out);
 
-  std::size_t size() const { return base_.size(); }
   double value(int t) const { return base_[t].value; }
   double& value(int t) { return base_[t].value; }  // for the snapping to exact sides
   std::uint64_t key(int t) const { return base_[t].key; }
