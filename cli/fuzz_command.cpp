@@ -46,12 +46,6 @@ constexpr const char* kHelp =
     "                must certify, status open ones must fail exactly as recorded\n"
     "exit status: 0 no failure (replay: every entry as recorded), 1 otherwise, 2 bad arguments\n";
 
-long parse_count(const std::string& s, const char* what) {
-  const double v = parse_finite_double(s, what);
-  if (v < 0 || v != double(long(v))) throw UsageError(std::string(what) + ": expected a non-negative integer");
-  return long(v);
-}
-
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
   size_t p = 0;
@@ -86,7 +80,7 @@ int run_replay(const std::string& path) {
     const std::string why = fuzz::replay(e, &got);
     if (why.empty()) {
       std::printf("ok   %s (%s, %s%s%s)\n", files[i].c_str(), e.status.c_str(),
-                  got.kind.empty() ? "certified" : got.kind.c_str(), e.finding.empty() ? "" : ", ",
+                  std::string(cases::to_string(got.kind)).c_str(), e.finding.empty() ? "" : ", ",
                   e.finding.c_str());
     } else {
       ++bad;

@@ -7,12 +7,14 @@
 #include <set>
 #include <sstream>
 
+#include "tptd/cases/cell_stream.h"
 #include "tptd/cases/mc33.h"
 #include "tptd/cases/symmetry.h"
 #include "tptd/cases/text.h"
 #include "tptd/example_cells.h"
 #include "tptd/saddles.h"
 #include "tptd/std_single.h"
+#include "tptd/text/number.h"
 #include "tptd/tptd.h"
 #include "tptd/verify/certificate.h"
 
@@ -100,7 +102,7 @@ Mc33AtIsovalue mc33_at(const Cell& cell, double w, const verify::ExactAnalysis& 
   if (!tc.decided() || !m[r.interval].decided()) return r;
   r.topology = tc;
   r.confirmed = m[r.interval].same_as(tc);
-  r.name = mc33_configuration(a, r.interval, tc).name;
+  r.name = verify::mc33_configuration(a, r.interval, tc).name;
   return r;
 }
 
@@ -198,7 +200,7 @@ SearchReport search_catalogue(std::uint64_t seed, long budget, const std::functi
   // counterexamples / known gaps.
   for (int c = 1; c <= 14; ++c) {
     std::vector<std::string> want;
-    for (const auto& n : mc33_configuration_names())
+    for (const auto& n : verify::mc33_configuration_names())
       if (case_of_name(n) == c) want.push_back(n);
     const int mask = lorensen_representative(c);
     for (int digits = 0; digits <= 2; ++digits) {
@@ -354,7 +356,7 @@ std::string cell_init(const Cell& c) {
   std::string s = "{{";
   for (int k = 0; k < 8; ++k) {
     if (k) s += ", ";
-    s += shortest(c.values[k]);
+    s += text::format_double_fixed(c.values[k]);
   }
   return s + "}}";
 }
@@ -367,7 +369,7 @@ std::string catalogue_source(const SearchReport& r, std::uint64_t seed, long bud
      << " --write` (cases/src/catalogue.cpp). Do not edit.\n"
      << "// {id, kind, label, corner values, isovalue}\n";
   // MC33 in the conventional order.
-  for (const auto& n : mc33_configuration_names())
+  for (const auto& n : verify::mc33_configuration_names())
     for (const auto& f : r.mc33)
       if (f.label == n)
         os << "{\"" << id_of("mc33", n) << "\", \"mc33\", \"" << n << "\", " << cell_init(f.cell) << ", 0},\n";
@@ -375,7 +377,7 @@ std::string catalogue_source(const SearchReport& r, std::uint64_t seed, long bud
     os << "{\"" << id_of("tptd", f.label) << "\", \"tptd\", \"" << f.label << "\", " << cell_init(f.cell) << ", 0},\n";
   for (const auto& f : r.std_cells)
     os << "{\"" << id_of("std", f.label) << "\", \"std\", \"" << f.label << "\", " << cell_init(f.cell) << ", "
-       << shortest(f.isovalue) << "},\n";
+       << text::format_double_fixed(f.isovalue) << "},\n";
   for (const auto& f : r.known_gaps)
     os << "{\"" << id_of("gap", f.label) << "\", \"known_gap\", \"" << f.label << "\", " << cell_init(f.cell)
        << ", 0},\n";
