@@ -12,7 +12,8 @@ add_library(tptd_verify STATIC
   src/certificate.cpp
   src/global_exact.cpp
   src/global_topology.cpp
-  src/mesh_topology.cpp)
+  src/mesh_topology.cpp
+  src/cell_pieces.cpp)
 target_include_directories(tptd_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tptd_verify PUBLIC tptd_core tptd_text)
 # CGAL (header-only) + GMP/MPFR only for the exact translation unit.
