@@ -11,7 +11,8 @@ set(TPTD_CLI_SOURCES
   volume_common.cpp)
 set(TPTD_CLI_LIBRARIES tptd_volume tptd_io tptd_core tptd_text)
 if(TARGET tptd_verify)
-  list(APPEND TPTD_CLI_SOURCES verify_command.cpp prove_command.cpp cases_command.cpp)
+  list(APPEND TPTD_CLI_SOURCES verify_command.cpp prove_command.cpp cases_command.cpp
+       certify_command.cpp)
   list(APPEND TPTD_CLI_LIBRARIES tptd_cases tptd_verify)
 endif()
 if(TARGET tptd_fuzz)
@@ -25,4 +26,9 @@ set_target_properties(tptd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DI
 if(TPTD_BUILD_TESTS)
   add_test(NAME cli.single_cell_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:tptd>)
   add_test(NAME cli.volume_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/volume_cli_test.sh $<TARGET_FILE:tptd>)
+endif()
+if(TPTD_BUILD_TESTS AND TARGET tptd_verify)
+  # tptd certify: exit statuses 0/1/2/3, the --json keys, and meshes written by our own commands
+  # read back with --mesh.
+  add_test(NAME cli.certify_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_cli_test.sh $<TARGET_FILE:tptd>)
 endif()

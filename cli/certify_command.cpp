@@ -1,0 +1,629 @@
+// tptd certify: the exact trilinear topology of a volume at an isovalue (or of an interval
+// volume) against the topology of a mesh, built here with one of our schemes or read from a file
+// (docs/certify.md). verify/ computes, volume/ builds, io/ reads; this file joins and formats.
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "command.h"
+#include "tptd/io/read_mesh.h"
+#include "tptd/text/json_writer.h"
+#include "tptd/verify/cell_pieces.h"
+#include "tptd/verify/global_topology.h"
+#include "tptd/verify/mesh_topology.h"
+#include "volume_common.h"
+
+namespace tptd::cli {
+namespace {
+
+const char* kHelp =
+    "usage: tptd certify (INPUT | --synthetic NAME [--size N] [--seed S])\n"
+    "                    (--iso W | --alpha A --beta B)\n"
+    "                    [--mesh FILE [--mesh-frame world|index] | --scheme tptd|ctd|std|6fold|5fold]\n"
+    "                    [--nudge up|down] [--cells] [--max-cells N] [--json] [--threads N]\n"
+    "\n"
+    "Certifies the topology of a mesh exactly: the Betti numbers (b0, b1, b2) of the trilinear\n"
+    "S = {F = W} (--iso) or I = {A <= F <= B} (--alpha/--beta) on the grid's box, computed in\n"
+    "exact arithmetic, against those of the mesh (vertices merged by exact coordinates).\n"
+    "W, A, B are exact rationals: \"150.5\" is 301/2, \"1/3\" is one third; A may be -inf, B inf.\n"
+    "Without --mesh the mesh is built here with --scheme (default tptd), at the double nearest\n"
+    "to each value (that double is what is certified). --mesh FILE reads a triangle mesh (--iso)\n"
+    "or tet mesh (--alpha/--beta) by extension; points in world coordinates (origin + spacing *\n"
+    "index, as tptd writes them) or, with --mesh-frame index, in grid index coordinates.\n"
+    "On a mismatch (or always with --cells) every cell is compared: the Z/2 Betti numbers of the\n"
+    "mesh's elements inside the cell against the trilinear piece; the first --max-cells (10)\n"
+    "wrong cells are listed with their MC33 configuration. Elements that fit no single cell skip\n"
+    "the cells they meet.\n"
+    "--nudge up|down: at a critical value certify the nearest regular value above/below instead.\n"
+    "--json: one JSON object (keys in docs/certify.md). Inputs as for `tptd intervol --help`.\n"
+    "exit status: 0 the topology matches, 1 it does not, 2 bad input, 3 a value is critical\n"
+    "(not regular: nothing certified; the nearest regular rationals are named), 4 the exact\n"
+    "oracle could not decide some cell.\n";
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct CertifyArgs {
+  std::vector<std::string> rest;  // for parse_volume_args
+  std::string iso, alpha, beta, mesh;
+  bool have_scheme = false, json = false, all_cells = false;
+  verify::MeshFrame frame = verify::MeshFrame::world;
+  verify::Nudge nudge = verify::Nudge::none;
+  std::size_t max_cells = 10;
+};
+
+CertifyArgs parse_certify_args(const std::vector<std::string>& args) {
+  CertifyArgs c;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    if (s == "--iso") c.iso = option_value(args, i, s);
+    else if (s == "--alpha") c.alpha = option_value(args, i, s);
+    else if (s == "--beta") c.beta = option_value(args, i, s);
+    else if (s == "--mesh") c.mesh = option_value(args, i, s);
+    else if (s == "--json") c.json = true;
+    else if (s == "--cells") c.all_cells = true;
+    else if (s == "--max-cells") {
+      const std::string& v = option_value(args, i, s);
+      const double n = parse_finite_double(v, s);
+      if (n < 0 || n != std::floor(n) || n > 1e9) throw UsageError("--max-cells: expected a count");
+      c.max_cells = std::size_t(n);
+    } else if (s == "--mesh-frame") {
+      const std::string& v = option_value(args, i, s);
+      if (v == "world") c.frame = verify::MeshFrame::world;
+      else if (v == "index") c.frame = verify::MeshFrame::index;
+      else throw UsageError("--mesh-frame: expected world or index, got '" + v + "'");
+    } else if (s == "--nudge") {
+      const std::string& v = option_value(args, i, s);
+      if (v == "up") c.nudge = verify::Nudge::up;
+      else if (v == "down") c.nudge = verify::Nudge::down;
+      else throw UsageError("--nudge: expected up or down, got '" + v + "'");
+    } else if (s == "-o" || s == "--output" || s == "--stats" || s == "--msh22") {
+      throw UsageError("unknown option '" + s + "' (tptd certify --help)");
+    } else {
+      if (s == "--scheme") c.have_scheme = true;
+      c.rest.push_back(s);
+    }
+  }
+  const bool interval = !c.alpha.empty() || !c.beta.empty();
+  if (c.iso.empty() == !interval) throw UsageError("give either --iso W or --alpha A --beta B");
+  if (interval && (c.alpha.empty() || c.beta.empty()))
+    throw UsageError("an interval volume needs both --alpha A and --beta B (-inf / inf allowed)");
+  if (!c.mesh.empty() && c.have_scheme) throw UsageError("give either --mesh FILE or --scheme, not both");
+  return c;
+}
+
+// One threshold: the requested text, the exact value certified, the double the mesh is built at.
+struct Threshold {
+  const char* name = "w";
+  std::string text;
+  bool infinite = false;  // -inf / inf: the exact value used is one beyond the data range
+  int infinite_sign = 0;
+  verify::Rational exact;  // what the global topology is asked for
+  double built_at = 0;     // the double the in-process mesh is built at
+  bool not_a_double = false;  // the requested value is no double: its nearest double is certified
+  verify::GlobalTopology result;
+};
+
+verify::Rational parse_value(const std::string& text, const char* what) {
+  try {
+    return verify::parse_rational(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(what) + ": not an exact number: '" + text + "' (" + e.what() + ")");
+  }
+}
+
+// The double a mesh is built at: the correctly rounded one for a decimal text (from_chars), else
+// verify's approximation (which may be one unit off); either way that double is what is certified.
+double nearest_double(const std::string& text, const verify::Rational& exact) {
+  double d = 0;
+  const char* first = text.data() + (!text.empty() && text[0] == '+');
+  const auto [ptr, ec] = std::from_chars(first, text.data() + text.size(), d);
+  if (ec == std::errc() && ptr == text.data() + text.size()) return d;
+  return verify::rational_approx(exact);
+}
+
+Threshold make_threshold(const char* name, const std::string& text, bool build, double lo, double hi) {
+  Threshold t;
+  t.name = name;
+  t.text = text;
+  const std::string opt = std::string("--") + (name[0] == 'w' ? "iso" : name[0] == 'A' ? "alpha" : "beta");
+  if (text == "-inf" || text == "inf" || text == "+inf" || text == "-infinity" || text == "infinity") {
+    if (name[0] == 'w') throw UsageError("--iso: must be finite");
+    t.infinite = true;
+    t.infinite_sign = text[0] == '-' ? -1 : 1;
+    if ((t.infinite_sign < 0) != (name[0] == 'A'))
+      throw UsageError(opt + ": only --alpha may be -inf and only --beta inf");
+    // Every value beyond the data range is regular and gives the same sets.
+    const double beyond = t.infinite_sign < 0 ? std::nextafter(lo, -INFINITY) : std::nextafter(hi, INFINITY);
+    t.exact = verify::rational_from_double(beyond);
+    t.built_at = t.infinite_sign * std::numeric_limits<double>::infinity();
+    return t;
+  }
+  t.exact = parse_value(text, opt.c_str());
+  t.built_at = nearest_double(text, t.exact);
+  if (!std::isfinite(t.built_at)) throw UsageError(opt + ": out of the double range: '" + text + "'");
+  if (build) {
+    const verify::Rational d = verify::rational_from_double(t.built_at);
+    if (verify::compare_rationals(d, t.exact) != 0) {
+      t.not_a_double = true;
+      t.exact = d;
+    }
+  }
+  return t;
+}
+
+// Stage lines on stderr when it is a terminal (long runs); nothing otherwise.
+void stage(const char* what) {
+  static const bool tty = isatty(2) != 0;
+  if (!tty) return;
+  std::fprintf(stderr, "\rtptd certify: %-50s", what);
+  std::fflush(stderr);
+}
+void stage_done() {
+  static const bool tty = isatty(2) != 0;
+  if (tty) std::fprintf(stderr, "\r%70s\r", "");
+}
+
+std::string betti_text(const verify::Betti& b) {
+  return "(" + std::to_string(b.b0) + ", " + std::to_string(b.b1) + ", " + std::to_string(b.b2) + ")";
+}
+
+void json_betti(text::JsonWriter& j, const verify::Betti& b) {
+  j.begin_array().value(b.b0).value(b.b1).value(b.b2).end_array();
+}
+
+std::string approx_text(const verify::Rational& r) { return format_double(verify::rational_approx(r)); }
+
+// A double for the certified value: the one the mesh was built at when that is it exactly.
+double display_double(const Threshold& t) {
+  const verify::Rational& v = t.result.isovalue;
+  if (std::isfinite(t.built_at) && verify::compare_rationals(verify::rational_from_double(t.built_at), v) == 0)
+    return t.built_at;
+  return verify::rational_approx(v);
+}
+
+struct Result {
+  std::string source, kind;  // "isosurface" / "interval_volume"
+  std::array<std::size_t, 3> dims{};
+  std::string mesh_source, scheme, mesh_file;
+  std::vector<Threshold> thresholds;
+  std::string status;  // match, mismatch, critical, undecided
+  int exit = 0;
+  std::string message;
+  verify::Betti trilinear, plus, minus;
+  std::optional<verify::MeshTopology> mesh;
+  std::vector<std::string> differs;
+  std::optional<verify::CellPieces> cells;
+  std::uint64_t tptd_fallbacks = 0;
+  double t_read = 0, t_trilinear = 0, t_mesh = 0, t_mesh_topology = 0, t_cells = 0;
+};
+
+void write_json(const Result& r) {
+  text::JsonWriter j;
+  j.begin_object();
+  j.key("command").value("certify");
+  j.key("input").value(r.source);
+  j.key("dims").begin_array();
+  for (std::size_t d : r.dims) j.value(static_cast<long long>(d));
+  j.end_array();
+  j.key("kind").value(r.kind);
+  j.key("mesh_source").value(r.mesh_source);
+  j.key("scheme");
+  r.scheme.empty() ? j.null() : j.value(r.scheme);
+  j.key("mesh_file");
+  r.mesh_file.empty() ? j.null() : j.value(r.mesh_file);
+  j.key("status").value(r.status);
+  j.key("exit").value(r.exit);
+  j.key("message").value(r.message);
+  j.key("thresholds").begin_array();
+  for (const Threshold& t : r.thresholds) {
+    const verify::GlobalTopology& g = t.result;
+    j.begin_object();
+    j.key("name").value(t.name);
+    j.key("requested").value(t.text);
+    j.key("infinite").value(t.infinite);
+    j.key("not_a_double").value(t.not_a_double);
+    j.key("value").value(g.isovalue.text);
+    j.key("approx").value(display_double(t));
+    j.key("nudged").value(g.nudged);
+    j.key("status").value(verify::to_string(g.status));
+    j.key("critical");
+    if (g.status == verify::GlobalStatus::critical || g.nudged) {
+      j.begin_object();
+      j.key("kind").value(g.witness.kind);
+      j.key("where").begin_array();
+      for (std::size_t x : g.witness.where) j.value(static_cast<long long>(x));
+      j.end_array();
+      j.key("face").value(g.witness.face);
+      j.key("regular_below").value(g.regular_below);
+      j.key("regular_above").value(g.regular_above);
+      j.end_object();
+    } else {
+      j.null();
+    }
+    j.key("crossing_cells").value(static_cast<long long>(g.crossing_cells));
+    j.key("exact_cells").value(static_cast<long long>(g.exact_cells));
+    j.end_object();
+  }
+  j.end_array();
+  j.key("trilinear");
+  if (r.status == "match" || r.status == "mismatch") {
+    j.begin_object();
+    j.key("betti");
+    json_betti(j, r.trilinear);
+    if (r.kind == "isosurface") {
+      j.key("plus");
+      json_betti(j, r.plus);
+      j.key("minus");
+      json_betti(j, r.minus);
+    }
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("mesh");
+  if (r.mesh) {
+    const verify::MeshTopology& m = *r.mesh;
+    j.begin_object();
+    j.key("betti_claimed").value(m.betti_claimed);
+    j.key("betti");
+    if (m.betti_claimed) json_betti(j, m.betti);
+    else j.null();
+    j.key("why_not").value(m.why_not);
+    j.key("chi").value(m.chi);
+    auto count = [&](const char* k, std::size_t v) { j.key(k).value(static_cast<long long>(v)); };
+    count("vertices", m.vertices);
+    count("duplicate_vertices", m.duplicate_vertices);
+    count("unused_vertices", m.unused_vertices);
+    count("edges", m.edges);
+    count("triangles", m.triangles);
+    count("tets", m.tets);
+    count("degenerate_elements", m.degenerate_elements);
+    count("duplicate_elements", m.duplicate_elements);
+    count("boundary_edges", m.boundary_edges);
+    count("non_manifold_edges", m.non_manifold_edges);
+    count("boundary_triangles", m.boundary_triangles);
+    count("non_manifold_triangles", m.non_manifold_triangles);
+    count("non_manifold_vertices", m.non_manifold_vertices);
+    count("inverted_tets", m.inverted_tets);
+    count("flat_tets", m.flat_tets);
+    count("tptd_fallbacks", r.tptd_fallbacks);
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("differs").begin_array();
+  for (const auto& d : r.differs) j.value(d);
+  j.end_array();
+  j.key("cells");
+  if (r.cells) {
+    const verify::CellPieces& c = *r.cells;
+    j.begin_object();
+    auto count = [&](const char* k, std::size_t v) { j.key(k).value(static_cast<long long>(v)); };
+    count("scanned", c.cells_scanned);
+    count("compared", c.cells_compared);
+    count("wrong", c.cells_wrong);
+    count("undecided", c.cells_undecided);
+    count("skipped", c.cells_skipped);
+    count("elements", c.elements);
+    count("straddling_elements", c.straddling_elements);
+    j.key("complete").value(c.complete);
+    j.key("first").begin_array();
+    for (const verify::CellPiece& p : c.first) {
+      j.begin_object();
+      j.key("cell").begin_array();
+      for (std::size_t x : p.cell) j.value(static_cast<long long>(x));
+      j.end_array();
+      j.key("configuration").value(p.configuration);
+      if (r.kind != "isosurface") j.key("configuration_b").value(p.configuration_b);
+      j.key("trilinear");
+      json_betti(j, p.trilinear);
+      j.key("mesh");
+      json_betti(j, p.mesh);
+      j.key("elements").value(static_cast<long long>(p.elements));
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("seconds").begin_object();
+  j.key("read").value(r.t_read);
+  j.key("trilinear").value(r.t_trilinear);
+  j.key("mesh").value(r.t_mesh);
+  j.key("mesh_topology").value(r.t_mesh_topology);
+  j.key("cells").value(r.t_cells);
+  j.end_object();
+  j.end_object();
+  std::printf("%s\n", j.str().c_str());
+}
+
+void print_threshold(const Threshold& t) {
+  const verify::GlobalTopology& g = t.result;
+  std::printf("  %s = %s", t.name, t.text.c_str());
+  if (t.infinite) {
+    std::printf(" (beyond the data range: certified at %s)\n", g.isovalue.text.c_str());
+    return;
+  }
+  if (t.not_a_double) std::printf(" (not a double: the mesh is built at the nearest double)");
+  if (g.nudged) std::printf(" is critical (%s); nudged to", g.witness.kind.c_str());
+  std::printf(" exact %s ~ %s\n", g.isovalue.text.c_str(), format_double(display_double(t)).c_str());
+}
+
+void print_critical(const Threshold& t) {
+  const verify::GlobalTopology& g = t.result;
+  const auto& w = g.witness.where;
+  std::printf("  %s = %s is a critical value of the trilinear field: %s at %s (%zu, %zu, %zu)", t.name,
+              t.text.c_str(), g.witness.kind.c_str(), g.witness.kind == "sample" ? "sample" : "cell", w[0],
+              w[1], w[2]);
+  if (g.witness.face >= 0) std::printf(", face %d", g.witness.face);
+  std::printf(".\n  Nothing is certified there. Nearest regular values: ");
+  auto side = [](const std::string& r) {
+    return r.empty() ? std::string("(none: every value beyond the data is regular)")
+                     : r + " (~" + approx_text(verify::Rational{r}) + ")";
+  };
+  std::printf("below %s, above %s;\n  --nudge down / --nudge up certifies one of them.\n",
+              side(g.regular_below).c_str(), side(g.regular_above).c_str());
+}
+
+void print_text(const Result& r) {
+  std::printf("tptd certify: %s, %zux%zux%zu samples, %s", r.source.c_str(), r.dims[0], r.dims[1], r.dims[2],
+              r.kind == "isosurface" ? "isosurface S = {F = w}" : "interval volume I = {A <= F <= B}");
+  if (r.mesh_source == "scheme") std::printf(", mesh built with %s\n", r.scheme.c_str());
+  else std::printf(", mesh %s\n", r.mesh_file.c_str());
+  for (const Threshold& t : r.thresholds) print_threshold(t);
+  if (r.status == "critical") {
+    for (const Threshold& t : r.thresholds)
+      if (t.result.status == verify::GlobalStatus::critical) print_critical(t);
+    return;
+  }
+  if (r.status == "undecided") {
+    std::printf("  undecided: %s\n", r.message.c_str());
+    return;
+  }
+  const char* set = r.kind == "isosurface" ? "S" : "I";
+  std::printf("  trilinear (exact): %s %s", set, betti_text(r.trilinear).c_str());
+  if (r.kind == "isosurface")
+    std::printf("   U+ %s   U- %s", betti_text(r.plus).c_str(), betti_text(r.minus).c_str());
+  std::printf("\n");
+  const verify::MeshTopology& m = *r.mesh;
+  if (m.betti_claimed) std::printf("  mesh:              %s %s", set, betti_text(m.betti).c_str());
+  else std::printf("  mesh:              no Betti numbers: %s", m.why_not.c_str());
+  std::printf("   %zu vertices, %zu %s", m.vertices, r.kind == "isosurface" ? m.triangles : m.tets,
+              r.kind == "isosurface" ? "triangles" : "tets");
+  if (m.duplicate_vertices) std::printf(", %zu duplicate points merged", m.duplicate_vertices);
+  if (m.degenerate_elements) std::printf(", %zu degenerate", m.degenerate_elements);
+  if (m.duplicate_elements) std::printf(", %zu duplicate elements", m.duplicate_elements);
+  if (m.non_manifold_edges) std::printf(", %zu non-manifold edges", m.non_manifold_edges);
+  if (m.non_manifold_triangles) std::printf(", %zu non-manifold triangles", m.non_manifold_triangles);
+  if (m.non_manifold_vertices) std::printf(", %zu non-manifold vertices", m.non_manifold_vertices);
+  if (m.inverted_tets) std::printf(", %zu inverted tets", m.inverted_tets);
+  if (m.flat_tets) std::printf(", %zu flat tets", m.flat_tets);
+  std::printf("\n");
+  if (r.tptd_fallbacks) std::printf("  WARNING: %llu cells decomposed by the TPTD centre fallback\n",
+                                    static_cast<unsigned long long>(r.tptd_fallbacks));
+  if (r.status == "match") {
+    std::printf("  verdict: match: the mesh has the exact trilinear topology\n");
+  } else {
+    std::string which;
+    for (const auto& d : r.differs) which += (which.empty() ? "" : ", ") + d;
+    std::printf("  verdict: MISMATCH (%s)\n", which.c_str());
+  }
+  if (r.cells) {
+    const verify::CellPieces& c = *r.cells;
+    std::printf("  cells: %zu compared, %zu wrong, %zu undecided, %zu skipped (%zu straddling elements)%s\n",
+                c.cells_compared, c.cells_wrong, c.cells_undecided, c.cells_skipped, c.straddling_elements,
+                c.complete ? "" : " (stopped early)");
+    for (const verify::CellPiece& p : c.first) {
+      std::printf("    cell (%zu, %zu, %zu): trilinear %s, mesh %s (%zu elements)", p.cell[0], p.cell[1], p.cell[2],
+                  betti_text(p.trilinear).c_str(), betti_text(p.mesh).c_str(), p.elements);
+      if (r.kind == "isosurface") std::printf(", MC33 %s\n", p.configuration.c_str());
+      else
+        std::printf(", MC33 at A: %s, at B: %s\n", p.configuration.empty() ? "-" : p.configuration.c_str(),
+                    p.configuration_b.empty() ? "-" : p.configuration_b.c_str());
+    }
+  }
+  std::printf("  time: read %.3f s, trilinear %.3f s, mesh %.3f s, mesh topology %.3f s, cells %.3f s\n",
+              r.t_read, r.t_trilinear, r.t_mesh, r.t_mesh_topology, r.t_cells);
+}
+
+// Bad mesh input: one line, exit 2 (through main's handler).
+template <class Mesh, std::size_t N>
+void check_mesh(const Mesh& m, const std::vector<std::array<std::uint32_t, N>>& elements, const Volume& v,
+                verify::MeshFrame frame, const std::string& path) {
+  if (elements.empty()) throw std::runtime_error(path + ": the mesh is empty");
+  for (const Point3& p : m.points)
+    for (double x : p)
+      if (!std::isfinite(x)) throw std::runtime_error(path + ": a point has a non-finite coordinate");
+  for (const auto& e : elements)
+    for (std::uint32_t i : e)
+      if (i >= m.points.size())
+        throw std::runtime_error(path + ": an element index (" + std::to_string(i) + ") is out of range (" +
+                                 std::to_string(m.points.size()) + " points)");
+  for (int a = 0; a < 3; ++a) {
+    const double lo = frame == verify::MeshFrame::index ? 0 : v.origin[a];
+    const double step = frame == verify::MeshFrame::index ? 1 : v.spacing[a];
+    const double hi = lo + step * double(v.dims[a] - 1);
+    const double tol = 1e-4 * step + 1e-6 * std::max(std::abs(lo), std::abs(hi));
+    for (const Point3& p : m.points)
+      if (p[a] < lo - tol || p[a] > hi + tol)
+        throw std::runtime_error(path + ": mesh bounds do not fit the grid: " + "xyz"[a] + " = " +
+                                 format_double(p[a]) + " outside [" + format_double(lo) + ", " +
+                                 format_double(hi) + "]" +
+                                 (frame == verify::MeshFrame::world ? " (--mesh-frame index for index coordinates)" : ""));
+  }
+}
+
+int run_certify(const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (is_help(a)) {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+  const CertifyArgs c = parse_certify_args(args);
+  const VolumeArgs va = parse_volume_args(c.rest, "certify");
+  const bool build = c.mesh.empty();
+  Result r;
+  r.source = va.synthetic.empty() ? va.input : "synthetic:" + va.synthetic;
+  r.kind = c.iso.empty() ? "interval_volume" : "isosurface";
+  r.mesh_source = build ? "scheme" : "file";
+  if (build) r.scheme = std::string(to_string(va.scheme));
+  r.mesh_file = c.mesh;
+
+  stage("reading the volume");
+  const Volume v = load_volume(va, r.t_read);
+  r.dims = v.dims;
+  const auto [lo_it, hi_it] = std::minmax_element(v.values.begin(), v.values.end());
+  const double lo = *lo_it, hi = *hi_it;
+  const std::string range = "[" + format_double(lo) + ", " + format_double(hi) + "]";
+  if (r.kind == "isosurface") {
+    r.thresholds.push_back(make_threshold("w", c.iso, build, lo, hi));
+    const verify::Rational& w = r.thresholds[0].exact;
+    if (verify::compare_rationals(w, verify::rational_from_double(lo)) < 0 ||
+        verify::compare_rationals(w, verify::rational_from_double(hi)) > 0)
+      throw UsageError("--iso " + c.iso + " is outside the data range " + range);
+  } else {
+    r.thresholds.push_back(make_threshold("A", c.alpha, build, lo, hi));
+    r.thresholds.push_back(make_threshold("B", c.beta, build, lo, hi));
+    const verify::Rational &a = r.thresholds[0].exact, &b = r.thresholds[1].exact;
+    if (verify::compare_rationals(a, b) >= 0) throw UsageError("--alpha must be less than --beta");
+    if (verify::compare_rationals(a, verify::rational_from_double(hi)) > 0 ||
+        verify::compare_rationals(b, verify::rational_from_double(lo)) < 0)
+      throw UsageError("the interval [" + c.alpha + ", " + c.beta + "] misses the data range " + range);
+  }
+
+  // The exact trilinear topology at each threshold (a nudge moves a critical one).
+  stage("exact trilinear topology");
+  double t0 = now();
+  verify::GlobalOptions go;
+  go.nudge = c.nudge;
+  for (Threshold& t : r.thresholds) {
+    t.result = verify::global_topology(v, t.exact, go);
+    if (t.result.status == verify::GlobalStatus::certified && build && t.result.nudged && !t.infinite) {
+      // The mesh is built at a double: certify the double nearest to the nudged value.
+      const double d = verify::rational_approx(t.result.isovalue);
+      const verify::Rational dr = verify::rational_from_double(d);
+      if (verify::compare_rationals(dr, t.result.isovalue) != 0) {
+        verify::GlobalTopology again = verify::global_topology(v, dr, {});
+        if (again.status != verify::GlobalStatus::certified)
+          throw std::runtime_error(std::string(t.name) + ": the nudged value " + t.result.isovalue.text +
+                                   " is not a double and the nearest double is not regular");
+        again.requested = t.result.requested;
+        again.nudged = true;
+        again.witness = t.result.witness;
+        again.regular_below = t.result.regular_below;
+        again.regular_above = t.result.regular_above;
+        t.result = again;
+      }
+      t.built_at = d;
+    }
+  }
+  r.t_trilinear = now() - t0;
+  stage_done();
+  for (const Threshold& t : r.thresholds)
+    if (t.result.status == verify::GlobalStatus::bad_input)
+      throw std::runtime_error(std::string(t.name) + ": " + t.result.message);
+  for (const Threshold& t : r.thresholds)
+    if (t.result.status == verify::GlobalStatus::critical) {
+      r.status = "critical";
+      r.exit = 3;
+      r.message = std::string(t.name) + " = " + t.text + " is a critical value (" + t.result.witness.kind + ")";
+    }
+  if (r.status.empty())
+    for (const Threshold& t : r.thresholds)
+      if (t.result.status == verify::GlobalStatus::undecided) {
+        r.status = "undecided";
+        r.exit = 4;
+        r.message = std::string(t.name) + ": " + t.result.message;
+      }
+  if (!r.status.empty()) {
+    c.json ? write_json(r) : print_text(r);
+    return r.exit;
+  }
+  if (r.kind == "isosurface") {
+    r.trilinear = r.thresholds[0].result.surface;
+    r.plus = r.thresholds[0].result.plus;
+    r.minus = r.thresholds[0].result.minus;
+  } else {
+    r.trilinear = verify::interval_from_thresholds(r.thresholds[0].result, r.thresholds[1].result);
+  }
+
+  // The mesh.
+  TriMesh tris;
+  TetMesh tets;
+  t0 = now();
+  if (build) {
+    volume::VolumeOptions o;
+    o.scheme = va.scheme;
+    o.threads = va.threads;
+    Progress bar("certify: building the mesh");
+    o.progress = [&](double f) { bar(f); };
+    volume::VolumeStats s;
+    if (r.kind == "isosurface") tris = volume::isosurface(v, r.thresholds[0].built_at, o, &s);
+    else tets = volume::interval_volume(v, r.thresholds[0].built_at, r.thresholds[1].built_at, o, &s);
+    bar.finish();
+    r.tptd_fallbacks = s.tptd_fallbacks;
+  } else {
+    stage("reading the mesh");
+    if (r.kind == "isosurface") {
+      tris = io::read_tri_mesh(c.mesh);
+      check_mesh(tris, tris.triangles, v, c.frame, c.mesh);
+    } else {
+      tets = io::read_tet_mesh(c.mesh);
+      check_mesh(tets, tets.tets, v, c.frame, c.mesh);
+    }
+    stage_done();
+  }
+  r.t_mesh = now() - t0;
+  stage("mesh topology");
+  t0 = now();
+  r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris) : verify::mesh_topology(tets);
+  r.t_mesh_topology = now() - t0;
+  stage_done();
+  if (!r.mesh->betti_claimed) {
+    r.differs.push_back("not_manifold");
+  } else {
+    const verify::Betti &a = r.trilinear, &b = r.mesh->betti;
+    if (a.b0 != b.b0) r.differs.push_back("b0");
+    if (a.b1 != b.b1) r.differs.push_back("b1");
+    if (a.b2 != b.b2) r.differs.push_back("b2");
+  }
+  r.status = r.differs.empty() ? "match" : "mismatch";
+  r.exit = r.differs.empty() ? 0 : 1;
+
+  if (!r.differs.empty() || c.all_cells) {
+    verify::CellPiecesOptions co;
+    co.frame = build ? verify::MeshFrame::world : c.frame;
+    co.max_report = c.max_cells;
+    Progress bar("certify: comparing cells");
+    co.progress = [&](double f) { bar(f); };
+    t0 = now();
+    const auto& ths = r.thresholds;
+    r.cells = r.kind == "isosurface"
+                  ? verify::compare_cell_pieces(v, ths[0].result.isovalue, tris, co)
+                  : verify::compare_cell_pieces(v, ths[0].result.isovalue, ths[1].result.isovalue, tets, co);
+    bar.finish();
+    r.t_cells = now() - t0;
+    if (!r.cells->message.empty()) throw std::runtime_error("cell comparison: " + r.cells->message);
+  }
+  c.json ? write_json(r) : print_text(r);
+  return r.exit;
+}
+
+}  // namespace
+
+TPTD_COMMAND("certify", "exact global topology of a mesh against the trilinear field",
+             run_certify);
+
+}  // namespace tptd::cli
