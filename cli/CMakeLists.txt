@@ -31,4 +31,5 @@ if(TPTD_BUILD_TESTS AND TARGET tptd_verify)
   # tptd certify: exit statuses 0/1/2/3, the --json keys, and meshes written by our own commands
   # read back with --mesh.
   add_test(NAME cli.certify_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_cli_test.sh $<TARGET_FILE:tptd>)
+  add_test(NAME cli.certify_reads_our_meshes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_roundtrip_test.sh $<TARGET_FILE:tptd>)
 endif()
