@@ -110,7 +110,8 @@ struct Threshold {
   int infinite_sign = 0;
   verify::Rational exact;  // what the global topology is asked for
   double built_at = 0;     // the double the in-process mesh is built at
-  bool not_a_double = false;  // the requested value is no double: its nearest double is certified
+  bool not_a_double = false;  // the value is no double: the double the mesh is built at is certified
+  bool double_critical = false;  // ... and that double is critical (the value itself is regular)
   verify::GlobalTopology result;
 };
 
@@ -132,7 +133,7 @@ double nearest_double(const std::string& text, const verify::Rational& exact) {
   return verify::rational_approx(exact);
 }
 
-Threshold make_threshold(const char* name, const std::string& text, bool build, double lo, double hi) {
+Threshold make_threshold(const char* name, const std::string& text, double lo, double hi) {
   Threshold t;
   t.name = name;
   t.text = text;
@@ -152,13 +153,6 @@ Threshold make_threshold(const char* name, const std::string& text, bool build, 
   t.exact = parse_value(text, opt.c_str());
   t.built_at = nearest_double(text, t.exact);
   if (!std::isfinite(t.built_at)) throw UsageError(opt + ": out of the double range: '" + text + "'");
-  if (build) {
-    const verify::Rational d = verify::rational_from_double(t.built_at);
-    if (verify::compare_rationals(d, t.exact) != 0) {
-      t.not_a_double = true;
-      t.exact = d;
-    }
-  }
   return t;
 }
 
@@ -233,6 +227,7 @@ void write_json(const Result& r) {
     j.key("requested").value(t.text);
     j.key("infinite").value(t.infinite);
     j.key("not_a_double").value(t.not_a_double);
+    j.key("double_critical").value(t.double_critical);
     j.key("value").value(g.isovalue.text);
     j.key("approx").value(display_double(t));
     j.key("nudged").value(g.nudged);
@@ -313,6 +308,7 @@ void write_json(const Result& r) {
     count("scanned", c.cells_scanned);
     count("compared", c.cells_compared);
     count("wrong", c.cells_wrong);
+    count("degenerate", c.cells_degenerate);
     count("undecided", c.cells_undecided);
     count("skipped", c.cells_skipped);
     count("elements", c.elements);
@@ -331,6 +327,7 @@ void write_json(const Result& r) {
       j.key("mesh");
       json_betti(j, p.mesh);
       j.key("elements").value(static_cast<long long>(p.elements));
+      j.key("degenerate_elements").value(static_cast<long long>(p.degenerate_elements));
       j.end_object();
     }
     j.end_array();
@@ -356,7 +353,7 @@ void print_threshold(const Threshold& t) {
     std::printf(" (beyond the data range: certified at %s)\n", g.isovalue.text.c_str());
     return;
   }
-  if (t.not_a_double) std::printf(" (not a double: the mesh is built at the nearest double)");
+  if (t.not_a_double) std::printf(" (not a double: the mesh is built at the double %s)", format_double(t.built_at).c_str());
   if (g.nudged) std::printf(" is critical (%s); nudged to", g.witness.kind.c_str());
   std::printf(" exact %s ~ %s\n", g.isovalue.text.c_str(), format_double(display_double(t)).c_str());
 }
@@ -364,8 +361,9 @@ void print_threshold(const Threshold& t) {
 void print_critical(const Threshold& t) {
   const verify::GlobalTopology& g = t.result;
   const auto& w = g.witness.where;
+  const std::string value = t.double_critical ? "the double nearest to it, " + g.isovalue.text + "," : t.text;
   std::printf("  %s = %s is a critical value of the trilinear field: %s at %s (%zu, %zu, %zu)", t.name,
-              t.text.c_str(), g.witness.kind.c_str(), g.witness.kind == "sample" ? "sample" : "cell", w[0],
+              value.c_str(), g.witness.kind.c_str(), g.witness.kind == "sample" ? "sample" : "cell", w[0],
               w[1], w[2]);
   if (g.witness.face >= 0) std::printf(", face %d", g.witness.face);
   std::printf(".\n  Nothing is certified there. Nearest regular values: ");
@@ -422,12 +420,15 @@ void print_text(const Result& r) {
   }
   if (r.cells) {
     const verify::CellPieces& c = *r.cells;
-    std::printf("  cells: %zu compared, %zu wrong, %zu undecided, %zu skipped (%zu straddling elements)%s\n",
-                c.cells_compared, c.cells_wrong, c.cells_undecided, c.cells_skipped, c.straddling_elements,
-                c.complete ? "" : " (stopped early)");
+    std::printf("  cells: %zu compared, %zu wrong, %zu with degenerate elements, %zu undecided, %zu skipped"
+                " (%zu straddling elements)%s\n",
+                c.cells_compared, c.cells_wrong, c.cells_degenerate, c.cells_undecided, c.cells_skipped,
+                c.straddling_elements, c.complete ? "" : " (stopped early)");
     for (const verify::CellPiece& p : c.first) {
-      std::printf("    cell (%zu, %zu, %zu): trilinear %s, mesh %s (%zu elements)", p.cell[0], p.cell[1], p.cell[2],
+      std::printf("    cell (%zu, %zu, %zu): trilinear %s, mesh %s (%zu elements", p.cell[0], p.cell[1], p.cell[2],
                   betti_text(p.trilinear).c_str(), betti_text(p.mesh).c_str(), p.elements);
+      if (p.degenerate_elements) std::printf(", %zu degenerate", p.degenerate_elements);
+      std::printf(")");
       if (r.kind == "isosurface") std::printf(", MC33 %s\n", p.configuration.c_str());
       else
         std::printf(", MC33 at A: %s, at B: %s\n", p.configuration.empty() ? "-" : p.configuration.c_str(),
@@ -488,14 +489,14 @@ int run_certify(const std::vector<std::string>& args) {
   const double lo = *lo_it, hi = *hi_it;
   const std::string range = "[" + format_double(lo) + ", " + format_double(hi) + "]";
   if (r.kind == "isosurface") {
-    r.thresholds.push_back(make_threshold("w", c.iso, build, lo, hi));
+    r.thresholds.push_back(make_threshold("w", c.iso, lo, hi));
     const verify::Rational& w = r.thresholds[0].exact;
     if (verify::compare_rationals(w, verify::rational_from_double(lo)) < 0 ||
         verify::compare_rationals(w, verify::rational_from_double(hi)) > 0)
       throw UsageError("--iso " + c.iso + " is outside the data range " + range);
   } else {
-    r.thresholds.push_back(make_threshold("A", c.alpha, build, lo, hi));
-    r.thresholds.push_back(make_threshold("B", c.beta, build, lo, hi));
+    r.thresholds.push_back(make_threshold("A", c.alpha, lo, hi));
+    r.thresholds.push_back(make_threshold("B", c.beta, lo, hi));
     const verify::Rational &a = r.thresholds[0].exact, &b = r.thresholds[1].exact;
     if (verify::compare_rationals(a, b) >= 0) throw UsageError("--alpha must be less than --beta");
     if (verify::compare_rationals(a, verify::rational_from_double(hi)) > 0 ||
@@ -509,25 +510,25 @@ int run_certify(const std::vector<std::string>& args) {
   verify::GlobalOptions go;
   go.nudge = c.nudge;
   for (Threshold& t : r.thresholds) {
+    // The requested value first (a critical one is reported or, with --nudge, moved) ...
     t.result = verify::global_topology(v, t.exact, go);
-    if (t.result.status == verify::GlobalStatus::certified && build && t.result.nudged && !t.infinite) {
-      // The mesh is built at a double: certify the double nearest to the nudged value.
-      const double d = verify::rational_approx(t.result.isovalue);
-      const verify::Rational dr = verify::rational_from_double(d);
-      if (verify::compare_rationals(dr, t.result.isovalue) != 0) {
-        verify::GlobalTopology again = verify::global_topology(v, dr, {});
-        if (again.status != verify::GlobalStatus::certified)
-          throw std::runtime_error(std::string(t.name) + ": the nudged value " + t.result.isovalue.text +
-                                   " is not a double and the nearest double is not regular");
-        again.requested = t.result.requested;
-        again.nudged = true;
-        again.witness = t.result.witness;
-        again.regular_below = t.result.regular_below;
-        again.regular_above = t.result.regular_above;
-        t.result = again;
-      }
-      t.built_at = d;
+    if (!build || t.infinite || t.result.status != verify::GlobalStatus::certified) continue;
+    // ... then, for a mesh built here, the double it is built at, which is what is certified.
+    const double d = t.result.nudged ? verify::rational_approx(t.result.isovalue) : t.built_at;
+    t.built_at = d;
+    const verify::Rational dr = verify::rational_from_double(d);
+    if (verify::compare_rationals(dr, t.result.isovalue) == 0) continue;
+    verify::GlobalTopology at_double = verify::global_topology(v, dr, {});
+    at_double.requested = t.result.requested;
+    at_double.nudged = t.result.nudged;
+    if (t.result.nudged) {
+      at_double.witness = t.result.witness;
+      at_double.regular_below = t.result.regular_below;
+      at_double.regular_above = t.result.regular_above;
     }
+    t.not_a_double = true;
+    t.double_critical = at_double.status == verify::GlobalStatus::critical;
+    t.result = at_double;
   }
   r.t_trilinear = now() - t0;
   stage_done();

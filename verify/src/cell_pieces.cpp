@@ -161,7 +161,7 @@ std::uint64_t cell_of(const Frame& f, const std::vector<Point3>& points,
 // The Z/2 Betti numbers of the elements of one cell, vertices merged by exact coordinates.
 template <std::size_t N>
 Betti piece_betti(const std::vector<Point3>& points, const std::vector<std::array<std::uint32_t, N>>& elements,
-                  const std::uint64_t* begin, const std::uint64_t* end) {
+                  const std::uint64_t* begin, const std::uint64_t* end, std::size_t& degenerate) {
   std::vector<std::pair<Point3, std::uint32_t>> verts;
   for (const std::uint64_t* it = begin; it != end; ++it)
     for (std::uint32_t v : elements[std::size_t(*it & 0xffffffffu)]) {
@@ -181,6 +181,9 @@ Betti piece_betti(const std::vector<Point3>& points, const std::vector<std::arra
     std::vector<std::size_t> s;
     for (std::uint32_t v : elements[std::size_t(*it & 0xffffffffu)])
       s.push_back(std::lower_bound(local.begin(), local.end(), std::make_pair(v, std::size_t(0)))->second);
+    std::vector<std::size_t> sorted = s;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) ++degenerate;
     simplices.push_back(std::move(s));
   }
   return z2_betti(simplices);
@@ -266,9 +269,13 @@ CellPieces scan_cells(const Grid& grid, const std::vector<Point3>& points,
           continue;
         }
         ++out.cells_compared;
-        piece.mesh = count ? piece_betti(points, elements, s.keys.data() + first, s.keys.data() + next) : Betti{};
-        if (piece.mesh == piece.trilinear) continue;
-        ++out.cells_wrong;
+        if (count)
+          piece.mesh = piece_betti(points, elements, s.keys.data() + first, s.keys.data() + next,
+                                   piece.degenerate_elements);
+        const bool wrong = !(piece.mesh == piece.trilinear);
+        if (!wrong && piece.degenerate_elements == 0) continue;
+        out.cells_wrong += wrong;
+        out.cells_degenerate += piece.degenerate_elements > 0;
         if (out.first.size() < opt.max_report) out.first.push_back(piece);
         if (!opt.compare_all && out.first.size() >= opt.max_report) {
           out.complete = false;

@@ -77,6 +77,19 @@ TEST(CellPieces, OneCornerCellTakesOneTriangleAndRejectsTwo) {
   EXPECT_FALSE(wrong.first[0].configuration.empty());
 }
 
+// A zero-area triangle (two of its points at the same coordinates) next to the right disk: the
+// Betti numbers agree, the cell is listed as degenerate, not as wrong.
+TEST(CellPieces, DegenerateTriangleIsListedNotWrong) {
+  const Grid g = cell_grid({1, -1, -1, -1, -1, -1, -1, -1});
+  const TriMesh m = triangles({{mid(0, 1), mid(0, 2), mid(0, 4)}, {mid(0, 1), mid(0, 2), mid(0, 2)}});
+  const CellPieces r = compare_cell_pieces(g, parse_rational("0"), m);
+  EXPECT_EQ(r.cells_wrong, 0u);
+  EXPECT_EQ(r.cells_degenerate, 1u);
+  ASSERT_EQ(r.first.size(), 1u);
+  EXPECT_EQ(r.first[0].degenerate_elements, 1u);
+  EXPECT_EQ(r.first[0].mesh, (Betti{1, 0, 0}));
+}
+
 // Face z = 0 has corners 0, 3 (a diagonal) at 3 and 1, 2 at -1: bilinear saddle value
 // (g00 g11 - g10 g01) / (g00 + g11 - g10 - g01) = (9 - 1) / 8 = 1; the face z = 1 is far below.
 // At w = 1/2 < 1 the corners 0 and 3 are joined through the face (MC33 3.2: S n C one piece); at

@@ -14,7 +14,8 @@
 //              distinct vertices), by exact rank of the boundary matrices over Z/2: no manifold
 //              assumption. The complex is taken as given (elements that cross without sharing
 //              vertices are not detected).
-// The cell is wrong when the two differ. Requires a regular isovalue (or A, B): a cell where it
+// The cell is wrong when the two differ; it is also listed when one of its elements is degenerate
+// (a repeated vertex after merging). Requires a regular isovalue (or A, B): a cell where it
 // is critical is counted as undecided and not compared.
 #include <array>
 #include <cstddef>
@@ -35,7 +36,7 @@ enum class MeshFrame : unsigned char {
 
 struct CellPiecesOptions {
   MeshFrame frame = MeshFrame::world;
-  double tolerance = 1e-7;     // grid units
+  double tolerance = 1e-4;     // grid units (float32 files round points off faces by ~1e-5)
   std::size_t max_report = 10;  // wrong cells listed (all are counted)
   bool compare_all = true;     // false: stop after max_report wrong cells (counts then partial)
   // Called with the fraction of cells scanned, about every 65,536 cells.
@@ -49,19 +50,24 @@ struct CellPiece {
   std::string configuration, configuration_b;
   Betti trilinear, mesh;
   std::size_t elements = 0;  // mesh elements given to the cell
+  // Elements with a repeated vertex once merged (zero area / volume, pinching the mesh); a cell
+  // with such elements is listed even when its Betti numbers agree.
+  std::size_t degenerate_elements = 0;
 };
 
 struct CellPieces {
   std::size_t cells_scanned = 0;
   std::size_t cells_compared = 0;  // cells where the trilinear piece or the mesh piece is nonempty
-  std::size_t cells_wrong = 0;
+  std::size_t cells_wrong = 0;       // Betti numbers differ
+  std::size_t cells_degenerate = 0;  // some element degenerate (whatever the Betti numbers)
   std::size_t cells_undecided = 0;  // the oracle could not decide the cell, or w is critical there
   std::size_t cells_skipped = 0;    // met by a straddling element: not compared
   std::size_t elements = 0;
   std::size_t straddling_elements = 0;
   std::size_t elements_outside = 0;  // outside the grid's box (straddling, no cell skipped)
   bool complete = true;              // false when stopped early (compare_all false)
-  std::vector<CellPiece> first;      // the first max_report wrong cells, in cell order (x fastest)
+  // The first max_report wrong or degenerate cells, in cell order (x fastest).
+  std::vector<CellPiece> first;
   std::string message;               // bad input (then nothing was compared)
 };
 

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Open finding C1 (docs/audit.md, "Findings"): at a regular isovalue within rounding of a face
+# saddle value, the TPTD and STD isosurfaces place the face saddle and the cut points next to it
+# at the same doubles: the mesh is pinched (a point shared by two pieces, zero-area triangles) and
+# does not certify. Smallest reproducer: the one ch2 cell (159, 103, 26), values
+# 80 79 83 92 81 88 74 97; face x = 0 has the saddle value 803/10 exactly, and the double nearest
+# to 80.3 (5650610157466419/70368744177664) is regular but 1.4e-15 below it. This test records the
+# failure exactly as found; when the extractors are fixed it fails, and the entry moves to "fixed"
+# (exit 0 expected).
+set -u
+tptd=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail=0
+printf '\x50\x4f\x53\x5c\x51\x58\x4a\x61' >"$dir/cell.raw"
+cell=("$dir/cell.raw" --dims 2,2,2 --type uint8)
+w=5650610157466419/70368744177664
+"$tptd" certify "${cell[@]}" --iso 80.3 >/dev/null; s=$?
+[ $s = 3 ] && echo "ok: 80.3 itself (803/10) is the face saddle value: exit 3" || { echo "FAIL: 80.3: exit $s, want 3"; fail=1; }
+for scheme in tptd std; do
+  "$tptd" certify "${cell[@]}" --iso $w --scheme $scheme --json >"$dir/out.json"; s=$?
+  python3 - "$dir/out.json" "$s" <<'PY' && echo "ok: $scheme: C1 reproduced" || { echo "FAIL: $scheme: C1 not as recorded"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert sys.argv[2] == "1", "exit " + sys.argv[2]
+assert d["thresholds"][0]["status"] == "certified" and d["thresholds"][0]["value"] == "5650610157466419/70368744177664"
+assert d["trilinear"]["betti"] == [2, 0, 0], d["trilinear"]
+m = d["mesh"]
+assert not m["betti_claimed"] and m["duplicate_vertices"] >= 1 and m["degenerate_elements"] >= 1, m
+assert d["differs"] == ["not_manifold"] and d["cells"]["degenerate"] == 1, d["cells"]
+PY
+done
+"$tptd" certify "${cell[@]}" --iso $w --scheme 5fold >/dev/null; s=$?
+[ $s = 0 ] && echo "ok: 5fold (no face saddle vertex) is clean there" || { echo "FAIL: 5fold: exit $s, want 0"; fail=1; }
+exit $fail
