@@ -28,17 +28,19 @@ namespace {
 const char* kHelp =
     "usage: tptd certify (INPUT | --synthetic NAME [--size N] [--seed S])\n"
     "                    (--iso W | --alpha A --beta B)\n"
-    "                    [--mesh FILE [--mesh-frame world|index] | --scheme tptd|ctd|std|6fold|5fold]\n"
+    "                    [--mesh FILE [--mesh-frame world|index] | --scheme LIST]\n"
     "                    [--nudge up|down] [--cells] [--max-cells N] [--json] [--threads N]\n"
     "\n"
     "Certifies the topology of a mesh exactly: the Betti numbers (b0, b1, b2) of the trilinear\n"
     "S = {F = W} (--iso) or I = {A <= F <= B} (--alpha/--beta) on the grid's box, computed in\n"
     "exact arithmetic, against those of the mesh (vertices merged by exact coordinates).\n"
     "W, A, B are exact rationals: \"150.5\" is 301/2, \"1/3\" is one third; A may be -inf, B inf.\n"
-    "Without --mesh the mesh is built here with --scheme (default tptd), at the double nearest\n"
-    "to each value (that double is what is certified). --mesh FILE reads a triangle mesh (--iso)\n"
-    "or tet mesh (--alpha/--beta) by extension; points in world coordinates (origin + spacing *\n"
-    "index, as tptd writes them) or, with --mesh-frame index, in grid index coordinates.\n"
+    "Without --mesh the mesh is built here with each scheme of --scheme LIST (tptd, ctd, std,\n"
+    "6fold, 5fold, comma-separated; default tptd), at the double nearest to each value (that\n"
+    "double is what is certified; one report, or one JSON line, per scheme).\n"
+    "--mesh FILE reads a triangle mesh (--iso) or a tet mesh (--alpha/--beta), format by\n"
+    "extension, points in world coordinates (origin + spacing * index, as tptd writes them) or,\n"
+    "with --mesh-frame index, in grid index coordinates.\n"
     "On a mismatch (or always with --cells) every cell is compared: the Z/2 Betti numbers of the\n"
     "mesh's elements inside the cell against the trilinear piece; the first --max-cells (10)\n"
     "wrong cells are listed with their MC33 configuration. Elements that fit no single cell skip\n"
@@ -47,7 +49,7 @@ const char* kHelp =
     "--json: one JSON object (keys in docs/certify.md). Inputs as for `tptd intervol --help`.\n"
     "exit status: 0 the topology matches, 1 it does not, 2 bad input, 3 a value is critical\n"
     "(not regular: nothing certified; the nearest regular rationals are named), 4 the exact\n"
-    "oracle could not decide some cell.\n";
+    "oracle could not decide some cell. With several schemes, the largest.\n";
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -56,7 +58,8 @@ double now() {
 struct CertifyArgs {
   std::vector<std::string> rest;  // for parse_volume_args
   std::string iso, alpha, beta, mesh;
-  bool have_scheme = false, json = false, all_cells = false;
+  std::vector<Scheme> schemes;  // --scheme, a comma-separated list (default tptd)
+  bool json = false, all_cells = false;
   verify::MeshFrame frame = verify::MeshFrame::world;
   verify::Nudge nudge = verify::Nudge::none;
   std::size_t max_cells = 10;
@@ -66,12 +69,18 @@ CertifyArgs parse_certify_args(const std::vector<std::string>& args) {
   CertifyArgs c;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
-    if (s == "--iso") c.iso = option_value(args, i, s);
-    else if (s == "--alpha") c.alpha = option_value(args, i, s);
-    else if (s == "--beta") c.beta = option_value(args, i, s);
-    else if (s == "--mesh") c.mesh = option_value(args, i, s);
-    else if (s == "--json") c.json = true;
-    else if (s == "--cells") c.all_cells = true;
+    if (s == "--iso")
+      c.iso = option_value(args, i, s);
+    else if (s == "--alpha")
+      c.alpha = option_value(args, i, s);
+    else if (s == "--beta")
+      c.beta = option_value(args, i, s);
+    else if (s == "--mesh")
+      c.mesh = option_value(args, i, s);
+    else if (s == "--json")
+      c.json = true;
+    else if (s == "--cells")
+      c.all_cells = true;
     else if (s == "--max-cells") {
       const std::string& v = option_value(args, i, s);
       const double n = parse_finite_double(v, s);
@@ -79,18 +88,35 @@ CertifyArgs parse_certify_args(const std::vector<std::string>& args) {
       c.max_cells = std::size_t(n);
     } else if (s == "--mesh-frame") {
       const std::string& v = option_value(args, i, s);
-      if (v == "world") c.frame = verify::MeshFrame::world;
-      else if (v == "index") c.frame = verify::MeshFrame::index;
-      else throw UsageError("--mesh-frame: expected world or index, got '" + v + "'");
+      if (v == "world")
+        c.frame = verify::MeshFrame::world;
+      else if (v == "index")
+        c.frame = verify::MeshFrame::index;
+      else
+        throw UsageError("--mesh-frame: expected world or index, got '" + v + "'");
     } else if (s == "--nudge") {
       const std::string& v = option_value(args, i, s);
-      if (v == "up") c.nudge = verify::Nudge::up;
-      else if (v == "down") c.nudge = verify::Nudge::down;
-      else throw UsageError("--nudge: expected up or down, got '" + v + "'");
+      if (v == "up")
+        c.nudge = verify::Nudge::up;
+      else if (v == "down")
+        c.nudge = verify::Nudge::down;
+      else
+        throw UsageError("--nudge: expected up or down, got '" + v + "'");
     } else if (s == "-o" || s == "--output" || s == "--stats" || s == "--msh22") {
       throw UsageError("unknown option '" + s + "' (tptd certify --help)");
+    } else if (s == "--scheme") {
+      std::string list = option_value(args, i, s) + ",";
+      for (std::size_t at = 0, comma; (comma = list.find(',', at)) != std::string::npos;
+           at = comma + 1) {
+        Scheme scheme;
+        if (!parse_scheme(list.substr(at, comma - at), scheme))
+          throw UsageError(
+              "--scheme: expected tptd, ctd, std, 6fold or 5fold (or a comma-separated list), "
+              "got '" +
+              list.substr(at, comma - at) + "'");
+        c.schemes.push_back(scheme);
+      }
     } else {
-      if (s == "--scheme") c.have_scheme = true;
       c.rest.push_back(s);
     }
   }
@@ -98,7 +124,9 @@ CertifyArgs parse_certify_args(const std::vector<std::string>& args) {
   if (c.iso.empty() == !interval) throw UsageError("give either --iso W or --alpha A --beta B");
   if (interval && (c.alpha.empty() || c.beta.empty()))
     throw UsageError("an interval volume needs both --alpha A and --beta B (-inf / inf allowed)");
-  if (!c.mesh.empty() && c.have_scheme) throw UsageError("give either --mesh FILE or --scheme, not both");
+  if (!c.mesh.empty() && !c.schemes.empty())
+    throw UsageError("give either --mesh FILE or --scheme, not both");
+  if (c.schemes.empty()) c.schemes.push_back(Scheme::tptd);
   return c;
 }
 
@@ -110,7 +138,8 @@ struct Threshold {
   int infinite_sign = 0;
   verify::Rational exact;  // what the global topology is asked for
   double built_at = 0;     // the double the in-process mesh is built at
-  bool not_a_double = false;  // the value is no double: the double the mesh is built at is certified
+  bool not_a_double =
+      false;  // the value is no double: the double the mesh is built at is certified
   bool double_critical = false;  // ... and that double is critical (the value itself is regular)
   verify::GlobalTopology result;
 };
@@ -119,7 +148,8 @@ verify::Rational parse_value(const std::string& text, const char* what) {
   try {
     return verify::parse_rational(text);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(what) + ": not an exact number: '" + text + "' (" + e.what() + ")");
+    throw UsageError(std::string(what) + ": not an exact number: '" + text + "' (" + e.what() +
+                     ")");
   }
 }
 
@@ -137,22 +167,27 @@ Threshold make_threshold(const char* name, const std::string& text, double lo, d
   Threshold t;
   t.name = name;
   t.text = text;
-  const std::string opt = std::string("--") + (name[0] == 'w' ? "iso" : name[0] == 'A' ? "alpha" : "beta");
-  if (text == "-inf" || text == "inf" || text == "+inf" || text == "-infinity" || text == "infinity") {
+  const std::string opt = std::string("--") + (name[0] == 'w'   ? "iso"
+                                               : name[0] == 'A' ? "alpha"
+                                                                : "beta");
+  if (text == "-inf" || text == "inf" || text == "+inf" || text == "-infinity" ||
+      text == "infinity") {
     if (name[0] == 'w') throw UsageError("--iso: must be finite");
     t.infinite = true;
     t.infinite_sign = text[0] == '-' ? -1 : 1;
     if ((t.infinite_sign < 0) != (name[0] == 'A'))
       throw UsageError(opt + ": only --alpha may be -inf and only --beta inf");
     // Every value beyond the data range is regular and gives the same sets.
-    const double beyond = t.infinite_sign < 0 ? std::nextafter(lo, -INFINITY) : std::nextafter(hi, INFINITY);
+    const double beyond =
+        t.infinite_sign < 0 ? std::nextafter(lo, -INFINITY) : std::nextafter(hi, INFINITY);
     t.exact = verify::rational_from_double(beyond);
     t.built_at = t.infinite_sign * std::numeric_limits<double>::infinity();
     return t;
   }
   t.exact = parse_value(text, opt.c_str());
   t.built_at = nearest_double(text, t.exact);
-  if (!std::isfinite(t.built_at)) throw UsageError(opt + ": out of the double range: '" + text + "'");
+  if (!std::isfinite(t.built_at))
+    throw UsageError(opt + ": out of the double range: '" + text + "'");
   return t;
 }
 
@@ -169,19 +204,23 @@ void stage_done() {
 }
 
 std::string betti_text(const verify::Betti& b) {
-  return "(" + std::to_string(b.b0) + ", " + std::to_string(b.b1) + ", " + std::to_string(b.b2) + ")";
+  return "(" + std::to_string(b.b0) + ", " + std::to_string(b.b1) + ", " + std::to_string(b.b2) +
+         ")";
 }
 
 void json_betti(text::JsonWriter& j, const verify::Betti& b) {
   j.begin_array().value(b.b0).value(b.b1).value(b.b2).end_array();
 }
 
-std::string approx_text(const verify::Rational& r) { return format_double(verify::rational_approx(r)); }
+std::string approx_text(const verify::Rational& r) {
+  return format_double(verify::rational_approx(r));
+}
 
 // A double for the certified value: the one the mesh was built at when that is it exactly.
 double display_double(const Threshold& t) {
   const verify::Rational& v = t.result.isovalue;
-  if (std::isfinite(t.built_at) && verify::compare_rationals(verify::rational_from_double(t.built_at), v) == 0)
+  if (std::isfinite(t.built_at) &&
+      verify::compare_rationals(verify::rational_from_double(t.built_at), v) == 0)
     return t.built_at;
   return verify::rational_approx(v);
 }
@@ -272,8 +311,10 @@ void write_json(const Result& r) {
     j.begin_object();
     j.key("betti_claimed").value(m.betti_claimed);
     j.key("betti");
-    if (m.betti_claimed) json_betti(j, m.betti);
-    else j.null();
+    if (m.betti_claimed)
+      json_betti(j, m.betti);
+    else
+      j.null();
     j.key("why_not").value(m.why_not);
     j.key("chi").value(m.chi);
     auto count = [&](const char* k, std::size_t v) { j.key(k).value(static_cast<long long>(v)); };
@@ -353,18 +394,22 @@ void print_threshold(const Threshold& t) {
     std::printf(" (beyond the data range: certified at %s)\n", g.isovalue.text.c_str());
     return;
   }
-  if (t.not_a_double) std::printf(" (not a double: the mesh is built at the double %s)", format_double(t.built_at).c_str());
+  if (t.not_a_double)
+    std::printf(" (not a double: the mesh is built at the double %s)",
+                format_double(t.built_at).c_str());
   if (g.nudged) std::printf(" is critical (%s); nudged to", g.witness.kind.c_str());
-  std::printf(" exact %s ~ %s\n", g.isovalue.text.c_str(), format_double(display_double(t)).c_str());
+  std::printf(" exact %s ~ %s\n", g.isovalue.text.c_str(),
+              format_double(display_double(t)).c_str());
 }
 
 void print_critical(const Threshold& t) {
   const verify::GlobalTopology& g = t.result;
   const auto& w = g.witness.where;
-  const std::string value = t.double_critical ? "the double nearest to it, " + g.isovalue.text + "," : t.text;
-  std::printf("  %s = %s is a critical value of the trilinear field: %s at %s (%zu, %zu, %zu)", t.name,
-              value.c_str(), g.witness.kind.c_str(), g.witness.kind == "sample" ? "sample" : "cell", w[0],
-              w[1], w[2]);
+  const std::string value =
+      t.double_critical ? "the double nearest to it, " + g.isovalue.text + "," : t.text;
+  std::printf("  %s = %s is a critical value of the trilinear field: %s at %s (%zu, %zu, %zu)",
+              t.name, value.c_str(), g.witness.kind.c_str(),
+              g.witness.kind == "sample" ? "sample" : "cell", w[0], w[1], w[2]);
   if (g.witness.face >= 0) std::printf(", face %d", g.witness.face);
   std::printf(".\n  Nothing is certified there. Nearest regular values: ");
   auto side = [](const std::string& r) {
@@ -376,10 +421,14 @@ void print_critical(const Threshold& t) {
 }
 
 void print_text(const Result& r) {
-  std::printf("tptd certify: %s, %zux%zux%zu samples, %s", r.source.c_str(), r.dims[0], r.dims[1], r.dims[2],
-              r.kind == "isosurface" ? "isosurface S = {F = w}" : "interval volume I = {A <= F <= B}");
-  if (r.mesh_source == "scheme") std::printf(", mesh built with %s\n", r.scheme.c_str());
-  else std::printf(", mesh %s\n", r.mesh_file.c_str());
+  std::printf(
+      "tptd certify: %s, %zux%zux%zu samples, %s", r.source.c_str(), r.dims[0], r.dims[1],
+      r.dims[2],
+      r.kind == "isosurface" ? "isosurface S = {F = w}" : "interval volume I = {A <= F <= B}");
+  if (r.mesh_source == "scheme")
+    std::printf(", mesh built with %s\n", r.scheme.c_str());
+  else
+    std::printf(", mesh %s\n", r.mesh_file.c_str());
   for (const Threshold& t : r.thresholds) print_threshold(t);
   if (r.status == "critical") {
     for (const Threshold& t : r.thresholds)
@@ -396,21 +445,25 @@ void print_text(const Result& r) {
     std::printf("   U+ %s   U- %s", betti_text(r.plus).c_str(), betti_text(r.minus).c_str());
   std::printf("\n");
   const verify::MeshTopology& m = *r.mesh;
-  if (m.betti_claimed) std::printf("  mesh:              %s %s", set, betti_text(m.betti).c_str());
-  else std::printf("  mesh:              no Betti numbers: %s", m.why_not.c_str());
+  if (m.betti_claimed)
+    std::printf("  mesh:              %s %s", set, betti_text(m.betti).c_str());
+  else
+    std::printf("  mesh:              no Betti numbers: %s", m.why_not.c_str());
   std::printf("   %zu vertices, %zu %s", m.vertices, r.kind == "isosurface" ? m.triangles : m.tets,
               r.kind == "isosurface" ? "triangles" : "tets");
   if (m.duplicate_vertices) std::printf(", %zu duplicate points merged", m.duplicate_vertices);
   if (m.degenerate_elements) std::printf(", %zu degenerate", m.degenerate_elements);
   if (m.duplicate_elements) std::printf(", %zu duplicate elements", m.duplicate_elements);
   if (m.non_manifold_edges) std::printf(", %zu non-manifold edges", m.non_manifold_edges);
-  if (m.non_manifold_triangles) std::printf(", %zu non-manifold triangles", m.non_manifold_triangles);
+  if (m.non_manifold_triangles)
+    std::printf(", %zu non-manifold triangles", m.non_manifold_triangles);
   if (m.non_manifold_vertices) std::printf(", %zu non-manifold vertices", m.non_manifold_vertices);
   if (m.inverted_tets) std::printf(", %zu inverted tets", m.inverted_tets);
   if (m.flat_tets) std::printf(", %zu flat tets", m.flat_tets);
   std::printf("\n");
-  if (r.tptd_fallbacks) std::printf("  WARNING: %llu cells decomposed by the TPTD centre fallback\n",
-                                    static_cast<unsigned long long>(r.tptd_fallbacks));
+  if (r.tptd_fallbacks)
+    std::printf("  WARNING: %llu cells decomposed by the TPTD centre fallback\n",
+                static_cast<unsigned long long>(r.tptd_fallbacks));
   if (r.status == "match") {
     std::printf("  verdict: match: the mesh has the exact trilinear topology\n");
   } else {
@@ -420,38 +473,45 @@ void print_text(const Result& r) {
   }
   if (r.cells) {
     const verify::CellPieces& c = *r.cells;
-    std::printf("  cells: %zu compared, %zu wrong, %zu with degenerate elements, %zu undecided, %zu skipped"
-                " (%zu straddling elements)%s\n",
-                c.cells_compared, c.cells_wrong, c.cells_degenerate, c.cells_undecided, c.cells_skipped,
-                c.straddling_elements, c.complete ? "" : " (stopped early)");
+    std::printf(
+        "  cells: %zu compared, %zu wrong, %zu with degenerate elements, %zu undecided, %zu skipped"
+        " (%zu straddling elements)%s\n",
+        c.cells_compared, c.cells_wrong, c.cells_degenerate, c.cells_undecided, c.cells_skipped,
+        c.straddling_elements, c.complete ? "" : " (stopped early)");
     for (const verify::CellPiece& p : c.first) {
-      std::printf("    cell (%zu, %zu, %zu): trilinear %s, mesh %s (%zu elements", p.cell[0], p.cell[1], p.cell[2],
-                  betti_text(p.trilinear).c_str(), betti_text(p.mesh).c_str(), p.elements);
+      std::printf("    cell (%zu, %zu, %zu): trilinear %s, mesh %s (%zu elements", p.cell[0],
+                  p.cell[1], p.cell[2], betti_text(p.trilinear).c_str(), betti_text(p.mesh).c_str(),
+                  p.elements);
       if (p.degenerate_elements) std::printf(", %zu degenerate", p.degenerate_elements);
       std::printf(")");
-      if (r.kind == "isosurface") std::printf(", MC33 %s\n", p.configuration.c_str());
+      if (r.kind == "isosurface")
+        std::printf(", MC33 %s\n", p.configuration.c_str());
       else
-        std::printf(", MC33 at A: %s, at B: %s\n", p.configuration.empty() ? "-" : p.configuration.c_str(),
+        std::printf(", MC33 at A: %s, at B: %s\n",
+                    p.configuration.empty() ? "-" : p.configuration.c_str(),
                     p.configuration_b.empty() ? "-" : p.configuration_b.c_str());
     }
   }
-  std::printf("  time: read %.3f s, trilinear %.3f s, mesh %.3f s, mesh topology %.3f s, cells %.3f s\n",
-              r.t_read, r.t_trilinear, r.t_mesh, r.t_mesh_topology, r.t_cells);
+  std::printf(
+      "  time: read %.3f s, trilinear %.3f s, mesh %.3f s, mesh topology %.3f s, cells %.3f s\n",
+      r.t_read, r.t_trilinear, r.t_mesh, r.t_mesh_topology, r.t_cells);
 }
 
 // Bad mesh input: one line, exit 2 (through main's handler).
 template <class Mesh, std::size_t N>
-void check_mesh(const Mesh& m, const std::vector<std::array<std::uint32_t, N>>& elements, const Volume& v,
-                verify::MeshFrame frame, const std::string& path) {
+void check_mesh(const Mesh& m, const std::vector<std::array<std::uint32_t, N>>& elements,
+                const Volume& v, verify::MeshFrame frame, const std::string& path) {
   if (elements.empty()) throw std::runtime_error(path + ": the mesh is empty");
   for (const Point3& p : m.points)
     for (double x : p)
-      if (!std::isfinite(x)) throw std::runtime_error(path + ": a point has a non-finite coordinate");
+      if (!std::isfinite(x))
+        throw std::runtime_error(path + ": a point has a non-finite coordinate");
   for (const auto& e : elements)
     for (std::uint32_t i : e)
       if (i >= m.points.size())
-        throw std::runtime_error(path + ": an element index (" + std::to_string(i) + ") is out of range (" +
-                                 std::to_string(m.points.size()) + " points)");
+        throw std::runtime_error(path + ": an element index (" + std::to_string(i) +
+                                 ") is out of range (" + std::to_string(m.points.size()) +
+                                 " points)");
   for (int a = 0; a < 3; ++a) {
     const double lo = frame == verify::MeshFrame::index ? 0 : v.origin[a];
     const double step = frame == verify::MeshFrame::index ? 1 : v.spacing[a];
@@ -459,11 +519,51 @@ void check_mesh(const Mesh& m, const std::vector<std::array<std::uint32_t, N>>& 
     const double tol = 1e-4 * step + 1e-6 * std::max(std::abs(lo), std::abs(hi));
     for (const Point3& p : m.points)
       if (p[a] < lo - tol || p[a] > hi + tol)
-        throw std::runtime_error(path + ": mesh bounds do not fit the grid: " + "xyz"[a] + " = " +
-                                 format_double(p[a]) + " outside [" + format_double(lo) + ", " +
-                                 format_double(hi) + "]" +
-                                 (frame == verify::MeshFrame::world ? " (--mesh-frame index for index coordinates)" : ""));
+        throw std::runtime_error(
+            path + ": mesh bounds do not fit the grid: " + "xyz"[a] + " = " + format_double(p[a]) +
+            " outside [" + format_double(lo) + ", " + format_double(hi) + "]" +
+            (frame == verify::MeshFrame::world ? " (--mesh-frame index for index coordinates)"
+                                               : ""));
   }
+}
+
+// The mesh's topology against the trilinear one (in r), the cells where they differ, the report.
+void certify_mesh(Result& r, const Volume& v, const TriMesh& tris, const TetMesh& tets,
+                  const CertifyArgs& c) {
+  stage("mesh topology");
+  double t0 = now();
+  r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris) : verify::mesh_topology(tets);
+  r.t_mesh_topology = now() - t0;
+  stage_done();
+  if (!r.mesh->betti_claimed) {
+    r.differs.push_back("not_manifold");
+  } else {
+    const verify::Betti &a = r.trilinear, &b = r.mesh->betti;
+    if (a.b0 != b.b0) r.differs.push_back("b0");
+    if (a.b1 != b.b1) r.differs.push_back("b1");
+    if (a.b2 != b.b2) r.differs.push_back("b2");
+  }
+  r.status = r.differs.empty() ? "match" : "mismatch";
+  r.exit = r.differs.empty() ? 0 : 1;
+
+  if (!r.differs.empty() || c.all_cells) {
+    verify::CellPiecesOptions co;
+    co.frame = c.mesh.empty() ? verify::MeshFrame::world : c.frame;
+    co.max_report = c.max_cells;
+    Progress bar("certify: comparing cells");
+    co.progress = [&](double f) { bar(f); };
+    t0 = now();
+    const auto& ths = r.thresholds;
+    r.cells = r.kind == "isosurface"
+                  ? verify::compare_cell_pieces(v, ths[0].result.isovalue, tris, co)
+                  : verify::compare_cell_pieces(v, ths[0].result.isovalue, ths[1].result.isovalue,
+                                                tets, co);
+    bar.finish();
+    r.t_cells = now() - t0;
+    if (!r.cells->message.empty()) throw std::runtime_error("cell comparison: " + r.cells->message);
+  }
+  c.json ? write_json(r) : print_text(r);
+  std::fflush(stdout);
 }
 
 int run_certify(const std::vector<std::string>& args) {
@@ -479,7 +579,8 @@ int run_certify(const std::vector<std::string>& args) {
   r.source = va.synthetic.empty() ? va.input : "synthetic:" + va.synthetic;
   r.kind = c.iso.empty() ? "interval_volume" : "isosurface";
   r.mesh_source = build ? "scheme" : "file";
-  if (build) r.scheme = std::string(to_string(va.scheme));
+  for (std::size_t i = 0; build && i < c.schemes.size(); ++i)
+    r.scheme += (i ? "," : "") + std::string(to_string(c.schemes[i]));
   r.mesh_file = c.mesh;
 
   stage("reading the volume");
@@ -501,7 +602,25 @@ int run_certify(const std::vector<std::string>& args) {
     if (verify::compare_rationals(a, b) >= 0) throw UsageError("--alpha must be less than --beta");
     if (verify::compare_rationals(a, verify::rational_from_double(hi)) > 0 ||
         verify::compare_rationals(b, verify::rational_from_double(lo)) < 0)
-      throw UsageError("the interval [" + c.alpha + ", " + c.beta + "] misses the data range " + range);
+      throw UsageError("the interval [" + c.alpha + ", " + c.beta + "] misses the data range " +
+                       range);
+  }
+
+  // A mesh file is read and checked before any exact work (bad input fails fast).
+  TriMesh file_tris;
+  TetMesh file_tets;
+  if (!build) {
+    stage("reading the mesh");
+    const double t_mesh0 = now();
+    if (r.kind == "isosurface") {
+      file_tris = io::read_tri_mesh(c.mesh);
+      check_mesh(file_tris, file_tris.triangles, v, c.frame, c.mesh);
+    } else {
+      file_tets = io::read_tet_mesh(c.mesh);
+      check_mesh(file_tets, file_tets.tets, v, c.frame, c.mesh);
+    }
+    r.t_mesh = now() - t_mesh0;
+    stage_done();
   }
 
   // The exact trilinear topology at each threshold (a nudge moves a critical one).
@@ -539,7 +658,8 @@ int run_certify(const std::vector<std::string>& args) {
     if (t.result.status == verify::GlobalStatus::critical) {
       r.status = "critical";
       r.exit = 3;
-      r.message = std::string(t.name) + " = " + t.text + " is a critical value (" + t.result.witness.kind + ")";
+      r.message = std::string(t.name) + " = " + t.text + " is a critical value (" +
+                  t.result.witness.kind + ")";
     }
   if (r.status.empty())
     for (const Threshold& t : r.thresholds)
@@ -560,71 +680,38 @@ int run_certify(const std::vector<std::string>& args) {
     r.trilinear = verify::interval_from_thresholds(r.thresholds[0].result, r.thresholds[1].result);
   }
 
-  // The mesh.
-  TriMesh tris;
-  TetMesh tets;
-  t0 = now();
-  if (build) {
+  if (!build) {
+    certify_mesh(r, v, file_tris, file_tets, c);
+    return r.exit;
+  }
+  int exit = 0;
+  for (Scheme scheme : c.schemes) {
+    Result rs = r;
+    rs.scheme = std::string(to_string(scheme));
+    TriMesh tris;
+    TetMesh tets;
+    const double t_mesh0 = now();
     volume::VolumeOptions o;
-    o.scheme = va.scheme;
+    o.scheme = scheme;
     o.threads = va.threads;
     Progress bar("certify: building the mesh");
     o.progress = [&](double f) { bar(f); };
     volume::VolumeStats s;
-    if (r.kind == "isosurface") tris = volume::isosurface(v, r.thresholds[0].built_at, o, &s);
-    else tets = volume::interval_volume(v, r.thresholds[0].built_at, r.thresholds[1].built_at, o, &s);
+    if (r.kind == "isosurface")
+      tris = volume::isosurface(v, r.thresholds[0].built_at, o, &s);
+    else
+      tets = volume::interval_volume(v, r.thresholds[0].built_at, r.thresholds[1].built_at, o, &s);
     bar.finish();
-    r.tptd_fallbacks = s.tptd_fallbacks;
-  } else {
-    stage("reading the mesh");
-    if (r.kind == "isosurface") {
-      tris = io::read_tri_mesh(c.mesh);
-      check_mesh(tris, tris.triangles, v, c.frame, c.mesh);
-    } else {
-      tets = io::read_tet_mesh(c.mesh);
-      check_mesh(tets, tets.tets, v, c.frame, c.mesh);
-    }
-    stage_done();
+    rs.tptd_fallbacks = s.tptd_fallbacks;
+    rs.t_mesh = now() - t_mesh0;
+    certify_mesh(rs, v, tris, tets, c);
+    exit = std::max(exit, rs.exit);
   }
-  r.t_mesh = now() - t0;
-  stage("mesh topology");
-  t0 = now();
-  r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris) : verify::mesh_topology(tets);
-  r.t_mesh_topology = now() - t0;
-  stage_done();
-  if (!r.mesh->betti_claimed) {
-    r.differs.push_back("not_manifold");
-  } else {
-    const verify::Betti &a = r.trilinear, &b = r.mesh->betti;
-    if (a.b0 != b.b0) r.differs.push_back("b0");
-    if (a.b1 != b.b1) r.differs.push_back("b1");
-    if (a.b2 != b.b2) r.differs.push_back("b2");
-  }
-  r.status = r.differs.empty() ? "match" : "mismatch";
-  r.exit = r.differs.empty() ? 0 : 1;
-
-  if (!r.differs.empty() || c.all_cells) {
-    verify::CellPiecesOptions co;
-    co.frame = build ? verify::MeshFrame::world : c.frame;
-    co.max_report = c.max_cells;
-    Progress bar("certify: comparing cells");
-    co.progress = [&](double f) { bar(f); };
-    t0 = now();
-    const auto& ths = r.thresholds;
-    r.cells = r.kind == "isosurface"
-                  ? verify::compare_cell_pieces(v, ths[0].result.isovalue, tris, co)
-                  : verify::compare_cell_pieces(v, ths[0].result.isovalue, ths[1].result.isovalue, tets, co);
-    bar.finish();
-    r.t_cells = now() - t0;
-    if (!r.cells->message.empty()) throw std::runtime_error("cell comparison: " + r.cells->message);
-  }
-  c.json ? write_json(r) : print_text(r);
-  return r.exit;
+  return exit;
 }
 
 }  // namespace
 
-TPTD_COMMAND("certify", "exact global topology of a mesh against the trilinear field",
-             run_certify);
+TPTD_COMMAND("certify", "exact global topology of a mesh against the trilinear field", run_certify);
 
 }  // namespace tptd::cli

@@ -18,10 +18,12 @@ namespace {
 // their lowest set column.
 class Z2Rank {
  public:
-  explicit Z2Rank(std::size_t columns) : words_((columns + 63) / 64), pivot_(columns, -1), row_(words_) {}
+  explicit Z2Rank(std::size_t columns)
+      : words_((columns + 63) / 64), pivot_(columns, -1), row_(words_) {}
   void add(const std::size_t* columns, std::size_t count) {
     std::fill(row_.begin(), row_.end(), 0);
-    for (std::size_t i = 0; i < count; ++i) row_[columns[i] / 64] ^= std::uint64_t(1) << (columns[i] % 64);
+    for (std::size_t i = 0; i < count; ++i)
+      row_[columns[i] / 64] ^= std::uint64_t(1) << (columns[i] % 64);
     for (std::size_t w = 0;;) {
       while (w < words_ && row_[w] == 0) ++w;
       if (w == words_) return;
@@ -97,7 +99,8 @@ int distinct(std::array<std::size_t, 4>& ids, int n) {
       std::swap(ids[std::size_t(j)], ids[std::size_t(j - 1)]);
   int m = 0;
   for (int i = 0; i < n && i < 4; ++i)
-    if (m == 0 || ids[std::size_t(i)] != ids[std::size_t(m - 1)]) ids[std::size_t(m++)] = ids[std::size_t(i)];
+    if (m == 0 || ids[std::size_t(i)] != ids[std::size_t(m - 1)])
+      ids[std::size_t(m++)] = ids[std::size_t(i)];
   return m;
 }
 
@@ -210,7 +213,8 @@ std::uint64_t cell_of(const Frame& f, const std::vector<Point3>& points,
 
 // The Z/2 Betti numbers of the elements of one cell, vertices merged by exact coordinates.
 template <std::size_t N>
-Betti piece_betti(const std::vector<Point3>& points, const std::vector<std::array<std::uint32_t, N>>& elements,
+Betti piece_betti(const std::vector<Point3>& points,
+                  const std::vector<std::array<std::uint32_t, N>>& elements,
                   const std::uint64_t* begin, const std::uint64_t* end, std::size_t& degenerate) {
   std::vector<std::pair<Point3, std::uint32_t>> verts;
   for (const std::uint64_t* it = begin; it != end; ++it)
@@ -249,17 +253,23 @@ struct Scan {
 
 template <std::size_t N>
 Scan assign(const Grid& grid, const std::vector<Point3>& points,
-            const std::vector<std::array<std::uint32_t, N>>& elements, const CellPiecesOptions& opt) {
+            const std::vector<std::array<std::uint32_t, N>>& elements,
+            const CellPiecesOptions& opt) {
   Scan s;
   const Frame f{grid, opt.frame, opt.tolerance};
-  s.skipped.assign((grid.dims[0] - 1) * (grid.dims[1] - 1) * (grid.dims[2] - 1) == 0 ? 0 : grid.values.size(), 0);
+  s.skipped.assign(
+      (grid.dims[0] - 1) * (grid.dims[1] - 1) * (grid.dims[2] - 1) == 0 ? 0 : grid.values.size(),
+      0);
   s.out.elements = elements.size();
   s.keys.reserve(elements.size());
   for (std::size_t e = 0; e < elements.size(); ++e) {
     const std::uint64_t c = cell_of(f, points, elements[e], s.skipped);
-    if (c == kStraddles) ++s.out.straddling_elements;
-    else if (c == kOutside) ++s.out.straddling_elements, ++s.out.elements_outside;
-    else s.keys.push_back((c << 32) | std::uint64_t(e));
+    if (c == kStraddles)
+      ++s.out.straddling_elements;
+    else if (c == kOutside)
+      ++s.out.straddling_elements, ++s.out.elements_outside;
+    else
+      s.keys.push_back((c << 32) | std::uint64_t(e));
   }
   std::sort(s.keys.begin(), s.keys.end());
   return s;
@@ -275,7 +285,8 @@ std::string check_input(const Grid& grid, const std::vector<Point3>& points,
   if (double(grid.values.size()) >= 4294967296.0) return "grid too large (more than 2^32 samples)";
   if (elements.size() >= (std::size_t(1) << 32)) return "more than 2^32 elements";
   for (const Point3& p : points)
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return "non-finite coordinates";
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      return "non-finite coordinates";
   for (const auto& e : elements)
     for (std::uint32_t v : e)
       if (v >= points.size()) return "element index out of range";
@@ -287,8 +298,8 @@ std::string check_input(const Grid& grid, const std::vector<Point3>& points,
 // elements is skipped by the caller's `nonempty`).
 template <std::size_t N, class Nonempty, class Trilinear>
 CellPieces scan_cells(const Grid& grid, const std::vector<Point3>& points,
-                      const std::vector<std::array<std::uint32_t, N>>& elements, const CellPiecesOptions& opt,
-                      Nonempty nonempty, Trilinear trilinear) {
+                      const std::vector<std::array<std::uint32_t, N>>& elements,
+                      const CellPiecesOptions& opt, Nonempty nonempty, Trilinear trilinear) {
   if (std::string why = check_input(grid, points, elements); !why.empty()) {
     CellPieces bad;
     bad.message = why;
@@ -302,7 +313,8 @@ CellPieces scan_cells(const Grid& grid, const std::vector<Point3>& points,
   for (std::size_t k = 0; k + 1 < nz; ++k)
     for (std::size_t j = 0; j + 1 < ny; ++j)
       for (std::size_t i = 0; i + 1 < nx; ++i) {
-        if (opt.progress && (out.cells_scanned & 0xffff) == 0) opt.progress(double(out.cells_scanned) / double(total));
+        if (opt.progress && (out.cells_scanned & 0xffff) == 0)
+          opt.progress(double(out.cells_scanned) / double(total));
         ++out.cells_scanned;
         const std::uint64_t id = i + nx * (j + ny * std::uint64_t(k));
         const std::size_t first = next;
@@ -340,7 +352,8 @@ CellPieces scan_cells(const Grid& grid, const std::vector<Point3>& points,
 
 Cell cell_values(const Grid& g, std::size_t i, std::size_t j, std::size_t k) {
   Cell c;
-  for (int q = 0; q < 8; ++q) c.values[q] = g.at(i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1));
+  for (int q = 0; q < 8; ++q)
+    c.values[q] = g.at(i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1));
   return c;
 }
 
@@ -355,7 +368,8 @@ ExactAnalysis analysis_of(const Cell& c) {
 Betti z2_betti(const std::vector<std::vector<std::size_t>>& input) {
   std::vector<std::pair<std::array<std::size_t, 4>, int>> simplices;
   for (const auto& in : input) {
-    if (in.empty() || in.size() > 4) throw std::invalid_argument("z2_betti: a simplex needs 1..4 vertices");
+    if (in.empty() || in.size() > 4)
+      throw std::invalid_argument("z2_betti: a simplex needs 1..4 vertices");
     std::array<std::size_t, 4> ids{};
     for (std::size_t i = 0; i < in.size(); ++i) {
       if (in[i] >= 65534) throw std::invalid_argument("z2_betti: vertex ids must be below 65534");
@@ -395,8 +409,8 @@ CellPieces compare_cell_pieces(const Grid& grid, const Rational& w, const TriMes
   return scan_cells(grid, mesh.points, mesh.triangles, opt, nonempty, trilinear);
 }
 
-CellPieces compare_cell_pieces(const Grid& grid, const Rational& a, const Rational& b, const TetMesh& mesh,
-                               const CellPiecesOptions& opt) {
+CellPieces compare_cell_pieces(const Grid& grid, const Rational& a, const Rational& b,
+                               const TetMesh& mesh, const CellPiecesOptions& opt) {
   if (compare_rationals(a, b) >= 0) {
     CellPieces bad;
     bad.message = "the interval needs A < B";

@@ -1,11 +1,12 @@
 // cell_pieces.h: Z/2 homology of small complexes with known topology, and the cell-by-cell
 // comparison on one- and two-cell grids whose trilinear pieces are derived by hand.
+#include "tptd/verify/cell_pieces.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "tptd/five_fold.h"
-#include "tptd/verify/cell_pieces.h"
 
 using namespace tptd;
 using namespace tptd::verify;
@@ -81,7 +82,8 @@ TEST(CellPieces, OneCornerCellTakesOneTriangleAndRejectsTwo) {
 // Betti numbers agree, the cell is listed as degenerate, not as wrong.
 TEST(CellPieces, DegenerateTriangleIsListedNotWrong) {
   const Grid g = cell_grid({1, -1, -1, -1, -1, -1, -1, -1});
-  const TriMesh m = triangles({{mid(0, 1), mid(0, 2), mid(0, 4)}, {mid(0, 1), mid(0, 2), mid(0, 2)}});
+  const TriMesh m =
+      triangles({{mid(0, 1), mid(0, 2), mid(0, 4)}, {mid(0, 1), mid(0, 2), mid(0, 2)}});
   const CellPieces r = compare_cell_pieces(g, parse_rational("0"), m);
   EXPECT_EQ(r.cells_wrong, 0u);
   EXPECT_EQ(r.cells_degenerate, 1u);
@@ -97,7 +99,8 @@ TEST(CellPieces, DegenerateTriangleIsListedNotWrong) {
 TEST(CellPieces, FaceSaddleDecidesOneOrTwoPieces) {
   const Grid g = cell_grid({3, -1, -1, 3, -5, -6, -6, -9});
   // The two-disk piece (3.1): a triangle at each of the corners 0 and 3.
-  const TriMesh two = triangles({{mid(0, 1), mid(0, 2), mid(0, 4)}, {mid(3, 1), mid(3, 2), mid(3, 7)}});
+  const TriMesh two =
+      triangles({{mid(0, 1), mid(0, 2), mid(0, 4)}, {mid(3, 1), mid(3, 2), mid(3, 7)}});
   const CellPieces at_2 = compare_cell_pieces(g, parse_rational("2"), two);
   EXPECT_EQ(at_2.cells_wrong, 0u);
   const CellPieces at_half = compare_cell_pieces(g, parse_rational("1/2"), two);
@@ -150,7 +153,8 @@ TetMesh tets_of(const Decomposition& d, bool drop_middle) {
     // the middle tet is the one of volume 1/3 (the corner tets have 1/6)
     for (std::size_t i = 0; i < m.tets.size(); ++i) {
       const auto& t = m.tets[i];
-      const double v = std::abs(signed_volume6(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]));
+      const double v =
+          std::abs(signed_volume6(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]));
       if (v > 1.5) {
         m.tets.erase(m.tets.begin() + std::ptrdiff_t(i));
         break;
@@ -167,7 +171,8 @@ TEST(CellPieces, IntervalCellInsideIsABall) {
   const Grid g = cell_grid(c.values);
   const Decomposition d = decompose_five_fold(c);
   ASSERT_EQ(d.tets.size(), 5u);
-  const CellPieces ok = compare_cell_pieces(g, parse_rational("0"), parse_rational("1"), tets_of(d, false));
+  const CellPieces ok =
+      compare_cell_pieces(g, parse_rational("0"), parse_rational("1"), tets_of(d, false));
   EXPECT_EQ(ok.cells_compared, 1u);
   EXPECT_EQ(ok.cells_wrong, 0u);
   const TetMesh hollow = tets_of(d, true);
@@ -189,7 +194,8 @@ TEST(CellPieces, EmptyTrilinearPieceAndBadInput) {
   EXPECT_EQ(r.first[0].mesh, (Betti{1, 0, 0}));
   TetMesh broken = m;
   broken.tets[0][0] = 99;
-  EXPECT_FALSE(compare_cell_pieces(g, parse_rational("0"), parse_rational("1"), broken).message.empty());
+  EXPECT_FALSE(
+      compare_cell_pieces(g, parse_rational("0"), parse_rational("1"), broken).message.empty());
   EXPECT_FALSE(compare_cell_pieces(g, parse_rational("1"), parse_rational("0"), m).message.empty());
 }
 

@@ -7,7 +7,8 @@
 // vertices (within `tolerance` grid units); an element that fits no single cell "straddles": it is
 // counted, and every cell its bounding box meets is skipped (neither side is compared there), so a
 // mesh that is not built cell by cell is never blamed on a guess. Per compared cell:
-//   trilinear  the Betti numbers of S n C (surfaces) or I n C (interval volumes) of the closed cell,
+//   trilinear  the Betti numbers of S n C (surfaces) or I n C (interval volumes) of the closed
+//   cell,
 //              by the exact per-cell analysis (method M, method C where M is undecided);
 //   mesh       the Z/2 Betti numbers of the simplicial complex of the cell's elements (vertices
 //              merged by exact coordinates, a degenerate element counted as the simplex of its
@@ -36,9 +37,9 @@ enum class MeshFrame : unsigned char {
 
 struct CellPiecesOptions {
   MeshFrame frame = MeshFrame::world;
-  double tolerance = 1e-4;     // grid units (float32 files round points off faces by ~1e-5)
+  double tolerance = 1e-4;      // grid units (float32 files round points off faces by ~1e-5)
   std::size_t max_report = 10;  // wrong cells listed (all are counted)
-  bool compare_all = true;     // false: stop after max_report wrong cells (counts then partial)
+  bool compare_all = true;      // false: stop after max_report wrong cells (counts then partial)
   // Called with the fraction of cells scanned, about every 65,536 cells.
   std::function<void(double)> progress;
 };
@@ -58,17 +59,17 @@ struct CellPiece {
 struct CellPieces {
   std::size_t cells_scanned = 0;
   std::size_t cells_compared = 0;  // cells where the trilinear piece or the mesh piece is nonempty
-  std::size_t cells_wrong = 0;       // Betti numbers differ
+  std::size_t cells_wrong = 0;     // Betti numbers differ
   std::size_t cells_degenerate = 0;  // some element degenerate (whatever the Betti numbers)
-  std::size_t cells_undecided = 0;  // the oracle could not decide the cell, or w is critical there
-  std::size_t cells_skipped = 0;    // met by a straddling element: not compared
+  std::size_t cells_undecided = 0;   // the oracle could not decide the cell, or w is critical there
+  std::size_t cells_skipped = 0;     // met by a straddling element: not compared
   std::size_t elements = 0;
   std::size_t straddling_elements = 0;
   std::size_t elements_outside = 0;  // outside the grid's box (straddling, no cell skipped)
   bool complete = true;              // false when stopped early (compare_all false)
   // The first max_report wrong or degenerate cells, in cell order (x fastest).
   std::vector<CellPiece> first;
-  std::string message;               // bad input (then nothing was compared)
+  std::string message;  // bad input (then nothing was compared)
 };
 
 // Surfaces: S = {F = w} against the triangles.
