@@ -7,9 +7,8 @@
 // vertices (within `tolerance` grid units); an element that fits no single cell "straddles": it is
 // counted, and every cell its bounding box meets is skipped (neither side is compared there), so a
 // mesh that is not built cell by cell is never blamed on a guess. Per compared cell:
-//   trilinear  the Betti numbers of S n C (surfaces) or I n C (interval volumes) of the closed
-//   cell,
-//              by the exact per-cell analysis (method M, method C where M is undecided);
+//   trilinear  the Betti numbers of S n C (surfaces) or I n C (interval volumes), C the closed
+//              cell, by the exact per-cell analysis (method M, method C where M is undecided);
 //   mesh       the Z/2 Betti numbers of the simplicial complex of the cell's elements (vertices
 //              merged by exact coordinates, a degenerate element counted as the simplex of its
 //              distinct vertices), by exact rank of the boundary matrices over Z/2: no manifold
