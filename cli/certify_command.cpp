@@ -332,6 +332,7 @@ void write_json(const Result& r) {
     count("non_manifold_triangles", m.non_manifold_triangles);
     count("non_manifold_vertices", m.non_manifold_vertices);
     count("inverted_tets", m.inverted_tets);
+    count("non_finite_points", m.non_finite_points);
     count("flat_tets", m.flat_tets);
     count("tptd_fallbacks", r.tptd_fallbacks);
     j.end_object();
@@ -535,7 +536,10 @@ void certify_mesh(Result& r, const Volume& v, const TriMesh& tris, const TetMesh
   r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris) : verify::mesh_topology(tets);
   r.t_mesh_topology = now() - t0;
   stage_done();
-  if (!r.mesh->betti_claimed) {
+  const bool broken = r.mesh->non_finite_points > 0 || r.mesh->bad_indices > 0;
+  if (broken) {
+    r.differs.push_back(r.mesh->non_finite_points ? "non_finite_coordinates" : "bad_indices");
+  } else if (!r.mesh->betti_claimed) {
     r.differs.push_back("not_manifold");
   } else {
     const verify::Betti &a = r.trilinear, &b = r.mesh->betti;
@@ -546,7 +550,8 @@ void certify_mesh(Result& r, const Volume& v, const TriMesh& tris, const TetMesh
   r.status = r.differs.empty() ? "match" : "mismatch";
   r.exit = r.differs.empty() ? 0 : 1;
 
-  if (!r.differs.empty() || c.all_cells) {
+  // A mesh built here with non-finite points cannot be placed in cells (files are refused earlier).
+  if (!broken && (!r.differs.empty() || c.all_cells)) {
     verify::CellPiecesOptions co;
     co.frame = c.mesh.empty() ? verify::MeshFrame::world : c.frame;
     co.max_report = c.max_cells;

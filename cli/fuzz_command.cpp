@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "command.h"
+#include "fuzz_volumes.h"
 #include "tptd/fuzz/corpus.h"
 #include "tptd/fuzz/run.h"
 
@@ -21,6 +22,7 @@ constexpr const char* kHelp =
     "                 [--shard i/n] [--dist NAME[,NAME...]|all] [--json] [--corpus DIR]\n"
     "                 [--max-shrink K] [--progress | --no-progress] [--no-timing]\n"
     "       tptd fuzz --replay FILE|DIR\n"
+    "       tptd fuzz --volumes ...   (whole volumes: tptd fuzz --volumes --help)\n"
     "\n"
     "Seeded cells from several distributions, each checked exactly (the oracle, verify/): TPTD by its\n"
     "certificate (valid at the exact and at the emitted positions, PL == trilinear topology on every\n"
@@ -99,6 +101,8 @@ int run_replay(const std::string& path) {
 }
 
 int run_fuzz(const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (a == "--volumes") return run_fuzz_volumes(args);
   fuzz::RunOptions o;
   bool json = false, timing = true, have_cells = false;
   int progress = isatty(2) ? 1 : 0;

@@ -1,0 +1,101 @@
+#pragma once
+// Whole-volume fuzzing (tptd fuzz --volumes, docs/fuzzing.md "Whole volumes"): seeded small
+// volumes, 2..8 samples per axis, with sample values from the cell fuzzer's distributions, through
+// the extractors (isosurface: TPTD and STD; interval volume: TPTD and CTD) and the exact global
+// certificate (verify/: global_topology against mesh_topology). A failure is shrunk to the smallest
+// sub-block (fewest samples, then first in x-fastest order) that still fails the same check at the
+// same value(s).
+//
+// Volume `index` of (seed, distribution) depends on nothing else: dims and values come from
+// counter-based hashes and fuzz_cell, so --start and a corpus entry reproduce it exactly.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tptd/decomposition.h"
+#include "tptd/fuzz/distributions.h"
+#include "tptd/verify/topology.h"
+#include "tptd/volume.h"
+
+namespace tptd::fuzz {
+
+// One check: a scheme and the exact value(s) it is certified at.
+struct VolumeCheck {
+  bool interval = false;  // false: isosurface at a; true: interval volume [a, b]
+  Scheme scheme = Scheme::tptd;
+  double a = 0, b = 0;  // doubles (the meshes are built at them; certified exactly)
+};
+
+struct VolumeOutcome {
+  enum Kind : unsigned char {
+    certified,  // the mesh has the exact trilinear Betti numbers
+    failed,     // it does not (or is not a manifold)
+    critical,   // a value is critical for this volume: nothing certified
+    undecided,  // the oracle could not decide some cell
+  } kind = certified;
+  verify::Betti trilinear, mesh;
+  bool mesh_claimed = false;
+  std::string why;  // failed: the mesh's reason or the differing Betti numbers
+};
+const char* to_string(VolumeOutcome::Kind k);
+
+// Builds the mesh of `check` on `volume` and certifies it.
+VolumeOutcome check_volume(const Volume& volume, const VolumeCheck& check);
+
+// The smallest sub-block of `volume` (each axis at least 2 samples) on which `check` still fails;
+// `offset` is its lowest sample in `volume`.
+Volume shrink_volume(const Volume& volume, const VolumeCheck& check,
+                     std::array<std::size_t, 3>* offset = nullptr);
+
+struct FuzzVolume {
+  Volume volume;
+  std::vector<VolumeCheck> checks;  // in a fixed order: iso TPTD, iso STD, interval TPTD, CTD
+  int moved = 0;                    // values replaced by a regular neighbour
+};
+// Volume `index` of distribution `d` for `seed`; the isovalue is the midpoint of two samples, the
+// interval's ends two more such midpoints (a regular value near them where they are critical;
+// checks whose values stay critical are left out).
+FuzzVolume fuzz_volume(Dist d, std::uint64_t seed, std::uint64_t index);
+
+struct VolumeFailure {
+  Dist dist;
+  std::uint64_t index = 0;
+  VolumeCheck check;
+  VolumeOutcome outcome;
+  std::array<std::size_t, 3> dims{};  // of the fuzzed volume
+  bool shrunk = false;
+  Volume block;  // the smallest failing sub-block (when shrunk)
+  std::array<std::size_t, 3> offset{};
+  VolumeOutcome block_outcome;
+};
+
+struct VolumeRunOptions {
+  std::vector<Dist> dists = all_distributions();
+  std::uint64_t seed = 1;
+  long start = 0;     // first global item (item g: volume g / D of distribution dists[g % D])
+  long volumes = 60;  // items (-1: no limit)
+  double seconds = -1;
+  int max_shrink = 5;
+  std::function<void(const struct VolumeRunSummary&)> progress;  // after every volume
+};
+
+struct VolumeRunSummary {
+  long volumes = 0, checks = 0, certified = 0, failures = 0;
+  long moved = 0;    // values that were critical and replaced by a regular neighbour
+  long skipped = 0;  // checks left out: a value stayed critical, or the oracle was undecided
+  long samples = 0;  // over all volumes
+  std::vector<long> per_dist_volumes, per_dist_failures;  // by options.dists
+  std::vector<VolumeFailure> failures_found;              // the first few (shrunk up to max_shrink)
+  double seconds = 0;
+  int exit_status() const { return failures ? 1 : 0; }
+};
+
+VolumeRunSummary run_volumes(const VolumeRunOptions& options);
+
+// A self-contained text reproducer of a (shrunk) failure: the block's dims, its values (shortest
+// round-trip decimals, x fastest), the check and the outcome, one item per line.
+std::string volume_case_text(const VolumeFailure& f);
+
+}  // namespace tptd::fuzz
