@@ -408,9 +408,10 @@ void print_critical(const Threshold& t) {
   const auto& w = g.witness.where;
   const std::string value =
       t.double_critical ? "the double nearest to it, " + g.isovalue.text + "," : t.text;
-  std::printf("  %s = %s is a critical value of the trilinear field: %s at %s (%zu, %zu, %zu)",
-              t.name, value.c_str(), g.witness.kind.c_str(),
-              g.witness.kind == "sample" ? "sample" : "cell", w[0], w[1], w[2]);
+  std::printf("  %s = %s is a critical value of the trilinear field: %s (%zu, %zu, %zu)", t.name,
+              value.c_str(),
+              g.witness.kind == "sample" ? "sample" : (g.witness.kind + " at cell").c_str(), w[0],
+              w[1], w[2]);
   if (g.witness.face >= 0) std::printf(", face %d", g.witness.face);
   std::printf(".\n  Nothing is certified there. Nearest regular values: ");
   auto side = [](const std::string& r) {
@@ -637,22 +638,27 @@ int run_certify(const std::vector<std::string>& args) {
     // The requested value first (a critical one is reported or, with --nudge, moved) ...
     t.result = verify::global_topology(v, t.exact, go);
     if (!build || t.infinite || t.result.status != verify::GlobalStatus::certified) continue;
-    // ... then, for a mesh built here, the double it is built at, which is what is certified.
-    const double d = t.result.nudged ? verify::rational_approx(t.result.isovalue) : t.built_at;
-    t.built_at = d;
-    const verify::Rational dr = verify::rational_from_double(d);
-    if (verify::compare_rationals(dr, t.result.isovalue) == 0) continue;
-    verify::GlobalTopology at_double = verify::global_topology(v, dr, {});
-    at_double.requested = t.result.requested;
-    at_double.nudged = t.result.nudged;
-    if (t.result.nudged) {
-      at_double.witness = t.result.witness;
-      at_double.regular_below = t.result.regular_below;
-      at_double.regular_above = t.result.regular_above;
+    // ... then, for a mesh built here, the double it is built at, which is what is certified
+    // (with --nudge a critical double is moved too: at most a few rounds, each to a short dyadic).
+    for (int round = 0; round < 4; ++round) {
+      const double d = t.result.nudged ? verify::rational_approx(t.result.isovalue) : t.built_at;
+      t.built_at = d;
+      const verify::Rational dr = verify::rational_from_double(d);
+      if (verify::compare_rationals(dr, t.result.isovalue) == 0) break;
+      verify::GlobalTopology at_double = verify::global_topology(v, dr, go);
+      t.not_a_double = true;
+      t.double_critical = t.double_critical || at_double.nudged ||
+                          at_double.status == verify::GlobalStatus::critical;
+      at_double.requested = t.result.requested;
+      if (t.result.nudged && !at_double.nudged) {
+        at_double.nudged = true;
+        at_double.witness = t.result.witness;
+        at_double.regular_below = t.result.regular_below;
+        at_double.regular_above = t.result.regular_above;
+      }
+      t.result = at_double;
+      if (t.result.status != verify::GlobalStatus::certified) break;
     }
-    t.not_a_double = true;
-    t.double_critical = at_double.status == verify::GlobalStatus::critical;
-    t.result = at_double;
   }
   r.t_trilinear = now() - t0;
   stage_done();
