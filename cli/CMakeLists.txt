@@ -32,5 +32,5 @@ if(TPTD_BUILD_TESTS AND TARGET tptd_verify)
   # read back with --mesh.
   add_test(NAME cli.certify_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_cli_test.sh $<TARGET_FILE:tptd>)
   add_test(NAME cli.certify_reads_our_meshes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_roundtrip_test.sh $<TARGET_FILE:tptd>)
-  add_test(NAME cli.certify_open_finding_c1_pinched_near_face_saddle COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_findings_test.sh $<TARGET_FILE:tptd>)
+  add_test(NAME cli.certify_open_findings_c1_c2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_findings_test.sh $<TARGET_FILE:tptd>)
 endif()

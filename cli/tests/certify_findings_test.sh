@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Open finding C1 (docs/audit.md, "Findings"): at a regular isovalue within rounding of a face
+# Open findings C1 and C2 (docs/audit.md, "Findings"). C1: at a regular isovalue within rounding of a face
 # saddle value, the TPTD and STD isosurfaces place the face saddle and the cut points next to it
 # at the same doubles: the mesh is pinched (a point shared by two pieces, zero-area triangles) and
 # does not certify. Smallest reproducer: the one ch2 cell (159, 103, 26), values
@@ -32,4 +32,19 @@ PY
 done
 "$tptd" certify "${cell[@]}" --iso $w --scheme 5fold >/dev/null; s=$?
 [ $s = 0 ] && echo "ok: 5fold (no face saddle vertex) is clean there" || { echo "FAIL: 5fold: exit $s, want 0"; fail=1; }
+
+# Open finding C2: extreme magnitudes overflow the vertex arithmetic: a NaN vertex in the mesh.
+python3 -c 'import struct, sys; sys.stdout.buffer.write(struct.pack("<8d", 1.7976931348623157e+308, -2, -1,
+    -1.7976931348623157e+308, -5e-324, -4.97342764e-316, 0, -6.63123685e-316))' >"$dir/extreme.raw"
+for scheme in tptd std; do
+  "$tptd" certify "$dir/extreme.raw" --dims 2,2,2 --type float64 --iso -7.11008579585075e+299 \
+    --scheme $scheme --json >"$dir/out.json"; s=$?
+  python3 - "$dir/out.json" "$s" <<'PY' && echo "ok: $scheme: C2 reproduced" || { echo "FAIL: $scheme: C2 not as recorded"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert sys.argv[2] == "1", "exit " + sys.argv[2]
+assert d["trilinear"]["betti"] == [1, 0, 0], d["trilinear"]
+assert d["differs"] == ["non_finite_coordinates"] and d["mesh"]["non_finite_points"] >= 1, d["mesh"]
+PY
+done
 exit $fail

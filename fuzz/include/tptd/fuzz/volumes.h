@@ -1,5 +1,5 @@
 #pragma once
-// Whole-volume fuzzing (tptd fuzz --volumes, docs/fuzzing.md "Whole volumes"): seeded small
+// Whole-volume fuzzing (tptd fuzz --volumes, docs/audit.md "Whole-volume fuzzing"): seeded small
 // volumes, 2..8 samples per axis, with sample values from the cell fuzzer's distributions, through
 // the extractors (isosurface: TPTD and STD; interval volume: TPTD and CTD) and the exact global
 // certificate (verify/: global_topology against mesh_topology). A failure is shrunk to the smallest
