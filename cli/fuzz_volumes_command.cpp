@@ -106,6 +106,9 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
     j.key("failures").value(static_cast<long long>(s.failures));
     j.key("moved").value(static_cast<long long>(s.moved));
     j.key("skipped").value(static_cast<long long>(s.skipped));
+    j.key("failed_non_finite").value(static_cast<long long>(s.failed_non_finite));
+    j.key("failed_not_manifold").value(static_cast<long long>(s.failed_not_manifold));
+    j.key("failed_betti").value(static_cast<long long>(s.failed_betti));
     j.key("dists").begin_object();
     for (std::size_t d = 0; d < o.dists.size(); ++d) {
       j.key(fuzz::to_string(o.dists[d])).begin_object();
@@ -126,6 +129,10 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
         "%ld failed; %ld values moved off critical values, %ld checks skipped\n",
         static_cast<unsigned long long>(o.seed), s.volumes, s.samples, s.checks, s.certified,
         s.failures, s.moved, s.skipped);
+    if (s.failures)
+      std::printf(
+          "  failures: %ld non-finite coordinates, %ld not a manifold, %ld other Betti numbers\n",
+          s.failed_non_finite, s.failed_not_manifold, s.failed_betti);
     for (std::size_t d = 0; d < o.dists.size(); ++d)
       std::printf("  %-10s %6ld volumes %6ld failures\n",
                   std::string(fuzz::to_string(o.dists[d])).c_str(), s.per_dist_volumes[d],

@@ -86,6 +86,7 @@ VolumeOutcome check_volume(const Volume& volume, const VolumeCheck& check) {
     m = verify::mesh_topology(volume::interval_volume(volume, check.a, check.b, o));
   }
   out.mesh_claimed = m.betti_claimed;
+  out.non_finite = m.non_finite_points > 0;
   out.mesh = m.betti;
   if (!m.betti_claimed) {
     out.kind = VolumeOutcome::failed;
@@ -200,6 +201,12 @@ VolumeRunSummary run_volumes(const VolumeRunOptions& o) {
       }
       ++s.failures;
       ++s.per_dist_failures[di];
+      if (out.non_finite)
+        ++s.failed_non_finite;
+      else if (!out.mesh_claimed)
+        ++s.failed_not_manifold;
+      else
+        ++s.failed_betti;
       if (s.failures_found.size() >= 20) continue;
       VolumeFailure f;
       f.dist = o.dists[di];

@@ -37,6 +37,7 @@ struct VolumeOutcome {
   } kind = certified;
   verify::Betti trilinear, mesh;
   bool mesh_claimed = false;
+  bool non_finite = false;  // the mesh has NaN/Inf coordinates
   std::string why;  // failed: the mesh's reason or the differing Betti numbers
 };
 const char* to_string(VolumeOutcome::Kind k);
@@ -87,6 +88,10 @@ struct VolumeRunSummary {
   long skipped = 0;  // checks left out: a value stayed critical, or the oracle was undecided
   long samples = 0;  // over all volumes
   std::vector<long> per_dist_volumes, per_dist_failures;  // by options.dists
+  // Failures by reason: "non_finite" (NaN/Inf vertices), "not_manifold" (no Betti numbers claimed
+  // for the mesh: duplicate points, degenerate or non-manifold elements after exact merging),
+  // "betti" (a manifold mesh with other Betti numbers than the trilinear ones).
+  long failed_non_finite = 0, failed_not_manifold = 0, failed_betti = 0;
   std::vector<VolumeFailure> failures_found;              // the first few (shrunk up to max_shrink)
   double seconds = 0;
   int exit_status() const { return failures ? 1 : 0; }
