@@ -20,6 +20,7 @@
 #include "tptd/verify/cell_pieces.h"
 #include "tptd/verify/global_topology.h"
 #include "tptd/verify/mesh_topology.h"
+#include "tptd/volume/volume_mesh.h"
 #include "volume_common.h"
 
 namespace tptd::cli {
@@ -190,6 +191,33 @@ Threshold make_threshold(const char* name, const std::string& text, double lo, d
     throw UsageError(opt + ": out of the double range: '" + text + "'");
   return t;
 }
+
+// A progress bar on stderr when it is a terminal and the stage lasts over a second.
+class Progress {
+ public:
+  explicit Progress(const char* label) : label_(label), start_(now()), tty_(isatty(2) != 0) {}
+  ~Progress() { finish(); }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  void operator()(double fraction) {
+    if (!tty_ || now() - start_ < 1.0) return;
+    const int width = 40, filled = static_cast<int>(fraction * width + 0.5);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", label_, filled,
+                 "########################################", width - filled, "",
+                 static_cast<int>(fraction * 100 + 0.5));
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void finish() {
+    if (shown_) std::fprintf(stderr, "\r%*s\r", 70, "");
+    shown_ = false;
+  }
+
+ private:
+  const char* label_;
+  double start_;
+  bool tty_, shown_ = false;
+};
 
 // Stage lines on stderr when it is a terminal (long runs); nothing otherwise.
 void stage(const char* what) {
@@ -579,7 +607,7 @@ int run_certify(const std::vector<std::string>& args) {
       return 0;
     }
   const CertifyArgs c = parse_certify_args(args);
-  const VolumeArgs va = parse_volume_args(c.rest, "certify");
+  const VolumeArgs va = parse_volume_args(c.rest, "certify", AcceptedOptions{});
   const bool build = c.mesh.empty();
   Result r;
   r.source = va.synthetic.empty() ? va.input : "synthetic:" + va.synthetic;

@@ -121,7 +121,6 @@ Topology trivial_topology(bool all_above) {
 struct CellAt {
   bool ok = true;
   Topology topology;
-  std::string configuration;
 };
 
 CellAt cell_at(const detail::IsoValue& w, const Cell& cell, const std::array<int, 8>& sign,
@@ -149,8 +148,21 @@ CellAt cell_at(const detail::IsoValue& w, const Cell& cell, const std::array<int
     return out;
   }
   out.topology = t;
-  out.configuration = mc33_configuration(*analysis, loc.interval);
   return out;
+}
+
+// The MC33 configuration name of the cell at w ("" when its corners are all on one side).
+std::string configuration_name(const detail::IsoValue& w, const Cell& cell) {
+  int pos = 0, neg = 0;
+  for (double v : cell.values) pos += w.compare_sample(v) > 0, neg += w.compare_sample(v) < 0;
+  if (pos == 8 || neg == 8 || pos + neg < 8) return "";
+  AnalysisOptions ao;
+  ao.validity = false;
+  const ExactAnalysis a = analyze_exact(cell, nullptr, ao);
+  const detail::CellLocation loc = detail::locate_in_cell(w, cell, a, false);
+  if (loc.kind != detail::CellLocation::located) return "?";
+  const Topology method_c = mc33_topology(a)[std::size_t(loc.interval)];
+  return mc33_configuration(a, loc.interval, method_c).name;
 }
 
 // Element -> cell assignment in grid index coordinates.
@@ -296,10 +308,10 @@ std::string check_input(const Grid& grid, const std::vector<Point3>& points,
 // The shared scan: for every cell in order, `trilinear(i, j, k, piece)` fills the trilinear side
 // (returns false when undecided, true with piece.trilinear set; an empty trilinear piece with no
 // elements is skipped by the caller's `nonempty`).
-template <std::size_t N, class Nonempty, class Trilinear>
+template <std::size_t N, class Nonempty, class Trilinear, class Name>
 CellPieces scan_cells(const Grid& grid, const std::vector<Point3>& points,
                       const std::vector<std::array<std::uint32_t, N>>& elements,
-                      const CellPiecesOptions& opt, Nonempty nonempty, Trilinear trilinear) {
+                      const CellPiecesOptions& opt, Nonempty nonempty, Trilinear trilinear, Name name) {
   if (std::string why = check_input(grid, points, elements); !why.empty()) {
     CellPieces bad;
     bad.message = why;
@@ -340,7 +352,10 @@ CellPieces scan_cells(const Grid& grid, const std::vector<Point3>& points,
         if (!wrong && piece.degenerate_elements == 0) continue;
         out.cells_wrong += wrong;
         out.cells_degenerate += piece.degenerate_elements > 0;
-        if (out.first.size() < opt.max_report) out.first.push_back(piece);
+        if (out.first.size() < opt.max_report) {
+          name(i, j, k, piece);
+          out.first.push_back(piece);
+        }
         if (!opt.compare_all && out.first.size() >= opt.max_report) {
           out.complete = false;
           return out;
@@ -403,10 +418,12 @@ CellPieces compare_cell_pieces(const Grid& grid, const Rational& w, const TriMes
     const CellAt at = cell_at(iso, c, s, a);
     if (!at.ok) return false;
     piece.trilinear = at.topology.surface;
-    piece.configuration = at.configuration;
     return true;
   };
-  return scan_cells(grid, mesh.points, mesh.triangles, opt, nonempty, trilinear);
+  auto name = [&](std::size_t i, std::size_t j, std::size_t k, CellPiece& piece) {
+    piece.configuration = configuration_name(iso, cell_values(grid, i, j, k));
+  };
+  return scan_cells(grid, mesh.points, mesh.triangles, opt, nonempty, trilinear, name);
 }
 
 CellPieces compare_cell_pieces(const Grid& grid, const Rational& a, const Rational& b,
@@ -448,11 +465,14 @@ CellPieces compare_cell_pieces(const Grid& grid, const Rational& a, const Ration
     const CellAt at_a = cell_at(ia, c, s.a, an), at_b = cell_at(ib, c, s.b, an);
     if (!at_a.ok || !at_b.ok) return false;
     piece.trilinear = interval_volume_from(at_a.topology, at_b.topology);
-    piece.configuration = at_a.configuration;
-    piece.configuration_b = at_b.configuration;
     return true;
   };
-  return scan_cells(grid, mesh.points, mesh.tets, opt, nonempty, trilinear);
+  auto name = [&](std::size_t i, std::size_t j, std::size_t k, CellPiece& piece) {
+    const Cell c = cell_values(grid, i, j, k);
+    piece.configuration = configuration_name(ia, c);
+    piece.configuration_b = configuration_name(ib, c);
+  };
+  return scan_cells(grid, mesh.points, mesh.tets, opt, nonempty, trilinear, name);
 }
 
 }  // namespace tptd::verify

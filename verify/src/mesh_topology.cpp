@@ -12,27 +12,14 @@
 #include <vector>
 
 #include "global_exact.h"
+#include "union_find.h"
 
 namespace tptd::verify {
 namespace {
 
 using Id = std::uint32_t;
 
-struct UF {
-  std::vector<Id> p;
-  explicit UF(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), Id(0)); }
-  Id find(Id x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  bool unite(Id a, Id b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    p[a] = b;
-    return true;
-  }
-};
+using detail::UnionFind;
 
 // Merge points by exact coordinates (-0 == 0). Returns the merged id of every input point; the
 // merged points in `merged` (ids in order of first appearance).
@@ -128,28 +115,9 @@ void incidences(std::size_t vertices, const std::vector<std::array<Id, N>>& cell
     for (Id v : cells[e]) item[fill[v]++] = Id(e);
 }
 
-// A small union-find over local indices, reused between vertices.
-struct LocalUF {
-  std::vector<int> p;
-  void reset(std::size_t n) {
-    p.resize(n);
-    std::iota(p.begin(), p.end(), 0);
-  }
-  int find(int x) {
-    while (p[std::size_t(x)] != x) x = p[std::size_t(x)] = p[std::size_t(p[std::size_t(x)])];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    p[std::size_t(a)] = b;
-    return true;
-  }
-};
-
-int local_index(const std::vector<Id>& sorted_ids, Id v) {
-  return int(std::lower_bound(sorted_ids.begin(), sorted_ids.end(), v) - sorted_ids.begin());
+std::size_t local_index(const std::vector<Id>& sorted_ids, Id v) {
+  return std::size_t(std::lower_bound(sorted_ids.begin(), sorted_ids.end(), v) -
+                     sorted_ids.begin());
 }
 
 }  // namespace
@@ -160,7 +128,7 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
   std::vector<std::array<Id, 3>> tris;
   if (!prepare(mesh.points, mesh.triangles, out, pts, tris)) return out;
   out.triangles = tris.size();
-  UF uf(pts.size());
+  UnionFind uf(pts.size());
   std::vector<std::uint64_t> edges;
   edges.reserve(3 * tris.size());
   for (const auto& t : tris)
@@ -177,7 +145,7 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
     ++out.edges;
     if (j - i == 1) {
       ++out.boundary_edges;
-      comp_has_boundary[uf.find(Id(edges[i] >> 32))] = true;
+      comp_has_boundary[uf.find(edges[i] >> 32)] = true;
     }
     if (j - i >= 3) ++out.non_manifold_edges;
     i = j;
@@ -189,7 +157,6 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
   std::vector<Id> item;
   incidences(pts.size(), tris, start, item);
   std::vector<Id> ids;
-  LocalUF l;
   for (std::size_t v = 0; v < pts.size(); ++v) {
     if (start[v] == start[v + 1]) continue;
     ids.clear();
@@ -198,7 +165,7 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
         if (u != v) ids.push_back(u);
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    l.reset(ids.size());
+    UnionFind l(ids.size());
     std::size_t comps = ids.size();
     for (std::size_t r = start[v]; r < start[v + 1]; ++r) {
       const auto& t = tris[item[r]];
@@ -217,7 +184,7 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
   }
   int b0 = 0, closed = 0;
   for (std::size_t v = 0; v < pts.size(); ++v)
-    if (start[v] != start[v + 1] && uf.find(Id(v)) == v) {
+    if (start[v] != start[v + 1] && uf.find(v) == v) {
       ++b0;
       if (!comp_has_boundary[v]) ++closed;
     }
@@ -237,7 +204,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
     if (s < 0) ++out.inverted_tets;
     if (s == 0) ++out.flat_tets;
   }
-  UF uf(pts.size());
+  UnionFind uf(pts.size());
   for (const auto& t : tets)
     for (int k = 1; k < 4; ++k) uf.unite(t[0], t[std::size_t(k)]);
   // Triangles with the number of tets on them.
@@ -252,7 +219,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
         faces.push_back(f);
       }
     std::sort(faces.begin(), faces.end());
-    UF boundary(pts.size());
+    UnionFind boundary(pts.size());
     std::vector<bool> on_boundary(pts.size(), false);
     for (std::size_t i = 0; i < faces.size();) {
       std::size_t j = i;
@@ -271,7 +238,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
     // shells: boundary surface components, for b2 below
     int shells = 0;
     for (std::size_t v = 0; v < pts.size(); ++v)
-      if (on_boundary[v] && boundary.find(Id(v)) == v) ++shells;
+      if (on_boundary[v] && boundary.find(v) == v) ++shells;
     out.betti.b2 = shells;  // provisional: the number of boundary surface components
   }
   // Vertex links: the triangles opposite v in its tets. A manifold vertex has a sphere (interior)
@@ -288,7 +255,6 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
     }
   };
   std::vector<LinkEdge> link_edges;
-  LocalUF l;
   std::size_t edge_ends = 0;
   for (std::size_t v = 0; v < pts.size(); ++v) {
     if (start[v] == start[v + 1]) continue;
@@ -305,7 +271,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
       const auto& t = tets[item[r]];
       const std::size_t at = t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : 3;
       int f[3];
-      for (std::size_t k = 0; k < 3; ++k) f[k] = local_index(ids, t[(at + 1 + k) % 4]);
+      for (std::size_t k = 0; k < 3; ++k) f[k] = int(local_index(ids, t[(at + 1 + k) % 4]));
       std::sort(f, f + 3);
       const int tri = int(r - start[v]);
       link_edges.push_back({f[0], f[1], tri});
@@ -313,7 +279,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
       link_edges.push_back({f[1], f[2], tri});
     }
     std::sort(link_edges.begin(), link_edges.end());
-    l.reset(n_tri);
+    UnionFind l(n_tri);
     std::size_t comps = n_tri, n_edges = 0;
     bool link_boundary = false;
     for (auto it = link_edges.begin(); it != link_edges.end();) {
@@ -341,7 +307,7 @@ MeshTopology mesh_topology(const TetMesh& mesh) {
   }
   int b0 = 0;
   for (std::size_t v = 0; v < pts.size(); ++v)
-    if (start[v] != start[v + 1] && uf.find(Id(v)) == v) ++b0;
+    if (start[v] != start[v + 1] && uf.find(v) == v) ++b0;
   const int b2 = shells - b0;
   out.betti = {b0, int(b0 + b2 - out.chi), b2};
   out.betti_claimed = true;
