@@ -15,6 +15,8 @@
 #   --quick      small synthetic volumes and 3 values each (a smoke run; not for the docs)
 #   --only       only these volumes (sphere dumbbell marschner-lobb tangle random ch2 ch2better
 #                mr-head)
+#   --table-only no runs: the table from an existing DIR/results.jsonl (e.g. runs of --only
+#                subsets concatenated)
 # Volumes that are not installed are listed as missing. Exit status 1 when a TPTD or STD
 # isosurface or a TPTD or CTD interval volume fails to certify anywhere, else 0.
 set -euo pipefail
@@ -24,6 +26,7 @@ out=$root/out/audit-schemes
 docs=0
 quick=0
 only=""
+table_only=0
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$2; shift 2 ;;
@@ -31,17 +34,19 @@ while [ $# -gt 0 ]; do
     --docs) docs=1; shift ;;
     --quick) quick=1; shift ;;
     --only) only=$2; shift 2 ;;
+    --table-only) table_only=1; shift ;;
     *) echo "certify_schemes.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 tptd=$build/tptd
 [ -x "$tptd" ] || { echo "certify_schemes.sh: no $tptd (build it first)" >&2; exit 2; }
 mkdir -p "$out"
-exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" <<'PY'
+exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" "$table_only" <<'PY'
 import gzip, json, math, os, platform, struct, subprocess, sys, time
 import numpy as np
 
 tptd, out, docs, quick, only, root = sys.argv[1], sys.argv[2], sys.argv[3] == "1", sys.argv[4] == "1", sys.argv[5], sys.argv[6]
+table_only = sys.argv[7] == "1"
 ISO_SCHEMES = ["tptd", "std", "5fold", "6fold"]
 INTERVAL_SCHEMES = ["tptd", "ctd", "5fold", "6fold"]
 PROVED = {("isosurface", "tptd"), ("isosurface", "std"), ("interval_volume", "tptd"), ("interval_volume", "ctd")}
@@ -149,9 +154,13 @@ def run(args):
 
 results = []
 missing = []
-jsonl = open(os.path.join(out, "results.jsonl"), "w")
 count = 3 if quick else 10
-for name, vargs, load in VOLUMES:
+if table_only:
+    results = [json.loads(l) for l in open(os.path.join(out, "results.jsonl"))]
+    seen = {r["volume"] for r in results}
+    missing = [v[0] for v in VOLUMES if v[0] not in seen]
+jsonl = open(os.devnull if table_only else os.path.join(out, "results.jsonl"), "w")
+for name, vargs, load in ([] if table_only else VOLUMES):
     if not os.path.exists(vargs[0]) and not vargs[0].startswith("--"):
         missing.append(name)
         print(f"{name}: not installed ({vargs[0]})", file=sys.stderr)
@@ -222,7 +231,7 @@ md.append("Values per volume (isosurfaces; intervals):")
 md.append("")
 for name, vargs, _ in VOLUMES:
     if name in missing:
-        md.append(f"- {name}: not installed")
+        md.append(f"- {name}: not run (not installed, or not in the results)")
         continue
     iso = [r["value"] for r in results if r["volume"] == name and r["kind"] == "isosurface"]
     iv = [r["value"] for r in results if r["volume"] == name and r["kind"] == "interval_volume"]
