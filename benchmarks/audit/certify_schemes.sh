@@ -15,6 +15,8 @@
 #   --quick      small synthetic volumes and 3 values each (a smoke run; not for the docs)
 #   --only       only these volumes (sphere dumbbell marschner-lobb tangle random ch2 ch2better
 #                mr-head)
+#   --proved-only  only the schemes that must certify (TPTD, STD; TPTD, CTD): half the time on
+#                the largest volumes
 #   --table-only no runs: the table from an existing DIR/results.jsonl (e.g. runs of --only
 #                subsets concatenated)
 # Volumes that are not installed are listed as missing. Exit status 1 when a TPTD or STD
@@ -27,6 +29,7 @@ docs=0
 quick=0
 only=""
 table_only=0
+proved_only=0
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$2; shift 2 ;;
@@ -35,20 +38,22 @@ while [ $# -gt 0 ]; do
     --quick) quick=1; shift ;;
     --only) only=$2; shift 2 ;;
     --table-only) table_only=1; shift ;;
+    --proved-only) proved_only=1; shift ;;
     *) echo "certify_schemes.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 tptd=$build/tptd
 [ -x "$tptd" ] || { echo "certify_schemes.sh: no $tptd (build it first)" >&2; exit 2; }
 mkdir -p "$out"
-exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" "$table_only" <<'PY'
+exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" "$table_only" "$proved_only" <<'PY'
 import gzip, json, math, os, platform, struct, subprocess, sys, time
 import numpy as np
 
 tptd, out, docs, quick, only, root = sys.argv[1], sys.argv[2], sys.argv[3] == "1", sys.argv[4] == "1", sys.argv[5], sys.argv[6]
 table_only = sys.argv[7] == "1"
-ISO_SCHEMES = ["tptd", "std", "5fold", "6fold"]
-INTERVAL_SCHEMES = ["tptd", "ctd", "5fold", "6fold"]
+proved_only = sys.argv[8] == "1"
+ISO_SCHEMES = ["tptd", "std"] + ([] if proved_only else ["5fold", "6fold"])
+INTERVAL_SCHEMES = ["tptd", "ctd"] + ([] if proved_only else ["5fold", "6fold"])
 PROVED = {("isosurface", "tptd"), ("isosurface", "std"), ("interval_volume", "tptd"), ("interval_volume", "ctd")}
 
 
