@@ -23,6 +23,9 @@ that is fastest in the files the CLI reads, and mesh points are (x, y, z) world 
   verify_cell(values8, ...) -> dict   as `tptd verify --json` (the exact certificate)
 
 Bad input raises TypeError, ValueError or OSError with the CLI's message.)doc";
+  // Every docstring starts with its own signature, in Python's terms.
+  py::options options;
+  options.disable_function_signatures();
   m.attr("__version__") = TPTD_VERSION;
   // The file layer's errors carry "<path>: <problem>", as the CLI prints them.
   py::register_exception_translator([](std::exception_ptr p) {

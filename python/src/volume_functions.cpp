@@ -158,7 +158,9 @@ constexpr const char* kArrayDoc = R"doc(
   a          3-d array indexed a[z, y, x] (shape (nz, ny, nx)), any real dtype (converted to
              float64), C or Fortran order, any strides (views such as a[::2] are fine). Sample
              a[k, j, i] sits at origin + (i*sx, j*sy, k*sz): x is the LAST axis, as in a
-             file the CLI reads (x fastest). At least 2 samples per axis, all finite.
+             file the CLI reads (x fastest). At least 2 samples per axis, all finite.)doc";
+
+constexpr const char* kPlacementDoc = R"doc(
   spacing    (sx, sy, sz), in x, y, z order like the points (read_volume returns it so)
   origin     (ox, oy, oz), the position of a[0, 0, 0]
   threads    worker threads, 0 = all cores; the result does not depend on it. The GIL is
@@ -169,58 +171,56 @@ constexpr const char* kArrayDoc = R"doc(
 void bind_volume_functions(py::module_& m) {
   const py::tuple unit = py::make_tuple(1.0, 1.0, 1.0), zero = py::make_tuple(0.0, 0.0, 0.0);
   const double inf = std::numeric_limits<double>::infinity();
-  m.def("interval_volume", &interval_volume, py::arg("a"), py::arg("alpha") = -inf,
-        py::arg("beta") = inf, py::arg("scheme") = "tptd",
-        py::arg("spacing") = unit, py::arg("origin") = zero, py::arg("threads") = 0,
-        (std::string(R"doc(
+  const std::string interval_doc = std::string(R"doc(
 interval_volume(a, alpha=-inf, beta=inf, scheme="tptd", spacing=(1, 1, 1), origin=(0, 0, 0),
                 threads=0) -> Mesh
 
 The interval volume {alpha <= F <= beta} of the trilinear field of `a` as one conforming
 tetrahedral mesh, as `tptd intervol`: the same mesh, point for point and tet for tet.
-
+)doc") + kArrayDoc + R"doc(
   alpha, beta  the interval (alpha may be -inf, beta inf; alpha <= beta)
-  scheme     "tptd" (default), "ctd", "std", "6fold" or "5fold")doc") + kArrayDoc + R"doc(
+  scheme     "tptd" (default), "ctd", "std", "6fold" or "5fold")doc" + kPlacementDoc + R"doc(
 
 Returns a Mesh: points (N, 3) float64, tets (M, 4) int64, values (N,) float64 (points on the
 boundary surfaces have value exactly alpha or beta), cases (M,) uint8, stats (dict, the keys of
 `tptd intervol --stats json`; "dims" is [nx, ny, nz], "input" is "array").
 Raises TypeError for a non-numeric array, ValueError for a bad array (ndim != 3, fewer than 2
 samples along an axis, NaN or Inf samples; "sample i" is a.flat[i] of a C-order a) or
-arguments, with the CLI's messages.)doc")
-            .c_str());
-  m.def("isosurface", &isosurface, py::arg("a"), py::arg("iso"),
-        py::arg("scheme") = "tptd", py::arg("spacing") = unit, py::arg("origin") = zero,
-        py::arg("threads") = 0,
-        (std::string(R"doc(
+arguments, with the CLI's messages.)doc";
+  m.def("interval_volume", &interval_volume, py::arg("a"), py::arg("alpha") = -inf,
+        py::arg("beta") = inf, py::arg("scheme") = "tptd", py::arg("spacing") = unit,
+        py::arg("origin") = zero, py::arg("threads") = 0, interval_doc.c_str());
+
+  const std::string isosurface_doc = std::string(R"doc(
 isosurface(a, iso, scheme="tptd", spacing=(1, 1, 1), origin=(0, 0, 0), threads=0) -> Mesh
 
 The isosurface F = iso by marching tetrahedra over the chosen decomposition, as
 `tptd isosurface`.
-
+)doc") + kArrayDoc + R"doc(
   iso        the isovalue (finite)
-  scheme     "tptd" (default), "ctd", "std", "6fold" or "5fold" (std and ctd: STD at iso))doc") +
-         kArrayDoc + R"doc(
+  scheme     "tptd" (default), "ctd", "std", "6fold" or "5fold" (std and ctd: STD at iso))doc" +
+                                     kPlacementDoc + R"doc(
 
 Returns a Mesh: points (N, 3) float64, triangles (M, 3) int64 (normals towards larger values),
-values (N,) float64, stats (dict, the keys of `tptd isosurface --stats json`).)doc")
-            .c_str());
-  m.def("decompose", &decompose, py::arg("a"), py::arg("scheme") = "tptd",
-        py::arg("iso") = py::none(), py::arg("spacing") = unit, py::arg("origin") = zero,
-        py::arg("threads") = 0,
-        (std::string(R"doc(
+values (N,) float64, stats (dict, the keys of `tptd isosurface --stats json`).)doc";
+  m.def("isosurface", &isosurface, py::arg("a"), py::arg("iso"), py::arg("scheme") = "tptd",
+        py::arg("spacing") = unit, py::arg("origin") = zero, py::arg("threads") = 0,
+        isosurface_doc.c_str());
+
+  const std::string decompose_doc = std::string(R"doc(
 decompose(a, scheme="tptd", iso=None, spacing=(1, 1, 1), origin=(0, 0, 0), threads=0) -> Mesh
 
 Every cell of the volume decomposed by the scheme into one conforming tetrahedral mesh, as
 `tptd decompose`.
-
+)doc") + kArrayDoc + R"doc(
   scheme     "tptd" (default), "6fold", "5fold", or "std" / "ctd" (these need iso)
-  iso        the isovalue STD/CTD preserve (None: none))doc") +
-         kArrayDoc + R"doc(
+  iso        the isovalue STD/CTD preserve (None: none))doc" + kPlacementDoc + R"doc(
 
 Returns a Mesh: points (N, 3) float64, tets (M, 4) int64, values (N,) float64, cases (M,)
-uint8, stats (dict, the keys of `tptd decompose --stats json`).)doc")
-            .c_str());
+uint8, stats (dict, the keys of `tptd decompose --stats json`).)doc";
+  m.def("decompose", &decompose, py::arg("a"), py::arg("scheme") = "tptd",
+        py::arg("iso") = py::none(), py::arg("spacing") = unit, py::arg("origin") = zero,
+        py::arg("threads") = 0, decompose_doc.c_str());
 }
 
 }  // namespace tptd::python
