@@ -12,7 +12,9 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake ninja-build g++ make pkg-config python3 libgtest-dev libgmock-dev libbenchmark-dev
           libcgal-dev libgmp-dev libmpfr-dev libboost-dev zlib1g-dev
-          clang-14 libclang-rt-14-dev llvm-14)
+          clang-14 libclang-rt-14-dev llvm-14
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-meshio
+          python3-matplotlib)
 
 install_dependencies() {
   local missing=()

@@ -46,7 +46,8 @@ if(TARGET tptd_verify)
   list(APPEND TPTD_PYTHON_LIBRARIES tptd_verify)
 endif()
 
-pybind11_add_module(tptd_python MODULE ${TPTD_PYTHON_SOURCES})
+# NO_EXTRAS: no link-time optimisation of the binding code alone (the libraries are not LTO).
+pybind11_add_module(tptd_python MODULE NO_EXTRAS ${TPTD_PYTHON_SOURCES})
 target_link_libraries(tptd_python PRIVATE ${TPTD_PYTHON_LIBRARIES})
 target_compile_definitions(tptd_python PRIVATE TPTD_VERSION="${PROJECT_VERSION}")
 if(TARGET tptd_verify)
@@ -80,7 +81,7 @@ if(TPTD_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python.pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};TPTD_CLI=$<TARGET_FILE:tptd>"
-    TIMEOUT 300)
+  set(TPTD_PYTEST_ENV PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} TPTD_CLI=$<TARGET_FILE:tptd>
+                      PYTHONDONTWRITEBYTECODE=1)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${TPTD_PYTEST_ENV}" TIMEOUT 300)
 endif()

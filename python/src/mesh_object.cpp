@@ -26,8 +26,11 @@ py::array_t<Index> index_array(const std::vector<std::array<std::uint32_t, K>>& 
 // `obj` as a C-contiguous array of T with `columns` columns (0: one dimension) and, when
 // `rows` >= 0, that many rows. ValueError naming `what` otherwise.
 template <class T>
-py::array_t<T, py::array::c_style | py::array::forcecast> checked_array(py::handle obj, const char* what, py::ssize_t columns,
-                             py::ssize_t rows = -1) {
+using Contiguous = py::array_t<T, py::array::c_style | py::array::forcecast>;
+
+template <class T>
+Contiguous<T> checked_array(py::handle obj, const char* what, py::ssize_t columns,
+                            py::ssize_t rows = -1) {
   const py::array a = real_array(obj, what);
   const bool shape_ok = columns ? a.ndim() == 2 && a.shape(1) == columns : a.ndim() == 1;
   if (!shape_ok || (rows >= 0 && a.shape(0) != rows)) {
@@ -40,7 +43,7 @@ py::array_t<T, py::array::c_style | py::array::forcecast> checked_array(py::hand
   if (std::is_integral_v<T> && a.dtype().kind() == 'f')
     throw py::type_error(std::string(what) + ": expected integers, got dtype " +
                          std::string(py::str(a.dtype())));
-  return py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
+  return Contiguous<T>::ensure(a);
 }
 
 template <std::size_t K>
@@ -91,7 +94,8 @@ Mesh make_mesh(py::handle points, py::handle tets, py::handle triangles, py::han
     py::array_t<std::uint8_t> codes(c.size());
     for (py::ssize_t i = 0; i < c.size(); ++i) {
       if (c.data()[i] < 0 || c.data()[i] > 255)
-        throw py::value_error("cases: expected codes in 0..255, got " + std::to_string(c.data()[i]));
+        throw py::value_error("cases: expected codes in 0..255, got " +
+                              std::to_string(c.data()[i]));
       codes.mutable_data()[i] = std::uint8_t(c.data()[i]);
     }
     m.cases = codes;

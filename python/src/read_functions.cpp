@@ -9,14 +9,18 @@ namespace tptd::python {
 namespace {
 
 io::SampleType sample_type(py::handle type) {
-  // A name ("int16") or anything numpy takes as a dtype (numpy.int16, numpy.dtype("<i2")).
-  const std::string name = py::isinstance<py::str>(type)
-                               ? std::string(py::str(type))
-                               : std::string(py::str(py::dtype::from_args(
-                                                         py::reinterpret_borrow<py::object>(type))
-                                                         .attr("name")));
+  // A name ("int16") or anything numpy takes as a dtype (numpy.int16, numpy.dtype("<i2"); the
+  // byte order is big_endian's).
+  std::string name;
+  if (py::isinstance<py::str>(type)) {
+    name = py::str(type);
+  } else {
+    const auto dtype = py::dtype::from_args(py::reinterpret_borrow<py::object>(type));
+    name = py::str(dtype.attr("name"));
+  }
   io::SampleType t;
-  if (!io::parse_sample_type(name, t)) throw py::value_error("type: unknown sample type '" + name + "'");
+  if (!io::parse_sample_type(name, t))
+    throw py::value_error("type: unknown sample type '" + name + "'");
   return t;
 }
 

@@ -155,7 +155,8 @@ d["certified"] is True when the decomposition is valid and every interval decide
 
 Keys: values, scheme, exact_case, certified, valid, validity, disagreements, degeneracies,
 notes, face_saddles, body_saddles, sqrt_radicand, filtered, mc33_agrees, intervals (index,
-lower, upper, isovalue (exact "p/q"), trilinear, pl, decided, match, mc33, mc33_agrees, note).)doc");
+lower, upper, isovalue (exact "p/q"), trilinear, pl, decided, match, mc33, mc33_agrees,
+note).)doc");
 }
 
 }  // namespace tptd::python

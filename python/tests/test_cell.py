@@ -1,4 +1,4 @@
-"""cell() and verify_cell() against `tptd cell --json` and `tptd verify --json` on the same cells."""
+"""cell() and verify_cell() against `tptd cell --json` and `tptd verify --json`, same cells."""
 import json
 
 import numpy as np

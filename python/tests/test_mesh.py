@@ -98,6 +98,16 @@ def test_a_bad_mesh_is_refused(kwargs, error, message):
     assert str(e.value) == message
 
 
+def test_bool_and_integer_arrays_are_their_values_as_float64(tmp_path):
+    mask = field() > 0.3
+    for a in (mask, mask.astype(np.uint8), mask.astype(np.float64)):
+        tptd.write(tptd.isosurface(a, 0.5), tmp_path / f"{a.dtype}.ply")
+    reference = (tmp_path / "float64.ply").read_bytes()
+    assert len(reference) > 1000
+    assert (tmp_path / "bool.ply").read_bytes() == reference
+    assert (tmp_path / "uint8.ply").read_bytes() == reference
+
+
 def test_the_result_does_not_depend_on_threads(tmp_path):
     a = field(30)
     for t in (1, 2, 5):
