@@ -42,7 +42,7 @@ set(TPTD_PYTHON_SOURCES
   src/volume_functions.cpp)
 set(TPTD_PYTHON_LIBRARIES tptd_volume tptd_io tptd_core tptd_text)
 if(TARGET tptd_verify)
-  list(APPEND TPTD_PYTHON_SOURCES src/verify_functions.cpp)
+  list(APPEND TPTD_PYTHON_SOURCES src/global_functions.cpp src/verify_functions.cpp)
   list(APPEND TPTD_PYTHON_LIBRARIES tptd_verify)
 endif()
 

@@ -6,7 +6,8 @@
 Reads the ch2 MRI template (Debian package mricron-data, installed by
 benchmarks/install-benchmark-deps.sh), extracts the interval volume of the grey-matter
 intensities of a slab of it, checks the mesh, certifies every cell of TPTD case (iv) and (v)
-exactly, and draws a picture (default docs/python/ch2_interval_volume.png).
+exactly, compares the mesh's exact Betti numbers with the exact global topology of the trilinear
+field, and draws a picture (default docs/python/ch2_interval_volume.png).
 """
 import pathlib
 import sys
@@ -24,7 +25,9 @@ sys.path.insert(0, str(REPO / "build" / "python"))  # the module as built by ./s
 import tptd  # noqa: E402
 
 CH2 = pathlib.Path("/usr/share/mricron/templates/ch2.nii.gz")
-ALPHA, BETA = 55.0, 85.0  # about the grey matter of this T1 template (intensities 0..254)
+# About the grey matter of this T1 template (integer intensities 0..254). Not integers nor
+# halves: those are sample values or face-saddle values, critical isovalues of the field.
+ALPHA, BETA = 55.37, 85.37
 SLAB = slice(70, 111)  # axial slices z = 70..110 of 181
 PLANE = 20.37  # the cut drawn: z = origin_z + (70 + 20.37) mm, between two sample planes
 ZOOM_X, ZOOM_Y = (-42.0, -28.0), (51.0, 65.0)  # the close-up (frontal cortex), mm
@@ -100,6 +103,12 @@ def main():
     cells, certified = certify_hard_cells(mesh, a, spacing, origin)
     print(f"TPTD case (iv)/(v) cells: {certified} of {cells} certified exactly")
     assert certified == cells
+    t0 = time.perf_counter()
+    exact = tptd.global_interval_topology(a, ALPHA, BETA)
+    topology = tptd.mesh_topology(mesh)
+    print(f"Betti numbers: trilinear field (exact) {exact['interval']} ({exact['status']}), "
+          f"mesh {topology['betti']}, {time.perf_counter() - t0:.0f} s")
+    assert exact["status"] == "certified" and topology["betti"] == exact["interval"]
 
     z = origin[2] + PLANE * spacing[2]
     polygons, values = cross_section(mesh, z)

@@ -11,5 +11,6 @@ void bind_volume_functions(py::module_& m);  // volume_functions.cpp: interval_v
 void bind_cell_functions(py::module_& m);    // cell_functions.cpp: cell
 void bind_read_functions(py::module_& m);    // read_functions.cpp: read_volume
 void bind_verify_functions(py::module_& m);  // verify_functions.cpp: verify_cell
+void bind_global_functions(py::module_& m);  // global_functions.cpp: global_topology, ...
 
 }  // namespace tptd::python

@@ -21,6 +21,8 @@ that is fastest in the files the CLI reads, and mesh points are (x, y, z) world 
   Mesh.to_meshio()
   cell(values8, ...) -> dict          as `tptd cell --json`
   verify_cell(values8, ...) -> dict   as `tptd verify --json` (the exact certificate)
+  global_interval_topology(a, alpha, beta) -> dict, global_topology(a, w) -> dict,
+  mesh_topology(mesh) -> dict         the exact Betti numbers of the field / of a mesh
 
 Bad input raises TypeError, ValueError or OSError with the CLI's message.)doc";
   // Every docstring starts with its own signature, in Python's terms.
@@ -43,5 +45,6 @@ Bad input raises TypeError, ValueError or OSError with the CLI's message.)doc";
   bind_cell_functions(m);
 #ifdef TPTD_PYTHON_VERIFY
   bind_verify_functions(m);
+  bind_global_functions(m);
 #endif
 }
