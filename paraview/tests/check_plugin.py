@@ -82,8 +82,8 @@ def same(label, ours, b, value_name, cell_type):
 
 def check(source, data_file, label, cli, work):
     alpha, beta, iso = 120.0, 160.0, 150.0
-    volume = TPTDIntervalVolume(Input=source, Scalars=["POINTS", "RTData"], Alpha=alpha,  # noqa: F821
-                                Beta=beta)
+    volume = TPTDIntervalVolume(Input=source, Scalars=["POINTS", "RTData"])  # noqa: F821
+    volume.Alpha, volume.Beta = alpha, beta
     same(f"{label}, TPTD Interval Volume", fetch(volume),
          cli_output(cli, work, "iv.vtu", "intervol", data_file, "--alpha", alpha, "--beta", beta),
          "RTData", VTK_TETRA)
@@ -91,7 +91,8 @@ def check(source, data_file, label, cli, work):
     same(f"{label}, TPTD Interval Volume (CTD)", fetch(volume),
          cli_output(cli, work, "iv_ctd.vtu", "intervol", data_file, "--alpha", alpha, "--beta",
                     beta, "--scheme", "ctd"), "RTData", VTK_TETRA)
-    surface = TPTDIsosurface(Input=source, Scalars=["POINTS", "RTData"], Isovalue=iso)  # noqa: F821
+    surface = TPTDIsosurface(Input=source, Scalars=["POINTS", "RTData"])  # noqa: F821
+    surface.Isovalue = iso
     same(f"{label}, TPTD Isosurface", fetch(surface),
          cli_output(cli, work, "iso.ply", "isosurface", data_file, "--iso", iso),
          "RTData", VTK_TRIANGLE)
@@ -101,6 +102,11 @@ def main():
     plugin, cli, work = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
     pv.LoadPlugin(plugin, remote=False, ns=globals())
+    # The names the Filters menu shows.
+    for name, label in (("TPTDIntervalVolume", "TPTD Interval Volume"),
+                        ("TPTDIsosurface", "TPTD Isosurface")):
+        prototype = sm.ProxyManager().SMProxyManager.GetPrototypeProxy("filters", name)
+        assert prototype is not None and prototype.GetXMLLabel() == label, name
     wavelet = pv.Wavelet()
     wavelet_file = os.path.join(work, "wavelet.vti")
     pv.SaveData(wavelet_file, proxy=wavelet)

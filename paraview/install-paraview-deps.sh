@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Debian packages for the ParaView plugin (docs/paraview.md): ParaView 5.11 and its development
+# files, pvpython, Xvfb for the offscreen screenshot, and the -dev packages that
+# find_package(ParaView COMPONENTS RemotingCore RemotingServerManager) looks for (the libraries
+# ParaView's VTK links). No recommended packages: they would add systemd, udev, avahi, ...
+set -euo pipefail
+PACKAGES=(paraview paraview-dev python3-paraview xvfb xauth
+          libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
+          libopenmpi-dev libexpat1-dev liblzma-dev liblz4-dev libdouble-conversion-dev
+          libutfcpp-dev libeigen3-dev python3-dev zlib1g-dev)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "install-paraview-deps: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
