@@ -6,6 +6,7 @@
 
 #include "args.h"
 #include "command.h"
+#include "prove_report.h"
 #include "tptd/cases/prove.h"
 
 namespace tptd::cli {
@@ -42,12 +43,6 @@ constexpr const char* kHelp =
     "                see the failure listing and shrinking at work)\n"
     "exit status: 0 every required scheme certified on every cell (and methods M and C agree),\n"
     "1 otherwise, 2 bad arguments\n";
-
-long parse_count(const std::string& s, const char* what) {
-  const double v = parse_finite_double(s, what);
-  if (v < 0 || v != double(long(v))) throw UsageError(std::string(what) + ": expected a non-negative integer");
-  return long(v);
-}
 
 int run_prove(const std::vector<std::string>& args) {
   cases::ProveOptions o;
@@ -103,7 +98,8 @@ int run_prove(const std::vector<std::string>& args) {
     }
   }
   const auto r = cases::prove(o);
-  std::fputs((json ? cases::prove_json(r) : markdown ? cases::prove_markdown(r) : cases::prove_text(r)).c_str(), stdout);
+  const std::string report = json ? prove_json(r) : markdown ? prove_markdown(r) : prove_text(r);
+  std::fputs(report.c_str(), stdout);
   return r.exit_status();
 }
 
