@@ -107,8 +107,10 @@ Mesh make_mesh(py::handle points, py::handle tets, py::handle triangles, py::han
   return m;
 }
 
-void write(const Mesh& m, py::handle path_like, bool msh22) {
+void write(const Mesh& m, py::handle path_like, bool msh22, bool compress, int threads) {
   const std::string path = py::str(py::module_::import("os").attr("fspath")(path_like));
+  if (threads < 0) throw py::value_error("threads: expected a non-negative integer");
+  const io::WriteOptions options{unsigned(threads), compress};
   const std::size_t n = std::size_t(m.points.shape(0));
   if (!m.tets.is_none()) {
     io::TetFormat format;
@@ -117,6 +119,8 @@ void write(const Mesh& m, py::handle path_like, bool msh22) {
     } catch (const io::OutputError& e) {
       throw py::value_error(e.what());
     }
+    if (compress && format != io::TetFormat::vtu)
+      throw py::value_error("compress needs a .vtu output");
     TetMesh t;
     t.points = points_from(m);
     t.point_values = values_from(m);
@@ -126,7 +130,7 @@ void write(const Mesh& m, py::handle path_like, bool msh22) {
       t.tet_case.assign(c.data(), c.data() + c.size());
     }
     py::gil_scoped_release unlocked;
-    io::write_tet_mesh(path, t, format);
+    io::write_tet_mesh(path, t, format, options);
   } else {
     io::SurfaceFormat format;
     try {
@@ -134,12 +138,13 @@ void write(const Mesh& m, py::handle path_like, bool msh22) {
     } catch (const io::OutputError& e) {
       throw py::value_error(e.what());
     }
+    if (compress) throw py::value_error("compress needs a .vtu output");
     TriMesh t;
     t.points = points_from(m);
     t.point_values = values_from(m);
     t.triangles = cells_from<3>(m.triangles.cast<Indices>(), n, "triangles");
     py::gil_scoped_release unlocked;
-    io::write_tri_mesh(path, t, format);
+    io::write_tri_mesh(path, t, format, options);
   }
 }
 
@@ -214,12 +219,15 @@ The mesh as a meshio.Mesh: cells "tetra" or "triangle", point data "value", cell
 (tet meshes). Needs the meshio package (Debian: python3-meshio).)doc")
       .def("__repr__", &repr);
 
-  m.def("write", &write, py::arg("mesh"), py::arg("path"), py::arg("msh22") = false, R"doc(
-write(mesh, path, msh22=False) -> None
+  m.def("write", &write, py::arg("mesh"), py::arg("path"), py::arg("msh22") = false,
+        py::arg("compress") = false, py::arg("threads") = 0, R"doc(
+write(mesh, path, msh22=False, compress=False, threads=0) -> None
 
 Writes a Mesh as the CLI does (byte for byte the same file), chosen by the extension:
-tetrahedral meshes .vtu (VTK XML, binary), .msh (Gmsh 4.1; 2.2 with msh22=True), .mesh (Medit);
-surfaces .ply (binary), .obj. Atomic: on failure nothing is left behind.
+tetrahedral meshes .vtu (VTK XML, binary; zlib-compressed blocks with compress=True, as
+--compress), .msh (Gmsh 4.1; 2.2 with msh22=True), .mesh (Medit); surfaces .ply (binary), .obj.
+threads encode in parallel (0 = all cores); the file does not depend on it. Atomic: on failure
+nothing is left behind.
 Raises ValueError for an extension that does not fit the mesh, OSError when writing fails.)doc");
 }
 

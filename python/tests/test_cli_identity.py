@@ -75,6 +75,21 @@ def test_every_tet_format_is_the_cli_file(cli, raw_file, tmp_path, ext):
         assert (tmp_path / f"py{ext}").read_bytes() == out.read_bytes()
 
 
+def test_compressed_vtu_is_the_cli_file(cli, raw_file, tmp_path):
+    a, args = raw_file
+    out = tmp_path / "cli.vtu"
+    cli("intervol", *args, "--alpha", ALPHA, "--beta", BETA, "-o", out, "--compress",
+        "--stats", "none")
+    m = tptd.interval_volume(a, ALPHA, BETA, spacing=SPACING)
+    for threads in (1, 3):
+        tptd.write(m, tmp_path / "py.vtu", compress=True, threads=threads)
+        assert (tmp_path / "py.vtu").read_bytes() == out.read_bytes()
+    tptd.write(m, tmp_path / "plain.vtu")
+    assert (tmp_path / "plain.vtu").read_bytes() != out.read_bytes()
+    with pytest.raises(ValueError, match="^compress needs a .vtu output$"):
+        tptd.write(m, tmp_path / "m.msh", compress=True)
+
+
 @pytest.mark.parametrize("ext", [".ply", ".obj"])
 @pytest.mark.parametrize("scheme", ["tptd", "std"])
 def test_isosurface_is_the_cli_surface(cli, raw_file, tmp_path, ext, scheme):
