@@ -3,6 +3,10 @@
 # files, pvpython, Xvfb for the offscreen screenshot, and the -dev packages that
 # find_package(ParaView COMPONENTS RemotingCore RemotingServerManager) looks for (the libraries
 # ParaView's VTK links). No recommended packages: they would add systemd, udev, avahi, ...
+# --no-remove: in Debian 12 python3-paraview conflicts with python3-vtk9, which libvtk9-dev (the
+# benchmarks' VTK, benchmarks/install-benchmark-deps.sh) depends on; apt would remove both
+# silently. This script stops instead: the plugin's test and the VTK benchmarks need two machines
+# (or remove libvtk9-dev python3-vtk9 by hand first).
 set -euo pipefail
 PACKAGES=(paraview paraview-dev python3-paraview xvfb xauth
           libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
@@ -17,6 +21,6 @@ if ((${#missing[@]})); then
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends --no-remove \
     "${missing[@]}" >/dev/null
 fi
