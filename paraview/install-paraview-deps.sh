@@ -5,8 +5,9 @@
 # ParaView's VTK links). No recommended packages: they would add systemd, udev, avahi, ...
 # --no-remove: in Debian 12 python3-paraview conflicts with python3-vtk9, which libvtk9-dev (the
 # benchmarks' VTK, benchmarks/install-benchmark-deps.sh) depends on; apt would remove both
-# silently. This script stops instead: the plugin's test and the VTK benchmarks need two machines
-# (or remove libvtk9-dev python3-vtk9 by hand first).
+# silently. This script stops instead: the plugin (its build needs python3-paraview's wrapping
+# hierarchy files, its test pvpython) and the VTK benchmarks need two machines (or remove
+# libvtk9-dev python3-vtk9 by hand first).
 set -euo pipefail
 PACKAGES=(paraview paraview-dev python3-paraview xvfb xauth
           libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
