@@ -25,6 +25,9 @@
 // Positions are doubles (closed form, Newton-polished). A counted saddle's position is then moved
 // into [kBodySaddleInset, 1 - kBodySaddleInset]^3 (coordinate by coordinate), so that it is strictly
 // inside the cube in double too; its value is F there.
+//
+// Start here: body_saddles(). Most callers want every saddle of a cell at once: cell_saddles()
+// (saddles.h).
 #include <array>
 
 #include "tptd/cell.h"
@@ -53,11 +56,11 @@ enum class BodySaddleNote : unsigned char {
 struct BodySaddles {
   int count = 0;                     // 0, 1 or 2 strictly inside the cube
   std::array<Point3, 2> position{};  // [0] small, [1] big (only the first `count` are valid)
-  std::array<double, 2> value{};
+  std::array<double, 2> value{};     // F at position[i]
   // Which exact critical point each counted saddle is: 0 or 1 for the closed form's roots
   // m + (s/P, s/Q, s/R) and m - (...) (h != 0), 2 for the linear system's solution (h == 0).
   std::array<signed char, 2> root{-1, -1};
-  BodySaddleNote note = BodySaddleNote::none;
+  BodySaddleNote note = BodySaddleNote::none;  // the degenerate situation met, if any
   // With exactly one body saddle and h != 0, the other critical point of F (outside the cube, or on
   // its boundary): TPTD case (v) with one body saddle uses it to tell which face the missing saddle
   // left by and whether it was the small or the big one.
@@ -67,6 +70,11 @@ struct BodySaddles {
   double partner_value = 0;
 };
 
+// The critical points of F strictly inside the cube, decided exactly (see above).
+// @param[in] cell  the eight corner values; must be finite (not checked)
+// @return  count (0-2) saddles ordered small then big, with double positions inside
+//          [kBodySaddleInset, 1 - kBodySaddleInset]^3; `note` for a degenerate cell; with
+//          count == 1 and h != 0, the partner critical point when its closed form is finite
 BodySaddles body_saddles(const Cell& cell);
 
 }  // namespace tptd

@@ -1,5 +1,6 @@
 #pragma once
 // The result of decomposing one cell: vertices that carry their identity, and tetrahedra.
+// Start here: Decomposition, what every scheme fills (decompose.h is the library's entry point).
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -52,6 +53,8 @@ struct Decomposition {
 enum class Scheme : unsigned char { five_fold, six_fold, tptd, std_single, ctd };
 std::string_view to_string(Scheme s);  // "5fold", "6fold", "tptd", "std", "ctd"
 // Parses "5fold", "6fold", "tptd", "std", "ctd"; returns false on anything else.
+// @param[in]  text  the name (exact, case-sensitive)
+// @param[out] out   the scheme; left unchanged when false is returned
 bool parse_scheme(std::string_view text, Scheme& out);
 
 }  // namespace tptd

@@ -10,10 +10,11 @@
 namespace tptd {
 
 struct ExampleCell {
-  std::string_view name;
+  std::string_view name;  // "<case>: <what it shows>", e.g. "ii: 2 face saddles"
   Cell cell;
 };
 
+// @return  the cells in a fixed order, in static storage (valid for the whole program)
 std::span<const ExampleCell> example_cells();
 
 }  // namespace tptd

@@ -14,6 +14,8 @@
 // which is the global sample order in a volume (simulation of simplicity); such a saddle counts if
 // the tie-break separates the diagonals, and its vertex is moved kFaceSaddleInset into the face.
 // A face with d == 0 (no isolated critical point) has no face saddle.
+//
+// Start here: face_saddle(). cell_saddles() (saddles.h) runs it on all six faces.
 #include "tptd/cell.h"
 
 namespace tptd {
@@ -41,6 +43,10 @@ struct FaceSaddle {
   bool inside() const { return status == FaceSaddleStatus::inside; }
 };
 
+// @param[in] cell  the eight corner values, finite (not checked)
+// @param[in] face  0-5 (cube.h; not checked)
+// @return  the status; with d != 0 also the critical point (a counted one clamped strictly
+//          inside the face) and its value
 FaceSaddle face_saddle(const Cell& cell, int face);
 
 }  // namespace tptd

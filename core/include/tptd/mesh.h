@@ -1,6 +1,8 @@
 #pragma once
 // Output meshes of whole volumes, in world coordinates. Algorithms fill these; file writers read
 // them; neither knows the other.
+// Start here: TetMesh (volume/'s interval_volume and decompose_volume fill it) and TriMesh
+// (volume/'s isosurface); io/'s write_mesh.h writes both.
 #include <array>
 #include <cstdint>
 #include <vector>

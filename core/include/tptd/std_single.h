@@ -20,6 +20,9 @@
 // double value, and the ambiguous faces are ordered by exact saddle value (finding FZ2). Faces forced by CTD add candidates (apex at a forced face's saddle), and
 // the last resort is an apex at the cell centre (a Steiner point). If none matches, the first
 // candidate that builds is taken and StdResult::matched is false.
+//
+// Start here: decompose_std(cell, w); volume/'s CTD calls the out-parameter form with
+// force_split.
 #include <array>
 
 #include "tptd/cell.h"
@@ -34,21 +37,38 @@ struct StdResult {
   StdCase std_case = StdCase::i;
   bool matched = true;  // the sign components at w equal TPTD's
   int apex_face = -1;   // case (ii)
-  int apex_body = -1;   // case (iii): body saddle 0 (small) or 1 (big)
+  int apex_body = -1;   // case (iii): body saddle 0 (small) or 1 (big); 2 (any case): the
+                        // cell-centre Steiner point, the last resort
 };
 
 // Face `face` is ambiguous at w (face saddle strictly inside, corners alternating in sign).
+// @param[in] cell     the eight corner values
+// @param[in] saddles  cell_saddles(cell)
+// @param[in] face     0-5
+// @param[in] w        the isovalue; NaN: false
 bool face_ambiguous(const Cell& cell, const CellSaddles& saddles, int face, double w);
 
 // out: corners, the face saddles of the split faces, the body saddle used; tets positively oriented.
 // A NaN w means "no isovalue": nothing is ambiguous (6-fold, plus forced splits).
+// @param[in]  cell         the eight corner values, finite (not checked)
+// @param[in]  saddles      cell_saddles(cell)
+// @param[in]  w            the isovalue: finite, or NaN for none
+// @param[out] out          replaced by the decomposition
+// @param[in]  force_split  null, or per face 0-5: split this face at its saddle too (ignored on
+//                          faces without a face saddle strictly inside)
+// @return  the case taken, the apex, and whether its sign components at w match TPTD's
 StdResult decompose_std(const Cell& cell, const CellSaddles& saddles, double w, Decomposition& out,
                         const std::array<bool, 6>* force_split = nullptr);
+// The same without forced faces, returned.
+// @throws std::invalid_argument  for a NaN or infinite cell value or an infinite w
 Decomposition decompose_std(const Cell& cell, double w);
 
 // Six pyramids from the cell centre (a Steiner point, stored as body saddle 0) over the faces,
 // each split at its saddle when it has one inside: the TPTD face rule with no topology claim. The
 // volume code uses it, and counts it, only where decompose_tptd throws.
+// @param[in]  cell     the eight corner values, finite (not checked)
+// @param[in]  saddles  cell_saddles(cell)
+// @param[out] out      replaced: corners, the face saddles strictly inside, then the centre
 void decompose_centre_fallback(const Cell& cell, const CellSaddles& saddles, Decomposition& out);
 
 // Components of the PL sign sets of a decomposition at w: for every corner the smallest corner in
@@ -59,10 +79,15 @@ struct SignComponents {
   bool operator==(const SignComponents&) const = default;
 };
 // By the vertices' double values (Vertex::value >= w).
+// @param[in] d  a decomposition whose vertices 0-7 are the corners (as every scheme's are)
+// @param[in] w  the isovalue
 SignComponents sign_components(const Decomposition& d, double w);
 // By the exact values the vertices stand for (corners, face saddles n / d, the cell's body saddles;
 // a body saddle vertex that is not one of the cell's counted body saddles is taken as the cell
 // centre): what decompose_std compares.
+// @param[in] cell, saddles  the cell and cell_saddles(cell)
+// @param[in] d              a decomposition of the cell, vertices 0-7 the corners
+// @param[in] w              the isovalue, not NaN
 SignComponents sign_components(const Cell& cell, const CellSaddles& saddles, const Decomposition& d, double w);
 
 }  // namespace tptd

@@ -1,6 +1,7 @@
 #pragma once
 // A scalar volume on a rectilinear grid: nx*ny*nz samples, x fastest.
 // Sample (i,j,k) sits at origin + (i*spacing[0], j*spacing[1], k*spacing[2]).
+// Start here: Volume, the input of volume/'s functions (io/'s read_volume fills it).
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -13,6 +14,7 @@ struct Volume {
   std::array<double, 3> origin{0, 0, 0};
   std::vector<double> values;  // dims[0]*dims[1]*dims[2], index i + nx*(j + ny*k)
 
+  // index and at do not check i < dims[0], j < dims[1], k < dims[2].
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
     return i + dims[0] * (j + dims[1] * k);
   }
