@@ -15,6 +15,12 @@
 //
 // Output order is that of a single-threaded sweep (cells x fastest, then y, then z; vertices in
 // order of first use), whatever the thread count: results are identical byte for byte.
+//
+// Start here for tptd_volume (namespace tptd::volume), the library of whole volumes: a Volume
+// (core's volume.h; read by io/ or made by make_synthetic, synthetic.h) goes in, a TetMesh or
+// TriMesh (core's mesh.h) in world coordinates comes out, with VolumeStats per case. Main entry
+// points: interval_volume (`tptd intervol`), isosurface, decompose_volume. The one-tet clip is
+// interval_clip.h. tptd_volume depends on core only.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -33,8 +39,8 @@ inline constexpr int kCaseCodes = 16;
 inline constexpr std::uint8_t kStdCaseBase = 10;
 
 struct VolumeOptions {
-  Scheme scheme = Scheme::tptd;
-  unsigned threads = 1;  // 0: std::thread::hardware_concurrency()
+  Scheme scheme = Scheme::tptd;  // any; five_fold gives cell (i,j,k) parity (i+j+k) % 2
+  unsigned threads = 1;  // 0: std::thread::hardware_concurrency(); at most nz - 1 are used
   // Called from the calling thread with the fraction of cells done, at most every ~0.1 s.
   std::function<void(double)> progress;
 };
@@ -57,31 +63,46 @@ struct VolumeStats {
   std::uint64_t tets = 0, triangles = 0, vertices = 0;
   double seconds_extract = 0;  // decomposition + clipping / marching, all threads
   double seconds_merge = 0;    // joining the per-thread pieces
-  unsigned threads = 1;
+  unsigned threads = 1;  // threads used
 };
+
+// Common to the three functions below:
+// @param[in]  volume   the samples; check_volume's requirements
+// @param[in]  options  the scheme, the thread count and a progress callback
+// @param[out] stats    null, or overwritten on success with this run's counts and timings
+// @return  points in world coordinates (origin + spacing * grid position) with their values
+// @throws std::invalid_argument  from check_volume, or for a bad isovalue or interval (below)
+// @throws std::length_error      when the output would need more than 2^32 - 1 vertices
 
 // The decomposition of every cell. `iso` is the isovalue STD/CTD preserve (ignored by the others;
 // NaN means none: 6-fold everywhere).
+// @param[in] iso  the isovalue, or NaN
+// @return  every cell's tets, tet_case[t] the case code of tet t's cell
 TetMesh decompose_volume(const Volume& volume, const VolumeOptions& options,
                          double iso = std::numeric_limits<double>::quiet_NaN(),
                          VolumeStats* stats = nullptr);
 
 // V(alpha, beta) = {alpha <= F <= beta}; alpha may be -inf, beta +inf. Throws
 // std::invalid_argument if alpha > beta or either is NaN. Points on the boundary surfaces have
-// point value exactly alpha or beta.
+// point value exactly alpha or beta. alpha == beta gives an empty mesh and all-zero stats.
+// @param[in] alpha, beta  the interval, alpha <= beta
+// @return  the tets of V(alpha, beta), tet_case[t] the case code of tet t's cell
 TetMesh interval_volume(const Volume& volume, double alpha, double beta,
                         const VolumeOptions& options, VolumeStats* stats = nullptr);
 
 // Marching tetrahedra at w over the decomposition (sign: F >= w is inside). Triangles are oriented
 // with their normal towards larger F; shared vertices appear once.
+// @param[in] w  the isovalue; std::invalid_argument unless finite
 TriMesh isosurface(const Volume& volume, double w, const VolumeOptions& options,
                    VolumeStats* stats = nullptr);
 
 // "tptd i" ... "std iv", "6fold" for a case code; "" for unused codes.
 std::string case_code_name(int code);
 
-// Throws std::invalid_argument when the volume has fewer than 2 samples along an axis, too many
-// samples for 32-bit vertex ids, or a NaN/Inf value.
+// Throws std::invalid_argument when the volume has fewer than 2 samples along an axis, more than
+// 2^40 samples, values.size() != nx*ny*nz, a spacing not finite and > 0, an origin not finite, or
+// a NaN/Inf value. The three functions above call it.
+// @param[in] volume  the volume to check
 void check_volume(const Volume& volume);
 
 }  // namespace tptd::volume
