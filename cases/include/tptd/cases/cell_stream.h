@@ -3,6 +3,7 @@
 // distribution draws its cells from it; `uniform` is random_cell itself) and `tptd verify --fuzz`.
 // Cell `index` of campaign `campaign` is drawn from a stream keyed by (campaign, index) alone, so
 // it never depends on how many cells came before it: shards, --start and replays reproduce it.
+// Start here: random_cell(campaign, index); CellStream for other distributions.
 #include <cstdint>
 
 #include "tptd/cell.h"
@@ -16,12 +17,15 @@ std::uint64_t splitmix64(std::uint64_t x);
 // of (campaign, index).
 class CellStream {
  public:
+  // @param[in] campaign  the seed of the campaign
+  // @param[in] index     the cell's index in it
   CellStream(std::uint64_t campaign, std::uint64_t index);
-  std::uint64_t next();
+  std::uint64_t next();           // the next 64 random bits
   double unit();                  // uniform in [0, 1): 53 random bits
   double sym();                   // uniform in [-1, 1): 2 unit() - 1
-  long range(long lo, long hi);   // in [lo, hi] (modulo bias below 2^-40 for small ranges)
-  bool coin();
+  long range(long lo, long hi);   // in [lo, hi], lo <= hi (modulo bias below 2^-40 for small
+                                  // ranges)
+  bool coin();                    // true or false, one bit
 
  private:
   std::uint64_t state_;

@@ -3,6 +3,12 @@
 // N seeded random cells, with 5-fold (both parities) and 6-fold measured on the same cells, failure
 // rates per MC33 configuration, and every TPTD failure shrunk to a small counterexample. Returns
 // the tallies and the failures; the CLI formats them (cli/prove_report.h).
+//
+// Start here for tptd_cases (namespace tptd::cases), the case catalogue and the proof run built on
+// the oracle: prove (here, `tptd prove`); the catalogue and its search (catalogue.h, ctd.h); the
+// one-cell STD and CTD checks (cell_checks.h); the seeded cell stream of every random campaign
+// (cell_stream.h); the generated tables and pictures (tables.h, pictures.h); cube symmetries and
+// sign classes (symmetry.h). tptd_cases depends on verify, volume, core and text.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -17,8 +23,9 @@ namespace tptd::cases {
 
 struct ProveOptions {
   long random = 0;             // random cells (uniform in [-1, 1), cell i = random_cell(seed, i))
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;      // the campaign of the random cells and blocks
   int shard = 0, shards = 1;   // this run takes the items whose global index % shards == shard
+                               // (shards >= 1, 0 <= shard < shards; not checked)
   bool catalogue = true;       // the catalogue entries (items 0..C-1, before the random cells)
   bool known_gaps = false;     // also the known-gap cells (after the catalogue)
   bool shrink = true;          // shrink failures of the must-pass schemes
@@ -42,6 +49,7 @@ struct ProveScheme {
   int parity;       // 5-fold pattern
   const char* name; // "tptd", "6fold", "5fold/0", "5fold/1"
 };
+// @return  tptd, 6fold, 5fold/0, 5fold/1 (static storage)
 const std::vector<ProveScheme>& prove_schemes();
 
 struct SchemeStats {
@@ -108,12 +116,19 @@ struct ProveResult {
   long mc_disagreements = 0;                 // intervals
   std::vector<McDisagreement> mc_disagreement_cells;  // the first 20
   double seconds = 0;
+  // Whether a scheme, by index into prove_schemes() or by name, is in options.must_pass.
   bool must_pass(size_t scheme) const;
   bool must_pass(const std::string& name) const;
   // The exit status: 1 on any must-pass scheme's cell not certified or any M/C disagreement.
+  // @return  0 or 1 (failed and undecided cells both count as not certified)
   int exit_status() const;
 };
 
+// Deterministic for given options; the shards of a run cover exactly the unsharded run's items.
+// @param[in] options  what to certify, the random campaign, the shard and the must-pass schemes
+// @return  the tallies per scheme and MC33 configuration, the STD and CTD stats, every failure of
+//          a must-pass scheme (with shrink, the first max_shrunk shrunk) and the first 20 cells
+//          with M/C disagreements
 ProveResult prove(const ProveOptions& options);
 
 }  // namespace tptd::cases
