@@ -3,6 +3,7 @@
 // cases::CellStream (cases/cell_stream.h) of a campaign made of seed and distribution, so it never
 // depends on which other cells were drawn: shards, --start and --replay reproduce it exactly. The
 // uniform cells are cases::random_cell(seed, index): those of `tptd prove --random --seed S`.
+// Start here: fuzz_cell(d, seed, index).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -24,7 +25,9 @@ enum class Dist : unsigned char {
 };
 
 const std::vector<Dist>& all_distributions();   // in the order above
-std::string_view to_string(Dist d);
+std::string_view to_string(Dist d);  // the enumerator's name: "uniform", "ints", ...
+// @param[in]  name  a name to_string gives
+// @param[out] out   the distribution; unchanged when false is returned
 bool parse_distribution(std::string_view name, Dist& out);
 
 struct FuzzCell {
@@ -33,9 +36,13 @@ struct FuzzCell {
 };
 
 // Cell `index` of distribution `d` for `seed`.
+// @param[in] d      the distribution
+// @param[in] seed   the campaign
+// @param[in] index  any; cells of different indices are independent draws
 FuzzCell fuzz_cell(Dist d, std::uint64_t seed, std::uint64_t index);
 
 // A 64-bit hash of (seed, d, index, salt), for seeded choices made per cell (intervals for STD/CTD).
+// @param[in] salt  tells apart several choices made for one cell
 std::uint64_t cell_key(Dist d, std::uint64_t seed, std::uint64_t index, std::uint64_t salt);
 
 }  // namespace tptd::fuzz

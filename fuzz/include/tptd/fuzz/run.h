@@ -3,6 +3,11 @@
 // dists.size()), so a distribution's cells are the same whether it runs alone or in the mix. A shard
 // i/n takes the items whose cell index (g / D) is i mod n: the n shards together cover exactly the
 // unsharded run. --cells N: the items g < start + N of the unsharded run; --seconds T: stop after T.
+//
+// Start here for tptd_fuzz (namespace tptd::fuzz), the cube fuzzer behind `tptd fuzz`: run (here)
+// draws cells (distributions.h), checks each scheme on them (check.h), shrinks the failures and
+// writes them to the corpus (corpus.h), which the tests replay. tptd_fuzz depends on cases,
+// verify, volume, io, core and text.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -22,7 +27,7 @@ struct RunOptions {
   long start = 0;              // first global item
   long cells = -1;             // items of the unsharded run (-1: no limit)
   double seconds = -1;         // wall-clock limit (-1: none)
-  int shard = 0, shards = 1;
+  int shard = 0, shards = 1;   // shards >= 1, 0 <= shard < shards (not checked)
   int max_shrink = 20;         // failures shrunk per run, at most two per (dist, scheme, kind;
                                // tptd: also exact case, disagreement topic)
   int max_listed = 50;         // failures kept in the summary (besides the shrunk ones)
@@ -76,12 +81,20 @@ struct RunSummary {
   int exit_status() const { return failures ? 1 : 0; }
 };
 
+// Check failures are counted and listed, not thrown; a corpus file that cannot be written is
+// noted in Failure::file ("(not written: ...)").
+// @param[in] options  dists non-empty; cells >= 0 or seconds >= 0, else the run never ends
+// @return  the counts per distribution and scheme, the listed failures, and exit_status()
 RunSummary run(const RunOptions& options);
 
 // Reports. with_timing = false leaves out every time and rate, so equal inputs give equal bytes.
+// @param[in] s            run's result
+// @param[in] with_timing  include times and rates
 std::string summary_text(const RunSummary& s, bool with_timing = true);
 std::string summary_json(const RunSummary& s, bool with_timing = true);
 // The one-line live status.
+// @param[in] s        the summary so far (RunOptions::progress's first argument)
+// @param[in] elapsed  seconds since the start
 std::string progress_line(const RunSummary& s, double elapsed);
 
 }  // namespace tptd::fuzz
