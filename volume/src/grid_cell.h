@@ -1,0 +1,60 @@
+#pragma once
+// The cells of a volume's sample grid: cell (i, j, k) spans samples (i..i+1, j..j+1, k..k+1); its
+// corner q = x + 2y + 4z is sample (i + x, j + y, k + z).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "tptd/cell.h"
+#include "tptd/volume.h"
+
+namespace tptd::volume {
+
+struct GridCell {
+  std::size_t index[3] = {0, 0, 0};  // (i, j, k)
+  Cell cell;                         // the 8 corner values
+  double min = INFINITY, max = -INFINITY;
+};
+
+class GridCells {
+ public:
+  explicit GridCells(const Volume& volume) : volume_(volume) {
+    const std::size_t nx = volume.dims[0], nxy = volume.dims[0] * volume.dims[1];
+    for (int q = 0; q < 8; ++q) offset_[q] = (q & 1) + nx * ((q >> 1) & 1) + nxy * ((q >> 2) & 1);
+  }
+
+  const Volume& volume() const { return volume_; }
+
+  void load(std::size_t i, std::size_t j, std::size_t k, GridCell& out) const {
+    out.index[0] = i;
+    out.index[1] = j;
+    out.index[2] = k;
+    const double* corner0 = volume_.values.data() + volume_.index(i, j, k);
+    double min = INFINITY, max = -INFINITY;
+    for (int q = 0; q < 8; ++q) {
+      const double x = corner0[offset_[q]];
+      out.cell.values[q] = x;
+      min = std::min(min, x);
+      max = std::max(max, x);
+    }
+    out.min = min;
+    out.max = max;
+  }
+
+  // The smallest and largest corner value of cell (i, j, k).
+  void range(std::size_t i, std::size_t j, std::size_t k, double& min, double& max) const {
+    const double* corner0 = volume_.values.data() + volume_.index(i, j, k);
+    min = INFINITY;
+    max = -INFINITY;
+    for (int q = 0; q < 8; ++q) {
+      min = std::min(min, corner0[offset_[q]]);
+      max = std::max(max, corner0[offset_[q]]);
+    }
+  }
+
+ private:
+  const Volume& volume_;
+  std::size_t offset_[8];  // of corner q's sample from corner 0's in Volume::values
+};
+
+}  // namespace tptd::volume
