@@ -97,6 +97,7 @@ TriMesh isosurface(const Volume& volume, double w, const VolumeOptions& options,
                    VolumeStats* stats = nullptr);
 
 // "tptd i" ... "std iv", "5/6fold" (code 0) for a case code; "" for unused codes.
+// @param[in] code  a value of TetMesh::tet_case or an index into VolumeStats::cells_per_case
 std::string case_code_name(int code);
 
 // Throws std::invalid_argument when the volume has fewer than 2 samples along an axis, more than
