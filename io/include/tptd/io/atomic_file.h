@@ -3,6 +3,8 @@
 // "<path>.tmp-<pid>-<n>" in the same directory; commit() flushes, fsyncs and renames it over the
 // destination. If commit() is never reached (an exception, an early return) the destructor
 // removes the temporary file and an existing destination is left untouched.
+//
+// Start here: write_file_atomically for a whole string; AtomicFile for streamed writes.
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -13,17 +15,19 @@ namespace tptd::io {
 
 class AtomicFile {
  public:
+  // @param[in] path  the destination; not empty, not a directory (OutputError otherwise)
   explicit AtomicFile(std::string path);  // throws OutputError if the temp file cannot be created
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
+  // @param[in] data, size  size bytes at data; after commit() or a failure: OutputError
   void write(const void* data, std::size_t size);  // buffered; throws OutputError
   void write(std::string_view text) { write(text.data(), text.size()); }
   void commit();  // throws OutputError (and removes the temp file)
 
   const std::string& path() const { return path_; }
-  const std::string& temp_path() const { return temp_path_; }
+  const std::string& temp_path() const { return temp_path_; }  // "" after a failure
 
  private:
   void flush();
@@ -36,11 +40,15 @@ class AtomicFile {
 };
 
 // Convenience: the whole file at once (e.g. JSON stats).
+// @param[in] path      the destination
+// @param[in] contents  the file's bytes
+// @throws OutputError  as AtomicFile
 void write_file_atomically(const std::string& path, std::string_view contents);
 
 // Fails fast, before a long computation: throws the OutputError that writing `path` would throw
 // at the start (missing or unwritable directory, destination is a directory), by creating and
 // removing a temporary file next to it. Leaves nothing behind and does not touch `path`.
+// @param[in] path  the destination to be written later
 void check_output_writable(const std::string& path);
 
 }  // namespace tptd::io

@@ -1,6 +1,7 @@
 #pragma once
 // The two exceptions of the file layer. Both carry a one-line message "<path>: <problem>" that the
 // CLI prints as is (and exits with status 2).
+// Start here: catch InputError around the readers, OutputError around the writers.
 #include <stdexcept>
 
 namespace tptd::io {

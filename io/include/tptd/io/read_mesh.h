@@ -6,6 +6,7 @@
 // read: unknown extension, malformed or truncated data, a count larger than the file can hold,
 // NaN/Inf coordinates, negative or out-of-range indices, unsupported cells, an empty mesh.
 // The rules per format: docs/file-formats.md ("Reading meshes").
+// Start here: read_tet_mesh(path) or read_tri_mesh(path).
 #include <string>
 
 #include "tptd/io/errors.h"
@@ -19,6 +20,9 @@ namespace tptd::io {
 // is an error. point_values: a point array "value" where the format has one (else the .vtu /
 // .vtk active scalars), else empty; tet_case: the cell array "case" (.vtu, .msh), else empty.
 // The tets keep the file's vertex order (their orientation is not checked here).
+// @param[in] path  the file; its extension picks the format
+// @return  #points x 3 coordinates, #tets x 4 indices, and the optional arrays above
+// @throws InputError  as above
 TetMesh read_tet_mesh(const std::string& path);
 
 // .ply, .obj, .stl, .vtk (POLYDATA or UNSTRUCTURED_GRID), .vtu, .vtp, .msh, .mesh. Triangles are
@@ -27,6 +31,9 @@ TetMesh read_tet_mesh(const std::string& path);
 // a tetrahedron or other 3-D cell is an error (read such a file with read_tet_mesh).
 // point_values: the vertex property / point array "value" (else the active scalars of .vtk,
 // .vtu, .vtp), else empty.
+// @param[in] path  the file; its extension picks the format
+// @return  #points x 3 coordinates, #triangles x 3 indices, point_values as above
+// @throws InputError  as above
 TriMesh read_tri_mesh(const std::string& path);
 
 }  // namespace tptd::io
