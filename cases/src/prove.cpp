@@ -193,7 +193,9 @@ void check_ctd_pairs(const Item& item, const TptdIntervals& tptd, const ProveOpt
     if (j1 == j2) j2 = (j1 + 1) % tptd.size();
     pick.push_back({std::min(j1, j2), std::max(j1, j2)});
   }
-  for (const auto& [j1, j2] : pick) {
+  for (const auto& pair : pick) {
+    // Plain variables, not structured bindings: C++20 clang-14 cannot capture bindings in lambdas.
+    const size_t j1 = pair.first, j2 = pair.second;
     const double a = tptd.isovalue[j1], b = tptd.isovalue[j2];
     const auto ts = Clock::now();
     const CheckResult check =
