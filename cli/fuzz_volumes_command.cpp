@@ -2,7 +2,9 @@
 // certificate (fuzz/volumes.h); this file parses the arguments and formats the summary.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,7 +18,9 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: tptd fuzz --volumes [--count N | --seconds T] [--seed S] [--start I]\n"
-    "                 [--dist NAME[,NAME...]|all] [--max-shrink K] [--json] [--no-timing]\n"
+    "                 [--dist NAME[,NAME...]|all] [--max-shrink K] [--corpus DIR] [--json]\n"
+    "                 [--no-timing]\n"
+    "       tptd fuzz --volumes --replay FILE|DIR\n"
     "\n"
     "Seeded volumes of 2..8 samples per axis, values from the cell fuzzer's distributions, "
     "through\n"
@@ -29,6 +33,9 @@ constexpr const char* kHelp =
     "                distribution g%D (D distributions)\n"
     "  --seconds T   stop after T seconds (with --count: whichever comes first)\n"
     "  --max-shrink K  shrink at most K failures (default 5)\n"
+    "  --corpus DIR  write every shrunk failure to DIR/volume-<scheme>-<hash>.vol (status open)\n"
+    "  --replay P    replay a .vol file or every .vol file of a directory: open entries must fail\n"
+    "                with the recorded reason, fixed ones must certify\n"
     "exit status: 0 no failure, 1 a failure, 2 bad arguments\n";
 
 long count_arg(const std::string& s, const char* what) {
@@ -37,11 +44,53 @@ long count_arg(const std::string& s, const char* what) {
   return long(v);
 }
 
+// Every .vol file of a directory (sorted), or the one file.
+std::vector<std::string> case_files(const std::string& path) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    for (const auto& e : std::filesystem::directory_iterator(path, ec))
+      if (e.path().extension() == ".vol") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+  } else {
+    files.push_back(path);
+  }
+  return files;
+}
+
+int run_replay(const std::string& path) {
+  const std::vector<std::string> files = case_files(path);
+  if (files.empty()) throw UsageError("--replay: no .vol files in '" + path + "'");
+  std::vector<fuzz::VolumeCase> cases;
+  for (const auto& f : files) {
+    try {
+      cases.push_back(fuzz::read_volume_case(f));
+    } catch (const std::exception& e) {
+      throw UsageError(std::string("--replay: ") + e.what());
+    }
+  }
+  int bad = 0;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string why = fuzz::replay_volume_case(cases[i]);
+    if (why.empty()) {
+      std::printf("ok   %s (%s, %s%s%s)\n", files[i].c_str(), cases[i].status.c_str(),
+                  cases[i].reason.c_str(), cases[i].finding.empty() ? "" : ", ",
+                  cases[i].finding.c_str());
+    } else {
+      ++bad;
+      std::printf("FAIL %s: %s\n", files[i].c_str(), why.c_str());
+    }
+  }
+  std::printf("%zu entries, %d as recorded, %d not\n", files.size(), int(files.size()) - bad, bad);
+  return bad ? 1 : 0;
+}
+
 }  // namespace
 
 int run_fuzz_volumes(const std::vector<std::string>& args) {
   fuzz::VolumeRunOptions o;
   bool json = false, timing = true, have_count = false;
+  std::string replay;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (is_help(a)) {
@@ -75,6 +124,10 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
           throw UsageError("--dist: unknown distribution '" + name + "'");
         o.dists.push_back(d);
       }
+    } else if (a == "--corpus") {
+      o.corpus_dir = option_value(args, i, a);
+    } else if (a == "--replay") {
+      replay = option_value(args, i, a);
     } else if (a == "--json") {
       json = true;
     } else if (a == "--no-timing") {
@@ -83,6 +136,7 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument '" + a + "' (tptd fuzz --volumes --help)");
     }
   }
+  if (!replay.empty()) return run_replay(replay);
   if (o.dists.empty()) throw UsageError("--dist: no distribution");
   if (!have_count && o.seconds >= 0) o.volumes = -1;
   const bool tty = isatty(2) != 0;
@@ -118,7 +172,7 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
     }
     j.end_object();
     j.key("failures_found").begin_array();
-    for (const auto& f : s.failures_found) j.value(fuzz::volume_case_text(f));
+    for (const auto& f : s.failures_found) j.value(fuzz::volume_case_text(fuzz::volume_case(f)));
     j.end_array();
     if (timing) j.key("seconds").value(s.seconds);
     j.end_object();
@@ -138,7 +192,9 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
                   std::string(fuzz::to_string(o.dists[d])).c_str(), s.per_dist_volumes[d],
                   s.per_dist_failures[d]);
     for (const auto& f : s.failures_found)
-      std::printf("FAIL\n%s", fuzz::volume_case_text(f).c_str());
+      std::printf("FAIL%s\n%s", f.shrunk ? " (shrunk)" : "",
+                  fuzz::volume_case_text(fuzz::volume_case(f)).c_str());
+    for (const auto& f : s.corpus_files) std::printf("  corpus: %s\n", f.c_str());
     if (timing) std::printf("  %.2f s\n", s.seconds);
   }
   return s.exit_status();

@@ -3,9 +3,14 @@
 #include "tptd/fuzz/volumes.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include "tptd/text/number.h"
@@ -115,6 +120,7 @@ Volume shrink_volume(const Volume& volume, const VolumeCheck& check,
             for (std::size_t i1 = i0 + 1; i1 < n[0]; ++i1)
               blocks.push_back(
                   {(i1 - i0 + 1) * (j1 - j0 + 1) * (k1 - k0 + 1), {i0, j0, k0}, {i1, j1, k1}});
+  const std::string reason = outcome_reason(check_volume(volume, check));
   std::stable_sort(blocks.begin(), blocks.end(),
                    [](const Block& a, const Block& b) { return a.samples < b.samples; });
   for (const Block& b : blocks) {
@@ -127,7 +133,7 @@ Volume shrink_volume(const Volume& volume, const VolumeCheck& check,
     for (std::size_t k = b.lo[2]; k <= b.hi[2]; ++k)
       for (std::size_t j = b.lo[1]; j <= b.hi[1]; ++j)
         for (std::size_t i = b.lo[0]; i <= b.hi[0]; ++i) sub.values.push_back(volume.at(i, j, k));
-    if (check_volume(sub, check).kind == VolumeOutcome::failed) {
+    if (outcome_reason(check_volume(sub, check)) == reason) {
       if (offset) *offset = b.lo;
       return sub;
     }
@@ -167,6 +173,9 @@ FuzzVolume fuzz_volume(Dist d, std::uint64_t seed, std::uint64_t index) {
   }
   return f;
 }
+
+// Writes `c` into dir as volume-<scheme>-<hash>.vol (unless that file exists); returns the path.
+std::string write_case(const std::string& dir, const VolumeCase& c);
 
 VolumeRunSummary run_volumes(const VolumeRunOptions& o) {
   VolumeRunSummary s;
@@ -213,12 +222,15 @@ VolumeRunSummary run_volumes(const VolumeRunOptions& o) {
       f.index = index;
       f.check = c;
       f.outcome = out;
-      f.dims = fv.volume.dims;
+      f.seed = o.seed;
+      f.volume = fv.volume;
       if (shrunk < o.max_shrink) {
         ++shrunk;
         f.block = shrink_volume(fv.volume, c, &f.offset);
         f.block_outcome = check_volume(f.block, c);
         f.shrunk = true;
+        if (!o.corpus_dir.empty())
+          s.corpus_files.push_back(write_case(o.corpus_dir, volume_case(f)));
       }
       s.failures_found.push_back(f);
     }
@@ -228,30 +240,159 @@ VolumeRunSummary run_volumes(const VolumeRunOptions& o) {
   return s;
 }
 
-std::string volume_case_text(const VolumeFailure& f) {
-  const Volume& v = f.shrunk ? f.block : Volume{};
-  const VolumeOutcome& out = f.shrunk ? f.block_outcome : f.outcome;
-  std::string t = "dist " + std::string(to_string(f.dist)) + " index " + std::to_string(f.index) +
-                  "\ncheck " + (f.check.interval ? "interval_volume " : "isosurface ") +
-                  std::string(to_string(f.check.scheme)) + " " + text::format_double(f.check.a);
-  if (f.check.interval) t += " " + text::format_double(f.check.b);
-  t += "\nvolume " + std::to_string(f.dims[0]) + "x" + std::to_string(f.dims[1]) + "x" +
-       std::to_string(f.dims[2]) + "\n";
-  if (f.shrunk) {
-    t += "block offset " + std::to_string(f.offset[0]) + " " + std::to_string(f.offset[1]) + " " +
-         std::to_string(f.offset[2]) + " dims " + std::to_string(v.dims[0]) + " " +
-         std::to_string(v.dims[1]) + " " + std::to_string(v.dims[2]) + "\nvalues";
-    for (double x : v.values) t += " " + text::format_double(x);
-    t += "\n";
-  }
-  auto betti = [](const verify::Betti& b) {
-    return "(" + std::to_string(b.b0) + ", " + std::to_string(b.b1) + ", " + std::to_string(b.b2) +
-           ")";
-  };
-  t += std::string("outcome ") + to_string(out.kind) + ": trilinear " + betti(out.trilinear) +
-       ", mesh " + (out.mesh_claimed ? betti(out.mesh) : "not claimed") +
-       (out.why.empty() ? "" : " (" + out.why + ")") + "\n";
+std::string outcome_reason(const VolumeOutcome& o) {
+  if (o.kind != VolumeOutcome::failed) return to_string(o.kind);
+  return o.non_finite ? "non_finite" : !o.mesh_claimed ? "not_manifold" : "betti";
+}
+
+VolumeCase volume_case(const VolumeFailure& f) {
+  VolumeCase c;
+  const Volume& v = f.shrunk ? f.block : f.volume;
+  c.from = std::string(to_string(f.dist)) + " seed " + std::to_string(f.seed) + " index " +
+           std::to_string(f.index) + " dims " + std::to_string(f.volume.dims[0]) + "x" +
+           std::to_string(f.volume.dims[1]) + "x" + std::to_string(f.volume.dims[2]);
+  c.check = f.check;
+  c.volume = v;
+  c.reason = outcome_reason(f.shrunk ? f.block_outcome : f.outcome);
+  return c;
+}
+
+namespace {
+
+std::string betti_text(const verify::Betti& b) {
+  return std::to_string(b.b0) + " " + std::to_string(b.b1) + " " + std::to_string(b.b2);
+}
+
+}  // namespace
+
+std::string volume_case_text(const VolumeCase& c) {
+  using text::format_double;
+  const Volume& v = c.volume;
+  std::string t =
+      "# tptd fuzz --volumes failure (docs/audit.md, \"Whole-volume fuzzing\"), replayed by\n"
+      "# `tptd fuzz --volumes --replay FILE`: status open must fail with this reason, fixed must\n"
+      "# certify.\n";
+  t += "status " + c.status + "\n";
+  if (!c.finding.empty()) t += "finding " + c.finding + "\n";
+  t += "from " + c.from + "\n";
+  t += std::string("check ") + (c.check.interval ? "interval_volume " : "isosurface ") +
+       std::string(to_string(c.check.scheme)) + " " + format_double(c.check.a);
+  if (c.check.interval) t += " " + format_double(c.check.b);
+  t += "\norigin " + format_double(v.origin[0]) + " " + format_double(v.origin[1]) + " " +
+       format_double(v.origin[2]) + "\ndims " + std::to_string(v.dims[0]) + " " +
+       std::to_string(v.dims[1]) + " " + std::to_string(v.dims[2]) + "\nvalues";
+  for (double x : v.values) t += " " + format_double(x);
+  t += "\nreason " + c.reason + "\n";
+  const VolumeOutcome out = check_volume(v, c.check);
+  t += "trilinear " + betti_text(out.trilinear) + "\nmesh " +
+       (out.mesh_claimed ? betti_text(out.mesh) : std::string("none")) + "\n";
   return t;
+}
+
+namespace {
+
+double parse_number(const std::string& s, const std::string& path) {
+  double v = 0;  // from_chars: subnormals read back exactly (std::stod throws on them)
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v))
+    throw std::runtime_error(path + ": not a finite number: '" + s + "'");
+  return v;
+}
+
+}  // namespace
+
+VolumeCase read_volume_case(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  VolumeCase c;
+  c.status.clear();
+  bool have_check = false, have_dims = false, have_values = false;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream w(line);
+    std::string key;
+    w >> key;
+    std::vector<std::string> items;
+    for (std::string x; w >> x;) items.push_back(x);
+    auto rest = [&] {
+      std::string r;
+      for (const auto& x : items) r += (r.empty() ? "" : " ") + x;
+      return r;
+    };
+    if (key == "status")
+      c.status = rest();
+    else if (key == "finding")
+      c.finding = rest();
+    else if (key == "from")
+      c.from = rest();
+    else if (key == "reason")
+      c.reason = rest();
+    else if (key == "check") {
+      if (items.size() < 3 || (items[0] != "isosurface" && items[0] != "interval_volume") ||
+          !parse_scheme(items[1], c.check.scheme) ||
+          items.size() != (items[0] == "isosurface" ? 3u : 4u))
+        throw std::runtime_error(path + ": malformed check line");
+      c.check.interval = items[0] == "interval_volume";
+      c.check.a = parse_number(items[2], path);
+      if (c.check.interval) c.check.b = parse_number(items[3], path);
+      have_check = true;
+    } else if (key == "origin") {
+      if (items.size() != 3) throw std::runtime_error(path + ": origin needs 3 numbers");
+      for (int a = 0; a < 3; ++a)
+        c.volume.origin[std::size_t(a)] = parse_number(items[std::size_t(a)], path);
+    } else if (key == "dims") {
+      if (items.size() != 3) throw std::runtime_error(path + ": dims needs 3 counts");
+      for (int a = 0; a < 3; ++a) {
+        const double d = parse_number(items[std::size_t(a)], path);
+        if (d < 2 || d > 64 || d != std::floor(d))
+          throw std::runtime_error(path + ": dims must be 2..64");
+        c.volume.dims[std::size_t(a)] = std::size_t(d);
+      }
+      have_dims = true;
+    } else if (key == "values") {
+      for (const auto& x : items) c.volume.values.push_back(parse_number(x, path));
+      have_values = true;
+    } else if (key != "trilinear" && key != "mesh") {
+      throw std::runtime_error(path + ": unknown line '" + key + "'");
+    }
+  }
+  if (!have_check || !have_dims || !have_values || c.reason.empty() ||
+      (c.status != "open" && c.status != "fixed"))
+    throw std::runtime_error(path + ": needs status (open|fixed), check, dims, values and reason");
+  if (c.volume.values.size() != c.volume.dims[0] * c.volume.dims[1] * c.volume.dims[2])
+    throw std::runtime_error(path + ": the value count does not match dims");
+  return c;
+}
+
+std::string replay_volume_case(const VolumeCase& c) {
+  const VolumeOutcome out = check_volume(c.volume, c.check);
+  const std::string got = outcome_reason(out);
+  if (c.status == "fixed")
+    return got == "certified" ? "" : "status fixed but the check fails again (" + got + ")";
+  if (got == c.reason) return "";
+  if (got == "certified")
+    return "status open but it certifies now: change the entry to status fixed";
+  return "status open, reason " + c.reason + ", but the check gives " + got;
+}
+
+std::string write_case(const std::string& dir, const VolumeCase& c) {
+  const std::string text = volume_case_text(c);
+  std::uint64_t h = 1469598103934665603ull;
+  const std::size_t body = text.find("\nstatus ");
+  for (std::size_t i = body == std::string::npos ? 0 : body; i < text.size(); ++i)
+    h = (h ^ std::uint8_t(text[i])) * 1099511628211ull;
+  char name[32];
+  std::snprintf(name, sizeof name, "%08llx", static_cast<unsigned long long>(h >> 32));
+  const std::string path =
+      dir + "/volume-" + std::string(to_string(c.check.scheme)) + "-" + name + ".vol";
+  std::ifstream exists(path);
+  if (!exists) {
+    std::ofstream out(path);
+    out << text;
+    if (!out) throw std::runtime_error(path + ": cannot write");
+  }
+  return path;
 }
 
 }  // namespace tptd::fuzz

@@ -4,7 +4,7 @@
 // the extractors (isosurface: TPTD and STD; interval volume: TPTD and CTD) and the exact global
 // certificate (verify/: global_topology against mesh_topology). A failure is shrunk to the smallest
 // sub-block (fewest samples, then first in x-fastest order) that still fails the same check at the
-// same value(s).
+// same value(s) for the same reason.
 //
 // Volume `index` of (seed, distribution) depends on nothing else: dims and values come from
 // counter-based hashes and fuzz_cell, so --start and a corpus entry reproduce it exactly.
@@ -38,15 +38,15 @@ struct VolumeOutcome {
   verify::Betti trilinear, mesh;
   bool mesh_claimed = false;
   bool non_finite = false;  // the mesh has NaN/Inf coordinates
-  std::string why;  // failed: the mesh's reason or the differing Betti numbers
+  std::string why;          // failed: the mesh's reason or the differing Betti numbers
 };
 const char* to_string(VolumeOutcome::Kind k);
 
 // Builds the mesh of `check` on `volume` and certifies it.
 VolumeOutcome check_volume(const Volume& volume, const VolumeCheck& check);
 
-// The smallest sub-block of `volume` (each axis at least 2 samples) on which `check` still fails;
-// `offset` is its lowest sample in `volume`.
+// The smallest sub-block of `volume` (each axis at least 2 samples) on which `check` still fails
+// for the same reason (outcome_reason); `offset` is its lowest sample in `volume`.
 Volume shrink_volume(const Volume& volume, const VolumeCheck& check,
                      std::array<std::size_t, 3>* offset = nullptr);
 
@@ -65,12 +65,18 @@ struct VolumeFailure {
   std::uint64_t index = 0;
   VolumeCheck check;
   VolumeOutcome outcome;
-  std::array<std::size_t, 3> dims{};  // of the fuzzed volume
+  std::uint64_t seed = 1;
+  Volume volume;  // the fuzzed volume
   bool shrunk = false;
   Volume block;  // the smallest failing sub-block (when shrunk)
   std::array<std::size_t, 3> offset{};
   VolumeOutcome block_outcome;
 };
+
+// Why a check failed: "non_finite" (NaN/Inf vertices), "not_manifold" (no Betti numbers for the
+// merged mesh), "betti" (a manifold with other Betti numbers); "certified", "critical",
+// "undecided" for the other outcomes.
+std::string outcome_reason(const VolumeOutcome& o);
 
 struct VolumeRunOptions {
   std::vector<Dist> dists = all_distributions();
@@ -79,6 +85,7 @@ struct VolumeRunOptions {
   long volumes = 60;  // items (-1: no limit)
   double seconds = -1;
   int max_shrink = 5;
+  std::string corpus_dir;  // "": nothing written; else every shrunk failure as a .vol file
   std::function<void(const struct VolumeRunSummary&)> progress;  // after every volume
 };
 
@@ -92,15 +99,32 @@ struct VolumeRunSummary {
   // for the mesh: duplicate points, degenerate or non-manifold elements after exact merging),
   // "betti" (a manifold mesh with other Betti numbers than the trilinear ones).
   long failed_non_finite = 0, failed_not_manifold = 0, failed_betti = 0;
-  std::vector<VolumeFailure> failures_found;              // the first few (shrunk up to max_shrink)
+  std::vector<VolumeFailure> failures_found;  // the first few (shrunk up to max_shrink)
+  std::vector<std::string> corpus_files;      // written (or already there) with corpus_dir
   double seconds = 0;
   int exit_status() const { return failures ? 1 : 0; }
 };
 
 VolumeRunSummary run_volumes(const VolumeRunOptions& options);
 
-// A self-contained text reproducer of a (shrunk) failure: the block's dims, its values (shortest
-// round-trip decimals, x fastest), the check and the outcome, one item per line.
-std::string volume_case_text(const VolumeFailure& f);
+// The corpus of volume failures: one text file per failure (volume-<scheme>-<hash>.vol), one
+// item per line: status (open: must fail with the recorded reason; fixed: must certify), the
+// finding, where it came from, the check, the block's origin, dims and values (shortest
+// round-trip decimals, x fastest; spacing 1), the reason and the Betti numbers. Origin matters:
+// vertex coordinates, hence their rounding, depend on it.
+struct VolumeCase {
+  std::string status = "open", finding;
+  std::string from;  // "<dist> seed <s> index <i> dims <nx>x<ny>x<nz>"
+  VolumeCheck check;
+  Volume volume;
+  std::string reason;
+};
+// The block (or the whole volume when not shrunk) of a failure as a corpus entry.
+VolumeCase volume_case(const VolumeFailure& f);
+std::string volume_case_text(const VolumeCase& c);
+// Throws std::runtime_error("<path>: <problem>") on a malformed file.
+VolumeCase read_volume_case(const std::string& path);
+// "" when the case behaves as recorded, else why not.
+std::string replay_volume_case(const VolumeCase& c);
 
 }  // namespace tptd::fuzz
