@@ -22,7 +22,7 @@ set(TPTD_CLI_LIBRARIES tptd_cli_common tptd_volume tptd_io tptd_core tptd_text)
 if(TARGET tptd_verify)
   list(APPEND TPTD_CLI_SOURCES
     certificate_report.cpp verify_command.cpp prove_command.cpp prove_report.cpp
-    cases_command.cpp certify_command.cpp)
+    cases_command.cpp certify_command.cpp certify_report.cpp)
   list(APPEND TPTD_CLI_LIBRARIES tptd_cases tptd_verify)
 endif()
 if(TARGET tptd_fuzz)
