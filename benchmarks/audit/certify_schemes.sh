@@ -17,6 +17,7 @@
 #                mr-head)
 #   --proved-only  only the schemes that must certify (TPTD, STD; TPTD, CTD): half the time on
 #                the largest volumes
+#   --resume     keep DIR/results.jsonl and run only the values not in it yet
 #   --table-only no runs: the table from an existing DIR/results.jsonl (e.g. runs of --only
 #                subsets concatenated)
 # Volumes that are not installed are listed as missing. Exit status 1 when a TPTD or STD
@@ -30,6 +31,7 @@ quick=0
 only=""
 table_only=0
 proved_only=0
+resume=0
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$2; shift 2 ;;
@@ -39,19 +41,21 @@ while [ $# -gt 0 ]; do
     --only) only=$2; shift 2 ;;
     --table-only) table_only=1; shift ;;
     --proved-only) proved_only=1; shift ;;
+    --resume) resume=1; shift ;;
     *) echo "certify_schemes.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 tptd=$build/tptd
 [ -x "$tptd" ] || { echo "certify_schemes.sh: no $tptd (build it first)" >&2; exit 2; }
 mkdir -p "$out"
-exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" "$table_only" "$proved_only" <<'PY'
+exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" "$table_only" "$proved_only" "$resume" <<'PY'
 import gzip, json, math, os, platform, struct, subprocess, sys, time
 import numpy as np
 
 tptd, out, docs, quick, only, root = sys.argv[1], sys.argv[2], sys.argv[3] == "1", sys.argv[4] == "1", sys.argv[5], sys.argv[6]
 table_only = sys.argv[7] == "1"
 proved_only = sys.argv[8] == "1"
+resume = sys.argv[9] == "1"
 ISO_SCHEMES = ["tptd", "std"] + ([] if proved_only else ["5fold", "6fold"])
 INTERVAL_SCHEMES = ["tptd", "ctd"] + ([] if proved_only else ["5fold", "6fold"])
 PROVED = {("isosurface", "tptd"), ("isosurface", "std"), ("interval_volume", "tptd"), ("interval_volume", "ctd")}
@@ -160,11 +164,14 @@ def run(args):
 results = []
 missing = []
 count = 3 if quick else 10
+results_path = os.path.join(out, "results.jsonl")
+if table_only or (resume and os.path.exists(results_path)):
+    results = [json.loads(l) for l in open(results_path)]
 if table_only:
-    results = [json.loads(l) for l in open(os.path.join(out, "results.jsonl"))]
     seen = {r["volume"] for r in results}
     missing = [v[0] for v in VOLUMES if v[0] not in seen]
-jsonl = open(os.devnull if table_only else os.path.join(out, "results.jsonl"), "w")
+done = {(r["volume"], r["kind"], r["value"]) for r in results}
+jsonl = open(os.devnull if table_only else results_path, "a" if resume else "w")
 for name, vargs, load in ([] if table_only else VOLUMES):
     if not os.path.exists(vargs[0]) and not vargs[0].startswith("--"):
         missing.append(name)
@@ -177,6 +184,8 @@ for name, vargs, load in ([] if table_only else VOLUMES):
               ["--alpha", f"{a:g}", "--beta", f"{b:g}", "--scheme", ",".join(INTERVAL_SCHEMES)])
              for a, b in intervals[:count]]
     for kind, label, args in jobs:
+        if (name, kind, label) in done:
+            continue
         code, lines, err, seconds = run(vargs + args)
         print(f"{name} {kind} {label}: exit {code} ({seconds:.0f} s)", file=sys.stderr, flush=True)
         rec = {"volume": name, "kind": kind, "value": label, "exit": code, "error": err if code in (2, 4) else "",
