@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -210,12 +212,12 @@ class Progress {
 void stage(const char* what) {
   static const bool tty = isatty(2) != 0;
   if (!tty) return;
-  std::fprintf(stderr, "\rtptd certify: %-50s", what);
+  std::fprintf(stderr, "\rtptd certify: %-70s", what);
   std::fflush(stderr);
 }
 void stage_done() {
   static const bool tty = isatty(2) != 0;
-  if (tty) std::fprintf(stderr, "\r%70s\r", "");
+  if (tty) std::fprintf(stderr, "\r%90s\r", "");
 }
 
 // Bad mesh input: one line, exit 2 (through main's handler).
@@ -251,9 +253,22 @@ void check_mesh(const Mesh& m, const std::vector<std::array<std::uint32_t, N>>& 
 // The mesh's topology against the trilinear one (in r), the cells where they differ, the report.
 void certify_mesh(Result& r, const Volume& v, const TriMesh& tris, const TetMesh& tets,
                   const CertifyArgs& c) {
-  stage("mesh topology");
+  // Memory beyond the mesh itself: mesh_topology's sorted arrays (about 40 bytes per triangle,
+  // 80 per tet, 8 per point) and, on a mismatch, the cell pass (8 bytes per element, 1 per
+  // sample). Stated up front on a terminal, and in the message if an allocation fails.
+  const double elements = double(r.kind == "isosurface" ? tris.triangles.size() : tets.tets.size());
+  const double points = double(r.kind == "isosurface" ? tris.points.size() : tets.points.size());
+  const double mb = ((r.kind == "isosurface" ? 40 : 80) * elements + 8 * points) / 1e6;
+  const std::string what = "mesh topology (" + format_double(elements) +
+                           (r.kind == "isosurface" ? " triangles" : " tets") + ", about " +
+                           std::to_string(long(mb + 0.5)) + " MB)";
+  stage(what.c_str());
   double t0 = now();
-  r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris) : verify::mesh_topology(tets);
+  try {
+    r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris) : verify::mesh_topology(tets);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("out of memory in the " + what);
+  }
   r.t_mesh_topology = now() - t0;
   stage_done();
   const bool broken = r.mesh->non_finite_points > 0 || r.mesh->bad_indices > 0;
