@@ -10,6 +10,8 @@
 // test) is given a level: its rank among the DISTINCT exact values, ascending. Interval j (0..L)
 // lies between level j-1 and level j (interval 0 below everything, interval L above everything);
 // isovalue[j] is an exact dyadic rational strictly inside interval j.
+//
+// Start here: analyze_exact; certify (certificate.h) is what most callers want.
 #include <array>
 #include <string>
 #include <vector>
@@ -39,7 +41,7 @@ struct ExactFace {
 };
 
 struct ExactBody {
-  int level = -1;
+  int level = -1;                  // the level of the saddle's value
   int det_sign = 0;                // sign of F_xy F_xz F_yz at the saddle (= sign of det Hessian)
   int fxy_sign = 0;                // sign of F_xy at the saddle
   std::array<int, 2> plus_join{};  // U+ 1-handle (det > 0): corners whose components it joins
@@ -48,11 +50,11 @@ struct ExactBody {
 
 struct Degeneracy {
   int level = -1;      // level of the degenerate critical value; -1: unknown (affects everything)
-  std::string reason;
+  std::string reason;  // what is degenerate
 };
 
 struct ExactValidity {
-  bool checked = false;
+  bool checked = false;           // false: not computed (no decomposition, or validity off)
   bool all_positive = false;      // every tet positively oriented (exact)
   int non_positive_tets = 0;
   bool volume_is_one = false;     // sum of volumes exactly 1
@@ -66,7 +68,7 @@ struct ExactAnalysis {
   std::vector<double> isovalue;            // level_count + 1 exact isovalues (doubles, exact dyadics)
   std::vector<std::string> isovalue_text;  // "" when isovalue[j] is exact; else the exact "p/q"
                                            // (isovalue[j] is then only an approximation)
-  std::array<int, 8> corner_level{};
+  std::array<int, 8> corner_level{};       // the level of each corner value
   std::array<ExactFace, 6> face{};
   int face_count = 0;                       // exact s_f
   int body_count = 0;                       // exact s_b (strictly inside)
@@ -91,10 +93,18 @@ struct AnalysisOptions {
 };
 
 // decomposition may be null (cell only).
+// @param[in] cell           the eight corner values
+// @param[in] decomposition  null, or a decomposition of the cell whose vertices are named by
+//                           identity (kind, index) as core names them
+// @param[in] options        the filter, exact volumes, validity checks
+// @return  the levels, exact saddles, degeneracies, and for a decomposition its vertex levels and
+//          validity; `filtered` says whether the interval filter alone decided
+// @throws std::invalid_argument  for a NaN or infinite cell value or vertex coordinate
 ExactAnalysis analyze_exact(const Cell& cell, const Decomposition* decomposition,
                             const AnalysisOptions& options = {});
 
-// Exact texts ("p/q" or "a + b*sqrt(D)") of the cell's critical values and positions, for reports.
+// Exact texts ("p/q", "p", or "a + (b)*sqrt(D)") of the cell's critical values and positions,
+// for reports.
 struct ExactTexts {
   std::array<std::string, 8> corner_value;
   std::array<std::string, 6> face_value;          // "" when no face saddle
@@ -108,9 +118,14 @@ struct ExactTexts {
   std::array<std::array<double, 3>, 2> body_position_approx{};
   int face_count = 0, body_count = 0;
 };
+// Always in exact arithmetic (no filter).
+// @param[in] cell  the eight corner values, finite (not checked)
+// @return  the texts and double approximations of the face saddles strictly inside and the body
+//          saddles; corner values as rational_text
 ExactTexts exact_texts(const Cell& cell);
 
 // Exact text of a double as a reduced fraction "p/q" (always with the denominator, "-3/1").
+// @param[in] value  finite (not checked)
 std::string rational_text(double value);
 
 }  // namespace tptd::verify

@@ -15,6 +15,8 @@
 // `nudge` asks for one of them).
 //
 // No CGAL in this header; no printing anywhere.
+//
+// Start here: global_topology(grid, parse_rational("0.5")); global_interval_topology for I.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -36,11 +38,18 @@ struct Rational {
   std::string text = "0/1";
 };
 // Throws std::invalid_argument on a malformed text.
+// @param[in] text  "p/q" (q != 0), "p", or a decimal with an optional exponent (its power of ten
+//                  within +-400); white space is ignored
+// @return  the value normalized to "p/q"
 Rational parse_rational(const std::string& text);
+// @param[in] value  finite; std::invalid_argument otherwise
+// @return  its exact value as "p/q"
 Rational rational_from_double(double value);
 // A double near the value (for printing and approximate work only).
+// @throws std::invalid_argument  when r.text is malformed (as parse_rational)
 double rational_approx(const Rational& r);
 // -1, 0, +1: sign of a - b.
+// @throws std::invalid_argument  when a text is malformed (as parse_rational)
 int compare_rationals(const Rational& a, const Rational& b);
 
 enum class Nudge : unsigned char {
@@ -61,7 +70,7 @@ enum class GlobalStatus : unsigned char {
                // located, or where neither Morse method M nor MC33 method C decides): nothing certified
   bad_input,   // dims < 2 on some axis, wrong value count, a NaN or infinite sample
 };
-const char* to_string(GlobalStatus s);
+const char* to_string(GlobalStatus s);  // "certified", "critical", "undecided", "bad_input"
 
 // Where an isovalue is critical: the first critical point found (in cell order).
 struct CriticalWitness {
@@ -91,6 +100,13 @@ struct GlobalTopology {
   std::size_t alternating_faces = 0;
 };
 
+// Bad input is reported in the result (status bad_input and message), not thrown.
+// @param[in] grid     the samples: dims >= 2 on every axis, at most 2^32 - 2 samples,
+//                     values.size() == nx*ny*nz, all finite
+// @param[in] w        the isovalue (any text parse_rational reads)
+// @param[in] options  whether a critical w is nudged, and the filter
+// @return  the status, the Betti numbers of U+, U-, S when certified, the witness and regular
+//          neighbours when w is critical, and counts of the work done
 GlobalTopology global_topology(const Grid& grid, const Rational& w, const GlobalOptions& options = {});
 
 struct GlobalIntervalTopology {
@@ -100,11 +116,16 @@ struct GlobalIntervalTopology {
   GlobalTopology at_a, at_b;       // the two thresholds (each may be nudged by options.nudge)
 };
 // A < B required (else bad_input). A nudge that would make A >= B is bad_input too.
+// @param[in] grid, options  as global_topology, which runs at A and at B
+// @param[in] a, b           the thresholds A < B
+// @return  the worse status of the two thresholds (message prefixed "A: " or "B: "), or I's
+//          Betti numbers when both are certified
 GlobalIntervalTopology global_interval_topology(const Grid& grid, const Rational& a, const Rational& b,
                                                 const GlobalOptions& options = {});
 
 // I from the thresholds by Mayer-Vietoris (docs): B = I u ({F <= A} + {F >= B}), I n (...) =
 // S(A) + S(B). Exposed for tests.
+// @param[in] at_a, at_b  certified results at A < B (not checked)
 Betti interval_from_thresholds(const GlobalTopology& at_a, const GlobalTopology& at_b);
 
 }  // namespace tptd::verify

@@ -10,6 +10,8 @@
 //     vertex) connected; b0, chi = V - E + F - T, b2 = (boundary surface components) - b0 (a
 //     compact 3-manifold in R^3 has b2 = boundary components - 1 per component), b1 = b0 + b2 - chi.
 // Otherwise `betti_claimed` is false and the counts of what is non-manifold are reported.
+//
+// Start here: mesh_topology(mesh), for a TetMesh or a TriMesh (core's mesh.h).
 #include <cstddef>
 #include <string>
 
@@ -39,7 +41,13 @@ struct MeshTopology {
   std::size_t non_finite_points = 0;
 };
 
+// Degenerate and duplicate elements are counted and left out; bad input is reported in the
+// result, not thrown.
+// @param[in] mesh  points (any values; a non-finite one stops the analysis) and elements indexing
+//                  them (an index out of range stops it too); point_values and tet_case unused
+// @return  the counts, and the Betti numbers when betti_claimed
 MeshTopology mesh_topology(const TriMesh& mesh);
+// The same for tets; also counts inverted and flat tets by exact orientation.
 MeshTopology mesh_topology(const TetMesh& mesh);
 
 }  // namespace tptd::verify
