@@ -28,7 +28,9 @@ long parse_count(std::string_view text, std::string_view what) {
   return long(v);
 }
 
-bool is_help(std::string_view arg) { return arg == "-h" || arg == "--help"; }
+bool is_help(std::string_view arg) {
+  return arg == "-h" || arg == "--help";
+}
 
 const std::string& option_value(const std::vector<std::string>& args, std::size_t& i,
                                 std::string_view what) {

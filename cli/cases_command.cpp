@@ -1,5 +1,5 @@
-// tptd cases: the case catalogue (cases/): search for representatives, regenerate the tables, census
-// of (s_f, s_b) over random cells.
+// tptd cases: the case catalogue (cases/): search for representatives, regenerate the tables,
+// census of (s_f, s_b) over random cells.
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -23,11 +23,14 @@ constexpr const char* kHelp =
     "regenerate  writes the generated tables (cases/tables/*.csv, *.json) and docs/cases.md under\n"
     "            DIR (the project's root; default the current directory). Deterministic.\n"
     "search      finds a representative cell for every MC33 configuration (isovalue 0, method C\n"
-    "            confirmed by method M) and every TPTD case / sub-choice, shrunk to short decimals;\n"
+    "            confirmed by method M) and every TPTD case / sub-choice, shrunk to short "
+    "decimals;\n"
     "            prints them; with --write, writes DIR/cases/src/generated/catalogue_cells.inc.\n"
     "            N: samples per sign pattern and digit count (default 20000).\n"
-    "search-ctd  finds one integer cell per CTD per-cell choice (tptd / std(alpha) / std(beta) case /\n"
-    "            6fold) and 2-cell blocks where a TPTD cell forces a face of an STD cell (the pyramid\n"
+    "search-ctd  finds one integer cell per CTD per-cell choice (tptd / std(alpha) / std(beta) "
+    "case /\n"
+    "            6fold) and 2-cell blocks where a TPTD cell forces a face of an STD cell (the "
+    "pyramid\n"
     "            fix); with --write, writes DIR/cases/src/generated/ctd_cells.inc. N: cells tried\n"
     "            (blocks: 4 N; default 20000).\n"
     "census      counts (s_f, s_b) exactly (oracle) and in double (core) over N random cells of\n"
@@ -37,7 +40,8 @@ constexpr const char* kHelp =
 
 unsigned long parse_count(const std::string& s, const char* what) {
   const double v = parse_finite_double(s, what);
-  if (v < 0 || v != double((unsigned long)v)) throw UsageError(std::string(what) + ": expected a non-negative integer");
+  if (v < 0 || v != double((unsigned long)v))
+    throw UsageError(std::string(what) + ": expected a non-negative integer");
   return (unsigned long)v;
 }
 
@@ -83,14 +87,17 @@ int run_cases(const std::vector<std::string>& args) {
     return 0;
   }
   if (sub == "search") {
-    const auto rep = cases::search_catalogue(seed, long(budget), [](const std::string& s) {
-      std::fprintf(stderr, "%s\n", s.c_str());
-    });
+    const auto rep = cases::search_catalogue(
+        seed, long(budget), [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); });
     const std::string src = cases::catalogue_source(rep, seed, long(budget));
     std::fputs(src.c_str(), stdout);
-    std::printf("// %ld cells tried; %zu MC33 configurations, %zu TPTD variants, %zu known gaps, %zu counterexamples\n",
-                rep.cells_tried, rep.mc33.size(), rep.tptd.size(), rep.known_gaps.size(), rep.counterexamples.size());
-    for (const auto& u : rep.unlisted) std::printf("// unlisted configuration met: %s\n", u.c_str());
+    std::printf(
+        "// %ld cells tried; %zu MC33 configurations, %zu TPTD variants, %zu known gaps, %zu "
+        "counterexamples\n",
+        rep.cells_tried, rep.mc33.size(), rep.tptd.size(), rep.known_gaps.size(),
+        rep.counterexamples.size());
+    for (const auto& u : rep.unlisted)
+      std::printf("// unlisted configuration met: %s\n", u.c_str());
     if (!write.empty()) {
       const std::string path = write + "/cases/src/generated/catalogue_cells.inc";
       if (!cases::write_file(path, src)) {
@@ -102,9 +109,8 @@ int run_cases(const std::vector<std::string>& args) {
     return 0;
   }
   if (sub == "search-ctd") {
-    const std::string src = cases::search_ctd(seed, long(budget), [](const std::string& s) {
-      std::fprintf(stderr, "%s\n", s.c_str());
-    });
+    const std::string src = cases::search_ctd(
+        seed, long(budget), [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); });
     std::fputs(src.c_str(), stdout);
     if (!write.empty()) {
       const std::string path = write + "/cases/src/generated/ctd_cells.inc";
@@ -126,7 +132,8 @@ int run_cases(const std::vector<std::string>& args) {
 
 }  // namespace
 
-TPTD_COMMAND("cases", "the case catalogue: regenerate tables, search representatives, (s_f,s_b) census",
+TPTD_COMMAND("cases",
+             "the case catalogue: regenerate tables, search representatives, (s_f,s_b) census",
              run_cases);
 
 }  // namespace tptd::cli

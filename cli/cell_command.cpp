@@ -4,10 +4,10 @@
 
 #include "args.h"
 #include "command.h"
-#include "tptd/text/json_writer.h"
 #include "tptd/five_fold.h"
 #include "tptd/saddles.h"
 #include "tptd/six_fold.h"
+#include "tptd/text/json_writer.h"
 #include "tptd/tiling_check.h"
 #include "tptd/tptd.h"
 
@@ -31,22 +31,32 @@ constexpr const char* kHelp =
 
 const char* face_status(FaceSaddleStatus s) {
   switch (s) {
-    case FaceSaddleStatus::inside: return "inside";
-    case FaceSaddleStatus::outside: return "outside";
-    case FaceSaddleStatus::on_boundary: return "on_boundary";
-    case FaceSaddleStatus::no_critical_point: return "no_critical_point";
+    case FaceSaddleStatus::inside:
+      return "inside";
+    case FaceSaddleStatus::outside:
+      return "outside";
+    case FaceSaddleStatus::on_boundary:
+      return "on_boundary";
+    case FaceSaddleStatus::no_critical_point:
+      return "no_critical_point";
   }
   return "?";
 }
 
 const char* body_note(BodySaddleNote n) {
   switch (n) {
-    case BodySaddleNote::none: return "none";
-    case BodySaddleNote::negative_discriminant: return "negative_discriminant";
-    case BodySaddleNote::zero_discriminant: return "zero_discriminant";
-    case BodySaddleNote::singular_linear: return "singular_linear";
-    case BodySaddleNote::on_boundary: return "on_boundary";
-    case BodySaddleNote::equal_values: return "equal_values";
+    case BodySaddleNote::none:
+      return "none";
+    case BodySaddleNote::negative_discriminant:
+      return "negative_discriminant";
+    case BodySaddleNote::zero_discriminant:
+      return "zero_discriminant";
+    case BodySaddleNote::singular_linear:
+      return "singular_linear";
+    case BodySaddleNote::on_boundary:
+      return "on_boundary";
+    case BodySaddleNote::equal_values:
+      return "equal_values";
   }
   return "?";
 }
@@ -97,9 +107,15 @@ int run_cell(const std::vector<std::string>& args) {
   const TptdCase tcase = classify_tptd(s.face_count, s.body.count);
   Decomposition d;
   switch (scheme) {
-    case Scheme::five_fold: decompose_five_fold(cell, parity, d); break;
-    case Scheme::six_fold: decompose_six_fold(cell, d); break;
-    default: decompose_tptd(cell, s, d); break;
+    case Scheme::five_fold:
+      decompose_five_fold(cell, parity, d);
+      break;
+    case Scheme::six_fold:
+      decompose_six_fold(cell, d);
+      break;
+    default:
+      decompose_tptd(cell, s, d);
+      break;
   }
   const TilingReport check = check_tiling(d, face_split_of(scheme, parity), &s);
 
@@ -154,7 +170,8 @@ int run_cell(const std::vector<std::string>& args) {
     }
     j.end_array();
     j.key("tets").begin_array();
-    for (const auto& t : d.tets) j.begin_array().value(t[0]).value(t[1]).value(t[2]).value(t[3]).end_array();
+    for (const auto& t : d.tets)
+      j.begin_array().value(t[0]).value(t[1]).value(t[2]).value(t[3]).end_array();
     j.end_array();
     j.key("check").begin_object().key("ok").value(check.problem.empty());
     j.key("min_volume").value(check.min_volume).key("problem").value(check.problem).end_object();
@@ -176,8 +193,8 @@ int run_cell(const std::vector<std::string>& args) {
   }
   std::printf("body saddles (s_b = %d, note %s):\n", s.body.count, body_note(s.body.note));
   for (int b = 0; b < s.body.count; ++b) {
-    std::printf("  %s: at %s value %s\n", b == 0 ? "small" : "big", point(s.body.position[b]).c_str(),
-                format_double(s.body.value[b]).c_str());
+    std::printf("  %s: at %s value %s\n", b == 0 ? "small" : "big",
+                point(s.body.position[b]).c_str(), format_double(s.body.value[b]).c_str());
   }
   std::printf("TPTD case: %s\n", std::string(to_string(tcase)).c_str());
   std::printf("scheme: %s, %zu vertices, %zu tets\n", std::string(to_string(scheme)).c_str(),
@@ -187,25 +204,28 @@ int run_cell(const std::vector<std::string>& args) {
     if (dec.apex_face >= 0) std::printf("  apex face: %d\n", dec.apex_face);
     if (dec.diamond_axis >= 0) std::printf("  diamond diagonal axis: %d\n", dec.diamond_axis);
     if (dec.small_pyramid_face >= 0) {
-      std::printf("  pyramid faces: small %d, big %d; collapsed %d; small corner %d, big corner %d\n",
-                  dec.small_pyramid_face, dec.big_pyramid_face, dec.collapsed_face,
-                  dec.small_corner, dec.big_corner);
+      std::printf(
+          "  pyramid faces: small %d, big %d; collapsed %d; small corner %d, big corner %d\n",
+          dec.small_pyramid_face, dec.big_pyramid_face, dec.collapsed_face, dec.small_corner,
+          dec.big_corner);
     }
     if (dec.fallback) {
-      std::printf("  fallback construction used: the paper's does not tile this cell; same PL topology"
-                  " as the paper's: %s (docs/decomposition.md)\n",
-                  dec.fallback_matches_reference ? "yes" : "NO");
+      std::printf(
+          "  fallback construction used: the paper's does not tile this cell; same PL topology"
+          " as the paper's: %s (docs/decomposition.md)\n",
+          dec.fallback_matches_reference ? "yes" : "NO");
     }
   }
   std::printf("vertices:\n");
   for (std::size_t i = 0; i < d.vertices.size(); ++i) {
     const auto& v = d.vertices[i];
-    std::printf("  %2zu %-11s %d at %s value %s\n", i, std::string(to_string(v.kind)).c_str(), v.index,
-                point(v.position).c_str(), format_double(v.value).c_str());
+    std::printf("  %2zu %-11s %d at %s value %s\n", i, std::string(to_string(v.kind)).c_str(),
+                v.index, point(v.position).c_str(), format_double(v.value).c_str());
   }
   std::printf("tets:\n");
   for (const auto& t : d.tets) std::printf("  %d %d %d %d\n", t[0], t[1], t[2], t[3]);
-  std::printf("check: %s (smallest tet volume %s)\n", check.problem.empty() ? "ok" : check.problem.c_str(),
+  std::printf("check: %s (smallest tet volume %s)\n",
+              check.problem.empty() ? "ok" : check.problem.c_str(),
               format_double(check.min_volume).c_str());
   return 0;
 }

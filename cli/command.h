@@ -26,8 +26,9 @@ struct CommandRegistrar {
 
 #define TPTD_COMMAND_CONCAT2(a, b) a##b
 #define TPTD_COMMAND_CONCAT(a, b) TPTD_COMMAND_CONCAT2(a, b)
-#define TPTD_COMMAND(name, summary, fn)                                        \
-  static const ::tptd::cli::CommandRegistrar TPTD_COMMAND_CONCAT(registrar_, \
-                                                                 __LINE__){{name, summary, fn}}
+#define TPTD_COMMAND(name, summary, fn)                                                  \
+  static const ::tptd::cli::CommandRegistrar TPTD_COMMAND_CONCAT(registrar_, __LINE__) { \
+    { name, summary, fn }                                                                \
+  }
 
 }  // namespace tptd::cli

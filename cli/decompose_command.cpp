@@ -28,10 +28,17 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
 
 // --alpha and --beta are accepted (and checked, alpha <= beta) but unused, as they always were.
 constexpr AcceptedOptions kOptions{.interval = true, .iso = true, .compress = true};
-const VolumeCommand kDecompose{"decompose", kHelp, kOptions, MeshKind::tets,
-                               /*show_interval=*/false, complete, extract};
+const VolumeCommand kDecompose{"decompose",
+                               kHelp,
+                               kOptions,
+                               MeshKind::tets,
+                               /*show_interval=*/false,
+                               complete,
+                               extract};
 
-int run(const std::vector<std::string>& args) { return run_volume_command(kDecompose, args); }
+int run(const std::vector<std::string>& args) {
+  return run_volume_command(kDecompose, args);
+}
 
 }  // namespace
 

@@ -52,15 +52,16 @@ int run_demo(const std::vector<std::string>& args) {
       double volume = 0;
       for (const auto& t : d.tets) {
         volume += signed_volume6(d.vertices[t[0]].position, d.vertices[t[1]].position,
-                                 d.vertices[t[2]].position, d.vertices[t[3]].position) / 6;
+                                 d.vertices[t[2]].position, d.vertices[t[3]].position) /
+                  6;
       }
       char buf[64];
       std::snprintf(buf, sizeof buf, "%2zu vol %-6.4g%s", d.tets.size(), volume,
                     r.problem.empty() ? "ok" : "BAD");
       cols[i] = buf;
     }
-    std::printf("%-*.*s %3d %3d %-4s | %-14s | %-14s | %-14s\n", width, int(ex.name.size()), ex.name.data(),
-                s.face_count, s.body.count,
+    std::printf("%-*.*s %3d %3d %-4s | %-14s | %-14s | %-14s\n", width, int(ex.name.size()),
+                ex.name.data(), s.face_count, s.body.count,
                 std::string(to_string(classify_tptd(s.face_count, s.body.count))).c_str(),
                 cols[0].c_str(), cols[1].c_str(), cols[2].c_str());
   }

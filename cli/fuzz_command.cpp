@@ -24,8 +24,10 @@ constexpr const char* kHelp =
     "       tptd fuzz --replay FILE|DIR\n"
     "       tptd fuzz --volumes ...   (whole volumes: tptd fuzz --volumes --help)\n"
     "\n"
-    "Seeded cells from several distributions, each checked exactly (the oracle, verify/): TPTD by its\n"
-    "certificate (valid at the exact and at the emitted positions, PL == trilinear topology on every\n"
+    "Seeded cells from several distributions, each checked exactly (the oracle, verify/): TPTD by "
+    "its\n"
+    "certificate (valid at the exact and at the emitted positions, PL == trilinear topology on "
+    "every\n"
     "isovalue interval) with the double decisions compared to the exact ones (a disagreement on a\n"
     "certified cell is counted, not a failure); STD on one seeded isovalue interval, CTD on one\n"
     "seeded pair (cases/ std_check, ctd_check). Failures are shrunk to small reproducers.\n"
@@ -44,7 +46,8 @@ constexpr const char* kHelp =
     "  --json        a JSON summary object on stdout instead of the table\n"
     "  --progress    the live status line on stderr even when stderr is not a terminal\n"
     "  --no-timing   leave times and rates out of the summary (same input, same bytes)\n"
-    "  --replay P    replay a corpus file or every .cell file of a directory: status fixed entries\n"
+    "  --replay P    replay a corpus file or every .cell file of a directory: status fixed "
+    "entries\n"
     "                must certify, status open ones must fail exactly as recorded\n"
     "exit status: 0 no failure (replay: every entry as recorded), 1 otherwise, 2 bad arguments\n";
 
@@ -127,7 +130,8 @@ int run_fuzz(const std::vector<std::string>& args) {
       o.schemes.clear();
       for (const auto& n : split_list(next("--schemes"))) {
         Scheme s;
-        if (!parse_scheme(n, s) || !(s == Scheme::tptd || s == Scheme::std_single || s == Scheme::ctd))
+        if (!parse_scheme(n, s) ||
+            !(s == Scheme::tptd || s == Scheme::std_single || s == Scheme::ctd))
           throw UsageError("--schemes: expected tptd, std or ctd, got '" + n + "'");
         for (Scheme e : o.schemes)
           if (e == s) throw UsageError("--schemes: '" + n + "' given twice");
@@ -190,7 +194,8 @@ int run_fuzz(const std::vector<std::string>& args) {
   }
   const auto s = fuzz::run(o);
   if (printed) std::fprintf(stderr, "\r%s\033[K\n", fuzz::progress_line(s, s.seconds).c_str());
-  std::fputs((json ? fuzz::summary_json(s, timing) : fuzz::summary_text(s, timing)).c_str(), stdout);
+  std::fputs((json ? fuzz::summary_json(s, timing) : fuzz::summary_text(s, timing)).c_str(),
+             stdout);
   return s.exit_status();
 }
 

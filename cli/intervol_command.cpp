@@ -36,10 +36,17 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
 }
 
 constexpr AcceptedOptions kOptions{.interval = true, .iso = false, .compress = true};
-const VolumeCommand kIntervol{"intervol", kHelp, kOptions, MeshKind::tets,
-                              /*show_interval=*/true, complete, extract};
+const VolumeCommand kIntervol{"intervol",
+                              kHelp,
+                              kOptions,
+                              MeshKind::tets,
+                              /*show_interval=*/true,
+                              complete,
+                              extract};
 
-int run(const std::vector<std::string>& args) { return run_volume_command(kIntervol, args); }
+int run(const std::vector<std::string>& args) {
+  return run_volume_command(kIntervol, args);
+}
 
 }  // namespace
 

@@ -35,10 +35,17 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
 }
 
 constexpr AcceptedOptions kOptions{.interval = false, .iso = true};
-const VolumeCommand kIsosurface{"isosurface", kHelp, kOptions, MeshKind::triangles,
-                                /*show_interval=*/false, complete, extract};
+const VolumeCommand kIsosurface{"isosurface",
+                                kHelp,
+                                kOptions,
+                                MeshKind::triangles,
+                                /*show_interval=*/false,
+                                complete,
+                                extract};
 
-int run(const std::vector<std::string>& args) { return run_volume_command(kIsosurface, args); }
+int run(const std::vector<std::string>& args) {
+  return run_volume_command(kIsosurface, args);
+}
 
 }  // namespace
 

@@ -14,8 +14,12 @@ std::vector<Command>& command_list() {
   static std::vector<Command> list;
   return list;
 }
-const std::vector<Command>& commands() { return command_list(); }
-void register_command(const Command& command) { command_list().push_back(command); }
+const std::vector<Command>& commands() {
+  return command_list();
+}
+void register_command(const Command& command) {
+  command_list().push_back(command);
+}
 
 }  // namespace tptd::cli
 
@@ -26,8 +30,7 @@ void print_help() {
       "tptd - topology preserving tetrahedral decomposition of trilinear cells\n\n"
       "usage: tptd <command> [arguments]   (tptd <command> --help for details)\n\ncommands:\n");
   auto list = tptd::cli::commands();
-  std::sort(list.begin(), list.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& c : list) {
     std::printf("  %-12.*s %.*s\n", int(c.name.size()), c.name.data(), int(c.summary.size()),
                 c.summary.data());

@@ -16,24 +16,32 @@ constexpr const char* kHelp =
     "usage: tptd prove [--random N] [--seed S] [--shard i/n] [--json | --markdown] [--known-gaps]\n"
     "                  [--no-catalogue] [--no-shrink] [--require LIST] [--random-blocks N]\n"
     "\n"
-    "Exact certificates (the oracle, verify/) of TPTD on every catalogue entry (cases/: one cell per\n"
+    "Exact certificates (the oracle, verify/) of TPTD on every catalogue entry (cases/: one cell "
+    "per\n"
     "MC33 configuration and per TPTD case and sub-choice) and on N seeded random cells (values\n"
-    "uniform in [-1, 1); cell i depends only on S and i). Every isovalue interval of every cell is\n"
-    "certified: the PL Betti numbers and corner partitions of U+, U- and S equal the trilinear ones.\n"
-    "6-fold and 5-fold (both parities) are measured on the same cells: their failure rates per MC33\n"
+    "uniform in [-1, 1); cell i depends only on S and i). Every isovalue interval of every cell "
+    "is\n"
+    "certified: the PL Betti numbers and corner partitions of U+, U- and S equal the trilinear "
+    "ones.\n"
+    "6-fold and 5-fold (both parities) are measured on the same cells: their failure rates per "
+    "MC33\n"
     "configuration are expected to be non-zero. Every TPTD failure is listed (known gaps, the\n"
     "documented case (iv)/(v) fallbacks without a matching alternative, separately from new ones)\n"
     "and shrunk to a small counterexample.\n"
     "  --random N    random cells (default 0)\n"
     "  --seed S      campaign seed (default 1)\n"
-    "  --shard i/n   only items whose index (catalogue first, then random cells) is i mod n; the n\n"
+    "  --shard i/n   only items whose index (catalogue first, then random cells) is i mod n; the "
+    "n\n"
     "                shards of a campaign together cover exactly the unsharded run\n"
     "  --known-gaps  also the known-gap cells of the catalogue (they fail)\n"
-    "  --no-std      skip STD (certified at single isovalues: every interval of a catalogue entry,\n"
+    "  --no-std      skip STD (certified at single isovalues: every interval of a catalogue "
+    "entry,\n"
     "                one seeded interval per random cell)\n"
-    "  --no-ctd      skip CTD (the interval-volume tets of V(a, b) on every pair of intervals of a\n"
+    "  --no-ctd      skip CTD (the interval-volume tets of V(a, b) on every pair of intervals of "
+    "a\n"
     "                catalogue entry, one seeded pair per random cell, by their own homology)\n"
-    "  --random-blocks N  also N seeded random 2-cell CTD blocks (values uniform in [-1, 1), every\n"
+    "  --random-blocks N  also N seeded random 2-cell CTD blocks (values uniform in [-1, 1), "
+    "every\n"
     "                other block integers in [-9, 9]; A holds both thresholds, at A's exact\n"
     "                isovalues, preferring pairs where B holds exactly one; checked like the\n"
     "                catalogue's blocks)\n"
@@ -83,7 +91,9 @@ int run_prove(const std::vector<std::string>& args) {
         const std::string name = list.substr(p, q - p);
         bool known = name == "std" || name == "ctd";
         for (const auto& s : cases::prove_schemes()) known |= name == s.name;
-        if (!known) throw UsageError("--require: unknown scheme '" + name + "' (tptd, 6fold, 5fold/0, 5fold/1, std, ctd)");
+        if (!known)
+          throw UsageError("--require: unknown scheme '" + name +
+                           "' (tptd, 6fold, 5fold/0, 5fold/1, std, ctd)");
         o.must_pass.push_back(name);
         p = q + 1;
       }

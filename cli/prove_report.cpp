@@ -47,7 +47,9 @@ std::string required_names(const cases::ProveOptions& o) {
   return names;
 }
 
-double rate(const SchemeStats& st) { return st.seconds > 0 ? st.cells / st.seconds : 0.0; }
+double rate(const SchemeStats& st) {
+  return st.seconds > 0 ? st.cells / st.seconds : 0.0;
+}
 
 // Markdown table of the per-configuration failure rates, in MC33's order.
 std::string configuration_markdown(const ProveResult& r) {
@@ -117,8 +119,8 @@ std::string prove_text(const ProveResult& r) {
   if (o.ctd) {
     const auto& st = r.ctd_stats;
     std::snprintf(buf, sizeof buf, "%-8s %9ld %10ld %9ld %10ld %10ld %9s %11s %10.0f\n", "ctd",
-                  st.cells, st.intervals, st.failed_cells, st.failed_cells, st.undecided_cells,
-                  "-", "-", rate(st));
+                  st.cells, st.intervals, st.failed_cells, st.failed_cells, st.undecided_cells, "-",
+                  "-", rate(st));
     os << buf
        << "  (ctd: one (cell, a, b) triple per row: every pair of intervals of a catalogue "
           "entry, one seeded\n"
@@ -126,9 +128,9 @@ std::string prove_text(const ProveResult& r) {
           "their own Z/2\n"
           "   homology, against the trilinear V(a, b))\n";
     const auto& bs = r.ctd_block_stats;
-    std::snprintf(buf, sizeof buf, "%-8s %9ld %10ld %9ld %10ld %10s %9s %11s %10.0f\n",
-                  "ctdblock", bs.cells, bs.intervals, bs.failed_cells, bs.failed_cells, "-", "-",
-                  "-", rate(bs));
+    std::snprintf(buf, sizeof buf, "%-8s %9ld %10ld %9ld %10ld %10s %9s %11s %10.0f\n", "ctdblock",
+                  bs.cells, bs.intervals, bs.failed_cells, bs.failed_cells, "-", "-", "-",
+                  rate(bs));
     os << buf << "  (ctdblock: the catalogue's 2-cell TPTD/STD blocks";
     if (o.random_blocks)
       os << " and " << o.random_blocks - r.ctd_random_blocks_skipped << " of " << o.random_blocks
@@ -195,29 +197,47 @@ std::string prove_json(const ProveResult& r) {
   const auto& o = r.options;
   text::JsonWriter j;
   j.begin_object()
-      .key("random").value(static_cast<long long>(o.random))
-      .key("seed").value(static_cast<long long>(o.seed))
-      .key("shard").value(o.shard)
-      .key("shards").value(o.shards)
-      .key("catalogue").value(o.catalogue)
-      .key("known_gaps").value(o.known_gaps)
-      .key("cells").value(static_cast<long long>(r.items))
-      .key("seconds").value(r.seconds)
-      .key("schemes").begin_array();
+      .key("random")
+      .value(static_cast<long long>(o.random))
+      .key("seed")
+      .value(static_cast<long long>(o.seed))
+      .key("shard")
+      .value(o.shard)
+      .key("shards")
+      .value(o.shards)
+      .key("catalogue")
+      .value(o.catalogue)
+      .key("known_gaps")
+      .value(o.known_gaps)
+      .key("cells")
+      .value(static_cast<long long>(r.items))
+      .key("seconds")
+      .value(r.seconds)
+      .key("schemes")
+      .begin_array();
   // The columns of one scheme; std, ctd and ctd blocks count cells, not intervals, and have no
   // per-interval undecided or degenerate counts.
   auto scheme = [&j](const char* name, const SchemeStats& st, long failing_intervals,
                      long undecided, long undecided_intervals, long invalid, long degenerate) {
     j.begin_object()
-        .key("scheme").value(name)
-        .key("cells").value(static_cast<long long>(st.cells))
-        .key("intervals").value(static_cast<long long>(st.intervals))
-        .key("failures").value(static_cast<long long>(st.failed_cells))
-        .key("failing_intervals").value(static_cast<long long>(failing_intervals))
-        .key("undecided").value(static_cast<long long>(undecided))
-        .key("undecided_intervals").value(static_cast<long long>(undecided_intervals))
-        .key("invalid").value(static_cast<long long>(invalid))
-        .key("degenerate").value(static_cast<long long>(degenerate));
+        .key("scheme")
+        .value(name)
+        .key("cells")
+        .value(static_cast<long long>(st.cells))
+        .key("intervals")
+        .value(static_cast<long long>(st.intervals))
+        .key("failures")
+        .value(static_cast<long long>(st.failed_cells))
+        .key("failing_intervals")
+        .value(static_cast<long long>(failing_intervals))
+        .key("undecided")
+        .value(static_cast<long long>(undecided))
+        .key("undecided_intervals")
+        .value(static_cast<long long>(undecided_intervals))
+        .key("invalid")
+        .value(static_cast<long long>(invalid))
+        .key("degenerate")
+        .value(static_cast<long long>(degenerate));
   };
   for (size_t s = 0; s < sch.size(); ++s) {
     const auto& st = r.schemes[s];
@@ -227,9 +247,12 @@ std::string prove_json(const ProveResult& r) {
   }
   const auto& ss = r.std_stats;
   scheme("std", ss, ss.failed_cells, ss.undecided_cells, ss.undecided_cells, ss.invalid_cells, 0);
-  j.key("face_checks").value(static_cast<long long>(r.std_face_checks))
-      .key("faces_ambiguous").value(static_cast<long long>(r.std_faces_ambiguous))
-      .key("seconds").value(ss.seconds)
+  j.key("face_checks")
+      .value(static_cast<long long>(r.std_face_checks))
+      .key("faces_ambiguous")
+      .value(static_cast<long long>(r.std_faces_ambiguous))
+      .key("seconds")
+      .value(ss.seconds)
       .end_object();
   scheme("ctd", r.ctd_stats, r.ctd_stats.failed_cells, 0, 0, 0, 0);
   j.key("seconds").value(r.ctd_stats.seconds).end_object();
@@ -237,9 +260,12 @@ std::string prove_json(const ProveResult& r) {
   j.key("seconds").value(r.ctd_block_stats.seconds).end_object();
   j.end_array().key("std_configurations").begin_object();
   for (const auto& [name, v] : r.std_configurations)
-    j.key(name).begin_object()
-        .key("sampled").value(static_cast<long long>(v[0]))
-        .key("failing").value(static_cast<long long>(v[1]))
+    j.key(name)
+        .begin_object()
+        .key("sampled")
+        .value(static_cast<long long>(v[0]))
+        .key("failing")
+        .value(static_cast<long long>(v[1]))
         .end_object();
   j.end_object().key("configurations").begin_object();
   for (const auto& [name, cs] : r.configurations) {
@@ -252,11 +278,16 @@ std::string prove_json(const ProveResult& r) {
   j.end_object().key("failures").begin_array();
   for (const auto& f : r.failures) {
     j.begin_object()
-        .key("source").value(f.source)
-        .key("scheme").value(f.scheme)
-        .key("variant").value(f.variant)
-        .key("known_gap").value(f.known_gap)
-        .key("values").begin_array();
+        .key("source")
+        .value(f.source)
+        .key("scheme")
+        .value(f.scheme)
+        .key("variant")
+        .value(f.variant)
+        .key("known_gap")
+        .value(f.known_gap)
+        .key("values")
+        .begin_array();
     for (double v : f.cell.values) j.value(v);
     j.end_array().key("shrunk").begin_array();
     for (double v : f.shrunk.values) j.value(v);
@@ -265,8 +296,10 @@ std::string prove_json(const ProveResult& r) {
     j.end_array().end_object();
   }
   j.end_array()
-      .key("mc_disagreements").value(static_cast<long long>(r.mc_disagreements))
-      .key("exit_status").value(r.exit_status())
+      .key("mc_disagreements")
+      .value(static_cast<long long>(r.mc_disagreements))
+      .key("exit_status")
+      .value(r.exit_status())
       .end_object();
   return j.str() + "\n";
 }

@@ -1,8 +1,8 @@
 // tptd verify: the exact certificate of one cell and scheme (verify/), or a seeded fuzz run.
 #include <array>
 #include <chrono>
-#include <map>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -51,7 +51,8 @@ int run_fuzz(long n, unsigned long seed, Scheme scheme, bool exact) {
       for (double v : c.values) std::printf(" %s", format_double(v).c_str());
       std::printf("\n");
     }
-    const std::string key = cert.exact_case + (cert.decomposition.decisions.fallback ? " (fallback)" : "");
+    const std::string key =
+        cert.exact_case + (cert.decomposition.decisions.fallback ? " (fallback)" : "");
     ++by_case[key][0];
     if (!cert.certified()) ++by_case[key][1];
     if (cert.certified()) {
@@ -69,11 +70,13 @@ int run_fuzz(long n, unsigned long seed, Scheme scheme, bool exact) {
     }
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%ld cells, scheme %s: %ld certified, %ld failed, %ld undecided, %ld M/C disagreements,"
-              " %ld intervals, %.2f s (%.0f certificates/s)\n",
-              n, std::string(to_string(scheme)).c_str(), certified, failed, undecided, mc_disagree,
-              intervals, s, n / s);
-  for (const auto& [k, v] : by_case) std::printf("  case %-16s %8ld cells, %6ld not certified\n", k.c_str(), v[0], v[1]);
+  std::printf(
+      "%ld cells, scheme %s: %ld certified, %ld failed, %ld undecided, %ld M/C disagreements,"
+      " %ld intervals, %.2f s (%.0f certificates/s)\n",
+      n, std::string(to_string(scheme)).c_str(), certified, failed, undecided, mc_disagree,
+      intervals, s, n / s);
+  for (const auto& [k, v] : by_case)
+    std::printf("  case %-16s %8ld cells, %6ld not certified\n", k.c_str(), v[0], v[1]);
   return failed || mc_disagree ? 1 : 0;
 }
 
@@ -111,7 +114,8 @@ int run_verify(const std::vector<std::string>& args) {
       fuzz = long(v);
     } else if (a == "--seed") {
       const double v = parse_finite_double(next("--seed"), "--seed");
-      if (v < 0 || v != double(long(v))) throw UsageError("--seed: expected a non-negative integer");
+      if (v < 0 || v != double(long(v)))
+        throw UsageError("--seed: expected a non-negative integer");
       seed = (unsigned long)v;
     } else if (a.size() > 1 && a[0] == '-' && !(a[1] >= '0' && a[1] <= '9') && a[1] != '.') {
       throw UsageError("unknown option '" + a + "'");
@@ -123,7 +127,8 @@ int run_verify(const std::vector<std::string>& args) {
     if (!values.empty()) throw UsageError("--fuzz takes no cell values");
     return run_fuzz(fuzz, seed, scheme, exact);
   }
-  if (values.size() != 8) throw UsageError("expected 8 corner values, got " + std::to_string(values.size()));
+  if (values.size() != 8)
+    throw UsageError("expected 8 corner values, got " + std::to_string(values.size()));
   Cell cell;
   for (int k = 0; k < 8; ++k) cell.values[k] = values[k];
   verify::CertifyOptions opt;
@@ -131,8 +136,10 @@ int run_verify(const std::vector<std::string>& args) {
   opt.exact_volume = true;
   opt.five_fold_parity = parity;
   const auto cert = verify::certify(cell, scheme, opt);
-  if (json) std::printf("%s\n", certificate_json(cert).c_str());
-  else std::printf("%s", certificate_text(cert, tets).c_str());
+  if (json)
+    std::printf("%s\n", certificate_json(cert).c_str());
+  else
+    std::printf("%s", certificate_text(cert, tets).c_str());
   return cert.certified() && cert.mc33_agrees ? 0 : 1;
 }
 

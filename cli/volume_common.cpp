@@ -43,8 +43,7 @@ std::vector<std::string> split_commas(const std::string& s) {
 }  // namespace
 
 double seconds_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 double parse_bound(const std::string& text, const char* what) {
@@ -61,14 +60,22 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
     auto value = [&](const char* name) -> const std::string& {
       return option_value(args, i, name);
     };
-    if (s == "--synthetic") a.synthetic = value("--synthetic");
-    else if (s == "--size") a.size = parse_size(value("--size"), "--size");
-    else if (s == "--seed") a.seed = parse_size(value("--seed"), "--seed");
-    else if (s == "--dims") a.raw_dims = value("--dims"), a.raw = true;
-    else if (s == "--type") a.raw_type = value("--type"), a.raw = true;
-    else if (s == "--spacing") a.raw_spacing = value("--spacing");
-    else if (s == "--big-endian") a.big_endian = true;
-    else if (s == "--header-bytes") a.header_bytes = parse_size(value("--header-bytes"), s.c_str());
+    if (s == "--synthetic")
+      a.synthetic = value("--synthetic");
+    else if (s == "--size")
+      a.size = parse_size(value("--size"), "--size");
+    else if (s == "--seed")
+      a.seed = parse_size(value("--seed"), "--seed");
+    else if (s == "--dims")
+      a.raw_dims = value("--dims"), a.raw = true;
+    else if (s == "--type")
+      a.raw_type = value("--type"), a.raw = true;
+    else if (s == "--spacing")
+      a.raw_spacing = value("--spacing");
+    else if (s == "--big-endian")
+      a.big_endian = true;
+    else if (s == "--header-bytes")
+      a.header_bytes = parse_size(value("--header-bytes"), s.c_str());
     else if (s == "--scheme") {
       if (!parse_scheme(value("--scheme"), a.scheme))
         throw UsageError("--scheme: expected tptd, ctd, std, 6fold or 5fold, got '" + args[i] +
@@ -83,10 +90,14 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
       a.compress = true;
     } else if (s == "--stats") {
       const std::string& f = value("--stats");
-      if (f == "table") a.stats = StatsFormat::table;
-      else if (f == "json") a.stats = StatsFormat::json;
-      else if (f == "none") a.stats = StatsFormat::none;
-      else throw UsageError("--stats: expected table, json or none, got '" + f + "'");
+      if (f == "table")
+        a.stats = StatsFormat::table;
+      else if (f == "json")
+        a.stats = StatsFormat::json;
+      else if (f == "none")
+        a.stats = StatsFormat::none;
+      else
+        throw UsageError("--stats: expected table, json or none, got '" + f + "'");
     } else if (s == "--alpha" && accepted.interval) {
       a.alpha = parse_bound(value("--alpha"), "--alpha");
       a.have_alpha = true;

@@ -68,8 +68,8 @@ int run_volume_command(const VolumeCommand& command, const std::vector<std::stri
   bar.finish();
   const double seconds_write = std::visit([&](const auto& m) { return write_mesh(a, m); }, mesh);
   std::fputs(fallback_warning(command.name, stats).c_str(), stderr);
-  const StatsReport report{command.name, command.show_interval, &a, &v, &stats, seconds_read,
-                           seconds_write};
+  const StatsReport report{command.name, command.show_interval, &a,           &v,
+                           &stats,       seconds_read,          seconds_write};
   std::fputs(format_stats(report).c_str(), stdout);
   return 0;
 }

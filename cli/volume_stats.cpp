@@ -116,9 +116,12 @@ std::string stats_table(const StatsReport& r) {
 
 std::string format_stats(const StatsReport& r) {
   switch (r.args->stats) {
-    case StatsFormat::table: return stats_table(r);
-    case StatsFormat::json: return stats_json(r);
-    case StatsFormat::none: break;
+    case StatsFormat::table:
+      return stats_table(r);
+    case StatsFormat::json:
+      return stats_json(r);
+    case StatsFormat::none:
+      break;
   }
   return "";
 }

@@ -103,14 +103,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const std::invalid_argument&) {
         // the documented rejection
       } catch (...) {
-        fail(cell, s.name, "decompose() threw something other than std::invalid_argument on a non-finite cell");
+        fail(cell, s.name,
+             "decompose() threw something other than std::invalid_argument on a non-finite cell");
       }
       try {
         (void)tptd::verify::certify(cell, s.scheme);
         fail(cell, s.name, "certify() accepted a non-finite cell");
       } catch (const std::invalid_argument&) {
       } catch (...) {
-        fail(cell, s.name, "certify() threw something other than std::invalid_argument on a non-finite cell");
+        fail(cell, s.name,
+             "certify() threw something other than std::invalid_argument on a non-finite cell");
       }
     }
     return 0;
@@ -137,7 +139,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (s.scheme != tptd::Scheme::tptd) continue;
     for (const auto& row : c.rows) {
       if (!row.decided || row.match) continue;
-      if (row.upper - row.lower > sliver) fail(cell, s.name, "TPTD wrong on an interval wider than a sliver");
+      if (row.upper - row.lower > sliver)
+        fail(cell, s.name, "TPTD wrong on an interval wider than a sliver");
     }
   }
   return 0;

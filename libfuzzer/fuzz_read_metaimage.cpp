@@ -1,5 +1,5 @@
-// libFuzzer harness: tptd::io::read_metaimage on arbitrary bytes (see reader_harness.h for the staging
-// of the input and the crash criterion). Seeds: libfuzzer/corpus/fuzz_read_metaimage/.
+// libFuzzer harness: tptd::io::read_metaimage on arbitrary bytes (see reader_harness.h for the
+// staging of the input and the crash criterion). Seeds: libfuzzer/corpus/fuzz_read_metaimage/.
 #include "reader_harness.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -38,7 +38,8 @@ inline const std::string& temp_dir() {
     static std::string to_remove;
     to_remove = templ;
     std::atexit([] {
-      for (const char* name : {"/input.nii", "/input.nrrd", "/input.mha", "/input.vti", "/data.raw"})
+      for (const char* name :
+           {"/input.nii", "/input.nrrd", "/input.mha", "/input.vti", "/data.raw"})
         ::unlink((to_remove + name).c_str());
       ::rmdir(to_remove.c_str());
     });

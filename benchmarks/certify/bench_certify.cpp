@@ -45,10 +45,18 @@ void run(benchmark::State& state, bool exact, bool mc33) {
   state.counters["certified_fraction"] = double(certified) / double(state.iterations());
 }
 
-void BM_Certify_filtered(benchmark::State& s) { run(s, false, false); }
-void BM_Certify_exact_only(benchmark::State& s) { run(s, true, false); }
-void BM_Certify_filtered_with_mc33(benchmark::State& s) { run(s, false, true); }
-void BM_Certify_exact_only_with_mc33(benchmark::State& s) { run(s, true, true); }
+void BM_Certify_filtered(benchmark::State& s) {
+  run(s, false, false);
+}
+void BM_Certify_exact_only(benchmark::State& s) {
+  run(s, true, false);
+}
+void BM_Certify_filtered_with_mc33(benchmark::State& s) {
+  run(s, false, true);
+}
+void BM_Certify_exact_only_with_mc33(benchmark::State& s) {
+  run(s, true, true);
+}
 
 void BM_Analysis(benchmark::State& state, bool exact) {
   AnalysisOptions o;
@@ -61,8 +69,12 @@ void BM_Analysis(benchmark::State& state, bool exact) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-void BM_Analysis_filtered(benchmark::State& s) { BM_Analysis(s, false); }
-void BM_Analysis_exact_only(benchmark::State& s) { BM_Analysis(s, true); }
+void BM_Analysis_filtered(benchmark::State& s) {
+  BM_Analysis(s, false);
+}
+void BM_Analysis_exact_only(benchmark::State& s) {
+  BM_Analysis(s, true);
+}
 
 BENCHMARK(BM_Certify_filtered);
 BENCHMARK(BM_Certify_exact_only);

@@ -49,8 +49,12 @@ std::vector<Cell> random_cells(std::size_t n, int want_case = 0) {
 [[gnu::noinline]] void five_fold_one(const Cell& c, int parity, Decomposition& d) {
   decompose_five_fold(c, parity, d);
 }
-[[gnu::noinline]] void six_fold_one(const Cell& c, Decomposition& d) { decompose_six_fold(c, d); }
-[[gnu::noinline]] void saddles_one(const Cell& c, CellSaddles& s) { s = cell_saddles(c); }
+[[gnu::noinline]] void six_fold_one(const Cell& c, Decomposition& d) {
+  decompose_six_fold(c, d);
+}
+[[gnu::noinline]] void saddles_one(const Cell& c, CellSaddles& s) {
+  s = cell_saddles(c);
+}
 // The whole TPTD decomposition of a cell as the volume sweep runs it: saddles, then the case.
 [[gnu::noinline]] void tptd_one(const Cell& c, Decomposition& d) {
   try {
@@ -135,14 +139,16 @@ void BM_AllRandomCells(benchmark::State& st) {
   Decomposition d;
   for (auto _ : st) {
     for (const Cell& c : cells) {
-      if (tptd) tptd_one(c, d);
-      else six_fold_one(c, d);
+      if (tptd)
+        tptd_one(c, d);
+      else
+        six_fold_one(c, d);
       benchmark::DoNotOptimize(d.tets.data());
     }
   }
-  st.counters["time/cell"] = benchmark::Counter(
-      double(st.iterations()) * double(cells.size()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["time/cell"] =
+      benchmark::Counter(double(st.iterations()) * double(cells.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_AllRandomCells)->ArgName("tptd")->Arg(0)->Arg(1);
 

@@ -40,7 +40,8 @@ struct Dataset {
 
 struct Result {
   double seconds = 0, cpu_seconds = 0;
-  std::uint64_t tets = 0, vertices = 0, cells_met = 0, fallbacks = 0, pyramid_fixes = 0, std_unmatched = 0, no_surface = 0, forced_apex = 0;
+  std::uint64_t tets = 0, vertices = 0, cells_met = 0, fallbacks = 0, pyramid_fixes = 0,
+                std_unmatched = 0, no_surface = 0, forced_apex = 0;
   double rss_before_kb = 0, rss_peak_kb = 0;
   std::uint64_t per_case[volume::kCaseCodes] = {};
 };
@@ -113,7 +114,9 @@ std::string fmt_bound(double x) {
   return b;
 }
 
-bool exists(const char* path) { return access(path, R_OK) == 0; }
+bool exists(const char* path) {
+  return access(path, R_OK) == 0;
+}
 
 // The paper's Table 2: TPTD cells per case among the cells that meet the interval volume.
 void print_table2(const std::vector<Dataset>& sets, const std::vector<Result>& tptd) {
@@ -132,13 +135,17 @@ void print_table2(const std::vector<Dataset>& sets, const std::vector<Result>& t
 
 // The paper's Table 3: CTD cells per case among the cells that meet the interval volume. A CTD cell
 // holding both boundary isosurfaces is TPTD (codes 1..5), one is STD at that isovalue (11..14),
-// none is the 6-fold (STD code i, counted apart too; the paper counts it as case (i), "perform 6-fold").
+// none is the 6-fold (STD code i, counted apart too; the paper counts it as case (i), "perform
+// 6-fold").
 void print_table3(const std::vector<Dataset>& sets, const std::vector<Result>& ctd) {
-  std::printf("\n## CTD: cells per case (cells that meet the interval volume; the paper's Table 3)\n\n");
-  std::printf("| data | alpha, beta | STD (i) | STD (ii) | STD (iii) | STD (iv) | TPTD (both surfaces) | total | "
-              "STD (i) with no boundary surface (6-fold) | TPTD cells by case i / ii / iii / iv / v | "
-              "pyramid fixes | STD cells built from a forced face's saddle | STD unmatched |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\n## CTD: cells per case (cells that meet the interval volume; the paper's Table 3)\n\n");
+  std::printf(
+      "| data | alpha, beta | STD (i) | STD (ii) | STD (iii) | STD (iv) | TPTD (both surfaces) | "
+      "total | "
+      "STD (i) with no boundary surface (6-fold) | TPTD cells by case i / ii / iii / iv / v | "
+      "pyramid fixes | STD cells built from a forced face's saddle | STD unmatched |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const Result& r = ctd[i];
     auto pc = [&](std::uint64_t n) {
@@ -152,12 +159,14 @@ void print_table3(const std::vector<Dataset>& sets, const std::vector<Result>& c
     // The paper's CTD columns: case (i) = STD (i), which includes the 6-fold cells holding no
     // boundary surface; TPTD cells (both surfaces) in their own column.
     auto u = [](std::uint64_t n) { return static_cast<unsigned long long>(n); };
-    std::printf("| %s | %s, %s | %s | %s | %s | %s | %s | %llu | %llu | %llu / %llu / %llu / %llu / %llu | %llu | %llu | %llu |\n",
-                sets[i].name.c_str(), fmt_bound(sets[i].alpha).c_str(), fmt_bound(sets[i].beta).c_str(),
-                pc(r.per_case[11]).c_str(), pc(r.per_case[12]).c_str(), pc(r.per_case[13]).c_str(),
-                pc(r.per_case[14]).c_str(), pc(tptd).c_str(), u(r.cells_met), u(r.no_surface), u(r.per_case[1]),
-                u(r.per_case[2]), u(r.per_case[3]), u(r.per_case[4]), u(r.per_case[5]), u(r.pyramid_fixes),
-                u(r.forced_apex), u(r.std_unmatched));
+    std::printf(
+        "| %s | %s, %s | %s | %s | %s | %s | %s | %llu | %llu | %llu / %llu / %llu / %llu / %llu | "
+        "%llu | %llu | %llu |\n",
+        sets[i].name.c_str(), fmt_bound(sets[i].alpha).c_str(), fmt_bound(sets[i].beta).c_str(),
+        pc(r.per_case[11]).c_str(), pc(r.per_case[12]).c_str(), pc(r.per_case[13]).c_str(),
+        pc(r.per_case[14]).c_str(), pc(tptd).c_str(), u(r.cells_met), u(r.no_surface),
+        u(r.per_case[1]), u(r.per_case[2]), u(r.per_case[3]), u(r.per_case[4]), u(r.per_case[5]),
+        u(r.pyramid_fixes), u(r.forced_apex), u(r.std_unmatched));
     std::fflush(stdout);
   }
 }
@@ -168,11 +177,16 @@ int main(int argc, char** argv) {
   bool quick = false, real = true, synth = true, ctd_only = false;
   unsigned threads = 2;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--real-only")) synth = false;
-    else if (!std::strcmp(argv[i], "--synthetic-only")) real = false;
-    else if (!std::strcmp(argv[i], "--ctd-cases")) ctd_only = true;
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = unsigned(std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--real-only"))
+      synth = false;
+    else if (!std::strcmp(argv[i], "--synthetic-only"))
+      real = false;
+    else if (!std::strcmp(argv[i], "--ctd-cases"))
+      ctd_only = true;
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = unsigned(std::atoi(argv[++i]));
   }
   std::vector<Dataset> sets;
   if (synth) {
@@ -195,12 +209,13 @@ int main(int argc, char** argv) {
     const char* ch2b = "/usr/share/mricron/templates/ch2better.nii.gz";
     const char* brain = "/usr/share/doc/tachyon/examples/scenes/vol/brain.256x256x109";
     if (exists(ch2)) {
-      sets.push_back({"ch2 181x217x181 (MRI)", [=] { return io::read_volume(ch2); }, 80.1, INFINITY});
+      sets.push_back(
+          {"ch2 181x217x181 (MRI)", [=] { return io::read_volume(ch2); }, 80.1, INFINITY});
       sets.push_back({"ch2 thin (MRI)", [=] { return io::read_volume(ch2); }, 80.1, 89.5});
     }
     if (exists(ch2b) && !quick)
-      sets.push_back({"ch2better 301x370x316 (MRI)", [=] { return io::read_volume(ch2b); }, 80.1,
-                      INFINITY});
+      sets.push_back(
+          {"ch2better 301x370x316 (MRI)", [=] { return io::read_volume(ch2b); }, 80.1, INFINITY});
     if (exists(brain)) {
       sets.push_back({"brain 256x256x109 (MR, raw)",
                       [=] {
@@ -229,10 +244,12 @@ int main(int argc, char** argv) {
   const int repeat = quick ? 1 : 3;
   const Scheme schemes[] = {Scheme::tptd, Scheme::std_single, Scheme::ctd, Scheme::six_fold,
                             Scheme::five_fold};
-  std::printf("## Table 1: interval volume tets (wall ms / CPU ms of the fastest of %d runs, 1 "
-              "thread)\n\n",
-              repeat);
-  std::printf("| data | alpha, beta | TPTD | STD | CTD | 6-fold | 5-fold | TPTD/6-fold (wall, CPU) |\n");
+  std::printf(
+      "## Table 1: interval volume tets (wall ms / CPU ms of the fastest of %d runs, 1 "
+      "thread)\n\n",
+      repeat);
+  std::printf(
+      "| data | alpha, beta | TPTD | STD | CTD | 6-fold | 5-fold | TPTD/6-fold (wall, CPU) |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::vector<Result> tptd1(sets.size()), ctd1(sets.size());
   for (std::size_t i = 0; i < sets.size(); ++i) {
@@ -254,10 +271,11 @@ int main(int argc, char** argv) {
   print_table2(sets, tptd1);
   print_table3(sets, ctd1);
   std::printf("\n## TPTD throughput, threads and memory\n\n");
-  std::printf("| data | tets | 1 thread wall (CPU) | %u threads wall (CPU) | speed-up (wall) | "
-              "M tets/s per CPU-second (1 thread) | peak bytes/tet (whole process) | bytes/tet "
-              "above the input |\n",
-              threads);
+  std::printf(
+      "| data | tets | 1 thread wall (CPU) | %u threads wall (CPU) | speed-up (wall) | "
+      "M tets/s per CPU-second (1 thread) | peak bytes/tet (whole process) | bytes/tet "
+      "above the input |\n",
+      threads);
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const Result& r1 = tptd1[i];
@@ -270,7 +288,8 @@ int main(int argc, char** argv) {
                 (r1.rss_peak_kb - r1.rss_before_kb) * 1024 / double(r1.tets));
     std::fflush(stdout);
   }
-  std::printf("\n(* a scheme column marked * had cells where TPTD threw and the centre fallback "
-              "was used.)\n");
+  std::printf(
+      "\n(* a scheme column marked * had cells where TPTD threw and the centre fallback "
+      "was used.)\n");
   return 0;
 }

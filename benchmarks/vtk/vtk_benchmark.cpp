@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--threads")) threads = unsigned(std::atoi(argv[i + 1]));
   vtkSMPTools::Initialize(int(threads));
   std::vector<Set> sets = {
-      {"marschner-lobb 64^3", [] { return tptd::volume::make_synthetic("marschner-lobb", 64); }, 0.45, 0.55},
+      {"marschner-lobb 64^3", [] { return tptd::volume::make_synthetic("marschner-lobb", 64); },
+       0.45, 0.55},
       {"tangle 64^3", [] { return tptd::volume::make_synthetic("tangle", 64); }, -0.5, 0.5},
       {"dumbbell 64^3", [] { return tptd::volume::make_synthetic("dumbbell", 64); }, -0.15, -0.01},
   };
@@ -103,21 +104,21 @@ int main(int argc, char** argv) {
                       for (std::size_t k = 0; k < 64; ++k)
                         for (std::size_t j = 0; j < 64; ++j)
                           for (std::size_t i = 0; i < 64; ++i)
-                            v.values[i + 64 * (j + 64 * k)] =
-                                full.at(o[0] + i, o[1] + j, o[2] + k);
+                            v.values[i + 64 * (j + 64 * k)] = full.at(o[0] + i, o[1] + j, o[2] + k);
                       return v;
                     },
                     80.1, INFINITY});
-    sets.push_back({"ch2 181x217x181 (MRI)", [=] { return tptd::io::read_volume(ch2); }, 80.1,
-                    INFINITY});
+    sets.push_back(
+        {"ch2 181x217x181 (MRI)", [=] { return tptd::io::read_volume(ch2); }, 80.1, INFINITY});
   }
 #endif
   std::printf("VTK SMP backend: %s, %d threads\n\n", vtkSMPTools::GetBackend(),
               vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::printf("| data | alpha, beta | VTK A tets | VTK A time | VTK B tets | VTK B time | tptd TPTD "
-              "tets | TPTD 1 thread | TPTD %u threads | 6-fold tets | 6-fold %u threads | TPTD "
-              "speed-up vs best VTK (M tets/s ratio) |\n",
-              threads, threads);
+  std::printf(
+      "| data | alpha, beta | VTK A tets | VTK A time | VTK B tets | VTK B time | tptd TPTD "
+      "tets | TPTD 1 thread | TPTD %u threads | 6-fold tets | 6-fold %u threads | TPTD "
+      "speed-up vs best VTK (M tets/s ratio) |\n",
+      threads, threads);
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& s : sets) {
     const tptd::Volume v = s.load();
@@ -167,13 +168,14 @@ int main(int argc, char** argv) {
     const double t_tn = ours(tptd::Scheme::tptd, threads, tets_t);
     const double t_6n = ours(tptd::Scheme::six_fold, threads, tets_6);
     const double vtk_rate = std::max(double(tets_a) / t_a, double(tets_b) / t_b);
-    std::printf("| %s | %g, %g | %lld | %.0f ms (%.2f M/s) | %lld | %.0f ms (%.2f M/s) | %llu | "
-                "%.0f ms | %.0f ms (%.2f M/s) | %llu | %.0f ms | %.1fx |\n",
-                s.name.c_str(), s.alpha, s.beta, static_cast<long long>(tets_a), t_a * 1e3,
-                double(tets_a) / t_a / 1e6, static_cast<long long>(tets_b), t_b * 1e3,
-                double(tets_b) / t_b / 1e6, static_cast<unsigned long long>(tets_t), t_t1 * 1e3,
-                t_tn * 1e3, double(tets_t) / t_tn / 1e6, static_cast<unsigned long long>(tets_6),
-                t_6n * 1e3, (double(tets_t) / t_tn) / vtk_rate);
+    std::printf(
+        "| %s | %g, %g | %lld | %.0f ms (%.2f M/s) | %lld | %.0f ms (%.2f M/s) | %llu | "
+        "%.0f ms | %.0f ms (%.2f M/s) | %llu | %.0f ms | %.1fx |\n",
+        s.name.c_str(), s.alpha, s.beta, static_cast<long long>(tets_a), t_a * 1e3,
+        double(tets_a) / t_a / 1e6, static_cast<long long>(tets_b), t_b * 1e3,
+        double(tets_b) / t_b / 1e6, static_cast<unsigned long long>(tets_t), t_t1 * 1e3, t_tn * 1e3,
+        double(tets_t) / t_tn / 1e6, static_cast<unsigned long long>(tets_6), t_6n * 1e3,
+        (double(tets_t) / t_tn) / vtk_rate);
     std::fflush(stdout);
   }
   return 0;

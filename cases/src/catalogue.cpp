@@ -32,7 +32,8 @@ const std::vector<CatalogueCell>& all_cells() {
     // Order: mc33 and tptd entries, regressions, then the kept failures.
     std::vector<CatalogueCell> all;
     auto proper = [](const CatalogueCell& c) {
-      return std::strcmp(c.kind, "mc33") == 0 || std::strcmp(c.kind, "tptd") == 0 || std::strcmp(c.kind, "std") == 0;
+      return std::strcmp(c.kind, "mc33") == 0 || std::strcmp(c.kind, "tptd") == 0 ||
+             std::strcmp(c.kind, "std") == 0;
     };
     for (const auto& c : generated)
       if (proper(c)) all.push_back(c);
@@ -47,15 +48,18 @@ const std::vector<CatalogueCell>& all_cells() {
 size_t gap_begin() {
   const auto& c = all_cells();
   size_t n = 0;
-  while (n < c.size() && (std::strcmp(c[n].kind, "mc33") == 0 || std::strcmp(c[n].kind, "tptd") == 0 ||
-                          std::strcmp(c[n].kind, "regression") == 0 || std::strcmp(c[n].kind, "std") == 0))
+  while (n < c.size() &&
+         (std::strcmp(c[n].kind, "mc33") == 0 || std::strcmp(c[n].kind, "tptd") == 0 ||
+          std::strcmp(c[n].kind, "regression") == 0 || std::strcmp(c[n].kind, "std") == 0))
     ++n;
   return n;
 }
 
 }  // namespace
 
-std::span<const CatalogueCell> catalogue_cells() { return {all_cells().data(), gap_begin()}; }
+std::span<const CatalogueCell> catalogue_cells() {
+  return {all_cells().data(), gap_begin()};
+}
 std::span<const CatalogueCell> known_gap_cells() {
   const size_t b = gap_begin();
   return {all_cells().data() + b, all_cells().size() - b};
@@ -69,21 +73,30 @@ std::string tptd_variant(const Cell& cell, const verify::ExactAnalysis& a) {
   try {
     decompose_tptd(cell, s, d);
   } catch (const ImpossibleCaseError&) {
-    return "impossible s_f=" + std::to_string(s.face_count) + " s_b=" + std::to_string(s.body.count);
+    return "impossible s_f=" + std::to_string(s.face_count) +
+           " s_b=" + std::to_string(s.body.count);
   }
   const auto& dec = d.decisions;
-  const std::string fb = dec.fallback ? (dec.fallback_matches_reference ? " fallback (matches)" : " fallback (no match)") : "";
+  const std::string fb = dec.fallback ? (dec.fallback_matches_reference ? " fallback (matches)"
+                                                                        : " fallback (no match)")
+                                      : "";
   switch (dec.tptd_case) {
-    case TptdCase::i: return "i";
-    case TptdCase::ii: return "ii s_f=" + std::to_string(s.face_count);
-    case TptdCase::iii: return "iii s_f=" + std::to_string(s.face_count);
+    case TptdCase::i:
+      return "i";
+    case TptdCase::ii:
+      return "ii s_f=" + std::to_string(s.face_count);
+    case TptdCase::iii:
+      return "iii s_f=" + std::to_string(s.face_count);
     case TptdCase::iv:
       return dec.fallback ? "iv" + fb : "iv diamond axis " + std::to_string(dec.diamond_axis);
     case TptdCase::v:
       if (s.body.count == 2) return "v s_b=2" + fb;
       return std::string("v s_b=1 ") +
-             (s.body.has_partner ? (s.body.partner_is_big ? "partner big" : "partner small") : "no partner") + fb;
-    default: return "impossible";
+             (s.body.has_partner ? (s.body.partner_is_big ? "partner big" : "partner small")
+                                 : "no partner") +
+             fb;
+    default:
+      return "impossible";
   }
 }
 
@@ -169,7 +182,9 @@ Cell shrink(const Cell& start, const std::function<bool(const Cell&)>& keep, int
 
 namespace {
 
-int case_of_name(const std::string& n) { return std::atoi(n.c_str()); }
+int case_of_name(const std::string& n) {
+  return std::atoi(n.c_str());
+}
 
 }  // namespace
 
@@ -181,7 +196,8 @@ std::string tptd_failure(const Cell& cell) {
   return "undecided";
 }
 
-SearchReport search_catalogue(std::uint64_t seed, long budget, const std::function<void(const std::string&)>& progress) {
+SearchReport search_catalogue(std::uint64_t seed, long budget,
+                              const std::function<void(const std::string&)>& progress) {
   SearchReport rep;
   auto say = [&](const std::string& s) {
     if (progress) progress(s);
@@ -206,7 +222,8 @@ SearchReport search_catalogue(std::uint64_t seed, long budget, const std::functi
     for (int digits = 0; digits <= 2; ++digits) {
       const int top = 9 * int(std::pow(10, digits));
       for (long t = 0; t < budget; ++t) {
-        std::uint64_t s = splitmix64(seed ^ (std::uint64_t(c) << 40) ^ (std::uint64_t(digits) << 56) ^ std::uint64_t(t));
+        std::uint64_t s = splitmix64(seed ^ (std::uint64_t(c) << 40) ^
+                                     (std::uint64_t(digits) << 56) ^ std::uint64_t(t));
         Cell cell;
         for (int k = 0; k < 8; ++k) {
           s = splitmix64(s);
@@ -233,8 +250,8 @@ SearchReport search_catalogue(std::uint64_t seed, long budget, const std::functi
       }
       bool all = true;
       for (const auto& n : want) all &= best_mc.count(n) > 0;
-      say("case " + std::to_string(c) + ", " + std::to_string(digits) + " decimals: " +
-          std::to_string(best_mc.size()) + " configurations so far");
+      say("case " + std::to_string(c) + ", " + std::to_string(digits) +
+          " decimals: " + std::to_string(best_mc.size()) + " configurations so far");
       if (all) break;
     }
   }
@@ -270,16 +287,19 @@ SearchReport search_catalogue(std::uint64_t seed, long budget, const std::functi
   for (int digits = 0; digits <= 2; ++digits) {
     const int top = 9 * int(std::pow(10, digits));
     for (long t = 0; t < 20 * budget; ++t) {
-      std::uint64_t s = splitmix64(seed ^ 0x7470746400000000ull ^ (std::uint64_t(digits) << 56) ^ std::uint64_t(t));
+      std::uint64_t s = splitmix64(seed ^ 0x7470746400000000ull ^ (std::uint64_t(digits) << 56) ^
+                                   std::uint64_t(t));
       Cell cell;
       for (int k = 0; k < 8; ++k) {
         s = splitmix64(s);
-        cell.values[k] = (double(std::int64_t(s % std::uint64_t(2 * top + 1)) - top)) / std::pow(10.0, digits);
+        cell.values[k] =
+            (double(std::int64_t(s % std::uint64_t(2 * top + 1)) - top)) / std::pow(10.0, digits);
       }
       ++rep.cells_tried;
       offer(cell);
     }
-    say("tptd, " + std::to_string(digits) + " decimals: " + std::to_string(best_t.size()) + " variants");
+    say("tptd, " + std::to_string(digits) + " decimals: " + std::to_string(best_t.size()) +
+        " variants");
   }
   for (auto& [name, cell] : best_t) {
     const std::string nm = name;
@@ -314,13 +334,18 @@ SearchReport search_catalogue(std::uint64_t seed, long budget, const std::functi
       }
       static const char* names[] = {"", "i", "ii", "iii", "iv"};
       std::string label = std::string("std ") + names[int(r.std_case)];
-      if (r.std_case == StdCase::iii) label += r.apex_body == 1 ? " big body saddle" : r.apex_body == 0 ? " small body saddle" : " centre";
+      if (r.std_case == StdCase::iii)
+        label += r.apex_body == 1   ? " big body saddle"
+                 : r.apex_body == 0 ? " small body saddle"
+                                    : " centre";
       if (!r.matched) label += " (unmatched)";
       auto it = best_s.find(label);
       const auto key = std::make_pair(simplicity(cell), decimals_of(w));
       if (it != best_s.end()) {
-        const auto old = std::make_pair(simplicity(it->second.first), decimals_of(it->second.second));
-        if (!(key.first < old.first) && !(!(old.first < key.first) && key.second < old.second)) continue;
+        const auto old =
+            std::make_pair(simplicity(it->second.first), decimals_of(it->second.second));
+        if (!(key.first < old.first) && !(!(old.first < key.first) && key.second < old.second))
+          continue;
       }
       best_s[label] = {cell, w};
     }
@@ -345,8 +370,10 @@ namespace {
 std::string id_of(const std::string& prefix, const std::string& label) {
   std::string s = prefix + "-";
   for (char ch : label) {
-    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.') s += ch;
-    else if (s.back() != '-') s += '-';
+    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.')
+      s += ch;
+    else if (s.back() != '-')
+      s += '-';
   }
   while (s.back() == '-') s.pop_back();
   return s;
@@ -372,18 +399,20 @@ std::string catalogue_source(const SearchReport& r, std::uint64_t seed, long bud
   for (const auto& n : verify::mc33_configuration_names())
     for (const auto& f : r.mc33)
       if (f.label == n)
-        os << "{\"" << id_of("mc33", n) << "\", \"mc33\", \"" << n << "\", " << cell_init(f.cell) << ", 0},\n";
+        os << "{\"" << id_of("mc33", n) << "\", \"mc33\", \"" << n << "\", " << cell_init(f.cell)
+           << ", 0},\n";
   for (const auto& f : r.tptd)
-    os << "{\"" << id_of("tptd", f.label) << "\", \"tptd\", \"" << f.label << "\", " << cell_init(f.cell) << ", 0},\n";
-  for (const auto& f : r.std_cells)
-    os << "{\"" << id_of("std", f.label) << "\", \"std\", \"" << f.label << "\", " << cell_init(f.cell) << ", "
-       << text::format_double_fixed(f.isovalue) << "},\n";
-  for (const auto& f : r.known_gaps)
-    os << "{\"" << id_of("gap", f.label) << "\", \"known_gap\", \"" << f.label << "\", " << cell_init(f.cell)
-       << ", 0},\n";
-  for (const auto& f : r.counterexamples)
-    os << "{\"" << id_of("counterexample", f.label) << "\", \"counterexample\", \"" << f.label << "\", "
+    os << "{\"" << id_of("tptd", f.label) << "\", \"tptd\", \"" << f.label << "\", "
        << cell_init(f.cell) << ", 0},\n";
+  for (const auto& f : r.std_cells)
+    os << "{\"" << id_of("std", f.label) << "\", \"std\", \"" << f.label << "\", "
+       << cell_init(f.cell) << ", " << text::format_double_fixed(f.isovalue) << "},\n";
+  for (const auto& f : r.known_gaps)
+    os << "{\"" << id_of("gap", f.label) << "\", \"known_gap\", \"" << f.label << "\", "
+       << cell_init(f.cell) << ", 0},\n";
+  for (const auto& f : r.counterexamples)
+    os << "{\"" << id_of("counterexample", f.label) << "\", \"counterexample\", \"" << f.label
+       << "\", " << cell_init(f.cell) << ", 0},\n";
   return os.str();
 }
 

@@ -14,11 +14,12 @@
 namespace tptd::cases {
 namespace {
 
-constexpr std::string_view kKindNames[] = {"certified", "invalid",         "wrong topology",
-                                           "undecided", "mc disagreement", "exception",
-                                           "error"};
+constexpr std::string_view kKindNames[] = {
+    "certified", "invalid", "wrong topology", "undecided", "mc disagreement", "exception", "error"};
 
-CheckResult found(CheckKind kind, std::string detail) { return {kind, std::move(detail)}; }
+CheckResult found(CheckKind kind, std::string detail) {
+  return {kind, std::move(detail)};
+}
 
 // The STD certificate's interval that holds w, where w is the exact isovalue of interval j of
 // `source` (an exact analysis of the same cell, with or without a decomposition): decided exactly
@@ -32,8 +33,10 @@ int std_row_of(const verify::ExactAnalysis& source, int j, double w, const verif
   int lo = -1, hi = t.level_count;  // w is in one of the target intervals lo + 1 .. hi
   auto shared = [&](int s_level, int t_level) {
     if (s_level < 0 || t_level < 0) return;
-    if (s_level < j) lo = std::max(lo, t_level);
-    else hi = std::min(hi, t_level);
+    if (s_level < j)
+      lo = std::max(lo, t_level);
+    else
+      hi = std::min(hi, t_level);
   };
   for (int k = 0; k < 8; ++k) shared(source.corner_level[k], t.corner_level[k]);
   for (int f = 0; f < 6; ++f)
@@ -71,7 +74,9 @@ verify::ExactAnalysis cell_levels(const Cell& cell) {
 
 }  // namespace
 
-std::string_view to_string(CheckKind kind) { return kKindNames[int(kind)]; }
+std::string_view to_string(CheckKind kind) {
+  return kKindNames[int(kind)];
+}
 
 bool parse_check_kind(std::string_view text, CheckKind& out) {
   for (size_t k = 0; k < std::size(kKindNames); ++k)
@@ -117,12 +122,12 @@ CheckResult std_check_at(const Cell& cell, const verify::ExactAnalysis& source, 
     return found(CheckKind::invalid, "invalid: face rule / tiling: " + p);
   }
   if (!ve.all_positive || !vd.all_positive || !ve.volume_is_one)
-    return found(CheckKind::invalid,
-                 "invalid: " +
-                     std::string(!ve.all_positive ? "non-positive tets at the exact positions; "
-                                                  : "") +
-                     (!vd.all_positive ? "non-positive tets at the emitted positions; " : "") +
-                     (!ve.volume_is_one ? "exact volume " + ve.volume_text : ""));
+    return found(
+        CheckKind::invalid,
+        "invalid: " +
+            std::string(!ve.all_positive ? "non-positive tets at the exact positions; " : "") +
+            (!vd.all_positive ? "non-positive tets at the emitted positions; " : "") +
+            (!ve.volume_is_one ? "exact volume " + ve.volume_text : ""));
   const int row = std_row_of(source, j, w, c);
   if (row < 0 || row >= int(c.rows.size()))
     return found(CheckKind::undecided,

@@ -12,17 +12,25 @@ std::uint64_t splitmix64(std::uint64_t x) {
 CellStream::CellStream(std::uint64_t campaign, std::uint64_t index)
     : state_(splitmix64(campaign * 0x100000001b3ull ^ splitmix64(index))) {}
 
-std::uint64_t CellStream::next() { return state_ = splitmix64(state_); }
+std::uint64_t CellStream::next() {
+  return state_ = splitmix64(state_);
+}
 
-double CellStream::unit() { return double(next() >> 11) * 0x1.0p-53; }
+double CellStream::unit() {
+  return double(next() >> 11) * 0x1.0p-53;
+}
 
-double CellStream::sym() { return 2 * unit() - 1; }
+double CellStream::sym() {
+  return 2 * unit() - 1;
+}
 
 long CellStream::range(long lo, long hi) {
   return lo + long(next() % std::uint64_t(hi - lo + 1));
 }
 
-bool CellStream::coin() { return next() & 1; }
+bool CellStream::coin() {
+  return next() & 1;
+}
 
 Cell random_cell(std::uint64_t campaign, std::uint64_t index) {
   CellStream draws(campaign, index);

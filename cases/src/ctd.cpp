@@ -1,8 +1,8 @@
 // CTD catalogue entries: per-cell choices and TPTD/STD blocks (see ctd.h), their checks, search and
 // generated tables.
 //
-// The trilinear topology of a block's interval volume X = {alpha <= F <= beta} (alpha < beta regular
-// for both cells), derived exactly from the cells' own method-M topology:
+// The trilinear topology of a block's interval volume X = {alpha <= F <= beta} (alpha < beta
+// regular for both cells), derived exactly from the cells' own method-M topology:
 //  - U+ = {F > alpha} and U- = {F < beta} of the block cover the (contractible) block and meet in
 //    X's interior, so H~(X) = H~(U+) + H~(U-) (Mayer-Vietoris), and X is empty if either is;
 //  - the block's U+ is U+_A and U+_B glued over the shared face's {f > alpha}, whose components are
@@ -12,9 +12,10 @@
 //    b0 = components of the graph (nodes: components of U+_A and U+_B; edges: face components),
 //    b1 = b1(U+_A) + b1(U+_B) + its cycle rank, b2 = b2(U+_A) + b2(U+_B); U- the same way.
 // Cross-checks: per cell, H~(V) = H~(U+(alpha)) + H~(U-(beta)) must equal interval_volume_from;
-// for the block, chi(X) = chi(V_A) + chi(V_B) - chi(F) and b2(X) = b2(V_A) + b2(V_B) (Mayer-Vietoris
-// over F = V on the face, whose components are contractible), with chi(F) = chi({f >= alpha}) -
-// chi({f >= beta}) + #arcs of {f = beta} counted from the corner signs and the exact face saddle.
+// for the block, chi(X) = chi(V_A) + chi(V_B) - chi(F) and b2(X) = b2(V_A) + b2(V_B)
+// (Mayer-Vietoris over F = V on the face, whose components are contractible), with chi(F) = chi({f
+// >= alpha}) - chi({f >= beta}) + #arcs of {f = beta} counted from the corner signs and the exact
+// face saddle.
 #include "tptd/cases/ctd.h"
 
 #include <algorithm>
@@ -83,28 +84,34 @@ Volume volume_of(const std::array<double, 12>& v, bool block) {
 
 // chi of {f >= w} on a face (corners in cyclic order) and the number of arcs of {f = w}; w regular.
 // saddle_above: the face saddle (if the corners alternate) is above w.
-void face_counts(const std::array<double, 4>& q, double w, bool saddle_above, int& chi_plus, int& arcs) {
+void face_counts(const std::array<double, 4>& q, double w, bool saddle_above, int& chi_plus,
+                 int& arcs) {
   bool s[4];
   int plus = 0, changes = 0;
   for (int i = 0; i < 4; ++i) plus += s[i] = q[i] >= w;
   for (int i = 0; i < 4; ++i) changes += s[i] != s[(i + 1) % 4];
   arcs = changes / 2;
-  if (plus == 0) chi_plus = 0;
-  else if (plus == 4) chi_plus = 1;
-  else if (changes == 4) chi_plus = saddle_above ? 1 : 2;  // alternating
-  else chi_plus = 1;                                       // one run of + corners
+  if (plus == 0)
+    chi_plus = 0;
+  else if (plus == 4)
+    chi_plus = 1;
+  else if (changes == 4)
+    chi_plus = saddle_above ? 1 : 2;  // alternating
+  else
+    chi_plus = 1;  // one run of + corners
 }
 
 // The trilinear U+ (plus) or U- of the block at w, from the cells' own (method M) topology by
 // Mayer-Vietoris over the shared face, where the face's {f > w} (or {f < w}) has contractible
-// components, each holding a corner of the face (bilinear f: no interior extremum; along an edge f is
-// linear). Which component of U_A and of U_B a face component lies in is read off the cells' corner
-// partitions (every component of U_A holds a corner for the same reason). Graph G: one node per
-// component of U_A and of U_B, one edge per face component; b0 = components of G,
-// b1 = b1(U_A) + b1(U_B) + (edges - nodes + b0), b2 = b2(U_A) + b2(U_B). "" or what is inconsistent.
-std::string glued_set(const verify::SetTopology& sa, const verify::SetTopology& sb, const Cell& ca, double w,
-                      bool saddle_above, bool plus, verify::Betti& out) {
-  const auto q = face_corners_cyclic(1);  // A's corners on x = 1; B's corner k - 1 is the same sample
+// components, each holding a corner of the face (bilinear f: no interior extremum; along an edge f
+// is linear). Which component of U_A and of U_B a face component lies in is read off the cells'
+// corner partitions (every component of U_A holds a corner for the same reason). Graph G: one node
+// per component of U_A and of U_B, one edge per face component; b0 = components of G, b1 = b1(U_A)
+// + b1(U_B) + (edges - nodes + b0), b2 = b2(U_A) + b2(U_B). "" or what is inconsistent.
+std::string glued_set(const verify::SetTopology& sa, const verify::SetTopology& sb, const Cell& ca,
+                      double w, bool saddle_above, bool plus, verify::Betti& out) {
+  const auto q =
+      face_corners_cyclic(1);  // A's corners on x = 1; B's corner k - 1 is the same sample
   bool in[4];
   for (int i = 0; i < 4; ++i) in[i] = plus ? ca.values[q[i]] > w : ca.values[q[i]] < w;
   int fp[4] = {0, 1, 2, 3};
@@ -117,8 +124,10 @@ std::string glued_set(const verify::SetTopology& sa, const verify::SetTopology& 
     if (in[i] && in[(i + 1) % 4]) join(i, (i + 1) % 4);
   const bool alternating = in[0] == in[2] && in[1] == in[3] && in[0] != in[1];
   if (alternating && (plus ? saddle_above : !saddle_above)) {  // the set passes the face saddle
-    if (in[0]) join(0, 2);
-    else join(1, 3);
+    if (in[0])
+      join(0, 2);
+    else
+      join(1, 3);
   }
   // Nodes: A's components by smallest corner (0..7), B's as 8 + smallest corner.
   int np[16];
@@ -144,7 +153,8 @@ std::string glued_set(const verify::SetTopology& sa, const verify::SetTopology& 
       if (!in[j] || root(j) != i) continue;
       const int la = sa.corners[q[j]], lb = sb.corners[q[j] - 1];
       if (la < 0 || lb < 0) return "a face corner in the set is not in a cell's set";
-      if ((na >= 0 && na != la) || (nb >= 0 && nb != 8 + lb)) return "a face component meets two components of a cell";
+      if ((na >= 0 && na != la) || (nb >= 0 && nb != 8 + lb))
+        return "a face component meets two components of a cell";
       na = la;
       nb = 8 + lb;
     }
@@ -158,8 +168,8 @@ std::string glued_set(const verify::SetTopology& sa, const verify::SetTopology& 
   return "";
 }
 
-// V(a, b) from U+(a) and U-(b) (open, a < b regular): their union is the whole (contractible) domain
-// and their intersection is V's interior, so reduced homology adds up.
+// V(a, b) from U+(a) and U-(b) (open, a < b regular): their union is the whole (contractible)
+// domain and their intersection is V's interior, so reduced homology adds up.
 verify::Betti interval_from(const verify::Betti& plus_a, const verify::Betti& minus_b) {
   if (plus_a.b0 == 0 || minus_b.b0 == 0) return {};
   return {plus_a.b0 + minus_b.b0 - 1, plus_a.b1 + minus_b.b1, plus_a.b2 + minus_b.b2};
@@ -167,7 +177,9 @@ verify::Betti interval_from(const verify::Betti& plus_a, const verify::Betti& mi
 
 }  // namespace
 
-std::span<const CtdEntry> ctd_entries() { return all_entries(); }
+std::span<const CtdEntry> ctd_entries() {
+  return all_entries();
+}
 
 Cell ctd_entry_cell(const CtdEntry& e) {
   Cell c;
@@ -177,7 +189,8 @@ Cell ctd_entry_cell(const CtdEntry& e) {
 
 Cell block_cell(const std::array<double, 12>& v, int which) {
   Cell c;
-  for (int k = 0; k < 8; ++k) c.values[k] = v[(which + (k & 1)) + 3 * (((k >> 1) & 1) + 2 * ((k >> 2) & 1))];
+  for (int k = 0; k < 8; ++k)
+    c.values[k] = v[(which + (k & 1)) + 3 * (((k >> 1) & 1) + 2 * ((k >> 2) & 1))];
   return c;
 }
 
@@ -234,7 +247,8 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
     part[c].push_back(m.tets[t]);
     code[c] = m.tet_case[t];
   }
-  for (int c = 0; c < 2; ++c) r.labels[c] = code[c] < 0 ? "(empty)" : volume::case_code_name(code[c]);
+  for (int c = 0; c < 2; ++c)
+    r.labels[c] = code[c] < 0 ? "(empty)" : volume::case_code_name(code[c]);
   // Conformity of the glued mesh.
   std::map<std::array<std::uint32_t, 3>, int> tris;
   for (const auto& t : m.tets)
@@ -305,8 +319,8 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
       const auto cert = verify::certify(cell, Scheme::tptd);
       if (!cert.certified()) r.oracle[c] = "TPTD not certified";
     } else {
-      // STD at the isovalue it holds; a cell holding neither is the 6-fold (NaN: nothing ambiguous),
-      // made of pyramids from a forced face's saddle when a neighbour forces one.
+      // STD at the isovalue it holds; a cell holding neither is the 6-fold (NaN: nothing
+      // ambiguous), made of pyramids from a forced face's saddle when a neighbour forces one.
       const double w = has_a ? alpha : has_b ? beta : std::numeric_limits<double>::quiet_NaN();
       // The neighbour's rule on the shared face (the volume code's pyramid fix): the other cell
       // splits it when that cell is TPTD (saddle inside) or STD at a w' where it is ambiguous.
@@ -316,8 +330,9 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
       const int f = c == 0 ? 1 : 0, g = 1 - f;
       const CellSaddles so = cell_saddles(other);
       const bool o_a = contains(other, alpha), o_b = contains(other, beta);
-      o.std_forced[f] = (o_a && o_b) ? so.face[g].inside()
-                        : (o_a || o_b) ? face_ambiguous(other, so, g, o_a ? alpha : beta) : false;
+      o.std_forced[f] = (o_a && o_b)   ? so.face[g].inside()
+                        : (o_a || o_b) ? face_ambiguous(other, so, g, o_a ? alpha : beta)
+                                       : false;
       const auto cert = verify::certify(cell, Scheme::std_single, o);
       const verify::IntervalRow* row = nullptr;
       for (const auto& rr : cert.rows)
@@ -334,7 +349,8 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
   r.pl = tet_mesh_homology(m.points.size(), m.tets);
   r.b2_trilinear = vt[0].b2 + vt[1].b2;
   {
-    // F on face 1 of A (corners 1, 3, 7, 5 in cyclic order); its saddle's exact level in A's analysis.
+    // F on face 1 of A (corners 1, 3, 7, 5 in cyclic order); its saddle's exact level in A's
+    // analysis.
     const Cell a = block_cell(values, 0);
     const auto q = face_corners_cyclic(1);
     const std::array<double, 4> fv{a.values[q[0]], a.values[q[1]], a.values[q[2]], a.values[q[3]]};
@@ -349,7 +365,8 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
     // The full Betti numbers of the trilinear block: U+(alpha) and U-(beta) glued over the face.
     verify::Betti gp, gm;
     std::string e = glued_set(plus_a[0], plus_a[1], a, alpha, in && fs.level >= ja[0], true, gp);
-    if (e.empty()) e = glued_set(minus_b[0], minus_b[1], a, beta, in && fs.level >= jb[0], false, gm);
+    if (e.empty())
+      e = glued_set(minus_b[0], minus_b[1], a, beta, in && fs.level >= jb[0], false, gm);
     if (!e.empty()) {
       r.problem = "block: " + e;
       return r;
@@ -367,15 +384,17 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
     if (!r.per_cell[c].empty()) why << "cell " << c << ": " << r.per_cell[c] << "; ";
     if (!r.oracle[c].empty()) why << "cell " << c << ": " << r.oracle[c] << "; ";
   }
-  if (r.pl.b3 != 0 || r.pl.b0 != r.trilinear.b0 || r.pl.b1 != r.trilinear.b1 || r.pl.b2 != r.trilinear.b2 ||
-      chi_pl != r.chi_trilinear)
+  if (r.pl.b3 != 0 || r.pl.b0 != r.trilinear.b0 || r.pl.b1 != r.trilinear.b1 ||
+      r.pl.b2 != r.trilinear.b2 || chi_pl != r.chi_trilinear)
     why << "block: PL Betti (" << r.pl.b0 << "," << r.pl.b1 << "," << r.pl.b2 << "," << r.pl.b3
-        << "), trilinear " << verify::format_betti(r.trilinear) << " (chi " << r.chi_trilinear << "); ";
+        << "), trilinear " << verify::format_betti(r.trilinear) << " (chi " << r.chi_trilinear
+        << "); ";
   r.problem = why.str();
   return r;
 }
 
-std::string search_ctd(std::uint64_t seed, long budget, const std::function<void(const std::string&)>& progress) {
+std::string search_ctd(std::uint64_t seed, long budget,
+                       const std::function<void(const std::string&)>& progress) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
@@ -460,8 +479,8 @@ std::string search_ctd(std::uint64_t seed, long budget, const std::function<void
         force[0] = true;
         Decomposition d;
         const StdResult fr = decompose_std(cb, sb, w, d, &force);
-        const std::string label = ctd_choice(ca, a, b) + " | " + ctd_choice(cb, a, b) + " (forced: std " +
-                                  std_case_name(fr.std_case) + ")";
+        const std::string label = ctd_choice(ca, a, b) + " | " + ctd_choice(cb, a, b) +
+                                  " (forced: std " + std_case_name(fr.std_case) + ")";
         Best& best = blocks[label];
         if (!better(best, sc, dec)) continue;
         const BlockCheck bc = check_block(v, a, b);
@@ -482,16 +501,18 @@ std::string search_ctd(std::uint64_t seed, long budget, const std::function<void
         best.v = v;
       }
   }
-  say("ctd blocks: " + std::to_string(blocks.size()) + " kinds; " + std::to_string(checked) + " blocks checked, " +
-      std::to_string(failed) + " failed");
+  say("ctd blocks: " + std::to_string(blocks.size()) + " kinds; " + std::to_string(checked) +
+      " blocks checked, " + std::to_string(failed) + " failed");
   std::ostringstream os;
   os << "// Generated by `tptd cases search-ctd --seed " << seed << " --budget " << budget
      << " --write` (cases/src/ctd.cpp). Do not edit.\n// {id, kind, label, values, alpha, beta}\n";
   auto id_of = [](const std::string& prefix, const std::string& label) {
     std::string s = prefix + "-";
     for (char ch : label) {
-      if (std::isalnum(static_cast<unsigned char>(ch))) s += ch;
-      else if (s.back() != '-') s += '-';
+      if (std::isalnum(static_cast<unsigned char>(ch)))
+        s += ch;
+      else if (s.back() != '-')
+        s += '-';
     }
     while (s.back() == '-') s.pop_back();
     return s;
@@ -502,12 +523,15 @@ std::string search_ctd(std::uint64_t seed, long budget, const std::function<void
     return s + "}";
   };
   for (const auto& [label, b] : cells)
-    if (b.set) os << "{\"" << id_of("ctd", label) << "\", \"ctd\", \"" << label << "\", " << values(b.v, 8) << ", "
-       << text::format_double_fixed(b.a) << ", " << text::format_double_fixed(b.b) << "},\n";
+    if (b.set)
+      os << "{\"" << id_of("ctd", label) << "\", \"ctd\", \"" << label << "\", " << values(b.v, 8)
+         << ", " << text::format_double_fixed(b.a) << ", " << text::format_double_fixed(b.b)
+         << "},\n";
   for (const auto& [label, b] : blocks) {
     if (!b.set) continue;
-    os << "{\"" << id_of("block", label) << "\", \"ctd_block\", \"" << label << "\", " << values(b.v, 12) << ", "
-       << text::format_double_fixed(b.a) << ", " << text::format_double_fixed(b.b) << "},\n";
+    os << "{\"" << id_of("block", label) << "\", \"ctd_block\", \"" << label << "\", "
+       << values(b.v, 12) << ", " << text::format_double_fixed(b.a) << ", "
+       << text::format_double_fixed(b.b) << "},\n";
   }
   return os.str();
 }
@@ -537,11 +561,15 @@ std::string ctd_csv() {
 std::string ctd_markdown() {
   std::ostringstream os;
   os << "\n## CTD: per-cell choices and TPTD/STD blocks\n\n"
-        "CTD for V(alpha, beta) (docs/volumes.md): a cell holding both boundary isosurfaces is TPTD, one\n"
-        "holding one is STD at that isovalue, one holding none the 6-fold. One integer cell per choice\n"
-        "(and STD case), found by `tptd cases search-ctd` (integer cells in [-9, 9], thresholds at the\n"
+        "CTD for V(alpha, beta) (docs/volumes.md): a cell holding both boundary isosurfaces is "
+        "TPTD, one\n"
+        "holding one is STD at that isovalue, one holding none the 6-fold. One integer cell per "
+        "choice\n"
+        "(and STD case), found by `tptd cases search-ctd` (integer cells in [-9, 9], thresholds at "
+        "the\n"
         "oracle's exact isovalues of two of the cell's intervals) and compiled in from\n"
-        "`cases/src/generated/ctd_cells.inc`. \"check\": `tptd prove`'s CTD check on that cell, the\n"
+        "`cases/src/generated/ctd_cells.inc`. \"check\": `tptd prove`'s CTD check on that cell, "
+        "the\n"
         "interval-volume tets CTD + Nielson-Sung produce, by their own Z/2 homology, against the\n"
         "trilinear V(alpha, beta); `ok` = equal Betti numbers.\n\n"
         "| CTD choice | corner values | alpha | beta | check |\n|---|---|---|---|---|\n";
@@ -552,22 +580,34 @@ std::string ctd_markdown() {
        << text::format_double_fixed(e.alpha) << " | " << text::format_double_fixed(e.beta) << " | "
        << (check.certified() ? "ok" : check.detail) << " |\n";
   }
-  os << "\n**Blocks** (the pyramid fix): two cells sharing a face, as a 3x2x2 sample volume with values\n"
+  os << "\n**Blocks** (the pyramid fix): two cells sharing a face, as a 3x2x2 sample volume with "
+        "values\n"
         "listed in sample order `i + 3 (j + 2 k)`; cell A is x in [0, 1] and holds both boundary\n"
-        "surfaces (TPTD), cell B is x in [1, 2] and holds one (STD), and the shared face x = 1 has a face\n"
-        "saddle that TPTD uses but STD at B's isovalue would not (not ambiguous there), so B's face is\n"
-        "forced. The label: A's choice | B's choice on its own (forced: the case the volume code gave B).\n"
-        "Checks, all exact or combinatorial: the glued interval-volume mesh conforms (every triangle in at\n"
-        "most two tets, single ones on the block's boundary or on a cap); each cell's own tets have the\n"
-        "Betti numbers of its trilinear V(alpha, beta); the oracle certifies A's TPTD and B's STD at its\n"
-        "isovalue with the forced face (the oracle's STD face rule); and the glued block's Betti numbers\n"
-        "equal the trilinear block's: U+(alpha) and U-(beta) of the two cells (method M, with corner\n"
+        "surfaces (TPTD), cell B is x in [1, 2] and holds one (STD), and the shared face x = 1 has "
+        "a face\n"
+        "saddle that TPTD uses but STD at B's isovalue would not (not ambiguous there), so B's "
+        "face is\n"
+        "forced. The label: A's choice | B's choice on its own (forced: the case the volume code "
+        "gave B).\n"
+        "Checks, all exact or combinatorial: the glued interval-volume mesh conforms (every "
+        "triangle in at\n"
+        "most two tets, single ones on the block's boundary or on a cap); each cell's own tets "
+        "have the\n"
+        "Betti numbers of its trilinear V(alpha, beta); the oracle certifies A's TPTD and B's STD "
+        "at its\n"
+        "isovalue with the forced face (the oracle's STD face rule); and the glued block's Betti "
+        "numbers\n"
+        "equal the trilinear block's: U+(alpha) and U-(beta) of the two cells (method M, with "
+        "corner\n"
         "partitions) glued over the shared face by Mayer-Vietoris, cross-checked by the Euler\n"
-        "characteristic and b2 over the face's interval region (cases/src/ctd.cpp). The thresholds are\n"
+        "characteristic and b2 over the face's interval region (cases/src/ctd.cpp). The thresholds "
+        "are\n"
         "two of cell A's exact isovalues; for cell B they\n"
-        "are required to lie further than 1e-9 (relative) from the double approximation of each of B's\n"
+        "are required to lie further than 1e-9 (relative) from the double approximation of each of "
+        "B's\n"
         "exact critical values, which places them in B's intervals.\n\n"
-        "| block | samples | alpha | beta | pyramid fixes | PL Betti of the block | trilinear Betti | check |\n"
+        "| block | samples | alpha | beta | pyramid fixes | PL Betti of the block | trilinear "
+        "Betti | check |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : ctd_entries()) {
     if (std::strcmp(e.kind, "ctd_block") != 0) continue;
@@ -575,7 +615,8 @@ std::string ctd_markdown() {
     std::string vals;
     for (int i = 0; i < 12; ++i) vals += (i ? " " : "") + text::format_double_fixed(e.values[i]);
     std::string label;  // "A | B": the bar escaped for the table
-    for (const char* ch = e.label; *ch; ++ch) label += *ch == '|' ? std::string("\\|") : std::string(1, *ch);
+    for (const char* ch = e.label; *ch; ++ch)
+      label += *ch == '|' ? std::string("\\|") : std::string(1, *ch);
     os << "| " << label << " | `" << vals << "` | " << text::format_double_fixed(e.alpha) << " | "
        << text::format_double_fixed(e.beta) << " | " << b.pyramid_fixes << " | (" << b.pl.b0 << ","
        << b.pl.b1 << "," << b.pl.b2 << ") | " << verify::format_betti(b.trilinear) << " | "

@@ -38,7 +38,8 @@ int rank_z2(const std::vector<std::vector<int>>& rows, int columns) {
 
 }  // namespace
 
-MeshBetti tet_mesh_homology(std::size_t point_count, const std::vector<std::array<std::uint32_t, 4>>& tets) {
+MeshBetti tet_mesh_homology(std::size_t point_count,
+                            const std::vector<std::array<std::uint32_t, 4>>& tets) {
   std::map<std::array<std::uint32_t, 2>, int> edges;
   std::map<std::array<std::uint32_t, 3>, int> tris;
   std::vector<bool> used(point_count, false);
@@ -64,8 +65,8 @@ MeshBetti tet_mesh_homology(std::size_t point_count, const std::vector<std::arra
   };
   for (const auto& t : tets) {
     for (auto v : t) used[v] = true;
-    tet_faces.push_back({tri_id(t[1], t[2], t[3]), tri_id(t[0], t[2], t[3]), tri_id(t[0], t[1], t[3]),
-                         tri_id(t[0], t[1], t[2])});
+    tet_faces.push_back({tri_id(t[1], t[2], t[3]), tri_id(t[0], t[2], t[3]),
+                         tri_id(t[0], t[1], t[3]), tri_id(t[0], t[1], t[2])});
   }
   // Vertex ids compacted to the used ones.
   std::vector<int> vid(point_count, -1);
@@ -76,8 +77,10 @@ MeshBetti tet_mesh_homology(std::size_t point_count, const std::vector<std::arra
   std::vector<std::vector<int>> d1(E), d2(F), d3(T);
   for (const auto& [k, id] : edges) d1[id] = {vid[k[0]], vid[k[1]]};
   for (int f = 0; f < F; ++f) d2[f] = {tri_edges[f][0], tri_edges[f][1], tri_edges[f][2]};
-  for (int t = 0; t < T; ++t) d3[t] = {tet_faces[t][0], tet_faces[t][1], tet_faces[t][2], tet_faces[t][3]};
-  const int r1 = rank_z2(d1, std::max(V, 1)), r2 = rank_z2(d2, std::max(E, 1)), r3 = rank_z2(d3, std::max(F, 1));
+  for (int t = 0; t < T; ++t)
+    d3[t] = {tet_faces[t][0], tet_faces[t][1], tet_faces[t][2], tet_faces[t][3]};
+  const int r1 = rank_z2(d1, std::max(V, 1)), r2 = rank_z2(d2, std::max(E, 1)),
+            r3 = rank_z2(d3, std::max(F, 1));
   MeshBetti b;
   b.b0 = V - r1;
   b.b1 = E - r1 - r2;

@@ -24,7 +24,9 @@ const std::vector<ProveScheme>& prove_schemes() {
   return s;
 }
 
-bool ProveResult::must_pass(size_t s) const { return must_pass(prove_schemes()[s].name); }
+bool ProveResult::must_pass(size_t s) const {
+  return must_pass(prove_schemes()[s].name);
+}
 
 bool ProveResult::must_pass(const std::string& name) const {
   return std::find(options.must_pass.begin(), options.must_pass.end(), name) !=
@@ -101,10 +103,10 @@ struct Item {
 // methods M and C agree: where the STD and CTD checks run.
 struct TptdIntervals {
   std::vector<double> isovalue;
-  std::vector<std::string> configuration;     // MC33 configuration of the interval
-  std::vector<verify::Topology> topology;     // the certificate's trilinear topology
-  std::vector<int> index;                     // the interval's index
-  verify::ExactAnalysis analysis;             // the TPTD certificate's analysis
+  std::vector<std::string> configuration;  // MC33 configuration of the interval
+  std::vector<verify::Topology> topology;  // the certificate's trilinear topology
+  std::vector<int> index;                  // the interval's index
+  verify::ExactAnalysis analysis;          // the TPTD certificate's analysis
   size_t size() const { return isovalue.size(); }
 };
 
@@ -159,8 +161,10 @@ TptdIntervals certify_schemes(const Item& item, ProveResult& res, FailureLog& lo
     bool any_undecided = false;
     tally_certificate(c, s, item, res, tptd, any_undecided);
     const bool failed = fails(c);
-    if (failed) ++res.schemes[s].failed_cells;
-    else if (any_undecided) ++res.schemes[s].undecided_cells;
+    if (failed)
+      ++res.schemes[s].failed_cells;
+    else if (any_undecided)
+      ++res.schemes[s].undecided_cells;
     if (!failed && !any_undecided) continue;
     const Scheme scheme = sch[s].scheme;
     FailureLog::StillFails still_fails;
@@ -171,8 +175,8 @@ TptdIntervals certify_schemes(const Item& item, ProveResult& res, FailureLog& lo
       };
     ProveFailure* f = log.add(sch[s].name, sch[s].name, item.source, item.cell, true, still_fails);
     if (!f) continue;
-    f->known_gap = c.decomposition.decisions.fallback &&
-                   !c.decomposition.decisions.fallback_matches_reference;
+    f->known_gap =
+        c.decomposition.decisions.fallback && !c.decomposition.decisions.fallback_matches_reference;
     for (const auto& r : c.rows)
       if (!r.decided || !r.match) f->rows.push_back(r);
     f->invalid = !c.validity.ok();
@@ -198,8 +202,7 @@ void check_ctd_pairs(const Item& item, const TptdIntervals& tptd, const ProveOpt
     const size_t j1 = pair.first, j2 = pair.second;
     const double a = tptd.isovalue[j1], b = tptd.isovalue[j2];
     const auto ts = Clock::now();
-    const CheckResult check =
-        ctd_check_at(item.cell, a, b, tptd.topology[j1], tptd.topology[j2]);
+    const CheckResult check = ctd_check_at(item.cell, a, b, tptd.topology[j1], tptd.topology[j2]);
     res.ctd_stats.seconds += since(ts);
     ++res.ctd_stats.cells;
     ++res.ctd_stats.intervals;
@@ -243,8 +246,10 @@ void check_std_isovalues(const Item& item, const TptdIntervals& tptd, const Prov
     ++cs[0];
     if (check.certified()) continue;
     ++cs[1];
-    if (check.kind == CheckKind::undecided) ++res.std_stats.undecided_cells;
-    else ++res.std_stats.failed_cells;
+    if (check.kind == CheckKind::undecided)
+      ++res.std_stats.undecided_cells;
+    else
+      ++res.std_stats.failed_cells;
     if (check.kind == CheckKind::invalid) ++res.std_stats.invalid_cells;
     // The shrunk cell keeps the failure at the same interval index (the levels move with the
     // values).
@@ -352,8 +357,7 @@ void check_random_blocks(long first_g, const ProveOptions& o, ProveResult& res, 
     res.ctd_random_block_fixes += b.pyramid_fixes;
     if (b.problem.empty()) continue;
     ++res.ctd_block_stats.failed_cells;
-    ProveFailure* f =
-        log.add("ctd", "ctd block", "random block #" + std::to_string(i), a, false);
+    ProveFailure* f = log.add("ctd", "ctd block", "random block #" + std::to_string(i), a, false);
     if (!f) continue;
     f->isovalues = {alpha, beta};
     f->block_values.assign(v.begin(), v.end());

@@ -32,7 +32,8 @@ CubeSymmetry make(const std::array<int, 3>& axis, int flip) {
   }
   for (int e = 0; e < 12; ++e) {
     const auto c = cube_edge(e);
-    const int a = std::min(g.corner[c[0]], g.corner[c[1]]), b = std::max(g.corner[c[0]], g.corner[c[1]]);
+    const int a = std::min(g.corner[c[0]], g.corner[c[1]]),
+              b = std::max(g.corner[c[0]], g.corner[c[1]]);
     for (int e2 = 0; e2 < 12; ++e2)
       if (cube_edge(e2)[0] == a && cube_edge(e2)[1] == b) g.edge[e] = e2;
   }
@@ -89,7 +90,8 @@ const CubeSymmetry& inverse(const CubeSymmetry& g) {
 
 Cell transform_cell(const Cell& cell, const CubeSymmetry& g, bool complement) {
   Cell out;
-  for (int k = 0; k < 8; ++k) out.values[g.corner[k]] = complement ? -cell.values[k] : cell.values[k];
+  for (int k = 0; k < 8; ++k)
+    out.values[g.corner[k]] = complement ? -cell.values[k] : cell.values[k];
   return out;
 }
 
@@ -128,7 +130,8 @@ std::array<SignClassEntry, 256> build_classes(SignGroup group) {
     if (std::find(reps.begin(), reps.end(), best) == reps.end()) reps.push_back(best);
   }
   std::sort(reps.begin(), reps.end());
-  for (auto& e : t) e.class_index = int(std::find(reps.begin(), reps.end(), e.representative) - reps.begin());
+  for (auto& e : t)
+    e.class_index = int(std::find(reps.begin(), reps.end(), e.representative) - reps.begin());
   return t;
 }
 
@@ -142,9 +145,12 @@ const std::array<SignClassEntry, 256>& sign_classes(SignGroup group) {
   static const std::array<SignClassEntry, 256> b = build_classes(SignGroup::full48_complement);
   static const std::array<SignClassEntry, 256> c = build_classes(SignGroup::rotations_complement);
   switch (group) {
-    case SignGroup::full48: return a;
-    case SignGroup::full48_complement: return b;
-    default: return c;
+    case SignGroup::full48:
+      return a;
+    case SignGroup::full48_complement:
+      return b;
+    default:
+      return c;
   }
 }
 
@@ -154,7 +160,9 @@ int sign_class_count(SignGroup group) {
   return n;
 }
 
-int lorensen_representative(int c) { return kLorensenReps[c]; }
+int lorensen_representative(int c) {
+  return kLorensenReps[c];
+}
 
 int lorensen_case(int mask) {
   static const std::array<int, 256> table = [] {

@@ -38,10 +38,14 @@ TEST(Catalogue, Mc33LabelsInvariantUnderRotationsAndComplement) {
         std::string want = e.label;
         // Mirror images: 11 <-> 14 and 12.2 <-> 12.3 under a reflection.
         if (g.determinant < 0) {
-          if (want == "12.2") want = "12.3";
-          else if (want == "12.3") want = "12.2";
-          else if (want == "11") want = "14";
-          else if (want == "14") want = "11";
+          if (want == "12.2")
+            want = "12.3";
+          else if (want == "12.3")
+            want = "12.2";
+          else if (want == "11")
+            want = "14";
+          else if (want == "14")
+            want = "11";
         }
         EXPECT_EQ(r.name, want) << e.id << " under " << g.name() << (comp ? " and complement" : "");
         EXPECT_TRUE(r.confirmed);
@@ -103,7 +107,9 @@ TEST(Catalogue, KeptFailuresStillFail) {
     EXPECT_TRUE(kind == "known_gap" || kind == "counterexample") << e.id;
     if (kind == "known_gap") {
       const auto c = verify::certify(e.cell, Scheme::tptd);
-      EXPECT_TRUE(c.decomposition.decisions.fallback && !c.decomposition.decisions.fallback_matches_reference) << e.id;
+      EXPECT_TRUE(c.decomposition.decisions.fallback &&
+                  !c.decomposition.decisions.fallback_matches_reference)
+          << e.id;
     }
   }
 }

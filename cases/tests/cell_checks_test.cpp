@@ -10,10 +10,10 @@ using namespace tptd;
 using namespace tptd::cases;
 
 TEST(CellChecks, KindNamesRoundTrip) {
-  const CheckKind all[] = {CheckKind::certified,       CheckKind::invalid,
-                           CheckKind::wrong_topology,  CheckKind::undecided,
-                           CheckKind::mc_disagreement, CheckKind::exception,
-                           CheckKind::error};
+  const CheckKind all[] = {
+      CheckKind::certified, CheckKind::invalid,         CheckKind::wrong_topology,
+      CheckKind::undecided, CheckKind::mc_disagreement, CheckKind::exception,
+      CheckKind::error};
   for (CheckKind k : all) {
     CheckKind back = CheckKind::certified;
     ASSERT_TRUE(parse_check_kind(to_string(k), back)) << to_string(k);
@@ -34,8 +34,7 @@ TEST(CellChecks, ChecksThatDoNotApplySaySoByKind) {
   // Thresholds that are no exact isovalues of the cell's intervals.
   EXPECT_EQ(ctd_cell_check(good, 0.123456789, 0.5).kind, CheckKind::error);
   // A degenerate cell (a constant edge): the one-cell CTD entry check does not apply.
-  EXPECT_EQ(ctd_cell_check(Cell{{2, 0, 2, 1, -2, 1, -1, 0}}, 0.5, 1.5).kind,
-            CheckKind::undecided);
+  EXPECT_EQ(ctd_cell_check(Cell{{2, 0, 2, 1, -2, 1, -1, 0}}, 0.5, 1.5).kind, CheckKind::undecided);
 }
 
 TEST(CellChecks, CertifiedHasNoDetail) {

@@ -13,15 +13,13 @@ using namespace tptd::cases;
 // own header (random #0 in its failure listing) and agree with an independent implementation of
 // splitmix64 (Python, integers mod 2^64).
 TEST(CellStream, RandomCellIsTheProofRunsStream) {
-  const std::array<double, 8> first = {0.17603220068037428,  0.8076306207842385,
-                                       0.7663165661847664,   0.2628912696379677,
-                                       -0.7548854012803425,  -0.17806299253212998,
-                                       0.7531636044041259,   0.7842017187622945};
+  const std::array<double, 8> first = {
+      0.17603220068037428, 0.8076306207842385,   0.7663165661847664, 0.2628912696379677,
+      -0.7548854012803425, -0.17806299253212998, 0.7531636044041259, 0.7842017187622945};
   EXPECT_EQ(random_cell(1, 0).values, first);
-  const std::array<double, 8> last = {-0.9348341957806532, 0.5286484234770314,
-                                      -0.21149213893919772, -0.9995255466293442,
-                                      -0.9168225127868037, -0.3423774779983848,
-                                      0.409315054414332,   -0.7873163390804521};
+  const std::array<double, 8> last = {
+      -0.9348341957806532, 0.5286484234770314,  -0.21149213893919772, -0.9995255466293442,
+      -0.9168225127868037, -0.3423774779983848, 0.409315054414332,    -0.7873163390804521};
   EXPECT_EQ(random_cell(1, 19999).values, last);  // the last random cell of CI's proof run
 }
 

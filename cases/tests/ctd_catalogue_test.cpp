@@ -1,5 +1,6 @@
-// CTD catalogue entries: every per-cell choice has a representative, blocks with a pyramid fix exist,
-// and every entry passes its check; the block check's trilinear side on blocks whose answer is known.
+// CTD catalogue entries: every per-cell choice has a representative, blocks with a pyramid fix
+// exist, and every entry passes its check; the block check's trilinear side on blocks whose answer
+// is known.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -32,14 +33,16 @@ TEST(CtdCatalogue, EveryChoiceHasAnEntryAndEveryEntryPasses) {
       EXPECT_EQ(b.labels[1].rfind("std", 0), 0u) << e.id;
     }
   }
-  for (const char* want : {"6fold", "tptd i", "tptd ii", "tptd iii", "std(alpha) i", "std(alpha) ii",
-                           "std(alpha) iii", "std(beta) i", "std(beta) ii", "std(beta) iii"})
+  for (const char* want :
+       {"6fold", "tptd i", "tptd ii", "tptd iii", "std(alpha) i", "std(alpha) ii", "std(alpha) iii",
+        "std(beta) i", "std(beta) ii", "std(beta) iii"})
     EXPECT_TRUE(labels.count(want)) << want;
   EXPECT_GE(blocks, 2);
 }
 
 TEST(CtdCatalogue, BlockTrilinearSideOnKnownBlocks) {
-  // Linear in x: V(alpha, beta) is a slab, contractible (chi 1, b2 0); one cell holds both surfaces.
+  // Linear in x: V(alpha, beta) is a slab, contractible (chi 1, b2 0); one cell holds both
+  // surfaces.
   std::array<double, 12> lin{};
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
@@ -56,12 +59,13 @@ TEST(CtdCatalogue, BlockTrilinearSideOnKnownBlocks) {
   EXPECT_EQ(c.problem, "");
   EXPECT_EQ(c.chi_trilinear, 1);
   EXPECT_EQ(c.trilinear, (tptd::verify::Betti{1, 0, 0}));
-  // A ring made by the gluing: each cell's trilinear V(-0.5, 0.5) has b1 = 0, the block's has b1 = 1
-  // (gluing over the shared face closes a loop through both cells). The trilinear derivation and
+  // A ring made by the gluing: each cell's trilinear V(-0.5, 0.5) has b1 = 0, the block's has b1 =
+  // 1 (gluing over the shared face closes a loop through both cells). The trilinear derivation and
   // the PL tets agree.
   const std::array<double, 12> ring{-1, 0, -3, 1, 2, -1, -3, 3, 1, 0, -3, -2};
   for (int c2 = 0; c2 < 2; ++c2) {
-    const auto an = tptd::verify::analyze_exact(block_cell(ring, c2), nullptr, {false, false, false});
+    const auto an =
+        tptd::verify::analyze_exact(block_cell(ring, c2), nullptr, {false, false, false});
     const auto m = tptd::verify::morse_topology(an);
     const int j1 = interval_containing(an, -0.5), j2 = interval_containing(an, 0.5);
     ASSERT_GE(j1, 0);

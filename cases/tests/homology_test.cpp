@@ -5,7 +5,9 @@
 using tptd::cases::MeshBetti;
 using tptd::cases::tet_mesh_homology;
 
-TEST(Homology, OneTetIsABall) { EXPECT_EQ(tet_mesh_homology(4, {{0, 1, 2, 3}}), (MeshBetti{1, 0, 0, 0})); }
+TEST(Homology, OneTetIsABall) {
+  EXPECT_EQ(tet_mesh_homology(4, {{0, 1, 2, 3}}), (MeshBetti{1, 0, 0, 0}));
+}
 
 TEST(Homology, TwoSeparateTets) {
   EXPECT_EQ(tet_mesh_homology(8, {{0, 1, 2, 3}, {4, 5, 6, 7}}), (MeshBetti{2, 0, 0, 0}));
@@ -22,7 +24,8 @@ TEST(Homology, RingOfTetsHasALoop) {
 namespace {
 // 3x3x3 unit cubes (Kuhn-split) on a 4x4x4 point grid, minus the listed ones.
 std::vector<std::array<std::uint32_t, 4>> cubes(bool skip_centre, bool skip_column) {
-  const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
+  const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7},
+                          {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
   std::vector<std::array<std::uint32_t, 4>> t;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -30,7 +33,8 @@ std::vector<std::array<std::uint32_t, 4>> cubes(bool skip_centre, bool skip_colu
         if (skip_centre && i == 1 && j == 1 && k == 1) continue;
         if (skip_column && i == 1 && j == 1) continue;
         auto id = [&](int c) {
-          return std::uint32_t((i + (c & 1)) + 4 * ((j + ((c >> 1) & 1)) + 4 * (k + ((c >> 2) & 1))));
+          return std::uint32_t((i + (c & 1)) +
+                               4 * ((j + ((c >> 1) & 1)) + 4 * (k + ((c >> 2) & 1))));
         };
         for (const auto& q : kuhn) t.push_back({id(q[0]), id(q[1]), id(q[2]), id(q[3])});
       }
@@ -38,8 +42,12 @@ std::vector<std::array<std::uint32_t, 4>> cubes(bool skip_centre, bool skip_colu
 }
 }  // namespace
 
-TEST(Homology, CubeOfCubesIsABall) { EXPECT_EQ(tet_mesh_homology(64, cubes(false, false)), (MeshBetti{1, 0, 0, 0})); }
-TEST(Homology, HollowCubeHasACavity) { EXPECT_EQ(tet_mesh_homology(64, cubes(true, false)), (MeshBetti{1, 0, 1, 0})); }
+TEST(Homology, CubeOfCubesIsABall) {
+  EXPECT_EQ(tet_mesh_homology(64, cubes(false, false)), (MeshBetti{1, 0, 0, 0}));
+}
+TEST(Homology, HollowCubeHasACavity) {
+  EXPECT_EQ(tet_mesh_homology(64, cubes(true, false)), (MeshBetti{1, 0, 1, 0}));
+}
 TEST(Homology, CubeWithAHoleThroughIsASolidTorus) {
   EXPECT_EQ(tet_mesh_homology(64, cubes(false, true)), (MeshBetti{1, 1, 0, 0}));
 }

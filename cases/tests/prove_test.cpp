@@ -1,9 +1,9 @@
 // The proof run: shards cover exactly the unsharded run; random cells depend only on (seed, index).
 #include <gtest/gtest.h>
 
-#include "tptd/cases/prove.h"
 #include "tptd/cases/catalogue.h"
 #include "tptd/cases/cell_stream.h"
+#include "tptd/cases/prove.h"
 #include "tptd/cases/text.h"
 #include "tptd/verify/certificate.h"
 
@@ -14,7 +14,8 @@ TEST(Prove, ShardsCoverExactlyTheUnshardedRun) {
   o.random = 300;
   o.seed = 7;
   o.shrink = false;
-  o.catalogue = false;  // keeps it quick: CTD certifies every pair of intervals of a catalogue entry
+  o.catalogue =
+      false;  // keeps it quick: CTD certifies every pair of intervals of a catalogue entry
   o.must_pass = {"tptd"};
   const auto whole = prove(o);
   long items = 0;

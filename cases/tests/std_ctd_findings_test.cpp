@@ -26,13 +26,15 @@ int first_std_failure(const Cell& c) {
 TEST(StdCtdRegressions, StdCertifiesOnCaseIvFallbackCells) {
   // Were failures (shrunk by tptd prove from random cells of seed 1: #3884, #7629, #18141, #18921,
   // and the catalogue's "iv fallback (matches)" cell): all TPTD case (iv) cells whose diamond does
-  // not tile. STD's case (iv) built its own diamond with a weaker tiling check (same-sign octahedron
-  // tets only), which accepted overlapping tets; it now takes TPTD's own checked decomposition.
-  for (const Cell& c : {Cell{{4, -1, -4, 1, -2, 4, 0.1, -0.1}}, Cell{{1, 0.3, -1, 1, -1, 3, 0.6, 0.3}},
-                        Cell{{1, -1, -1, -0.4, -2, 1, -0.42, -0.5}}, Cell{{1, -2, -2, 1, -1, 2, -0.2, -0.4}},
-                        Cell{{-6, -3, 2, -4, -3, -4, -4, 2}},
-                        // the catalogue's "std iv (unmatched)" cell, at w = -1.9375
-                        Cell{{-2, -1, -1, -9, 8, -9, -2, -1}}})
+  // not tile. STD's case (iv) built its own diamond with a weaker tiling check (same-sign
+  // octahedron tets only), which accepted overlapping tets; it now takes TPTD's own checked
+  // decomposition.
+  for (const Cell& c :
+       {Cell{{4, -1, -4, 1, -2, 4, 0.1, -0.1}}, Cell{{1, 0.3, -1, 1, -1, 3, 0.6, 0.3}},
+        Cell{{1, -1, -1, -0.4, -2, 1, -0.42, -0.5}}, Cell{{1, -2, -2, 1, -1, 2, -0.2, -0.4}},
+        Cell{{-6, -3, 2, -4, -3, -4, -4, 2}},
+        // the catalogue's "std iv (unmatched)" cell, at w = -1.9375
+        Cell{{-2, -1, -1, -9, 8, -9, -2, -1}}})
     EXPECT_EQ(first_std_failure(c), -1) << "STD fails again on this cell";
 }
 
@@ -52,8 +54,9 @@ TEST(StdCtdRegressions, CtdIntervalVolumeRightOnFormerFailures) {
   // Were failures: random #8785 and #5631 of seed 1, and the catalogue's "iv fallback (matches)"
   // cell (CTD uses STD away from cells holding both boundary isosurfaces).
   int failing = 0;
-  for (const Cell& c : {Cell{{1, -1, -1, 1, -2, 6, 0.2, -0.1}}, Cell{{3, -1, -2, 3, -0.18, -0.17, 4, -0.9}},
-                        Cell{{-6, -3, 2, -4, -3, -4, -4, 2}}}) {
+  for (const Cell& c :
+       {Cell{{1, -1, -1, 1, -2, 6, 0.2, -0.1}}, Cell{{3, -1, -2, 3, -0.18, -0.17, 4, -0.9}},
+        Cell{{-6, -3, 2, -4, -3, -4, -4, 2}}}) {
     const auto a = verify::analyze_exact(c, nullptr, {false, false, false});
     bool any = false;
     for (int j1 = 0; j1 <= a.level_count && !any; ++j1)
@@ -66,7 +69,8 @@ TEST(StdCtdRegressions, CtdIntervalVolumeRightOnFormerFailures) {
 }
 
 TEST(StdCtdFindings, StdAndCtdCertifyOnOrdinaryCells) {
-  // The checks themselves accept correct decompositions: the MC33 4.1.2 tunnel cell, every interval.
+  // The checks themselves accept correct decompositions: the MC33 4.1.2 tunnel cell, every
+  // interval.
   const Cell c{{8, -2, -1, -4, -2, -1, -4, 8}};
   const auto a = verify::analyze_exact(c, nullptr, {false, false, false});
   for (int j = 0; j <= a.level_count; ++j) {
@@ -84,14 +88,16 @@ TEST(StdCtdFindings, StdCheckFindsTheIsovaluesIntervalExactly) {
   // (lower < w < upper); where a level is within an ulp of w (row (1.0999999999999996,
   // 1.0999999999999999) with the exact isovalue 1.0999999999999999) no row passed, "undecided: no
   // interval contains the isovalue". The row is now found from the levels of the numbers both
-  // analyses rank. The cells of the corpus entries std-d8fd24dd, std-4eb84993, std-d0f94afd (DBL_MAX).
+  // analyses rank. The cells of the corpus entries std-d8fd24dd, std-4eb84993, std-d0f94afd
+  // (DBL_MAX).
   struct Item {
     Cell cell;
     int j;
   };
-  for (const Item& it : {Item{{{-1, 2, -1.0000000000000007, 6, -0.9999999999999997, 6, 2, -1}}, 5},
-                         Item{{{2, 7, 7, -1, 6.999999999999997, -0.9999999999999997, -1, -2}}, 6},
-                         Item{{{4, 1.7976931348623157e+308, -4, 4, 2, 0, 1.7976931348623157e+308, 8}}, 8}}) {
+  for (const Item& it :
+       {Item{{{-1, 2, -1.0000000000000007, 6, -0.9999999999999997, 6, 2, -1}}, 5},
+        Item{{{2, 7, 7, -1, 6.999999999999997, -0.9999999999999997, -1, -2}}, 6},
+        Item{{{4, 1.7976931348623157e+308, -4, 4, 2, 0, 1.7976931348623157e+308, 8}}, 8}}) {
     const CheckResult r = std_check(it.cell, it.j);
     EXPECT_TRUE(r.certified()) << it.j << ": " << r.detail;
     // Every interval of the cell is placed (decided one way or the other, never "no interval").
@@ -123,6 +129,7 @@ TEST(StdCtdFindings, CtdCheckTakesMethodCWhereMethodMIsUndecided) {
         ++pairs;
       }
   }
-  EXPECT_GT(m_undecided, 0) << "method M decides every interval of this cell: not the FZ-H situation";
+  EXPECT_GT(m_undecided, 0)
+      << "method M decides every interval of this cell: not the FZ-H situation";
   EXPECT_GE(pairs, 28);
 }

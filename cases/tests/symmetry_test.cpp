@@ -62,7 +62,8 @@ TEST(SignClasses, KnownClassCounts) {
 }
 
 TEST(SignClasses, TransformMapsToRepresentative) {
-  for (SignGroup grp : {SignGroup::full48, SignGroup::full48_complement, SignGroup::rotations_complement}) {
+  for (SignGroup grp :
+       {SignGroup::full48, SignGroup::full48_complement, SignGroup::rotations_complement}) {
     int total = 0;
     std::set<int> reps;
     for (const auto& e : sign_classes(grp)) {
@@ -90,7 +91,8 @@ TEST(SignClasses, LorensenCases) {
   for (int c = 0; c < 15; ++c) EXPECT_EQ(lorensen_case(lorensen_representative(c)), c);
   // 11 and 14 are mirror images: one class under all 48 symmetries and complement.
   const auto& full = sign_classes(SignGroup::full48_complement);
-  EXPECT_EQ(full[lorensen_representative(11)].representative, full[lorensen_representative(14)].representative);
+  EXPECT_EQ(full[lorensen_representative(11)].representative,
+            full[lorensen_representative(14)].representative);
 }
 
 TEST(SignClasses, CellTransformMovesValuesWithCorners) {

@@ -22,14 +22,16 @@ std::string slurp(const std::string& path) {
 
 TEST(GeneratedTables, RegeneratedIntoATempDirEqualTheCheckedInFiles) {
   namespace fs = std::filesystem;
-  const fs::path tmp = fs::temp_directory_path() / ("tptd_cases_regen_" + std::to_string(::getpid()));
+  const fs::path tmp =
+      fs::temp_directory_path() / ("tptd_cases_regen_" + std::to_string(::getpid()));
   const auto files = tptd::cases::generate_tables();
   ASSERT_FALSE(files.empty());
   for (const auto& f : files) {
     ASSERT_TRUE(tptd::cases::write_file((tmp / f.path).string(), f.content));
     const std::string mine = slurp((tmp / f.path).string());
     const std::string checked_in = slurp(std::string(TPTD_SOURCE_DIR) + "/" + f.path);
-    EXPECT_EQ(mine, checked_in) << f.path << " differs from the regenerated file: run `tptd cases regenerate`";
+    EXPECT_EQ(mine, checked_in)
+        << f.path << " differs from the regenerated file: run `tptd cases regenerate`";
   }
   fs::remove_all(tmp);
 }

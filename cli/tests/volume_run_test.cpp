@@ -44,8 +44,8 @@ Captured run_captured(const VolumeCommand& c, const std::vector<std::string>& ar
 const std::vector<std::string> kSmallSphere = {"--synthetic", "sphere", "--size", "4"};
 
 TEST(VolumeRun, WarnsOnStderrWhenTheLibraryCountsTptdFallbacks) {
-  const VolumeCommand c{"anycommand", "help\n", {}, MeshKind::tets, false, nullptr,
-                        three_fallbacks};
+  const VolumeCommand c{"anycommand", "help\n",       {}, MeshKind::tets, false,
+                        nullptr,      three_fallbacks};
   std::vector<std::string> args = kSmallSphere;
   args.insert(args.end(), {"--stats", "none"});
   const Captured r = run_captured(c, args);
@@ -55,8 +55,8 @@ TEST(VolumeRun, WarnsOnStderrWhenTheLibraryCountsTptdFallbacks) {
 }
 
 TEST(VolumeRun, TheStatsTableRepeatsTheWarning) {
-  const VolumeCommand c{"anycommand", "help\n", {}, MeshKind::tets, false, nullptr,
-                        three_fallbacks};
+  const VolumeCommand c{"anycommand", "help\n",       {}, MeshKind::tets, false,
+                        nullptr,      three_fallbacks};
   const Captured r = run_captured(c, kSmallSphere);
   EXPECT_NE(r.out.find("\n  WARNING: 3 cells where TPTD failed, decomposed by the centre "
                        "fallback\n"),
@@ -65,8 +65,8 @@ TEST(VolumeRun, TheStatsTableRepeatsTheWarning) {
 }
 
 TEST(VolumeRun, NoWarningWithoutFallbacks) {
-  const VolumeCommand c{"anycommand", "help\n", {}, MeshKind::triangles, false, nullptr,
-                        no_fallback};
+  const VolumeCommand c{"anycommand", "help\n", {},         MeshKind::triangles,
+                        false,        nullptr,  no_fallback};
   const Captured r = run_captured(c, kSmallSphere);
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.err, "");
@@ -74,8 +74,8 @@ TEST(VolumeRun, NoWarningWithoutFallbacks) {
 }
 
 TEST(VolumeRun, HelpIsPrintedBeforeAnyArgumentIsChecked) {
-  const VolumeCommand c{"anycommand", "the help\n", {}, MeshKind::tets, false, nullptr,
-                        three_fallbacks};
+  const VolumeCommand c{"anycommand", "the help\n",   {}, MeshKind::tets, false,
+                        nullptr,      three_fallbacks};
   const Captured r = run_captured(c, {"--no-such-option", "--help"});
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out, "the help\n");
@@ -83,8 +83,9 @@ TEST(VolumeRun, HelpIsPrintedBeforeAnyArgumentIsChecked) {
 }
 
 TEST(VolumeRun, AnOptionTheCommandDoesNotAcceptIsUnknown) {
-  const VolumeCommand c{"anycommand", "help\n", {.interval = false, .iso = true}, MeshKind::tets,
-                        false, nullptr, three_fallbacks};
+  const VolumeCommand c{"anycommand",   "help\n", {.interval = false, .iso = true},
+                        MeshKind::tets, false,    nullptr,
+                        three_fallbacks};
   std::vector<std::string> args = kSmallSphere;
   args.insert(args.end(), {"--alpha", "0"});
   try {

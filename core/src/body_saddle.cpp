@@ -77,15 +77,20 @@ BodySaddles body_saddles(const Cell& cell) {
   // The common cells without a body saddle, decided exactly without the filtered predicates
   // (body_saddle_quick.cpp); the same answer as the full path below, note included.
   switch (detail::quick_body_saddle_note(cell)) {
-    case detail::QuickBodyNote::singular_linear: out.note = BodySaddleNote::singular_linear; return out;
+    case detail::QuickBodyNote::singular_linear:
+      out.note = BodySaddleNote::singular_linear;
+      return out;
     case detail::QuickBodyNote::negative_discriminant:
       out.note = BodySaddleNote::negative_discriminant;
       return out;
-    case detail::QuickBodyNote::zero_discriminant: out.note = BodySaddleNote::zero_discriminant; return out;
+    case detail::QuickBodyNote::zero_discriminant:
+      out.note = BodySaddleNote::zero_discriminant;
+      return out;
     case detail::QuickBodyNote::critical_point:
       if (detail::no_critical_point_in_closed_cube(cell)) return out;  // both roots outside: none
       break;
-    case detail::QuickBodyNote::undecided: break;
+    case detail::QuickBodyNote::undecided:
+      break;
   }
   // Which critical points count: exact (body_saddle_roots.cpp). Everything below only places them.
   const detail::BodySaddleRoots exact = detail::body_saddle_roots(cell);
@@ -128,7 +133,8 @@ BodySaddles body_saddles(const Cell& cell) {
         // Newton's method only where the closed form cancels (tiny h); elsewhere the closed form is
         // accurate, while Newton on the rounded coefficients can wander in near-degenerate cells.
         if (tiny_h) closed[i] = refine(c, closed[i]);
-        has_closed[i] = std::isfinite(closed[i][0]) && std::isfinite(closed[i][1]) && std::isfinite(closed[i][2]);
+        has_closed[i] = std::isfinite(closed[i][0]) && std::isfinite(closed[i][1]) &&
+                        std::isfinite(closed[i][2]);
       }
     }
   }
@@ -148,10 +154,14 @@ BodySaddles body_saddles(const Cell& cell) {
       return has_linear;
     }
     const bool closed_ok = has_closed[i] && distance_to_cube(closed[i]) < 1e-6;
-    if (closed_ok) p = closed[i];
-    else if (has_linear) p = linear;
-    else if (has_closed[i]) p = closed[i];
-    else return false;
+    if (closed_ok)
+      p = closed[i];
+    else if (has_linear)
+      p = linear;
+    else if (has_closed[i])
+      p = closed[i];
+    else
+      return false;
     return true;
   };
   // Small before big: root 0 is the smaller exactly when h > 0.
@@ -160,8 +170,10 @@ BodySaddles body_saddles(const Cell& cell) {
     if (exact.root[i] == detail::RootPlace::on_boundary) out.note = BodySaddleNote::on_boundary;
     if (exact.root[i] != detail::RootPlace::inside) continue;
     Point3 p{0.5, 0.5, 0.5};
-    place(i, p);  // nothing placeable (not met in practice): the centre, clamped below like the rest
-    for (double& x : p) x = std::isfinite(x) ? std::clamp(x, kBodySaddleInset, 1 - kBodySaddleInset) : 0.5;
+    place(i,
+          p);  // nothing placeable (not met in practice): the centre, clamped below like the rest
+    for (double& x : p)
+      x = std::isfinite(x) ? std::clamp(x, kBodySaddleInset, 1 - kBodySaddleInset) : 0.5;
     out.position[out.count] = p;
     out.value[out.count] = trilinear_value(cell, p);
     out.root[out.count] = static_cast<signed char>(exact.h_sign == 0 ? 2 : i);

@@ -7,8 +7,8 @@
 // is m_x + sigma (1 - 2t) off_x; it moves towards side x = 1 when sigma sign(A) > 0, else x = 0,
 // and reaches it at
 //   t_x = (1 + sigma sign(h) (side h + cyz) A / sqrt(E)) / 2,
-// so the first face is the axis with the smallest key sigma sign(h) (side h + cyz) A (degree 3; ties:
-// lower axis), and sqrt(E) never appears.
+// so the first face is the axis with the smallest key sigma sign(h) (side h + cyz) A (degree 3;
+// ties: lower axis), and sqrt(E) never appears.
 #include "exact_cell_polynomials.h"
 #include "exact_predicates.h"
 

@@ -25,8 +25,10 @@ int place_code(SignOf&& sign_of_coordinate_minus) {
     for (int t = 0; t < 2; ++t) {
       const int s = sign_of_coordinate_minus(axis, t);
       if (s == kUndecided) return kUndecided;
-      if (s == 0) on = true;
-      else if ((t == 0 && s < 0) || (t == 1 && s > 0)) return 16 + int(RootPlace::outside);
+      if (s == 0)
+        on = true;
+      else if ((t == 0 && s < 0) || (t == 1 && s > 0))
+        return 16 + int(RootPlace::outside);
     }
   }
   return 16 + int(on ? RootPlace::on_boundary : RootPlace::inside);

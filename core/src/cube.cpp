@@ -8,9 +8,12 @@ Point3 corner_position(int corner) {
 
 std::array<int, 2> face_free_axes(int face) {
   switch (face_axis(face)) {
-    case 0: return {1, 2};
-    case 1: return {0, 2};
-    default: return {0, 1};
+    case 0:
+      return {1, 2};
+    case 1:
+      return {0, 2};
+    default:
+      return {0, 1};
   }
 }
 

@@ -13,7 +13,9 @@ namespace {
 // Orientations known without arithmetic on the cell, computed at compile time in integer
 // coordinates (every point below doubled, so that cube and face centres are integers).
 using IPoint = std::array<int, 3>;
-constexpr IPoint doubled_corner(int k) { return {2 * (k & 1), 2 * ((k >> 1) & 1), 2 * ((k >> 2) & 1)}; }
+constexpr IPoint doubled_corner(int k) {
+  return {2 * (k & 1), 2 * ((k >> 1) & 1), 2 * ((k >> 2) & 1)};
+}
 constexpr int orient(const IPoint& a, const IPoint& b, const IPoint& c, const IPoint& d) {
   const long b0 = b[0] - a[0], b1 = b[1] - a[1], b2 = b[2] - a[2];
   const long c0 = c[0] - a[0], c1 = c[1] - a[1], c2 = c[2] - a[2];
@@ -28,8 +30,9 @@ struct CornerOrientations {
   signed char sign[4096];
   constexpr CornerOrientations() : sign() {
     for (int i = 0; i < 4096; ++i)
-      sign[i] = static_cast<signed char>(orient(doubled_corner(i & 7), doubled_corner((i >> 3) & 7),
-                                                doubled_corner((i >> 6) & 7), doubled_corner(i >> 9)));
+      sign[i] =
+          static_cast<signed char>(orient(doubled_corner(i & 7), doubled_corner((i >> 3) & 7),
+                                          doubled_corner((i >> 6) & 7), doubled_corner(i >> 9)));
   }
 };
 constexpr CornerOrientations kCornerOrientations;
@@ -68,9 +71,9 @@ constexpr ConeOrientations kConeOrientations;
 constexpr Vertex corner_vertex(int k) {
   return {VertexKind::corner, k, {double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)}, 0.0};
 }
-constexpr std::array<Vertex, 8> kCornerVertices = {corner_vertex(0), corner_vertex(1), corner_vertex(2),
-                                                   corner_vertex(3), corner_vertex(4), corner_vertex(5),
-                                                   corner_vertex(6), corner_vertex(7)};
+constexpr std::array<Vertex, 8> kCornerVertices = {
+    corner_vertex(0), corner_vertex(1), corner_vertex(2), corner_vertex(3),
+    corner_vertex(4), corner_vertex(5), corner_vertex(6), corner_vertex(7)};
 
 }  // namespace
 
@@ -97,7 +100,8 @@ DecompositionBuilder::DecompositionBuilder(const Cell& cell, const CellSaddles* 
 
 ThresholdTopology DecompositionBuilder::threshold_topology() {
   if (!saddles_) return detail::threshold_topology(out_);
-  if (exact_ranks_.size() != out_.vertices.size()) exact_ranks_ = exact_value_ranks(cell_, *saddles_, out_);
+  if (exact_ranks_.size() != out_.vertices.size())
+    exact_ranks_ = exact_value_ranks(cell_, *saddles_, out_);
   std::vector<bool> boundary;
   for (const auto& v : out_.vertices) boundary.push_back(v.kind != VertexKind::body_saddle);
   return detail::threshold_topology(out_.tets, exact_ranks_, boundary);
@@ -105,7 +109,8 @@ ThresholdTopology DecompositionBuilder::threshold_topology() {
 
 const ExactVertexPositions* DecompositionBuilder::exact_positions() {
   if (!saddles_) return nullptr;
-  if (!exact_positions_) exact_positions_ = std::make_unique<ExactVertexPositions>(cell_, *saddles_, out_);
+  if (!exact_positions_)
+    exact_positions_ = std::make_unique<ExactVertexPositions>(cell_, *saddles_, out_);
   return exact_positions_.get();
 }
 
@@ -119,8 +124,9 @@ void DecompositionBuilder::add_tet(int a, int b, int c, int d) {
   // the unit cube, so the differences are in [-1, 1], the permanent is at most 6 and Shewchuk's
   // error bound (7 + 56 u) u * 6 < 1e-14: above that the double sign is the exact one.
   const double v = signed_volume6(position(a), position(b), position(c), position(d));
-  const int sign = std::abs(v) > 1e-14 ? (v > 0 ? 1 : -1)
-                                       : orient3d_sign(position(a), position(b), position(c), position(d));
+  const int sign = std::abs(v) > 1e-14
+                       ? (v > 0 ? 1 : -1)
+                       : orient3d_sign(position(a), position(b), position(c), position(d));
   add_tet_with_sign(a, b, c, d, sign);
 }
 
@@ -130,7 +136,8 @@ void DecompositionBuilder::cone_over_face(int apex, int face) {
   if (position(apex)[face_axis(face)] != double(face_side(face))) {  // strictly inner side
     const ConeOrientations& o = kConeOrientations;
     if (s >= 0) {
-      for (int i = 0; i < 4; ++i) add_tet_with_sign(apex, q[i], q[(i + 1) % 4], s, o.saddle[face][i]);
+      for (int i = 0; i < 4; ++i)
+        add_tet_with_sign(apex, q[i], q[(i + 1) % 4], s, o.saddle[face][i]);
     } else {
       add_tet_with_sign(apex, q[0], q[1], q[2], o.kuhn[face][0]);
       add_tet_with_sign(apex, q[0], q[2], q[3], o.kuhn[face][1]);

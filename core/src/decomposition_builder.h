@@ -15,7 +15,8 @@ namespace tptd::detail {
 
 class DecompositionBuilder {
  public:
-  // Adds the 8 corners; with `saddles`, also every face saddle strictly inside and every body saddle.
+  // Adds the 8 corners; with `saddles`, also every face saddle strictly inside and every body
+  // saddle.
   DecompositionBuilder(const Cell& cell, const CellSaddles* saddles, Decomposition& out);
 
   int corner(int k) const { return k; }
@@ -27,8 +28,10 @@ class DecompositionBuilder {
   void add_tet(int a, int b, int c, int d);
   // The same when the sign of (a,b,c,d) at the double positions is known: c and d swapped if < 0.
   void add_tet_with_sign(int a, int b, int c, int d, int sign) {
-    if (sign < 0) out_.tets.push_back({a, b, d, c});
-    else out_.tets.push_back({a, b, c, d});
+    if (sign < 0)
+      out_.tets.push_back({a, b, d, c});
+    else
+      out_.tets.push_back({a, b, c, d});
   }
 
   // Cone from `apex` over face `face`, obeying the face rule: four tets over the four triangles at

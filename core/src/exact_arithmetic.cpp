@@ -94,7 +94,8 @@ Dyadic Dyadic::add(const Dyadic& a, const Dyadic& b, bool negate_b) {
     return r;
   }
   const int e = std::min(a.exponent_, b.exponent_);
-  const Limbs ma = shifted_left(a.mag_, a.exponent_ - e), mb = shifted_left(b.mag_, b.exponent_ - e);
+  const Limbs ma = shifted_left(a.mag_, a.exponent_ - e),
+              mb = shifted_left(b.mag_, b.exponent_ - e);
   Dyadic r;
   r.exponent_ = e;
   if (a.negative_ == b_negative) {
@@ -109,8 +110,12 @@ Dyadic Dyadic::add(const Dyadic& a, const Dyadic& b, bool negate_b) {
   return r;
 }
 
-Dyadic operator+(const Dyadic& a, const Dyadic& b) { return Dyadic::add(a, b, false); }
-Dyadic operator-(const Dyadic& a, const Dyadic& b) { return Dyadic::add(a, b, true); }
+Dyadic operator+(const Dyadic& a, const Dyadic& b) {
+  return Dyadic::add(a, b, false);
+}
+Dyadic operator-(const Dyadic& a, const Dyadic& b) {
+  return Dyadic::add(a, b, true);
+}
 Dyadic operator-(const Dyadic& a) {
   Dyadic r = a;
   if (!r.mag_.empty()) r.negative_ = !r.negative_;

@@ -3,8 +3,8 @@
 // "Exact decisions").
 //
 // Every predicate is ONE template, evaluated first with `Bounded` (a double with a running bound on
-// its absolute error) and, only when some sign is not decided by that bound, with `Dyadic` (an exact
-// binary fraction: a big integer times a power of two). Doubles are dyadic rationals, and the
+// its absolute error) and, only when some sign is not decided by that bound, with `Dyadic` (an
+// exact binary fraction: a big integer times a power of two). Doubles are dyadic rationals, and the
 // predicates use only +, - and *, so the exact path is exact for every finite input: no underflow,
 // no overflow, no rounding. No CGAL, no GMP.
 //

@@ -5,7 +5,8 @@
 // same for the cell and for normalized_cell(cell) (scaled by a power of two).
 //
 // Critical values are represented as (a + b sqrt(E)) / q with polynomials a, b, q and ONE
-// E = -A B C per cell (body saddles; see body_saddle_roots.cpp); corners and face saddles have b = 0.
+// E = -A B C per cell (body saddles; see body_saddle_roots.cpp); corners and face saddles have b =
+// 0.
 #include <array>
 #include <cmath>
 

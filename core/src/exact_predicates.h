@@ -1,7 +1,7 @@
 #pragma once
 // Internal: core's exact topological decisions, each a filtered predicate (a double evaluation with
-// an error bound, an exact fallback only when the bound cannot decide; exact_arithmetic.h). One file
-// per job:
+// an error bound, an exact fallback only when the bound cannot decide; exact_arithmetic.h). One
+// file per job:
 //   face_saddle_order.cpp   which of two face saddle values is smaller
 //   body_saddle_roots.cpp   whether each critical point of F is inside, on or outside the cube
 //   body_saddle_exit_face.cpp  which face a body saddle's partner left by (case v, s_b = 1)
@@ -46,8 +46,8 @@ enum class RootPlace : unsigned char { none, inside, on_boundary, outside };
 // body_saddle.h); root[0] is the smaller exactly when h > 0. With h == 0: at most one, root[0]
 // (the solution of the linear gradient system), root[1] = none.
 struct BodySaddleRoots {
-  int h_sign = 0;    // sign of the xyz coefficient
-  int e_sign = 0;    // sign of E (h != 0 only)
+  int h_sign = 0;  // sign of the xyz coefficient
+  int e_sign = 0;  // sign of E (h != 0 only)
   std::array<RootPlace, 2> root{RootPlace::none, RootPlace::none};
 };
 BodySaddleRoots body_saddle_roots(const Cell& cell);
@@ -80,10 +80,11 @@ std::array<double, 3> body_saddle_abc(const Cell& normalized);
 // The rank of every vertex value of `d` (decomposed from `cell` with `saddles`) in the exact order
 // of the critical values the vertices stand for (corner values, face saddle values n/d, body saddle
 // values); equal values get equal ranks. Body saddle i is saddles.body.root[i].
-std::vector<double> exact_value_ranks(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
-                                      bool exact_only = false);
+std::vector<double> exact_value_ranks(const Cell& cell, const CellSaddles& saddles,
+                                      const Decomposition& d, bool exact_only = false);
 
 // sign(det[b-a, c-a, d-a]) of the double points, exact (finite coordinates).
-int orient3d_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d, bool exact_only = false);
+int orient3d_sign(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                  bool exact_only = false);
 
 }  // namespace tptd::detail

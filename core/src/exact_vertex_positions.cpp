@@ -32,7 +32,8 @@ RootNumber<T> mul(const RootNumber<T>& x, const RootNumber<T>& y, const T& E) {
 }
 
 template <class T>
-HomogeneousPoints<T> homogeneous_points(const Cell& normalized, const CellSaddles& s, const Decomposition& d) {
+HomogeneousPoints<T> homogeneous_points(const Cell& normalized, const CellSaddles& s,
+                                        const Decomposition& d) {
   const CellPolynomials<T> p(normalized);
   HomogeneousPoints<T> out;
   const T A = p.A(), B = p.B(), C = p.C();
@@ -49,11 +50,13 @@ HomogeneousPoints<T> homogeneous_points(const Cell& normalized, const CellSaddle
       const T den = (g00 - g10) + (g11 - g01);
       const auto fa = face_free_axes(f);
       T num[2] = {g00 - g01, g00 - g10};
-      if (s.face[f].on_boundary_by_ties) {  // clamp num/den into [inset, 1 - inset], as the vertex is
+      if (s.face[f]
+              .on_boundary_by_ties) {  // clamp num/den into [inset, 1 - inset], as the vertex is
         const int ds = den.sign();
         for (T& x : num) {
           const T lo = den * T(kFaceSaddleInset), hi = den * T(1 - kFaceSaddleInset);
-          const int below = sign_product((x - lo).sign(), ds), above = sign_product((x - hi).sign(), ds);
+          const int below = sign_product((x - lo).sign(), ds),
+                    above = sign_product((x - hi).sign(), ds);
           if (below == kUndecided || above == kUndecided || ds == kUndecided) {
             out.w_sign.push_back(kUndecided);  // let the exact path decide
             out.point.push_back(q);
@@ -67,7 +70,8 @@ HomogeneousPoints<T> homogeneous_points(const Cell& normalized, const CellSaddle
       q[fa[0]] = rn(num[0]);
       q[fa[1]] = rn(num[1]);
       q[3] = rn(den);
-    } else if (v.kind == VertexKind::body_saddle && (s.body.root[v.index] == 0 || s.body.root[v.index] == 1)) {
+    } else if (v.kind == VertexKind::body_saddle &&
+               (s.body.root[v.index] == 0 || s.body.root[v.index] == 1)) {
       // x = (-cyz sign(h) A - sigma sqrt(E)) / (|h| A), sigma = +1 for root 0; W = |h| A B C.
       const int hs = p.h.sign();
       if (hs == kUndecided || hs == 0) {
@@ -105,7 +109,9 @@ int dominant_part_sign(const Bounded& a, const Bounded& b, const Bounded& E) {
   const int sa = a.sign(), sb = b.sign();
   if ((sa == kUndecided) == (sb == kUndecided)) return kUndecided;
   // |a| <= bound_a (inflated against the rounding of the bound itself), likewise for b.
-  auto bound = [](const Bounded& x) { return Bounded((std::abs(x.v) + x.e * (1 + 1e-6)) * (1 + 0x1p-50)); };
+  auto bound = [](const Bounded& x) {
+    return Bounded((std::abs(x.v) + x.e * (1 + 1e-6)) * (1 + 0x1p-50));
+  };
   if (sa == kUndecided && sb != 0) {
     const Bounded amax = bound(a);
     return (b * b * E - amax * amax).sign() == 1 ? sb : kUndecided;
@@ -171,7 +177,8 @@ std::vector<double> displacements(const HomogeneousPoints<Bounded>& h, const Dec
       if (!(q[k].b.v == 0 && q[k].b.e == 0)) N = N + q[k].b * Bounded(s, s_err);
       const double n_err = N.e * kInflate;
       const double x = N.v / W.v;
-      const double err = (n_err * aw + std::abs(N.v) * w_err) / (aw * (aw - w_err)) * kInflate + 2 * kU * std::abs(x);
+      const double err = (n_err * aw + std::abs(N.v) * w_err) / (aw * (aw - w_err)) * kInflate +
+                         2 * kU * std::abs(x);
       const double dk = (std::abs(d.vertices[i].position[k] - x) + err) * kInflate;
       delta = std::isfinite(x) && std::isfinite(err) ? std::max(delta, dk) : INFINITY;
     }
@@ -182,14 +189,13 @@ std::vector<double> displacements(const HomogeneousPoints<Bounded>& h, const Dec
 
 }  // namespace
 
-ExactVertexPositions::ExactVertexPositions(const Cell& cell, const CellSaddles& saddles, const Decomposition& d)
+ExactVertexPositions::ExactVertexPositions(const Cell& cell, const CellSaddles& saddles,
+                                           const Decomposition& d)
     : saddles_(saddles), d_(d) {
   normalized_ = exactly_scaled_cell(cell);
   filter_ = homogeneous_points<Bounded>(normalized_, saddles_, d_);
   displacement_ = displacements(filter_, d_);
 }
-
-
 
 ExactVertexPositions::~ExactVertexPositions() = default;
 
@@ -200,7 +206,8 @@ int ExactVertexPositions::orient(int a, int b, int c, int d, bool exact_only) co
     // at most (1 + eta)^3 - 1, and the double determinant is within 4.7e-15 of its exact value
     // (Shewchuk's bound with permanent <= 6). Far above both, the sign at the exact positions is
     // the double sign.
-    const double eta = 2 * std::max({displacement_[a], displacement_[b], displacement_[c], displacement_[d]});
+    const double eta =
+        2 * std::max({displacement_[a], displacement_[b], displacement_[c], displacement_[d]});
     if (eta < 1e-6) {
       const auto& v = d_.vertices;
       const double det = signed_volume6(v[a].position, v[b].position, v[c].position, v[d].position);
@@ -210,7 +217,9 @@ int ExactVertexPositions::orient(int a, int b, int c, int d, bool exact_only) co
     const int s = orient_code(filter_, {a, b, c, d});
     if (s != kUndecided) return s;
   }
-  if (!exact_) exact_ = std::make_unique<HomogeneousPoints<Dyadic>>(homogeneous_points<Dyadic>(normalized_, saddles_, d_));
+  if (!exact_)
+    exact_ = std::make_unique<HomogeneousPoints<Dyadic>>(
+        homogeneous_points<Dyadic>(normalized_, saddles_, d_));
   return orient_code(*exact_, {a, b, c, d});
 }
 

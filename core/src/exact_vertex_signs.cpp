@@ -14,11 +14,15 @@ namespace {
 
 // The exact number vertex `v` stands for.
 template <class T>
-RootValue<T> vertex_root_value(const CellPolynomials<T>& p, const CellSaddles& s, const Vertex& v, bool is_centre) {
+RootValue<T> vertex_root_value(const CellPolynomials<T>& p, const CellSaddles& s, const Vertex& v,
+                               bool is_centre) {
   switch (v.kind) {
-    case VertexKind::corner: return {p.f[v.index], T(0.0), T(1.0)};
-    case VertexKind::face_saddle: return face_saddle_root_value(p, v.index);
-    case VertexKind::body_saddle: break;
+    case VertexKind::corner:
+      return {p.f[v.index], T(0.0), T(1.0)};
+    case VertexKind::face_saddle:
+      return face_saddle_root_value(p, v.index);
+    case VertexKind::body_saddle:
+      break;
   }
   if (is_centre) {  // F(1/2, 1/2, 1/2) = (f_0 + ... + f_7) / 8
     const T sum = ((p.f[0] + p.f[1]) + (p.f[2] + p.f[3])) + ((p.f[4] + p.f[5]) + (p.f[6] + p.f[7]));
@@ -33,7 +37,8 @@ RootValue<T> vertex_root_value(const CellPolynomials<T>& p, const CellSaddles& s
     return {T(2.0) * det * p.c0 + p.cx * xn + p.cy * yn + p.cz * zn, T(0.0), T(2.0) * det};
   }
   const T h2 = p.h * p.h;
-  const T Kn = p.c0 * h2 - p.h * (p.cx * p.cyz + p.cy * p.cxz + p.cz * p.cxy) + T(2.0) * p.cxy * p.cyz * p.cxz;
+  const T Kn = p.c0 * h2 - p.h * (p.cx * p.cyz + p.cy * p.cxz + p.cz * p.cxy) +
+               T(2.0) * p.cxy * p.cyz * p.cxz;
   const double sigma = root == 0 ? 1.0 : -1.0;
   const double hs = p.h.sign() > 0 ? 1.0 : -1.0;  // h != 0 exactly (root is 0 or 1)
   return {Kn, T(-2.0 * sigma * hs), h2};
@@ -47,7 +52,8 @@ T radicand(const CellPolynomials<T>& p) {
 // w scaled like normalized_cell scales the cell, when that scaling is exact for w and for every
 // corner value (scaling by 2^-e rounds values that become subnormal, e.g. 1e-300 next to DBL_MAX)
 // and finite; else the filter is skipped and the exact path runs on the unscaled cell.
-std::optional<double> scaled_isovalue(const Cell& cell, const Cell& normalized, double w, int exponent) {
+std::optional<double> scaled_isovalue(const Cell& cell, const Cell& normalized, double w,
+                                      int exponent) {
   for (int k = 0; k < 8; ++k)
     if (std::ldexp(normalized.values[k], exponent) != cell.values[k]) return std::nullopt;
   const double ws = std::ldexp(w, -exponent);
@@ -57,7 +63,8 @@ std::optional<double> scaled_isovalue(const Cell& cell, const Cell& normalized, 
 
 bool is_centre_vertex(const CellSaddles& s, const Decomposition& d, int i, int centre) {
   const Vertex& v = d.vertices[size_t(i)];
-  return v.kind == VertexKind::body_saddle && (i == centre || v.index < 0 || v.index >= s.body.count);
+  return v.kind == VertexKind::body_saddle &&
+         (i == centre || v.index < 0 || v.index >= s.body.count);
 }
 
 }  // namespace
@@ -81,8 +88,9 @@ int face_saddle_value_sign(const Cell& cell, int face, double w, bool exact_only
   return predicate(CellPolynomials<Dyadic>(cell), w);
 }
 
-std::vector<signed char> vertex_value_signs(const Cell& cell, const CellSaddles& s, const Decomposition& d, double w,
-                                            int centre, bool exact_only) {
+std::vector<signed char> vertex_value_signs(const Cell& cell, const CellSaddles& s,
+                                            const Decomposition& d, double w, int centre,
+                                            bool exact_only) {
   const int n = int(d.vertices.size());
   std::vector<signed char> out(size_t(n), 0);
   if (std::isinf(w)) {  // every value is finite
@@ -111,16 +119,20 @@ std::vector<signed char> vertex_value_signs(const Cell& cell, const CellSaddles&
       bE = radicand(*bp);
     }
     const RootValue<Bounded> x = vertex_root_value(*bp, s, v, is_centre_vertex(s, d, i, centre));
-    const int r = compare_root_values(x, RootValue<Bounded>{Bounded(*ws), Bounded(0.0), Bounded(1.0)}, bE);
-    if (r == kUndecided) todo.push_back(i);
-    else out[size_t(i)] = static_cast<signed char>(r);
+    const int r =
+        compare_root_values(x, RootValue<Bounded>{Bounded(*ws), Bounded(0.0), Bounded(1.0)}, bE);
+    if (r == kUndecided)
+      todo.push_back(i);
+    else
+      out[size_t(i)] = static_cast<signed char>(r);
   }
   if (todo.empty()) return out;
   const CellPolynomials<Dyadic> p(cell);
   const Dyadic E = radicand(p);
   const RootValue<Dyadic> wv{Dyadic(w), Dyadic(0.0), Dyadic(1.0)};
   for (int i : todo) {
-    const RootValue<Dyadic> x = vertex_root_value(p, s, d.vertices[size_t(i)], is_centre_vertex(s, d, i, centre));
+    const RootValue<Dyadic> x =
+        vertex_root_value(p, s, d.vertices[size_t(i)], is_centre_vertex(s, d, i, centre));
     out[size_t(i)] = static_cast<signed char>(compare_root_values(x, wv, E));
   }
   return out;

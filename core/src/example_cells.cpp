@@ -22,8 +22,10 @@ std::span<const ExampleCell> example_cells() {
       {"v: 2 body saddles, one next to a face", {{0, -6, -7, 7, -6, -5, 7, -9}}},
       {"v: 1 body saddle, free quads flipped to tile", {{-3, 2, -1, -9, 2, 1, -3, 4}}},
       {"iv: diamond does not tile, corner stars + cone match it", {{-1, -6, -7, 0, -4, -1, 9, -2}}},
-      {"iv: diamond does not tile, stars + corner cone match it", {{8.9, -2.7, -2.2, -1.3, -3.7, -2.3, 2.1, -8.4}}},
-      {"iv: diamond does not tile, corner pair + relinked stars", {{-6.2, -1.8, -5.5, -5.6, -1.6, -3, -9.5, 8.4}}},
+      {"iv: diamond does not tile, stars + corner cone match it",
+       {{8.9, -2.7, -2.2, -1.3, -3.7, -2.3, 2.1, -8.4}}},
+      {"iv: diamond does not tile, corner pair + relinked stars",
+       {{-6.2, -1.8, -5.5, -5.6, -1.6, -3, -9.5, 8.4}}},
       {"v: symmetric, no two-pyramid choice tiles (fallback)", {{1, 5, 5, -7, 5, -7, -7, -1}}},
   };
   return cells;

@@ -20,7 +20,8 @@ constexpr FaceLayout layout(int face) {
   const int base = side << axis;
   return {base, base | 1 << ua, base | 1 << va, base | 1 << ua | 1 << va, axis, side, ua, va};
 }
-constexpr FaceLayout kFaceLayouts[6] = {layout(0), layout(1), layout(2), layout(3), layout(4), layout(5)};
+constexpr FaceLayout kFaceLayouts[6] = {layout(0), layout(1), layout(2),
+                                        layout(3), layout(4), layout(5)};
 
 }  // namespace
 
@@ -98,8 +99,8 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   s.position[L.u_axis] = s.u;
   s.position[L.v_axis] = s.v;
   s.status = separated || separated_by_ties ? FaceSaddleStatus::inside
-             : touching ? FaceSaddleStatus::on_boundary
-                        : FaceSaddleStatus::outside;
+             : touching                     ? FaceSaddleStatus::on_boundary
+                                            : FaceSaddleStatus::outside;
   s.on_boundary_by_ties = separated_by_ties;
   return s;
 }

@@ -11,7 +11,8 @@ int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool ex
   const Cell normalized = exactly_scaled_cell(cell);
   auto predicate = [&](const auto& p) {
     using T = typename std::decay_t<decltype(p.h)>;
-    return compare_root_values(face_saddle_root_value(p, face_a), face_saddle_root_value(p, face_b), T(0.0));
+    return compare_root_values(face_saddle_root_value(p, face_a), face_saddle_root_value(p, face_b),
+                               T(0.0));
   };
   return exact ? exact_only(normalized, predicate) : filtered(normalized, predicate);
 }
@@ -25,10 +26,14 @@ FaceSaddleOrder::FaceSaddleOrder(const Cell& cell) {
 }
 
 int FaceSaddleOrder::compare(int face_a, int face_b) const {
-  const RootValue<Bounded> x{{n_[face_a], n_err_[face_a]}, Bounded(0.0), {d_[face_a], d_err_[face_a]}};
-  const RootValue<Bounded> y{{n_[face_b], n_err_[face_b]}, Bounded(0.0), {d_[face_b], d_err_[face_b]}};
+  const RootValue<Bounded> x{
+      {n_[face_a], n_err_[face_a]}, Bounded(0.0), {d_[face_a], d_err_[face_a]}};
+  const RootValue<Bounded> y{
+      {n_[face_b], n_err_[face_b]}, Bounded(0.0), {d_[face_b], d_err_[face_b]}};
   const int r = compare_root_values(x, y, Bounded(0.0));
-  return r != kUndecided ? r : compare_face_saddle_values(normalized_, face_a, face_b, /*exact_only=*/true);
+  return r != kUndecided
+             ? r
+             : compare_face_saddle_values(normalized_, face_a, face_b, /*exact_only=*/true);
 }
 
 bool face_saddle_value_less(const Cell& cell, int face_a, int face_b) {

@@ -6,7 +6,8 @@ namespace tptd {
 
 void decompose_five_fold(const Cell& cell, int parity, Decomposition& out) {
   detail::DecompositionBuilder b(cell, nullptr, out);
-  // Parity 0 keeps the corners of odd bit count {1,2,4,7} as the central tet; parity 1 the even ones.
+  // Parity 0 keeps the corners of odd bit count {1,2,4,7} as the central tet; parity 1 the even
+  // ones.
   const int flip = (parity & 1) ? 1 : 0;
   const int central[4] = {1 ^ flip, 2 ^ flip, 4 ^ flip, 7 ^ flip};
   b.add_tet(central[0], central[1], central[2], central[3]);

@@ -1,8 +1,8 @@
 #include "pl_threshold_topology.h"
 
 #include <algorithm>
-#include <numeric>
 #include <cstdint>
+#include <numeric>
 
 namespace tptd::detail {
 namespace {
@@ -84,7 +84,7 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
   out.rows.reserve(2 * (levels.size() + 1));
   const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
   for (std::size_t i = 0; i <= levels.size(); ++i) {
-    const double w = i == 0 ? levels.front() - 1
+    const double w = i == 0               ? levels.front() - 1
                      : i == levels.size() ? levels.back() + 1
                                           : (levels[i - 1] + levels[i]) / 2;
     for (int sign : {1, -1}) {
@@ -98,8 +98,8 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
       for (int k = 0; k < tet_count; ++k) T += (tet[k] & in) == tet[k];
       int up_label[32], rest_label[32], up_touching, rest_touching_boundary;
       const int b0 = components(in, adj, 0, up_label, &up_touching);
-      const int rest_components = components(outside, adj, boundary_mask, rest_label,
-                                             &rest_touching_boundary);
+      const int rest_components =
+          components(outside, adj, boundary_mask, rest_label, &rest_touching_boundary);
       // A component of the complement that misses the boundary is a void of {F > w}.
       const int b2 = rest_components - rest_touching_boundary;
       const int b1 = int(b0 + b2 - (V - E + F - T));
@@ -120,7 +120,8 @@ ThresholdTopology threshold_topology_general(const std::vector<std::array<int, 4
 ThresholdTopology threshold_topology(const std::vector<std::array<int, 4>>& tets,
                                      const std::vector<double>& values,
                                      const std::vector<bool>& boundary) {
-  if (values.size() <= 32 && tets.size() <= 64) return threshold_topology_small(tets, values, boundary);
+  if (values.size() <= 32 && tets.size() <= 64)
+    return threshold_topology_small(tets, values, boundary);
   return threshold_topology_general(tets, values, boundary);
 }
 
@@ -138,7 +139,8 @@ ThresholdTopology threshold_topology_general(const std::vector<std::array<int, 4
   for (auto t : tets) {
     std::sort(t.begin(), t.end());
     for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) edge_keys.push_back(std::uint32_t(t[i]) << 10 | std::uint32_t(t[j]));
+      for (int j = i + 1; j < 4; ++j)
+        edge_keys.push_back(std::uint32_t(t[i]) << 10 | std::uint32_t(t[j]));
     for (int skip = 0; skip < 4; ++skip) {
       std::uint32_t key = 0;
       for (int i = 0; i < 4; ++i)
@@ -153,13 +155,15 @@ ThresholdTopology threshold_topology_general(const std::vector<std::array<int, 4
   std::vector<std::array<int, 2>> edge_set;
   for (std::uint32_t k : edge_keys) edge_set.push_back({int(k >> 10), int(k & 1023)});
   std::vector<std::array<int, 3>> tri_set;
-  for (std::uint32_t k : tri_keys) tri_set.push_back({int(k >> 20), int((k >> 10) & 1023), int(k & 1023)});
+  for (std::uint32_t k : tri_keys)
+    tri_set.push_back({int(k >> 20), int((k >> 10) & 1023), int(k & 1023)});
   std::vector<double> levels(values);
   std::sort(levels.begin(), levels.end());
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   std::vector<double> thresholds;
   thresholds.push_back(levels.front() - 1);
-  for (std::size_t i = 0; i + 1 < levels.size(); ++i) thresholds.push_back((levels[i] + levels[i + 1]) / 2);
+  for (std::size_t i = 0; i + 1 < levels.size(); ++i)
+    thresholds.push_back((levels[i] + levels[i + 1]) / 2);
   thresholds.push_back(levels.back() + 1);
 
   ThresholdTopology out;

@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "exact_predicates.h"
-#include "tptd/exact_vertex_signs.h"
 #include "tptd/cube.h"
+#include "tptd/exact_vertex_signs.h"
 #include "tptd/tptd.h"
 
 namespace tptd {
@@ -48,10 +48,11 @@ class Builder {
   int body() const { return body_; }
   // Cone from `apex` over face f's two or four triangles. Every apex used (a corner not on f, a
   // face saddle strictly inside another face, a point strictly inside the cube) is off f's plane on
-  // the cube's side, and every triangle (q[i], q[i+1], saddle) runs round the face like the square's
-  // corners q, so each tet has the orientation of (centre, q0, q1, q2): decided once per face with
-  // coordinates 0, 1/2, 1 (exact in double), not from the tets' own double volumes, which underflow
-  // or cancel for slivers next to extreme saddle positions (e.g. a face saddle 1e-300 from an edge).
+  // the cube's side, and every triangle (q[i], q[i+1], saddle) runs round the face like the
+  // square's corners q, so each tet has the orientation of (centre, q0, q1, q2): decided once per
+  // face with coordinates 0, 1/2, 1 (exact in double), not from the tets' own double volumes, which
+  // underflow or cancel for slivers next to extreme saddle positions (e.g. a face saddle 1e-300
+  // from an edge).
   void cone(int apex, int f) {
     const auto q = face_corners_cyclic(f);
     const bool flip = signed_volume6({0.5, 0.5, 0.5}, corner_position(q[0]), corner_position(q[1]),
@@ -90,7 +91,6 @@ void build_face_apex(Builder& b, int apex_face) {
     if (f != apex_face) b.cone(b.face(apex_face), f);
 }
 
-
 int find(std::vector<int>& p, int x) {
   while (p[x] != x) x = p[x] = p[p[x]];
   return x;
@@ -128,8 +128,8 @@ SignComponents sign_components_of(const Decomposition& d, const std::vector<bool
   return c;
 }
 
-SignComponents exact_sign_components(const Cell& cell, const CellSaddles& s, const Decomposition& d, double w,
-                                     int centre) {
+SignComponents exact_sign_components(const Cell& cell, const CellSaddles& s, const Decomposition& d,
+                                     double w, int centre) {
   const std::vector<signed char> sign = detail::vertex_value_signs(cell, s, d, w, centre);
   std::vector<bool> plus(sign.size());
   for (size_t v = 0; v < sign.size(); ++v) plus[v] = sign[v] >= 0;
@@ -144,7 +144,8 @@ SignComponents sign_components(const Decomposition& d, double w) {
   return sign_components_of(d, plus);
 }
 
-SignComponents sign_components(const Cell& cell, const CellSaddles& saddles, const Decomposition& d, double w) {
+SignComponents sign_components(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
+                               double w) {
   return exact_sign_components(cell, saddles, d, w, -1);
 }
 
@@ -192,11 +193,18 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
   auto build = [&](const Candidate& c) {
     Builder b(cell, s, split, c.kind == 'b' ? c.arg : c.kind == 'm' ? kCentre : -1, out);
     switch (c.kind) {
-      case 'c': build_corner_apex(b, c.arg); return true;
-      case 'f': build_face_apex(b, c.arg); return true;
+      case 'c':
+        build_corner_apex(b, c.arg);
+        return true;
+      case 'f':
+        build_face_apex(b, c.arg);
+        return true;
       case 'b':
-      case 'm': build_point_apex(b); return true;
-      default: break;
+      case 'm':
+        build_point_apex(b);
+        return true;
+      default:
+        break;
     }
     // Six ambiguous faces: TPTD's own decomposition (case iv, or v with body saddles), which splits
     // every face at its saddle as STD does here, and whose diamond is checked to tile (with the
@@ -235,7 +243,8 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
   const SignComponents want = exact_sign_components(cell, s, truth, w, -1);
   for (int i = 0; i < n; ++i) {
     if (!build(cand[i])) continue;
-    const int centre = cand[i].kind == 'm' ? int(out.vertices.size()) - 1 : -1;  // the Steiner point is last
+    const int centre =
+        cand[i].kind == 'm' ? int(out.vertices.size()) - 1 : -1;  // the Steiner point is last
     if (exact_sign_components(cell, s, out, w, centre) == want) return result(cand[i], true);
   }
   for (int i = 0; i < n; ++i)

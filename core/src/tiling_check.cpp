@@ -105,7 +105,8 @@ TilingReport check_tiling(const Decomposition& d, FaceSplit split, const CellSad
 }
 
 FaceSplit face_split_of(Scheme scheme, int five_fold_parity) {
-  if (scheme == Scheme::five_fold) return five_fold_parity & 1 ? FaceSplit::five_fold_1 : FaceSplit::five_fold_0;
+  if (scheme == Scheme::five_fold)
+    return five_fold_parity & 1 ? FaceSplit::five_fold_1 : FaceSplit::five_fold_0;
   if (scheme == Scheme::six_fold) return FaceSplit::kuhn;
   return FaceSplit::tptd_face_rule;
 }

@@ -38,12 +38,23 @@ void decompose_tptd(const Cell& cell, const CellSaddles& saddles, Decomposition&
   detail::DecompositionBuilder b(cell, &saddles, out);
   out.decisions.tptd_case = c;
   switch (c) {
-    case TptdCase::i: detail::tptd_case_i_six_fold(b); break;
-    case TptdCase::ii: detail::tptd_case_ii_face_apex(saddles, b); break;
-    case TptdCase::iii: detail::tptd_case_iii_body_apex(b); break;
-    case TptdCase::iv: detail::tptd_case_iv_diamond(saddles, b); break;
-    case TptdCase::v: detail::tptd_case_v_two_pyramids(saddles, b); break;
-    case TptdCase::impossible: break;
+    case TptdCase::i:
+      detail::tptd_case_i_six_fold(b);
+      break;
+    case TptdCase::ii:
+      detail::tptd_case_ii_face_apex(saddles, b);
+      break;
+    case TptdCase::iii:
+      detail::tptd_case_iii_body_apex(b);
+      break;
+    case TptdCase::iv:
+      detail::tptd_case_iv_diamond(saddles, b);
+      break;
+    case TptdCase::v:
+      detail::tptd_case_v_two_pyramids(saddles, b);
+      break;
+    case TptdCase::impossible:
+      break;
   }
 }
 

@@ -13,12 +13,18 @@ TptdCase classify_tptd(int s_f, int s_b) {
 
 std::string_view to_string(TptdCase c) {
   switch (c) {
-    case TptdCase::i: return "i";
-    case TptdCase::ii: return "ii";
-    case TptdCase::iii: return "iii";
-    case TptdCase::iv: return "iv";
-    case TptdCase::v: return "v";
-    case TptdCase::impossible: break;
+    case TptdCase::i:
+      return "i";
+    case TptdCase::ii:
+      return "ii";
+    case TptdCase::iii:
+      return "iii";
+    case TptdCase::iv:
+      return "iv";
+    case TptdCase::v:
+      return "v";
+    case TptdCase::impossible:
+      break;
   }
   return "impossible";
 }

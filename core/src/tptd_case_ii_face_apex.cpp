@@ -1,6 +1,6 @@
-// TPTD case (ii): no body saddle, 1 to 4 face saddles. One face saddle is the apex of five pyramids,
-// one over each other face; each pyramid follows the face rule (4 tets over a face with a saddle,
-// 2 over one without). The apex face ends up split into four triangles at its saddle.
+// TPTD case (ii): no body saddle, 1 to 4 face saddles. One face saddle is the apex of five
+// pyramids, one over each other face; each pyramid follows the face rule (4 tets over a face with a
+// saddle, 2 over one without). The apex face ends up split into four triangles at its saddle.
 //
 // Which saddle: with 3 or 4 face saddles the paper takes the second biggest. We take the second
 // biggest whenever there are at least 2 (ties in value: the lower face counts as smaller), and the

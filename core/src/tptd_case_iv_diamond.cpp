@@ -10,10 +10,11 @@
 // take that one last; otherwise the lowest axis whose tets tile the cube.
 //
 // For about a quarter of uniformly random case-(iv) cells the corner and edge tets overlap (face
-// saddles close to cube edges), so no diamond tiles the cube at all. The diamond is then kept as the
-// topological reference and we take the first always-tiling alternative whose PL topology at every
-// threshold equals the diamond's: a case (ii) cone from one face saddle (ranks 2, 3, 1, 4, 0, 5 in
-// value order), or the case (v) prisms between two opposite face saddles. See docs/decomposition.md.
+// saddles close to cube edges), so no diamond tiles the cube at all. The diamond is then kept as
+// the topological reference and we take the first always-tiling alternative whose PL topology at
+// every threshold equals the diamond's: a case (ii) cone from one face saddle (ranks 2, 3, 1, 4, 0,
+// 5 in value order), or the case (v) prisms between two opposite face saddles. See
+// docs/decomposition.md.
 #include <algorithm>
 #include <map>
 #include <vector>
@@ -112,9 +113,12 @@ std::vector<std::vector<std::array<int, 3>>> triangulate_polygon(const std::vect
   if (poly.size() == 3) return {{{poly[0], poly[1], poly[2]}}};
   std::vector<std::vector<std::array<int, 3>>> out;
   for (std::size_t k = 1; k + 1 < poly.size(); ++k) {  // the triangle on edge (first, last)
-    const std::vector<int> left(poly.begin(), poly.begin() + k + 1), right(poly.begin() + k, poly.end());
-    const auto L = left.size() >= 3 ? triangulate_polygon(left) : std::vector<std::vector<std::array<int, 3>>>{{}};
-    const auto R = right.size() >= 3 ? triangulate_polygon(right) : std::vector<std::vector<std::array<int, 3>>>{{}};
+    const std::vector<int> left(poly.begin(), poly.begin() + k + 1),
+        right(poly.begin() + k, poly.end());
+    const auto L = left.size() >= 3 ? triangulate_polygon(left)
+                                    : std::vector<std::vector<std::array<int, 3>>>{{}};
+    const auto R = right.size() >= 3 ? triangulate_polygon(right)
+                                     : std::vector<std::vector<std::array<int, 3>>>{{}};
     for (const auto& l : L) {
       for (const auto& r : R) {
         auto t = l;
@@ -154,7 +158,8 @@ void add_corner_pair_and_cone(DecompositionBuilder& b, int c, int link0, int lin
     }
   }
   for (const auto& [tri, n] : count)
-    if (n == 1 && tri[0] != apex && tri[1] != apex && tri[2] != apex) b.add_tet(apex, tri[0], tri[1], tri[2]);
+    if (n == 1 && tri[0] != apex && tri[1] != apex && tri[2] != apex)
+      b.add_tet(apex, tri[0], tri[1], tri[2]);
   for (int e = 0; e < 12; ++e) {
     const auto ends = cube_edge(e);
     if (ends[0] == c || ends[1] == c || ends[0] == 7 - c || ends[1] == 7 - c) continue;
@@ -222,7 +227,8 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       }
     }
   }
-  // Two opposite corners with any triangulation of their links (the diamond's own is one of the 14).
+  // Two opposite corners with any triangulation of their links (the diamond's own is one of the
+  // 14).
   const int link_count = int(hexagon_triangulations().size());
   for (int c = 0; c < 4; ++c) {
     for (int l0 = 0; l0 < link_count; ++l0) {

@@ -1,9 +1,9 @@
 // TPTD case (v): six face saddles and one or two body saddles.
 //
 // Two body saddles (paper, Fig. 5): the saddle values sort as three small face saddles < small body
-// saddle (apex A0) < big body saddle (apex A1) < three big face saddles. Pick an axis whose two faces
-// hold one small (face f) and one big (face f') face saddle. Pyramid A0 over f, pyramid A1 over f'.
-// The rest is four prisms, one per lateral face g, with end triangles (A0, edge f∩g) and
+// saddle (apex A0) < big body saddle (apex A1) < three big face saddles. Pick an axis whose two
+// faces hold one small (face f) and one big (face f') face saddle. Pyramid A0 over f, pyramid A1
+// over f'. The rest is four prisms, one per lateral face g, with end triangles (A0, edge f∩g) and
 // (A1, edge f'∩g); a prism is coned from the saddle of g. The four quads (p, q, A1, A0) between
 // neighbouring prisms, one per lateral cube edge p-q (p on f, q on f'), are split by the diagonal
 // q-A0 or p-A1: the small corner (adjacent to the three small face saddles) is never joined to A1
@@ -11,16 +11,16 @@
 // decomposition of a prism"): we take q-A0 on both, and if that does not tile, the first other
 // combination (in a fixed order) that does.
 //
-// One body saddle B (the paper's sentence is cut off; our rule, see docs/decomposition.md): the other
-// critical point of F lies outside the cube; it is the body saddle that left, and as it crossed the
-// boundary it coincided with the saddle of the face it crossed. So that face f_c is "collapsed": its
-// face saddle takes the place of the departed apex (the pyramid over f_c has no volume, the prisms
-// reach f_c's saddle directly). B is the small apex if the departed partner is the bigger critical
-// point, else the big apex. f_c's saddle is then never the smallest or biggest of the six face
-// saddles, as the paper requires (it always has rank 2 or 3).
+// One body saddle B (the paper's sentence is cut off; our rule, see docs/decomposition.md): the
+// other critical point of F lies outside the cube; it is the body saddle that left, and as it
+// crossed the boundary it coincided with the saddle of the face it crossed. So that face f_c is
+// "collapsed": its face saddle takes the place of the departed apex (the pyramid over f_c has no
+// volume, the prisms reach f_c's saddle directly). B is the small apex if the departed partner is
+// the bigger critical point, else the big apex. f_c's saddle is then never the smallest or biggest
+// of the six face saddles, as the paper requires (it always has rank 2 or 3).
 //
-// If no choice tiles the cell (a body saddle very close to a face, say), the paper's construction is
-// kept as the reference: among tiling alternatives (cones from a body saddle, "corner cap" cones
+// If no choice tiles the cell (a body saddle very close to a face, say), the paper's construction
+// is kept as the reference: among tiling alternatives (cones from a body saddle, "corner cap" cones
 // for a body saddle next to a corner, the prisms on other axes) we take the first whose PL topology
 // at every threshold equals the reference's (decisions.fallback).
 #include <cmath>
@@ -62,8 +62,8 @@ int exit_face(const Point3& from, const Point3& to) {
 }
 
 // A body saddle next to a corner (it can even lie beyond the triangle of that corner's face
-// saddles): the corner's cap, the six face triangles at corner c, coned from `near`, and the rest of
-// the cube coned from `far`. Both apexes are interior, so the cap always tiles its part.
+// saddles): the corner's cap, the six face triangles at corner c, coned from `near`, and the rest
+// of the cube coned from `far`. Both apexes are interior, so the cap always tiles its part.
 void add_corner_cap_cones(DecompositionBuilder& b, int c, int near, int far) {
   for (int f : corner_faces(c)) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -113,7 +113,8 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
     int collapsed = -1;
     bool body_is_small = true;
     if (s.body.has_partner) {
-      // Exact (body_saddle_exit_face.cpp); the double ray test only if the root is not a closed-form one.
+      // Exact (body_saddle_exit_face.cpp); the double ray test only if the root is not a
+      // closed-form one.
       collapsed = s.body.root[0] == 0 || s.body.root[0] == 1
                       ? body_saddle_exit_face(b.cell(), s.body.root[0])
                       : exit_face(s.body.position[0], s.body.partner_position);

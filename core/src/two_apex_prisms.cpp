@@ -37,7 +37,10 @@ void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
     const int sg = b.face_saddle(g);
     int on_f[2], on_fb[2], nf = 0, nfb = 0;
     for (int c : face_corners_cyclic(g)) {
-      if (((c >> a) & 1) == face_side(f)) on_f[nf++] = c; else on_fb[nfb++] = c;
+      if (((c >> a) & 1) == face_side(f))
+        on_f[nf++] = c;
+      else
+        on_fb[nfb++] = c;
     }
     b.add_tet(sg, on_f[0], on_f[1], A0);
     b.add_tet(sg, on_fb[0], on_fb[1], A1);
@@ -66,7 +69,9 @@ std::pair<std::uint64_t, int> oriented_key(int a, int b, int c) {
   return {(std::uint64_t(a) << 32) | (std::uint64_t(b) << 16) | std::uint64_t(c), parity};
 }
 
-std::uint64_t key_of(int a, int b, int c) { return oriented_key(a, b, c).first; }
+std::uint64_t key_of(int a, int b, int c) {
+  return oriented_key(a, b, c).first;
+}
 
 // 3. Last, as the most expensive: the orientations at the exact positions.
 bool exact_orientations_positive(const Decomposition& d, const ExactVertexPositions& exact) {
@@ -116,8 +121,10 @@ bool boundary_is_face_rule_small(const Decomposition& d, const std::array<int, 6
   auto add = [&](int a, int b, int c) {
     std::uint32_t& e = find(packed(a, b, c, &parity));
     const std::uint32_t count = (e >> 16) & 3;
-    if (count == 0) e |= std::uint32_t(parity) << 18;
-    else if (count == 1 && int((e >> 18) & 1) == parity) return false;  // same orientation twice
+    if (count == 0)
+      e |= std::uint32_t(parity) << 18;
+    else if (count == 1 && int((e >> 18) & 1) == parity)
+      return false;  // same orientation twice
     if (count < 3) e += 1u << 16;
     return true;
   };
@@ -153,7 +160,8 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
       if (i < 0 || i >= n) return false;
     const Point3 &a = d.vertices[q[0]].position, &b = d.vertices[q[1]].position,
                  &c = d.vertices[q[2]].position, &e = d.vertices[q[3]].position;
-    // Positions are in the unit cube: above 1e-14 the double sign is exact (decomposition_builder.cpp).
+    // Positions are in the unit cube: above 1e-14 the double sign is exact
+    // (decomposition_builder.cpp).
     const double v = signed_volume6(a, b, c, e);
     if (v < -1e-14 || (v <= 1e-14 && orient3d_sign(a, b, c, e) != 1)) return false;
   }
@@ -175,7 +183,8 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
   for (int f = 0; f < 6; ++f) {
     const auto q = face_corners_cyclic(f);
     if (face_vertex[f] >= 0) {
-      for (int i = 0; i < 4; ++i) prescribed.push_back(key_of(q[i], q[(i + 1) % 4], face_vertex[f]));
+      for (int i = 0; i < 4; ++i)
+        prescribed.push_back(key_of(q[i], q[(i + 1) % 4], face_vertex[f]));
     } else {
       prescribed.push_back(key_of(q[0], q[1], q[2]));
       prescribed.push_back(key_of(q[0], q[2], q[3]));
@@ -197,7 +206,8 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
   for (std::size_t i = 0; i < tris.size();) {
     std::size_t j = i;
     while (j < tris.size() && tris[j].first == tris[i].first) ++j;
-    const bool is_prescribed = std::binary_search(prescribed.begin(), prescribed.end(), tris[i].first);
+    const bool is_prescribed =
+        std::binary_search(prescribed.begin(), prescribed.end(), tris[i].first);
     if (j - i == 1) {
       if (!is_prescribed) return false;
       ++boundary;

@@ -7,15 +7,15 @@
 namespace tptd::detail {
 
 struct TwoApexPlan {
-  int small_face = -1;   // f: the face joined to apex A0; f' = opposite_face(f) is joined to A1
-  int apex_small = -1;   // vertex of A0
-  int apex_big = -1;     // vertex of A1
+  int small_face = -1;  // f: the face joined to apex A0; f' = opposite_face(f) is joined to A1
+  int apex_small = -1;  // vertex of A0
+  int apex_big = -1;    // vertex of A1
   bool small_collapsed = false;  // A0 is the saddle of f itself: no pyramid over f
   bool big_collapsed = false;    // A1 is the saddle of f' itself: no pyramid over f'
-  int small_corner = -1;  // never joined to A1 (-1: no constraint)
-  int big_corner = -1;    // never joined to A0 (-1: no constraint)
-  // The quad of the k-th lateral edge (k in order of its corner on f) not fixed by the corners above
-  // takes the diagonal p-A1 if bit k is set, else q-A0.
+  int small_corner = -1;         // never joined to A1 (-1: no constraint)
+  int big_corner = -1;           // never joined to A0 (-1: no constraint)
+  // The quad of the k-th lateral edge (k in order of its corner on f) not fixed by the corners
+  // above takes the diagonal p-A1 if bit k is set, else q-A0.
   unsigned free_mask = 0;
 };
 

@@ -1,7 +1,8 @@
 // The exact order of a decomposition's vertex values. A vertex stands for a corner (value f_k), a
 // face saddle (n / d, face_saddle_order.cpp) or a body saddle. Body saddle values: with h != 0 and
 // the notation of body_saddle_roots.cpp, F at root i is
-//   (Kn - 2 sigma sign(h) sqrt(E)) / h^2,  Kn = c0 h^2 - h (cx cyz + cy cxz + cz cxy) + 2 cxy cyz cxz
+//   (Kn - 2 sigma sign(h) sqrt(E)) / h^2,  Kn = c0 h^2 - h (cx cyz + cy cxz + cz cxy) + 2 cxy cyz
+//   cxz
 // (sigma = +1 for root 0, -1 for root 1), from F = K - 2 h sigma s at the critical point with
 // K = F(m) = Kn / h^2 and s = sqrt(E) / |h|^3. With h == 0, F at the linear critical point is
 // c0 + (cx x_num + cy y_num + cz z_num) / (2 det). All share one E, so two values compare by the
@@ -30,8 +31,12 @@ struct VertexValues {
     E = -(A * B * C);
     for (const auto& v : d.vertices) {
       switch (v.kind) {
-        case VertexKind::corner: values.push_back({p.f[v.index], T(0.0), T(1.0)}); break;
-        case VertexKind::face_saddle: values.push_back(face_saddle_root_value(p, v.index)); break;
+        case VertexKind::corner:
+          values.push_back({p.f[v.index], T(0.0), T(1.0)});
+          break;
+        case VertexKind::face_saddle:
+          values.push_back(face_saddle_root_value(p, v.index));
+          break;
         case VertexKind::body_saddle: {
           const int root = s.body.root[v.index];
           if (root == 2) {
@@ -39,7 +44,8 @@ struct VertexValues {
             const T xn = p.cyz * p.cyz * p.cx - p.cxz * p.cyz * p.cy - p.cxy * p.cyz * p.cz;
             const T yn = p.cxz * p.cxz * p.cy - p.cxz * p.cyz * p.cx - p.cxy * p.cxz * p.cz;
             const T zn = p.cxy * p.cxy * p.cz - p.cxy * p.cyz * p.cx - p.cxy * p.cxz * p.cy;
-            values.push_back({T(2.0) * det * p.c0 + p.cx * xn + p.cy * yn + p.cz * zn, T(0.0), T(2.0) * det});
+            values.push_back(
+                {T(2.0) * det * p.c0 + p.cx * xn + p.cy * yn + p.cz * zn, T(0.0), T(2.0) * det});
           } else {
             const T h2 = p.h * p.h;
             const T Kn = p.c0 * h2 - p.h * (p.cx * p.cyz + p.cy * p.cxz + p.cz * p.cxy) +
@@ -58,8 +64,8 @@ struct VertexValues {
 
 }  // namespace
 
-std::vector<double> exact_value_ranks(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
-                                      bool exact_only) {
+std::vector<double> exact_value_ranks(const Cell& cell, const CellSaddles& saddles,
+                                      const Decomposition& d, bool exact_only) {
   const Cell normalized = exactly_scaled_cell(cell);
   const VertexValues<Bounded> filter(CellPolynomials<Bounded>(normalized), saddles, d);
   std::optional<VertexValues<Dyadic>> exact;

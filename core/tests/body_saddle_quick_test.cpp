@@ -22,12 +22,22 @@ Cell draw(std::mt19937_64& rng, int dist) {
   for (int k = 0; k < 8; ++k) {
     double& v = c.values[k];
     switch (dist) {
-      case 0: v = u(rng); break;                                   // uniform
-      case 1: v = small(rng); break;                               // integers with many ties
-      case 2: v = byte(rng); break;                                // 8-bit data
-      case 3: v = std::round(u(rng) * 10) / 10; break;             // one decimal
-      case 4: v = u(rng) * std::ldexp(1.0, int(u(rng) * 500)); break;  // mixed magnitudes
-      default: {                                                   // smooth: linear + small
+      case 0:
+        v = u(rng);
+        break;  // uniform
+      case 1:
+        v = small(rng);
+        break;  // integers with many ties
+      case 2:
+        v = byte(rng);
+        break;  // 8-bit data
+      case 3:
+        v = std::round(u(rng) * 10) / 10;
+        break;  // one decimal
+      case 4:
+        v = u(rng) * std::ldexp(1.0, int(u(rng) * 500));
+        break;    // mixed magnitudes
+      default: {  // smooth: linear + small
         const double x = k & 1, y = (k >> 1) & 1, z = (k >> 2) & 1;
         v = 0.3 * x - 0.7 * y + 0.2 * z + 0.02 * u(rng);
       }
@@ -59,7 +69,8 @@ TEST(QuickBodySaddle, AgreesWithTheExactRootsWhereverItAnswers) {
         case QuickBodyNote::critical_point:
           EXPECT_TRUE(r.h_sign == 0 ? r.root[0] != RootPlace::none : r.e_sign > 0);
           break;
-        case QuickBodyNote::undecided: break;
+        case QuickBodyNote::undecided:
+          break;
       }
       answered += q != QuickBodyNote::undecided;
       if (no_critical_point_in_closed_cube(c)) {

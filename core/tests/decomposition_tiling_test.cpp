@@ -12,9 +12,9 @@
 #include "tptd/cube.h"
 #include "tptd/example_cells.h"
 
-#include "tptd/tiling_check.h"
 #include "tptd/five_fold.h"
 #include "tptd/six_fold.h"
+#include "tptd/tiling_check.h"
 #include "tptd/tptd.h"
 
 namespace {
@@ -33,8 +33,10 @@ int independent_face_saddle_count(const Cell& c) {
   int n = 0;
   for (int f = 0; f < 6; ++f) {
     const auto q = tptd::face_corners_cyclic(f);  // diagonals q0-q2 and q1-q3
-    const bool main_above = above(q[0], q[1]) && above(q[0], q[3]) && above(q[2], q[1]) && above(q[2], q[3]);
-    const bool main_below = above(q[1], q[0]) && above(q[3], q[0]) && above(q[1], q[2]) && above(q[3], q[2]);
+    const bool main_above =
+        above(q[0], q[1]) && above(q[0], q[3]) && above(q[2], q[1]) && above(q[2], q[3]);
+    const bool main_below =
+        above(q[1], q[0]) && above(q[3], q[0]) && above(q[1], q[2]) && above(q[3], q[2]);
     if (main_above || main_below) ++n;
   }
   return n;
@@ -87,7 +89,8 @@ int independent_body_saddle_count(const Cell& c) {
               for (int j = 0; j < 3; ++j) M[i][j] = j == col ? g[i] : H[i][j];
             step[col] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
                          M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-                         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) / det;
+                         M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
+                        det;
           }
           for (int i = 0; i < 3; ++i) p[i] -= step[i];
         }
@@ -190,7 +193,8 @@ TEST(RandomCells, EverySchemeTilesOneHundredThousandSeededCells) {
       tptd::decompose_tptd(c, s, d);
     } catch (const std::exception& e) {
       if (failures++ < 5) {
-        ADD_FAILURE() << "tptd cell " << n << " threw: " << e.what() << " values:" << ::testing::PrintToString(c.values);
+        ADD_FAILURE() << "tptd cell " << n << " threw: " << e.what()
+                      << " values:" << ::testing::PrintToString(c.values);
       }
       continue;
     }
@@ -211,12 +215,14 @@ TEST(RandomCells, EverySchemeTilesOneHundredThousandSeededCells) {
     EXPECT_EQ(r.problem, "");
   }
   EXPECT_EQ(failures, 0);
-  std::printf("smallest tet volume: tptd %.3g, 6fold %.3g, 5fold %.3g\n", min_tptd, min_six, min_five);
+  std::printf("smallest tet volume: tptd %.3g, 6fold %.3g, 5fold %.3g\n", min_tptd, min_six,
+              min_five);
   for (const auto& [c, n] : per_case) {
     std::printf("case %s: %d cells (%d by fallback)\n", std::string(tptd::to_string(c)).c_str(), n,
                 fallbacks[c]);
   }
-  for (const auto& [k, n] : per_counts) std::printf("s_f=%d s_b=%d: %d cells\n", k.first, k.second, n);
+  for (const auto& [k, n] : per_counts)
+    std::printf("s_f=%d s_b=%d: %d cells\n", k.first, k.second, n);
   EXPECT_EQ(per_case.count(tptd::TptdCase::impossible), 0u);
 }
 

@@ -1,6 +1,6 @@
-// core's exact decisions (core/src/exact_*.h): the oracle's near-tie findings decide exactly, integer
-// cells with critical points exactly on a face stay right, the filter never changes an answer, and
-// extreme magnitudes neither crash nor produce NaN.
+// core's exact decisions (core/src/exact_*.h): the oracle's near-tie findings decide exactly,
+// integer cells with critical points exactly on a face stay right, the filter never changes an
+// answer, and extreme magnitudes neither crash nor produce NaN.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,14 +39,16 @@ TEST(Bounded, DecidesOnlyWhenTheBoundAllows) {
   const Bounded a(0.1), b(0.3);
   EXPECT_EQ((a * b).sign(), 1);
   EXPECT_EQ((a * b - Bounded(0.1 * 0.3)).sign(), kUndecided);  // a rounding-level difference
-  EXPECT_EQ((Bounded(1.0) - Bounded(1.0)).sign(), 0);  // exact inputs, exact zero: bound 0
-  EXPECT_EQ((Bounded(1.0) * Bounded(0.0)).sign(), 0);  // an exact factor 0: exact 0
+  EXPECT_EQ((Bounded(1.0) - Bounded(1.0)).sign(), 0);          // exact inputs, exact zero: bound 0
+  EXPECT_EQ((Bounded(1.0) * Bounded(0.0)).sign(), 0);          // an exact factor 0: exact 0
   EXPECT_EQ((Bounded(0.1) * Bounded(0.3) * Bounded(0.0)).sign(), 0);
-  EXPECT_EQ(((Bounded(0.1) * Bounded(0.3)) - (Bounded(0.3) * Bounded(0.1))).sign(), kUndecided);  // never claims 0
+  EXPECT_EQ(((Bounded(0.1) * Bounded(0.3)) - (Bounded(0.3) * Bounded(0.1))).sign(),
+            kUndecided);  // never claims 0
 }
 
-// F5: faces 2 and 4 have saddle value 0.425 in decimal; exactly (the cell's doubles) face 2's is the
-// bigger one, so the second biggest of the four, case (ii)'s apex, is face 4 (double took face 2).
+// F5: faces 2 and 4 have saddle value 0.425 in decimal; exactly (the cell's doubles) face 2's is
+// the bigger one, so the second biggest of the four, case (ii)'s apex, is face 4 (double took face
+// 2).
 TEST(ExactDecisions, F5TiedFaceSaddleValuesAreOrderedExactly) {
   const Cell cell{{0.8, 0.3, -0.1, 0.6, 0.2, 0.5, 0.1, -0.3}};
   const auto s = cell_saddles(cell);
@@ -121,7 +123,8 @@ Cell random_cell(std::mt19937_64& rng, int kind) {
   std::uniform_real_distribution<double> u(-1, 1);
   std::uniform_int_distribution<int> digit(-9, 9), small(-2, 2);
   Cell c;
-  for (double& v : c.values) v = kind == 0 ? u(rng) : kind == 1 ? digit(rng) / 10.0 : kind == 2 ? digit(rng) : small(rng);
+  for (double& v : c.values)
+    v = kind == 0 ? u(rng) : kind == 1 ? digit(rng) / 10.0 : kind == 2 ? digit(rng) : small(rng);
   return c;
 }
 
@@ -137,7 +140,8 @@ TEST(ExactDecisions, FilteredEqualsExactOnlyOnRandomCells) {
         for (int b = 0; b < 6; ++b)
           if (s.face[a].status != FaceSaddleStatus::no_critical_point &&
               s.face[b].status != FaceSaddleStatus::no_critical_point) {
-            ASSERT_EQ(compare_face_saddle_values(cell, a, b), compare_face_saddle_values(cell, a, b, true));
+            ASSERT_EQ(compare_face_saddle_values(cell, a, b),
+                      compare_face_saddle_values(cell, a, b, true));
           }
       const auto f = body_saddle_roots(cell), e = body_saddle_roots_exact_only(cell);
       ASSERT_EQ(f.h_sign, e.h_sign);
@@ -191,7 +195,8 @@ TEST(ExactDecisions, DecisionsAreScaleInvariantAndFiniteAtExtremeMagnitudes) {
     for (int g = 0; g < 6; ++g)
       if (s.face[f].status != FaceSaddleStatus::no_critical_point &&
           s.face[g].status != FaceSaddleStatus::no_critical_point) {
-        EXPECT_EQ(compare_face_saddle_values(spread, f, g), compare_face_saddle_values(spread, f, g, true));
+        EXPECT_EQ(compare_face_saddle_values(spread, f, g),
+                  compare_face_saddle_values(spread, f, g, true));
       }
   const auto r = body_saddle_roots(spread), x = body_saddle_roots_exact_only(spread);
   EXPECT_EQ(r.root, x.root);
@@ -205,7 +210,8 @@ namespace {
 TEST(ExactDecisions, CompileTimeFaceCornersMatchCube) {
   for (int f = 0; f < 6; ++f)
     for (int u = 0; u < 2; ++u)
-      for (int v = 0; v < 2; ++v) EXPECT_EQ(tptd::detail::face_corner_constexpr(f, u, v), tptd::face_corner(f, u, v));
+      for (int v = 0; v < 2; ++v)
+        EXPECT_EQ(tptd::detail::face_corner_constexpr(f, u, v), tptd::face_corner(f, u, v));
 }
 }  // namespace
 
@@ -239,7 +245,8 @@ TEST(ExactDecisions, ExitFaceOfTheDepartedPartnerIsExact) {
     for (int a = 1; a < 3; ++a)
       if (t[a] < t[best]) best = a;
     // (With h ~ 1e-16 Newton can pull the double partner onto the saddle itself: no ray at all.)
-    bool clear = std::abs(to[0] - from[0]) + std::abs(to[1] - from[1]) + std::abs(to[2] - from[2]) > 1e-3;
+    bool clear =
+        std::abs(to[0] - from[0]) + std::abs(to[1] - from[1]) + std::abs(to[2] - from[2]) > 1e-3;
     for (int a = 0; a < 3; ++a)
       if (a != best && t[a] < t[best] + 1e-6) clear = false;
     if (clear) {

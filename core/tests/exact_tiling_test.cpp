@@ -28,7 +28,9 @@ Decomposition kuhn_cube() {
   return d;
 }
 
-TEST(TetsTileCube, AcceptsTheKuhnCube) { EXPECT_TRUE(tets_tile_cube(kuhn_cube(), nullptr)); }
+TEST(TetsTileCube, AcceptsTheKuhnCube) {
+  EXPECT_TRUE(tets_tile_cube(kuhn_cube(), nullptr));
+}
 
 // The old test (every tet positive, volumes summing to 1 within 1e-9) accepted this: six Kuhn tets
 // plus a positive tet of six-fold volume 5e-10 overlapping them.
@@ -43,8 +45,8 @@ TEST(TetsTileCube, RejectsAnOverlapThatTheVolumeSumToleranceHid) {
   d.tets.push_back(extra);
   double sum = 0;
   for (const auto& t : d.tets)
-    sum += signed_volume6(d.vertices[t[0]].position, d.vertices[t[1]].position, d.vertices[t[2]].position,
-                          d.vertices[t[3]].position);
+    sum += signed_volume6(d.vertices[t[0]].position, d.vertices[t[1]].position,
+                          d.vertices[t[2]].position, d.vertices[t[3]].position);
   ASSERT_LT(std::abs(sum / 6 - 1), 1e-9);  // what the old test looked at
   EXPECT_FALSE(tets_tile_cube(d, nullptr));
 }
@@ -62,15 +64,18 @@ TEST(Orient3dSign, FilterAgreesWithTheExactSignOnNearlyCoplanarPoints) {
   for (int i = 0; i < 20000; ++i) {
     // On a 2^-10 grid for even i (then d below is exactly on the plane of a, b, c), random doubles
     // for odd i (d on it up to rounding).
-    auto coordinate = [&] { return i % 2 ? u(rng) : std::ldexp(std::floor(std::ldexp(u(rng), 10)), -10); };
-    const Point3 a{coordinate(), coordinate(), coordinate()}, b{coordinate(), coordinate(), coordinate()},
-        c{coordinate(), coordinate(), coordinate()};
+    auto coordinate = [&] {
+      return i % 2 ? u(rng) : std::ldexp(std::floor(std::ldexp(u(rng), 10)), -10);
+    };
+    const Point3 a{coordinate(), coordinate(), coordinate()},
+        b{coordinate(), coordinate(), coordinate()}, c{coordinate(), coordinate(), coordinate()};
     const double t = u(rng), s = u(rng);
     const double tt = i % 2 ? t : std::ldexp(std::floor(std::ldexp(t, 8)), -8);
     const double ss = i % 2 ? s : std::ldexp(std::floor(std::ldexp(s, 8)), -8);
     Point3 d{};
     for (int k = 0; k < 3; ++k) d[k] = a[k] + tt * (b[k] - a[k]) + ss * (c[k] - a[k]);
-    const int filtered = orient3d_sign(a, b, c, d), exact = orient3d_sign(a, b, c, d, /*exact_only=*/true);
+    const int filtered = orient3d_sign(a, b, c, d),
+              exact = orient3d_sign(a, b, c, d, /*exact_only=*/true);
     EXPECT_EQ(filtered, exact);
     zeros += exact == 0;
     const double v = signed_volume6(a, b, c, d);
@@ -81,8 +86,8 @@ TEST(Orient3dSign, FilterAgreesWithTheExactSignOnNearlyCoplanarPoints) {
 }
 
 // F12: the body saddle is ~1e-17 inside face x = 0 at that face's saddle; its vertex is placed
-// 2^-40 inside. The paper's construction (pyramid of the small body saddle over face x = 0, six-fold
-// volumes ~1e-13 and below) is positive at both placements, so it is used, no fallback.
+// 2^-40 inside. The paper's construction (pyramid of the small body saddle over face x = 0,
+// six-fold volumes ~1e-13 and below) is positive at both placements, so it is used, no fallback.
 TEST(CaseV, F12BodySaddleAtAFaceSaddleUsesThePapersConstruction) {
   for (const Cell& cell : {Cell{{-0.6, -0.9, -0.8, 0, -0.7, 0.2, 0.1, -0.4}},
                            Cell{{0.2, -0.1, -0.3, 0, -0.5, 0.5, 0.9, -0.7}}}) {
@@ -97,8 +102,8 @@ TEST(CaseV, F12BodySaddleAtAFaceSaddleUsesThePapersConstruction) {
     for (const auto& t : d.tets) {
       EXPECT_EQ(exact.orient(t[0], t[1], t[2], t[3]), 1);
       EXPECT_EQ(exact.orient(t[0], t[1], t[2], t[3], /*exact_only=*/true), 1);
-      EXPECT_EQ(orient3d_sign(d.vertices[t[0]].position, d.vertices[t[1]].position, d.vertices[t[2]].position,
-                              d.vertices[t[3]].position),
+      EXPECT_EQ(orient3d_sign(d.vertices[t[0]].position, d.vertices[t[1]].position,
+                              d.vertices[t[2]].position, d.vertices[t[3]].position),
                 1);
     }
   }
@@ -110,8 +115,8 @@ TEST(CaseV, FZ1NearTieCellsTileWithoutOverlap) {
   const Cell cells[] = {
       {{-1, 5, 5, -7, 5, -7.00000000004335, -7, -1}},
       {{1, -2, -5, 1, -1, 0.9999999999986287, 1, -5}},
-      {{-0.5156557428546886, -0.4, -0.3755444045498335, -0.5669040584212077, 0.17619556169957717, -1,
-        -0.738290686564333, 0.5106858346647936}},
+      {{-0.5156557428546886, -0.4, -0.3755444045498335, -0.5669040584212077, 0.17619556169957717,
+        -1, -0.738290686564333, 0.5106858346647936}},
       {{-0.2, 0.4, -0.1, -0.7, -0.10833333333423331, -0.8083333333342333, -0.2083333333342333,
         0.6916666666657667}},
   };
@@ -142,8 +147,8 @@ TEST(ExactVertexPositions, SeesExactCoplanarityThatRoundedPositionsHide) {
         for (int e = c + 1; e < n; ++e) {
           const int x = exact.orient(a, b, c, e);
           EXPECT_EQ(x, exact.orient(a, b, c, e, /*exact_only=*/true));
-          const int y = orient3d_sign(d.vertices[a].position, d.vertices[b].position, d.vertices[c].position,
-                                      d.vertices[e].position);
+          const int y = orient3d_sign(d.vertices[a].position, d.vertices[b].position,
+                                      d.vertices[c].position, d.vertices[e].position);
           hidden += x == 0 && y != 0;
         }
   EXPECT_GT(hidden, 0);
@@ -161,7 +166,8 @@ using namespace tptd::detail;
 // values -3.8e-308 and -1.98e-300 to zero, which the tie-break then counted as a face saddle
 // exactly where there is none. The face's own scale and the original values decide now.
 TEST(FaceSaddleF10, MixedMagnitudesDoNotUnderflowIntoTies) {
-  const Cell cell{{1, 1, 1, 1, -3.8432054379040344e-308, 1, -1.98279042321457e-300, -1.9225542719981572e+150}};
+  const Cell cell{
+      {1, 1, 1, 1, -3.8432054379040344e-308, 1, -1.98279042321457e-300, -1.9225542719981572e+150}};
   const FaceSaddle s = face_saddle(cell, 5);
   EXPECT_FALSE(s.inside());
   EXPECT_FALSE(s.on_boundary_by_ties);
@@ -188,8 +194,8 @@ TEST(BuilderF10, TetsAreOrientedByTheExactSignAtTheDoubles) {
   const Decomposition d = decompose_tptd(cell);
   bool some_double_zero = false;
   for (const auto& t : d.tets) {
-    const Point3 &a = d.vertices[t[0]].position, &b = d.vertices[t[1]].position, &c = d.vertices[t[2]].position,
-                 &e = d.vertices[t[3]].position;
+    const Point3 &a = d.vertices[t[0]].position, &b = d.vertices[t[1]].position,
+                 &c = d.vertices[t[2]].position, &e = d.vertices[t[3]].position;
     EXPECT_EQ(orient3d_sign(a, b, c, e), 1);
     some_double_zero = some_double_zero || signed_volume6(a, b, c, e) == 0;
   }
@@ -204,7 +210,8 @@ TEST(ExactScalingF10, DecisionsUseTheTrueValuesWhenScalingWouldUnderflow) {
   EXPECT_EQ(scaled.values, cell.values);  // not exactly scalable: kept as is
   const Cell fine{{1e300, -1e300, 3e299, 0.5e300, 1e299, 2e300, -1e300, 1e300}};
   EXPECT_NE(exactly_scaled_cell(fine).values, fine.values);  // exactly scalable: scaled
-  EXPECT_EQ(body_saddle_roots(cell).root[0] == RootPlace::inside || body_saddle_roots(cell).root[1] == RootPlace::inside,
+  EXPECT_EQ(body_saddle_roots(cell).root[0] == RootPlace::inside ||
+                body_saddle_roots(cell).root[1] == RootPlace::inside,
             body_saddle_roots_exact_only(cell).root[0] == RootPlace::inside ||
                 body_saddle_roots_exact_only(cell).root[1] == RootPlace::inside);
   EXPECT_EQ(decompose_tptd(cell).decisions.tptd_case, TptdCase::ii);

@@ -1,6 +1,6 @@
-// Every reported saddle is a critical point: the gradient of F, computed here from the corner values
-// by central differences of the trilinear formula written out independently, is ~0 there, and the
-// reported value is F at the reported point.
+// Every reported saddle is a critical point: the gradient of F, computed here from the corner
+// values by central differences of the trilinear formula written out independently, is ~0 there,
+// and the reported value is F at the reported point.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,7 +70,8 @@ TEST(Saddles, FaceWithoutIsolatedCriticalPointHasNoSaddle) {
   tptd::Cell c{{0, 1, 0, 1, 0, 1, 0, 1}};  // F = x: every face bilinear term is zero
   const auto s = tptd::cell_saddles(c);
   EXPECT_EQ(s.face_count, 0);
-  for (int f = 0; f < 6; ++f) EXPECT_EQ(s.face[f].status, tptd::FaceSaddleStatus::no_critical_point);
+  for (int f = 0; f < 6; ++f)
+    EXPECT_EQ(s.face[f].status, tptd::FaceSaddleStatus::no_critical_point);
   EXPECT_EQ(s.body.count, 0);
 }
 
@@ -133,7 +134,8 @@ TEST(Saddles, PositionsAreScaleInvariantDownToSubnormalsAndUpToOverflow) {
       EXPECT_EQ(s.face[f].position, reference.face[f].position) << e;
       EXPECT_EQ(s.face[f].value, std::ldexp(reference.face[f].value, e)) << e;
     }
-    for (int b = 0; b < s.body.count; ++b) EXPECT_EQ(s.body.position[b], reference.body.position[b]) << e;
+    for (int b = 0; b < s.body.count; ++b)
+      EXPECT_EQ(s.body.position[b], reference.body.position[b]) << e;
   }
 }
 

@@ -13,10 +13,10 @@
 
 #include "exact_arithmetic.h"
 #include "tptd/cube.h"
+#include "tptd/exact_vertex_signs.h"
 #include "tptd/saddles.h"
 #include "tptd/std_single.h"
 #include "tptd/tptd.h"
-#include "tptd/exact_vertex_signs.h"
 
 namespace {
 
@@ -61,8 +61,9 @@ TEST(StdExactDecisions, TheFz2CellsMatchTptdsExactSignComponents) {
     double w;
   };
   const Item items[] = {
-      {{{-3, 7, 7, -3, 6.999999999999999, -3, -5, -1}}, 1.9999999999999998},                 // std-378f9f32
-      {{{-3, 7, 7, -3, 6.999999999999998, -2.999999999999999, -8, 1}}, 1.9999999999999998},  // std-83391037
+      {{{-3, 7, 7, -3, 6.999999999999999, -3, -5, -1}}, 1.9999999999999998},  // std-378f9f32
+      {{{-3, 7, 7, -3, 6.999999999999998, -2.999999999999999, -8, 1}},
+       1.9999999999999998},  // std-83391037
       {{{0.47111411621936283, 0.42407555655218604, 0.37921632169753705, 0.725873919522849, -1, 0.1,
          0.8177608714844122, -0.7143350420094263}},
        0.46013422777333624},  // std-2e6be6e9
@@ -73,7 +74,8 @@ TEST(StdExactDecisions, TheFz2CellsMatchTptdsExactSignComponents) {
     const StdResult r = decompose_std(it.cell, s, it.w, d);
     decompose_tptd(it.cell, s, truth);
     EXPECT_TRUE(r.matched) << it.w;
-    EXPECT_EQ(sign_components(it.cell, s, d, it.w), sign_components(it.cell, s, truth, it.w)) << it.w;
+    EXPECT_EQ(sign_components(it.cell, s, d, it.w), sign_components(it.cell, s, truth, it.w))
+        << it.w;
   }
 }
 
@@ -96,7 +98,8 @@ TEST(StdExactDecisions, VertexSignsOfTheFilterEqualTheExactOnes) {
     }
     for (const Vertex& v : d.vertices) {
       if (v.kind == VertexKind::corner) continue;
-      for (double w : {v.value, std::nextafter(v.value, INFINITY), std::nextafter(v.value, -INFINITY)}) {
+      for (double w :
+           {v.value, std::nextafter(v.value, INFINITY), std::nextafter(v.value, -INFINITY)}) {
         const auto a = detail::vertex_value_signs(c, s, d, w);
         const auto b = detail::vertex_value_signs(c, s, d, w, -1, /*exact_only=*/true);
         ASSERT_EQ(a, b) << n;
@@ -109,7 +112,8 @@ TEST(StdExactDecisions, VertexSignsOfTheFilterEqualTheExactOnes) {
     }
   }
   EXPECT_GT(checked, 1000);
-  EXPECT_GT(undecided_by_double, 0) << "no isovalue where the double values would have decided wrongly";
+  EXPECT_GT(undecided_by_double, 0)
+      << "no isovalue where the double values would have decided wrongly";
 }
 
 // Extreme cells: the filter's scaled cell is not exact (1e-300 next to DBL_MAX underflows when
@@ -118,7 +122,9 @@ TEST(StdExactDecisions, ExtremeCellsAreDecidedOnTheUnscaledValues) {
   const Cell c{{1, -1, 2, 1.6197048700677688e-300, -1, 1.7976931348623157e+308, -2, -1e-300}};
   for (int f = 0; f < 6; ++f)
     for (double w : {0.0, 1e-300, -1e-300, 1e308, -1e308, double(INFINITY), -double(INFINITY)})
-      EXPECT_EQ(detail::face_saddle_value_sign(c, f, w), detail::face_saddle_value_sign(c, f, w, true)) << f << " " << w;
+      EXPECT_EQ(detail::face_saddle_value_sign(c, f, w),
+                detail::face_saddle_value_sign(c, f, w, true))
+          << f << " " << w;
   EXPECT_EQ(detail::face_saddle_value_sign(c, 0, INFINITY), -1);
   EXPECT_EQ(detail::face_saddle_value_sign(c, 0, -INFINITY), 1);
 }
@@ -151,8 +157,8 @@ TEST(StdExactDecisions, SliverConesAreOrientedPositivelyExactly) {
   EXPECT_EQ(r.std_case, StdCase::iii);
   std::map<std::array<int, 3>, std::vector<int>> tris;  // sorted triangle -> parities
   for (const auto& t : d.tets) {
-    EXPECT_EQ(exact_orientation(d.vertices[t[0]].position, d.vertices[t[1]].position, d.vertices[t[2]].position,
-                                d.vertices[t[3]].position),
+    EXPECT_EQ(exact_orientation(d.vertices[t[0]].position, d.vertices[t[1]].position,
+                                d.vertices[t[2]].position, d.vertices[t[3]].position),
               1);
     const int a = t[0], b = t[1], cc = t[2], e = t[3];
     for (std::array<int, 3> f : {std::array<int, 3>{b, cc, e}, {a, e, cc}, {a, b, e}, {a, cc, b}}) {

@@ -23,7 +23,8 @@ void check_tiling(const Cell& cell, const Decomposition& d, const std::array<boo
   std::map<std::array<int, 3>, int> faces;
   for (const auto& t : d.tets) {
     const double v = signed_volume6(d.vertices[t[0]].position, d.vertices[t[1]].position,
-                                    d.vertices[t[2]].position, d.vertices[t[3]].position) / 6;
+                                    d.vertices[t[2]].position, d.vertices[t[3]].position) /
+                     6;
     EXPECT_GT(v, 0) << what;
     total += v;
     for (int q = 0; q < 4; ++q) {

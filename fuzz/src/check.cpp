@@ -37,15 +37,19 @@ Outcome check_tptd(const Cell& cell) {
     if (!c.validity.ok()) {
       o.kind = CheckKind::invalid;
       for (const auto& p : c.validity.problems) o.detail += (o.detail.empty() ? "" : "; ") + p;
-      if (!c.validity.double_positions.all_positive) o.detail += " [non-positive at the emitted positions]";
-      if (!c.validity.exact_positions.all_positive) o.detail += " [non-positive at the exact positions]";
+      if (!c.validity.double_positions.all_positive)
+        o.detail += " [non-positive at the emitted positions]";
+      if (!c.validity.exact_positions.all_positive)
+        o.detail += " [non-positive at the exact positions]";
     } else if (!o.intervals.empty()) {
       o.kind = CheckKind::wrong_topology;
       for (int j : o.intervals) {
         const auto& r = c.rows[size_t(j)];
         o.detail += (o.detail.empty() ? "" : "; ") + std::to_string(j) + ": trilinear U+ " +
-                    verify::format_betti(r.trilinear.plus.betti) + " U- " + verify::format_betti(r.trilinear.minus.betti) +
-                    ", pl U+ " + verify::format_betti(r.pl.plus.betti) + " U- " + verify::format_betti(r.pl.minus.betti);
+                    verify::format_betti(r.trilinear.plus.betti) + " U- " +
+                    verify::format_betti(r.trilinear.minus.betti) + ", pl U+ " +
+                    verify::format_betti(r.pl.plus.betti) + " U- " +
+                    verify::format_betti(r.pl.minus.betti);
       }
     } else if (!c.all_decided) {
       o.kind = CheckKind::undecided;
@@ -141,9 +145,12 @@ Outcome check_ctd(const Cell& cell, int j1, int j2) {
 Cell shrink_failure(const Cell& cell, const Outcome& failure, Outcome* out) {
   auto check = [&](const Cell& t) {
     switch (failure.scheme) {
-      case Scheme::std_single: return check_std(t, failure.intervals.at(0));
-      case Scheme::ctd: return check_ctd(t, failure.intervals.at(0), failure.intervals.at(1));
-      default: return check_tptd(t);
+      case Scheme::std_single:
+        return check_std(t, failure.intervals.at(0));
+      case Scheme::ctd:
+        return check_ctd(t, failure.intervals.at(0), failure.intervals.at(1));
+      default:
+        return check_tptd(t);
     }
   };
   const Cell small = cases::shrink(cell, [&](const Cell& t) {

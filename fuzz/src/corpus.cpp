@@ -17,7 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string values_line(const Cell& c) { return cases::values_text(c); }
+std::string values_line(const Cell& c) {
+  return cases::values_text(c);
+}
 
 double parse_double(const std::string& s, int line) {
   double v = 0;
@@ -25,7 +27,8 @@ double parse_double(const std::string& s, int line) {
   const char* e = b + s.size();
   if (b != e && *b == '+') ++b;
   const auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || p != e) throw std::runtime_error("line " + std::to_string(line) + ": not a number: '" + s + "'");
+  if (ec != std::errc() || p != e)
+    throw std::runtime_error("line " + std::to_string(line) + ": not a number: '" + s + "'");
   return v;
 }
 
@@ -38,7 +41,8 @@ std::vector<std::string> words(const std::string& s) {
 
 Cell parse_cell(const std::string& rest, int line) {
   const auto w = words(rest);
-  if (w.size() != 8) throw std::runtime_error("line " + std::to_string(line) + ": expected 8 values");
+  if (w.size() != 8)
+    throw std::runtime_error("line " + std::to_string(line) + ": expected 8 values");
   Cell c;
   for (int k = 0; k < 8; ++k) c.values[size_t(k)] = parse_double(w[size_t(k)], line);
   return c;
@@ -54,9 +58,12 @@ std::uint64_t fnv1a(const std::string& s) {
 
 std::string to_text(const CorpusEntry& e) {
   std::ostringstream os;
-  os << "# tptd fuzz corpus entry (docs/fuzzing.md), replayed by ctest (fuzz tests, Corpus.*) and by\n"
-        "# `tptd fuzz --replay FILE`. status open: the failure must reproduce exactly as recorded (kind,\n"
-        "# intervals, isovalues); once core is fixed and the cell certifies, the replay fails: change\n"
+  os << "# tptd fuzz corpus entry (docs/fuzzing.md), replayed by ctest (fuzz tests, Corpus.*) and "
+        "by\n"
+        "# `tptd fuzz --replay FILE`. status open: the failure must reproduce exactly as recorded "
+        "(kind,\n"
+        "# intervals, isovalues); once core is fixed and the cell certifies, the replay fails: "
+        "change\n"
         "# the line to \"status fixed\" (then it must certify for good).\n";
   os << "scheme " << to_string(e.scheme) << "\n";
   os << "values " << values_line(e.cell) << "\n";
@@ -99,7 +106,8 @@ CorpusEntry parse_entry(const std::string& text) {
     if (key == "scheme") {
       if (!parse_scheme(rest, e.scheme) ||
           !(e.scheme == Scheme::tptd || e.scheme == Scheme::std_single || e.scheme == Scheme::ctd))
-        throw std::runtime_error("line " + std::to_string(no) + ": scheme must be tptd, std or ctd");
+        throw std::runtime_error("line " + std::to_string(no) +
+                                 ": scheme must be tptd, std or ctd");
       have_scheme = true;
     } else if (key == "values") {
       e.cell = parse_cell(rest, no);
@@ -115,7 +123,8 @@ CorpusEntry parse_entry(const std::string& text) {
         throw std::runtime_error("line " + std::to_string(no) + ": unknown kind '" + rest + "'");
       have_kind = true;
     } else if (key == "status") {
-      if (rest != "open" && rest != "fixed") throw std::runtime_error("line " + std::to_string(no) + ": status must be open or fixed");
+      if (rest != "open" && rest != "fixed")
+        throw std::runtime_error("line " + std::to_string(no) + ": status must be open or fixed");
       e.status = rest;
     } else if (key == "finding") {
       e.finding = rest;
@@ -127,9 +136,12 @@ CorpusEntry parse_entry(const std::string& text) {
       throw std::runtime_error("line " + std::to_string(no) + ": unknown key '" + key + "'");
     }
   }
-  if (!have_scheme || !have_values || !have_kind) throw std::runtime_error("needs scheme, values and kind lines");
-  if (e.scheme == Scheme::std_single && e.intervals.size() != 1) throw std::runtime_error("std needs one interval");
-  if (e.scheme == Scheme::ctd && e.intervals.size() != 2) throw std::runtime_error("ctd needs two intervals");
+  if (!have_scheme || !have_values || !have_kind)
+    throw std::runtime_error("needs scheme, values and kind lines");
+  if (e.scheme == Scheme::std_single && e.intervals.size() != 1)
+    throw std::runtime_error("std needs one interval");
+  if (e.scheme == Scheme::ctd && e.intervals.size() != 2)
+    throw std::runtime_error("ctd needs two intervals");
   return e;
 }
 
@@ -179,9 +191,15 @@ std::vector<std::string> corpus_files(const std::string& p) {
 std::string replay(const CorpusEntry& e, Outcome* got) {
   Outcome o;
   switch (e.scheme) {
-    case Scheme::std_single: o = check_std(e.cell, e.intervals.at(0)); break;
-    case Scheme::ctd: o = check_ctd(e.cell, e.intervals.at(0), e.intervals.at(1)); break;
-    default: o = check_tptd(e.cell); break;
+    case Scheme::std_single:
+      o = check_std(e.cell, e.intervals.at(0));
+      break;
+    case Scheme::ctd:
+      o = check_ctd(e.cell, e.intervals.at(0), e.intervals.at(1));
+      break;
+    default:
+      o = check_tptd(e.cell);
+      break;
   }
   if (got) *got = o;
   const std::string now(cases::to_string(o.kind));
@@ -190,7 +208,8 @@ std::string replay(const CorpusEntry& e, Outcome* got) {
     return "status fixed, but it fails again: " + now + " (" + o.detail + ")";
   }
   if (!o.failed())
-    return "status open, but it now certifies: the failure is fixed; change \"status open\" to \"status fixed\"";
+    return "status open, but it now certifies: the failure is fixed; change \"status open\" to "
+           "\"status fixed\"";
   if (o.kind != e.kind)
     return "status open, recorded kind '" + std::string(cases::to_string(e.kind)) + "', now '" +
            now + "' (" + o.detail + ")";

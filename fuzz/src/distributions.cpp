@@ -9,8 +9,8 @@
 namespace tptd::fuzz {
 namespace {
 
-using cases::splitmix64;
 using cases::CellStream;
+using cases::splitmix64;
 
 constexpr std::uint64_t dist_tag(Dist d) {
   return 0x66757a7a00000000ull + std::uint64_t(d) * 0x10001ull;
@@ -55,7 +55,8 @@ FaceSaddle face_saddle(const Cell& c, int f) {
 }
 
 double bilinear_on_face(const Cell& c, int f, double u, double v) {
-  return c.values[face_corner(f, 0, 0)] * (1 - u) * (1 - v) + c.values[face_corner(f, 1, 0)] * u * (1 - v) +
+  return c.values[face_corner(f, 0, 0)] * (1 - u) * (1 - v) +
+         c.values[face_corner(f, 1, 0)] * u * (1 - v) +
          c.values[face_corner(f, 0, 1)] * (1 - u) * v + c.values[face_corner(f, 1, 1)] * u * v;
 }
 
@@ -131,14 +132,16 @@ FuzzCell boundary_cell(CellStream& r) {
       // saddle at (u*, v*) with u* = delta (or 1 - delta, or the same for v*):
       // G = s + d (u - u*)(v - v*) at the four corners.
       const int f = int(r.next() % 6);
-      const double sv = 0.5 * r.sym() * scale, dd = (r.coin() ? 1 : -1) * (0.5 + 1.5 * r.unit()) * scale;
+      const double sv = 0.5 * r.sym() * scale,
+                   dd = (r.coin() ? 1 : -1) * (0.5 + 1.5 * r.unit()) * scale;
       const double delta = offset(r, &label);
       const int e = int(r.next() % 4);
       const double far = 0.05 + 0.9 * r.unit();
       const double near = (e & 1) ? 1 - delta : delta;
       const double us = e < 2 ? near : far, vs = e < 2 ? far : near;
       for (int u = 0; u < 2; ++u)
-        for (int v = 0; v < 2; ++v) c.values[size_t(face_corner(f, u, v))] = sv + dd * (u - us) * (v - vs);
+        for (int v = 0; v < 2; ++v)
+          c.values[size_t(face_corner(f, u, v))] = sv + dd * (u - us) * (v - vs);
       out.variant = "boundary/face-edge" + label;
     } else {
       // A tiny xyz coefficient: the two body saddle values about to coincide (h -> 0).
@@ -174,15 +177,18 @@ FuzzCell extreme_cell(CellStream& r) {
       out.variant = "extreme/tiny 2^" + std::to_string(e);
       break;
     }
-    case 2: {  // subnormal: small integer multiples of the smallest subnormal, times 2^e, e in [0, 40]
+    case 2: {  // subnormal: small integer multiples of the smallest subnormal, times 2^e, e in [0,
+               // 40]
       const int e = int(r.range(0, 40));
       for (double& v : c.values) v = std::ldexp(double(r.range(-9, 9)) * kDenorm, e);
       out.variant = "extreme/subnormal 2^" + std::to_string(e);
       break;
     }
     case 3: {  // mixed magnitudes in one cell
-      const double choices[] = {kMax, 1e300, 1e150, 1, 1e-150, 1e-300, 2.2250738585072014e-308, 5 * kDenorm, kDenorm};
-      for (double& v : c.values) v = (r.coin() ? 1 : -1) * choices[r.next() % 9] * (r.coin() ? 1 : 1 + r.unit());
+      const double choices[] = {
+          kMax, 1e300, 1e150, 1, 1e-150, 1e-300, 2.2250738585072014e-308, 5 * kDenorm, kDenorm};
+      for (double& v : c.values)
+        v = (r.coin() ? 1 : -1) * choices[r.next() % 9] * (r.coin() ? 1 : 1 + r.unit());
       for (double& v : c.values)
         if (!std::isfinite(v)) v = std::copysign(kMax, v);
       out.variant = "extreme/mixed";
@@ -215,7 +221,8 @@ FuzzCell perturbed_cell(CellStream& r) {
     how = " " + std::to_string(steps) + " ulp";
     for (double& v : c.values) {
       if (!r.coin()) continue;
-      const double to = r.coin() ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+      const double to = r.coin() ? std::numeric_limits<double>::infinity()
+                                 : -std::numeric_limits<double>::infinity();
       for (int s = 0; s < steps; ++s) v = std::nextafter(v, to);
     }
   } else {
@@ -232,19 +239,25 @@ FuzzCell perturbed_cell(CellStream& r) {
 }  // namespace
 
 const std::vector<Dist>& all_distributions() {
-  static const std::vector<Dist> d = {Dist::uniform, Dist::ints,    Dist::decimal,
+  static const std::vector<Dist> d = {Dist::uniform,   Dist::ints,    Dist::decimal,
                                       Dist::perturbed, Dist::extreme, Dist::boundary};
   return d;
 }
 
 std::string_view to_string(Dist d) {
   switch (d) {
-    case Dist::uniform: return "uniform";
-    case Dist::ints: return "ints";
-    case Dist::decimal: return "decimal";
-    case Dist::perturbed: return "perturbed";
-    case Dist::extreme: return "extreme";
-    case Dist::boundary: return "boundary";
+    case Dist::uniform:
+      return "uniform";
+    case Dist::ints:
+      return "ints";
+    case Dist::decimal:
+      return "decimal";
+    case Dist::perturbed:
+      return "perturbed";
+    case Dist::extreme:
+      return "extreme";
+    case Dist::boundary:
+      return "boundary";
   }
   return "?";
 }
@@ -259,7 +272,8 @@ bool parse_distribution(std::string_view name, Dist& out) {
 }
 
 std::uint64_t cell_key(Dist d, std::uint64_t seed, std::uint64_t index, std::uint64_t salt) {
-  return splitmix64(splitmix64(seed ^ dist_tag(d)) ^ splitmix64(index) ^ (salt * 0x9e3779b97f4a7c15ull));
+  return splitmix64(splitmix64(seed ^ dist_tag(d)) ^ splitmix64(index) ^
+                    (salt * 0x9e3779b97f4a7c15ull));
 }
 
 FuzzCell fuzz_cell(Dist d, std::uint64_t seed, std::uint64_t index) {
@@ -284,9 +298,15 @@ FuzzCell fuzz_cell(Dist d, std::uint64_t seed, std::uint64_t index) {
       out.variant = one ? "decimal/1" : "decimal/2";
       break;
     }
-    case Dist::perturbed: out = perturbed_cell(r); break;
-    case Dist::extreme: out = extreme_cell(r); break;
-    case Dist::boundary: out = boundary_cell(r); break;
+    case Dist::perturbed:
+      out = perturbed_cell(r);
+      break;
+    case Dist::extreme:
+      out = extreme_cell(r);
+      break;
+    case Dist::boundary:
+      out = boundary_cell(r);
+      break;
   }
   return out;
 }

@@ -11,7 +11,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Seeded interval choices for std (one interval) and ctd (two), among the checkable ones.
 bool pick_std(const std::vector<int>& js, std::uint64_t h, int* j) {
@@ -88,8 +90,9 @@ RunSummary run(const RunOptions& o) {
         if (!out.failed()) {
           ++cnt.disagreements_certified;
           if (s.disagreement_examples.size() < 20)
-            s.disagreement_examples.push_back(std::string(to_string(d)) + " #" + std::to_string(index) + ": " +
-                                              cases::values_text(fc.cell) + ": " + out.disagreements.front());
+            s.disagreement_examples.push_back(
+                std::string(to_string(d)) + " #" + std::to_string(index) + ": " +
+                cases::values_text(fc.cell) + ": " + out.disagreements.front());
         }
       }
       if (!out.failed()) {
@@ -110,7 +113,9 @@ RunSummary run(const RunOptions& o) {
                                std::string(cases::to_string(out.kind));
       if (sc == Scheme::tptd) {
         shrink_key += " " + out.exact_case;
-        if (!out.disagreements.empty()) shrink_key += " " + out.disagreements.front().substr(0, out.disagreements.front().find(':'));
+        if (!out.disagreements.empty())
+          shrink_key +=
+              " " + out.disagreements.front().substr(0, out.disagreements.front().find(':'));
       }
       const bool to_shrink = shrunk_total < o.max_shrink && shrunk_per_kind[shrink_key] < 2 &&
                              out.kind != cases::CheckKind::exception;
@@ -145,10 +150,13 @@ RunSummary run(const RunOptions& o) {
       e.isovalues = f.shrunk_outcome.isovalues;
       e.kind = f.shrunk_outcome.kind;
       e.status = "open";
-      e.from = std::string(to_string(d)) + " seed " + std::to_string(o.seed) + " index " + std::to_string(index);
+      e.from = std::string(to_string(d)) + " seed " + std::to_string(o.seed) + " index " +
+               std::to_string(index);
       if (!(f.shrunk_cell.values == fc.cell.values)) e.original = fc.cell;
-      e.note = fc.variant + (f.shrunk ? "" : " (not shrunk)") + "; " + f.shrunk_outcome.detail.substr(0, 300);
-      if (!f.shrunk_outcome.disagreements.empty()) e.note += "; decisions: " + f.shrunk_outcome.disagreements.front();
+      e.note = fc.variant + (f.shrunk ? "" : " (not shrunk)") + "; " +
+               f.shrunk_outcome.detail.substr(0, 300);
+      if (!f.shrunk_outcome.disagreements.empty())
+        e.note += "; decisions: " + f.shrunk_outcome.disagreements.front();
       // Only shrunk failures go to the corpus (the others are listed with their reproducer).
       if (!o.corpus_dir.empty() && f.shrunk) {
         try {
@@ -157,11 +165,13 @@ RunSummary run(const RunOptions& o) {
           f.file = std::string("(not written: ") + ex.what() + ")";
         }
       }
-      f.command = f.file.empty() || f.file[0] == '(' ? (sc == Scheme::tptd ? reproduce_command(e, "")
-                                                                          : "tptd fuzz --dist " + std::string(to_string(d)) +
-                                                                                " --seed " + std::to_string(o.seed) +
-                                                                                " --start " + std::to_string(index) + " --cells 1")
-                                                     : reproduce_command(e, f.file);
+      f.command =
+          f.file.empty() || f.file[0] == '('
+              ? (sc == Scheme::tptd ? reproduce_command(e, "")
+                                    : "tptd fuzz --dist " + std::string(to_string(d)) + " --seed " +
+                                          std::to_string(o.seed) + " --start " +
+                                          std::to_string(index) + " --cells 1")
+              : reproduce_command(e, f.file);
       s.listed.push_back(std::move(f));
     }
     dc.seconds += since(tc) - shrink_in_cell;

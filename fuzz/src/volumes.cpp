@@ -30,7 +30,9 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-verify::Rational exact(double v) { return verify::rational_from_double(v); }
+verify::Rational exact(double v) {
+  return verify::rational_from_double(v);
+}
 
 // A regular double at or next to `w` for this volume: w itself, else the nearest regular
 // rational above it (or the double nearest to that, when regular). `moved` counts replacements.
@@ -49,7 +51,9 @@ std::optional<double> regular_double(const Volume& v, double w, int& moved) {
   return d;
 }
 
-double midpoint(double x, double y) { return x / 2 + y / 2; }
+double midpoint(double x, double y) {
+  return x / 2 + y / 2;
+}
 
 }  // namespace
 

@@ -17,7 +17,8 @@ namespace {
 CorpusEntry sample() {
   CorpusEntry e;
   e.scheme = Scheme::ctd;
-  e.cell.values = {0.1, -0.2, 0.30000000000000004, 1e-300, 5, -6, 4.9406564584124654e-324, -1.7976931348623157e308};
+  e.cell.values = {0.1, -0.2, 0.30000000000000004,     1e-300,
+                   5,   -6,   4.9406564584124654e-324, -1.7976931348623157e308};
   e.intervals = {1, 4};
   e.isovalues = {-0.125, 3};
   e.kind = cases::CheckKind::wrong_topology;
@@ -31,7 +32,8 @@ CorpusEntry sample() {
 }
 
 fs::path temp_dir(const char* name) {
-  const fs::path p = fs::temp_directory_path() / (std::string("tptd_fuzz_") + name + "_" + std::to_string(::getpid()));
+  const fs::path p = fs::temp_directory_path() /
+                     (std::string("tptd_fuzz_") + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
@@ -57,12 +59,17 @@ TEST(Corpus, TextRoundTrips) {
 
 TEST(Corpus, MalformedEntriesAreRejected) {
   EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3\nkind invalid\n"), std::runtime_error);
-  EXPECT_THROW(parse_entry("scheme 7fold\nvalues 1 2 3 4 5 6 7 8\nkind invalid\n"), std::runtime_error);
-  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 x\nkind invalid\n"), std::runtime_error);
+  EXPECT_THROW(parse_entry("scheme 7fold\nvalues 1 2 3 4 5 6 7 8\nkind invalid\n"),
+               std::runtime_error);
+  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 x\nkind invalid\n"),
+               std::runtime_error);
   EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\n"), std::runtime_error);
-  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\nstatus maybe\n"), std::runtime_error);
-  EXPECT_THROW(parse_entry("scheme std\nvalues 1 2 3 4 5 6 7 8\nkind invalid\n"), std::runtime_error);
-  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\ncolour red\n"), std::runtime_error);
+  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\nstatus maybe\n"),
+               std::runtime_error);
+  EXPECT_THROW(parse_entry("scheme std\nvalues 1 2 3 4 5 6 7 8\nkind invalid\n"),
+               std::runtime_error);
+  EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind invalid\ncolour red\n"),
+               std::runtime_error);
   EXPECT_THROW(parse_entry("scheme tptd\nvalues 1 2 3 4 5 6 7 8\nkind wrong\n"),
                std::runtime_error);  // not a check kind
 }
@@ -112,7 +119,8 @@ TEST(Corpus, CommittedCorpusReplaysAsRecorded) {
     SCOPED_TRACE(f);
     CorpusEntry e;
     ASSERT_NO_THROW(e = read_entry(f));
-    EXPECT_EQ(fs::path(f).filename().string(), entry_file_name(e)) << "file name does not match its content";
+    EXPECT_EQ(fs::path(f).filename().string(), entry_file_name(e))
+        << "file name does not match its content";
     Outcome got;
     EXPECT_EQ(replay(e, &got), "") << "reproduce: " << reproduce_command(e, f);
     (e.status == "open" ? open : fixed) += 1;

@@ -36,7 +36,8 @@ TEST(Distributions, CellDependsOnlyOnSeedDistAndIndex) {
     }
     EXPECT_GT(seen.size(), 150u) << to_string(d);  // not stuck (ints/1 repeats, rarely)
     int differ = 0;
-    for (std::uint64_t i = 0; i < 50; ++i) differ += fuzz_cell(d, 5, i).cell.values != fuzz_cell(d, 6, i).cell.values;
+    for (std::uint64_t i = 0; i < 50; ++i)
+      differ += fuzz_cell(d, 5, i).cell.values != fuzz_cell(d, 6, i).cell.values;
     EXPECT_GT(differ, 40) << to_string(d);
   }
 }
@@ -63,8 +64,8 @@ TEST(Distributions, IntsHaveTiesAndPlateaus) {
     ties += tie;
     zero_h += trilinear_coefficients(c).cxyz == 0;
   }
-  EXPECT_GT(ties, n / 2);    // an edge with equal ends: a face saddle on a face edge, a plateau
-  EXPECT_GT(zero_h, n / 50); // h = 0
+  EXPECT_GT(ties, n / 2);     // an edge with equal ends: a face saddle on a face edge, a plateau
+  EXPECT_GT(zero_h, n / 50);  // h = 0
 }
 
 TEST(Distributions, DecimalsHaveOneOrTwoDigits) {
@@ -129,25 +130,30 @@ TEST(Distributions, BoundaryCellsAreNearACaseBoundary) {
     const auto t = verify::exact_texts(c);
     bool is_near = std::fabs(trilinear_coefficients(c).cxyz) <= 1e-9 * scale;
     const auto a = verify::analyze_exact(c, nullptr, {false, false, false});
-    for (const auto& f : a.face) is_near |= f.status == verify::FaceStatus::on_boundary;  // exactly on an edge
+    for (const auto& f : a.face)
+      is_near |= f.status == verify::FaceStatus::on_boundary;  // exactly on an edge
     std::vector<double> values;
     for (int f = 0; f < 6; ++f) {
       if (t.face_value[size_t(f)].empty()) continue;
       values.push_back(t.face_value_approx[size_t(f)]);
-      for (double p : t.face_position_approx[size_t(f)]) is_near |= std::min(std::fabs(p), std::fabs(1 - p)) < 1e-6 && p != 0 && p != 1;
+      for (double p : t.face_position_approx[size_t(f)])
+        is_near |= std::min(std::fabs(p), std::fabs(1 - p)) < 1e-6 && p != 0 && p != 1;
     }
     for (int b = 0; b < t.body_count; ++b) {
       values.push_back(t.body_value_approx[size_t(b)]);
-      for (double p : t.body_position_approx[size_t(b)]) is_near |= std::min(std::fabs(p), std::fabs(1 - p)) < 1e-6;
+      for (double p : t.body_position_approx[size_t(b)])
+        is_near |= std::min(std::fabs(p), std::fabs(1 - p)) < 1e-6;
     }
     for (size_t a = 0; a < values.size(); ++a)
-      for (size_t b = a + 1; b < values.size(); ++b) is_near |= std::fabs(values[a] - values[b]) <= 1e-9 * scale;
+      for (size_t b = a + 1; b < values.size(); ++b)
+        is_near |= std::fabs(values[a] - values[b]) <= 1e-9 * scale;
     near += is_near;
     const std::string mode = fc.variant.substr(0, fc.variant.find(' '));
     ++by_mode[mode][0];
     by_mode[mode][1] += is_near;
   }
-  for (const auto& [m, v] : by_mode) std::printf("  %-22s %4d cells, %4d near a boundary\n", m.c_str(), v[0], v[1]);
+  for (const auto& [m, v] : by_mode)
+    std::printf("  %-22s %4d cells, %4d near a boundary\n", m.c_str(), v[0], v[1]);
   // Offsets are 10^-1 .. 10^-17 (and 0): those above 1e-6 / 1e-9 are near but not that near, and
   // a body saddle pushed outside the cube is no longer reported. Most are within the bounds.
   EXPECT_GT(near, 2 * n / 5);

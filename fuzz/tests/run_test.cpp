@@ -1,7 +1,7 @@
 // The runner: shards cover exactly the unsharded run, the output is deterministic, and failures are
 // shrunk and written (only into a temporary directory here).
-#include <vector>
 #include <gtest/gtest.h>
+#include <vector>
 
 #include <filesystem>
 
@@ -87,7 +87,8 @@ TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
 // fails the same way, and written to the corpus directory it is given.
 TEST(Run, FailuresAreShrunkAndWritten) {
   // Open TPTD failures of the committed corpus (F10: case (v) with saddles within ~1e-300 of a
-  // face, tptd-4d74fb35, tptd-9e71efb1). When core fixes them, replace them by another open failure.
+  // face, tptd-4d74fb35, tptd-9e71efb1). When core fixes them, replace them by another open
+  // failure.
   const std::vector<Cell> open_failures = {
       Cell{{1, -1e+300, -6, 1, -6, 1e+300, -1, -1e+300}},
       Cell{{-5e-324, 1.7976931348623157e+308, 1e-150, -5e-324, 1.504862190369348e+150, 1,

@@ -14,7 +14,9 @@ namespace {
 
 std::atomic<unsigned> g_counter{0};
 
-std::string error_text(int err) { return std::strerror(err); }
+std::string error_text(int err) {
+  return std::strerror(err);
+}
 
 std::string directory_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -29,7 +31,8 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw OutputError(": empty output path");
   if (path_.back() == '/') throw OutputError(path_ + ": is a directory");
   struct stat st;
-  if (::stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw OutputError(path_ + ": is a directory");
+  if (::stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw OutputError(path_ + ": is a directory");
   for (int attempt = 0; attempt < 100; ++attempt) {
     temp_path_ = path_ + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(g_counter++);
     fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -101,7 +104,8 @@ void AtomicFile::commit() {
   fd_ = -1;
   if (rc != 0) fail("close failed");
   errno = 0;
-  if (::rename(temp_path_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary file into place");
+  if (::rename(temp_path_.c_str(), path_.c_str()) != 0)
+    fail("cannot rename the temporary file into place");
   committed_ = true;
 }
 
@@ -111,6 +115,8 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
   file.commit();
 }
 
-void check_output_writable(const std::string& path) { AtomicFile probe(path); }
+void check_output_writable(const std::string& path) {
+  AtomicFile probe(path);
+}
 
 }  // namespace tptd::io

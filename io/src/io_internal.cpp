@@ -45,13 +45,16 @@ std::string data_file_label(const std::string& header, const std::string& data_p
 
 std::string read_file(const std::string& file_path, const std::string& label) {
   const std::string& path = label.empty() ? file_path : label;
-  if (file_path.find('\0') != std::string::npos) fail(path, "cannot open: file name contains a NUL byte");
+  if (file_path.find('\0') != std::string::npos)
+    fail(path, "cannot open: file name contains a NUL byte");
   struct stat st;
-  if (::stat(file_path.c_str(), &st) != 0) fail(path, std::string("cannot open: ") + std::strerror(errno));
+  if (::stat(file_path.c_str(), &st) != 0)
+    fail(path, std::string("cannot open: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) fail(path, "cannot open: is a directory");
   errno = 0;
   std::ifstream in(file_path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open: ") + (errno ? std::strerror(errno) : "unknown error"));
+  if (!in)
+    fail(path, std::string("cannot open: ") + (errno ? std::strerror(errno) : "unknown error"));
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) fail(path, "cannot read (not a regular file?)");
@@ -99,13 +102,16 @@ InflateSource::InflateSource(const char* data, std::size_t size, std::string pat
   if (inflateInit2(&z_, 15 + 32) != Z_OK) fail(path_, "zlib initialisation failed");
 }
 
-InflateSource::~InflateSource() { inflateEnd(&z_); }
+InflateSource::~InflateSource() {
+  inflateEnd(&z_);
+}
 
 std::size_t InflateSource::max_remaining() const {
   // deflate cannot expand more than about 1032:1; a generous bound that still rejects absurd sizes
   const std::size_t left = size_ - pos_ + z_.avail_in;
   if (done_) return 0;
-  if (left > std::numeric_limits<std::size_t>::max() / 1100) return std::numeric_limits<std::size_t>::max();
+  if (left > std::numeric_limits<std::size_t>::max() / 1100)
+    return std::numeric_limits<std::size_t>::max();
   return left * 1100 + 65536;
 }
 
@@ -134,10 +140,13 @@ std::size_t InflateSource::read(char* out, std::size_t n) {
         done_ = true;
       }
     } else if (rc == Z_BUF_ERROR) {
-      if (z_.avail_in == 0 && pos_ >= size_) done_ = true;  // input ended: truncated stream
-      else fail(path_, "corrupt compressed data (zlib made no progress)");
+      if (z_.avail_in == 0 && pos_ >= size_)
+        done_ = true;  // input ended: truncated stream
+      else
+        fail(path_, "corrupt compressed data (zlib made no progress)");
     } else if (rc != Z_OK) {
-      fail(path_, std::string("corrupt compressed data (zlib: ") + (z_.msg ? z_.msg : "error") + ")");
+      fail(path_,
+           std::string("corrupt compressed data (zlib: ") + (z_.msg ? z_.msg : "error") + ")");
     } else if (z_.avail_in == 0 && pos_ >= size_ && z_.avail_out != 0) {
       done_ = true;  // no more input and inflate made what it could: truncated
     }
@@ -149,7 +158,8 @@ std::string inflate_exactly(const char* data, std::size_t size, std::size_t out_
                             const std::string& path, const char* what) {
   InflateSource source(data, size, path);
   if (out_size > source.max_remaining())
-    fail(path, std::string(what) + ": compressed data too short for " + std::to_string(out_size) + " bytes");
+    fail(path, std::string(what) + ": compressed data too short for " + std::to_string(out_size) +
+                   " bytes");
   std::string out(out_size, '\0');
   const std::size_t got = source.read(out.data(), out_size);
   if (got != out_size)
@@ -273,12 +283,24 @@ std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big
     }
     double* out = values.data() + done;
     switch (type) {
-      case SampleType::uint8: convert<std::uint8_t>(buffer.data(), count, swap, out); break;
-      case SampleType::int8: convert<std::int8_t>(buffer.data(), count, swap, out); break;
-      case SampleType::int16: convert<std::int16_t>(buffer.data(), count, swap, out); break;
-      case SampleType::uint16: convert<std::uint16_t>(buffer.data(), count, swap, out); break;
-      case SampleType::int32: convert<std::int32_t>(buffer.data(), count, swap, out); break;
-      case SampleType::uint32: convert<std::uint32_t>(buffer.data(), count, swap, out); break;
+      case SampleType::uint8:
+        convert<std::uint8_t>(buffer.data(), count, swap, out);
+        break;
+      case SampleType::int8:
+        convert<std::int8_t>(buffer.data(), count, swap, out);
+        break;
+      case SampleType::int16:
+        convert<std::int16_t>(buffer.data(), count, swap, out);
+        break;
+      case SampleType::uint16:
+        convert<std::uint16_t>(buffer.data(), count, swap, out);
+        break;
+      case SampleType::int32:
+        convert<std::int32_t>(buffer.data(), count, swap, out);
+        break;
+      case SampleType::uint32:
+        convert<std::uint32_t>(buffer.data(), count, swap, out);
+        break;
       case SampleType::float32:
         convert<float>(buffer.data(), count, swap, out);
         check_finite(out, count, done, path);
@@ -312,7 +334,8 @@ std::vector<double> decode_ascii_samples(std::string_view text, std::size_t n,
     if (!parse_double(text.substr(i, j - i), v))
       fail(path, "malformed ascii sample " + quote(text.substr(i, j - i)));
     if (!std::isfinite(v))
-      fail(path, "sample " + std::to_string(values.size()) + " is " + (std::isnan(v) ? "NaN" : "infinite"));
+      fail(path, "sample " + std::to_string(values.size()) + " is " +
+                     (std::isnan(v) ? "NaN" : "infinite"));
     values.push_back(v);
     i = j;
   }
@@ -327,7 +350,8 @@ Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<doub
     if (!std::isfinite(spacing[a]) || spacing[a] <= 0)
       fail(path, "spacing along axis " + std::to_string(a) + " must be finite and > 0, got " +
                      std::to_string(spacing[a]));
-    if (!std::isfinite(origin[a])) fail(path, "origin along axis " + std::to_string(a) + " is not finite");
+    if (!std::isfinite(origin[a]))
+      fail(path, "origin along axis " + std::to_string(a) + " is not finite");
   }
   if (values.size() != n) fail(path, "internal error: sample count mismatch");
   Volume v;
@@ -339,7 +363,7 @@ Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<doub
 }
 
 std::array<std::size_t, 3> to_3d_dims(const std::vector<std::size_t>& sizes,
-                                       const std::string& path, const char* field) {
+                                      const std::string& path, const char* field) {
   if (sizes.empty()) fail(path, std::string("'") + field + "' is empty");
   std::array<std::size_t, 3> dims{1, 1, 1};
   for (std::size_t a = 0; a < sizes.size(); ++a) {
@@ -356,9 +380,11 @@ std::array<std::size_t, 3> to_3d_dims(const std::vector<std::size_t>& sizes,
 }
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r' || s.front() == '\n'))
+  while (!s.empty() &&
+         (s.front() == ' ' || s.front() == '\t' || s.front() == '\r' || s.front() == '\n'))
     s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n'))
+  while (!s.empty() &&
+         (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n'))
     s.remove_suffix(1);
   return s;
 }
@@ -407,8 +433,10 @@ bool parse_size(std::string_view s, std::size_t& out) {
 std::size_t parse_size_field(std::string_view s, const std::string& path, const std::string& what) {
   std::size_t v;
   if (parse_size(s, v)) return v;
-  const bool digits = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-  fail(path, (digits ? what + " " + quote(s) + " overflows size_t" : "bad " + what + " " + quote(s)));
+  const bool digits =
+      !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  fail(path,
+       (digits ? what + " " + quote(s) + " overflows size_t" : "bad " + what + " " + quote(s)));
 }
 
 bool parse_long(std::string_view s, long long& out) {

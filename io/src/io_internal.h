@@ -101,17 +101,17 @@ Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<doub
 
 // Reduces an N-D size list to 3-D: N in 1..max, axes past the third must be 1.
 std::array<std::size_t, 3> to_3d_dims(const std::vector<std::size_t>& sizes,
-                                       const std::string& path, const char* field);
+                                      const std::string& path, const char* field);
 
 // Text helpers.
 std::string_view trim(std::string_view s);
 std::string lower(std::string_view s);
 std::vector<std::string_view> split_ws(std::string_view s);
-bool parse_double(std::string_view s, double& out);       // whole token, finite or not
-bool parse_size(std::string_view s, std::size_t& out);    // whole token, non-negative integer
+bool parse_double(std::string_view s, double& out);     // whole token, finite or not
+bool parse_size(std::string_view s, std::size_t& out);  // whole token, non-negative integer
 // parse_size for a size field: InputError "<what> 'x' overflows size_t" or "bad <what> 'x'".
 std::size_t parse_size_field(std::string_view s, const std::string& path, const std::string& what);
-bool parse_long(std::string_view s, long long& out);      // whole token, signed integer
+bool parse_long(std::string_view s, long long& out);  // whole token, signed integer
 bool ends_with_ci(std::string_view s, std::string_view suffix);
 
 }  // namespace tptd::io::detail

@@ -11,7 +11,9 @@ namespace {
 
 constexpr std::uint64_t kMaxPoints = std::numeric_limits<std::uint32_t>::max();
 
-std::string u(std::uint64_t v) { return std::to_string(v); }
+std::string u(std::uint64_t v) {
+  return std::to_string(v);
+}
 
 }  // namespace
 

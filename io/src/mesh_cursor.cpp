@@ -71,7 +71,9 @@ void Cursor::truncated(const std::string& what) const {
   fail(path_, "truncated " + format_ + " data: " + what);
 }
 
-void Cursor::error(const std::string& problem) const { fail(path_, format_ + " " + problem); }
+void Cursor::error(const std::string& problem) const {
+  fail(path_, format_ + " " + problem);
+}
 
 void Cursor::check_room(std::uint64_t needed, std::uint64_t unit, const std::string& what,
                         std::uint64_t slack) const {

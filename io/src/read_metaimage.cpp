@@ -13,9 +13,12 @@ namespace {
 
 bool parse_bool(const std::string& v, bool& out) {
   const std::string l = detail::lower(v);
-  if (l == "true" || l == "1" || l == "yes") out = true;
-  else if (l == "false" || l == "0" || l == "no") out = false;
-  else return false;
+  if (l == "true" || l == "1" || l == "yes")
+    out = true;
+  else if (l == "false" || l == "0" || l == "no")
+    out = false;
+  else
+    return false;
   return true;
 }
 
@@ -38,19 +41,24 @@ Volume read_metaimage(const std::string& path) {
     if (line.empty()) continue;
     const auto eq = line.find('=');
     if (eq == std::string_view::npos)
-      fail(path, "malformed MetaImage header line " + std::to_string(line_number) + ": " + quote(line));
+      fail(path,
+           "malformed MetaImage header line " + std::to_string(line_number) + ": " + quote(line));
     const std::string key = detail::lower(detail::trim(line.substr(0, eq)));
     const std::string value(detail::trim(line.substr(eq + 1)));
-    if (key.empty()) fail(path, "malformed MetaImage header line " + std::to_string(line_number) + ": " + quote(line));
+    if (key.empty())
+      fail(path,
+           "malformed MetaImage header line " + std::to_string(line_number) + ": " + quote(line));
     fields[key] = value;
     if (key == "elementdatafile") {
       data_file = value;
       data_start = pos;
       break;
     }
-    if (line_number > 1000) fail(path, "not a MetaImage header (no ElementDataFile in the first 1000 lines)");
+    if (line_number > 1000)
+      fail(path, "not a MetaImage header (no ElementDataFile in the first 1000 lines)");
   }
-  if (data_start == std::string::npos) fail(path, "MetaImage header has no 'ElementDataFile' field");
+  if (data_start == std::string::npos)
+    fail(path, "MetaImage header has no 'ElementDataFile' field");
   auto field = [&](const char* key) -> const std::string* {
     const auto it = fields.find(key);
     return it == fields.end() ? nullptr : &it->second;
@@ -68,8 +76,8 @@ Volume read_metaimage(const std::string& path) {
     fail(path, "bad MetaImage NDims " + quote(required("ndims", "NDims")));
   const auto size_tokens = detail::split_ws(required("dimsize", "DimSize"));
   if (size_tokens.size() != ndims)
-    fail(path, "MetaImage DimSize has " + std::to_string(size_tokens.size()) + " entries, NDims is " +
-                   std::to_string(ndims));
+    fail(path, "MetaImage DimSize has " + std::to_string(size_tokens.size()) +
+                   " entries, NDims is " + std::to_string(ndims));
   std::vector<std::size_t> sizes;
   for (auto t : size_tokens) {
     sizes.push_back(detail::parse_size_field(t, path, "MetaImage DimSize entry"));
@@ -115,8 +123,10 @@ Volume read_metaimage(const std::string& path) {
     if (!read_vector("origin", "Origin", origin)) read_vector("position", "Position", origin);
 
   bool big_endian = false;
-  if (const std::string* b = field("binarydatabyteordermsb"); b || (b = field("elementbyteordermsb")))
-    if (!parse_bool(*b, big_endian)) fail(path, "bad MetaImage BinaryDataByteOrderMSB " + quote(*b));
+  if (const std::string* b = field("binarydatabyteordermsb");
+      b || (b = field("elementbyteordermsb")))
+    if (!parse_bool(*b, big_endian))
+      fail(path, "bad MetaImage BinaryDataByteOrderMSB " + quote(*b));
   bool binary = true;
   if (const std::string* b = field("binarydata"))
     if (!parse_bool(*b, binary)) fail(path, "bad MetaImage BinaryData " + quote(*b));
@@ -126,7 +136,8 @@ Volume read_metaimage(const std::string& path) {
   std::size_t compressed_size = 0;
   bool have_compressed_size = false;
   if (const std::string* c = field("compresseddatasize")) {
-    if (!detail::parse_size(*c, compressed_size)) fail(path, "bad MetaImage CompressedDataSize " + quote(*c));
+    if (!detail::parse_size(*c, compressed_size))
+      fail(path, "bad MetaImage CompressedDataSize " + quote(*c));
     have_compressed_size = true;
   }
   long long header_size = 0;
@@ -145,7 +156,8 @@ Volume read_metaimage(const std::string& path) {
   } else {
     if (data_file.empty() || detail::lower(data_file) == "list" ||
         data_file.find('%') != std::string::npos)
-      fail(path, "MetaImage ElementDataFile " + quote(data_file) + " is not supported (only LOCAL or one file)");
+      fail(path, "MetaImage ElementDataFile " + quote(data_file) +
+                     " is not supported (only LOCAL or one file)");
     const std::string detached = detail::join_path(detail::directory_of(path), data_file);
     data_path = detail::data_file_label(path, detached);
     detached_storage = detail::read_file(detached, data_path);

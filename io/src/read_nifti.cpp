@@ -45,7 +45,8 @@ Volume read_nifti(const std::string& path) {
   if (got < 4) fail(path, "not a NIfTI file (too short for a header)");
   std::int32_t sizeof_hdr;
   std::memcpy(&sizeof_hdr, header, 4);
-  const std::int32_t swapped = static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(sizeof_hdr)));
+  const std::int32_t swapped =
+      static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(sizeof_hdr)));
   bool swap;
   if (sizeof_hdr == 348) {
     swap = false;
@@ -54,7 +55,8 @@ Volume read_nifti(const std::string& path) {
   } else if (sizeof_hdr == 540 || swapped == 540) {
     fail(path, "NIfTI-2 files are not supported (only NIfTI-1)");
   } else {
-    fail(path, "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(sizeof_hdr) + ", expected 348)");
+    fail(path,
+         "not a NIfTI-1 file (sizeof_hdr is " + std::to_string(sizeof_hdr) + ", expected 348)");
   }
   if (got < sizeof header)
     fail(path, "truncated NIfTI header (" + std::to_string(got) + " of 348 bytes)");
@@ -67,7 +69,8 @@ Volume read_nifti(const std::string& path) {
     fail(path, "bad NIfTI magic " + detail::quote(magic) + " (expected 'n+1')");
 
   const int ndim = hv.get<std::int16_t>(40);
-  if (ndim < 1 || ndim > 7) fail(path, "bad NIfTI dim[0] = " + std::to_string(ndim) + " (must be 1..7)");
+  if (ndim < 1 || ndim > 7)
+    fail(path, "bad NIfTI dim[0] = " + std::to_string(ndim) + " (must be 1..7)");
   std::vector<std::size_t> sizes;
   for (int a = 1; a <= ndim; ++a) {
     const int d = hv.get<std::int16_t>(40 + 2 * a);
@@ -80,14 +83,30 @@ Volume read_nifti(const std::string& path) {
   const int bitpix = hv.get<std::int16_t>(72);
   SampleType type;
   switch (datatype) {
-    case 2: type = SampleType::uint8; break;
-    case 4: type = SampleType::int16; break;
-    case 8: type = SampleType::int32; break;
-    case 16: type = SampleType::float32; break;
-    case 64: type = SampleType::float64; break;
-    case 256: type = SampleType::int8; break;
-    case 512: type = SampleType::uint16; break;
-    case 768: type = SampleType::uint32; break;
+    case 2:
+      type = SampleType::uint8;
+      break;
+    case 4:
+      type = SampleType::int16;
+      break;
+    case 8:
+      type = SampleType::int32;
+      break;
+    case 16:
+      type = SampleType::float32;
+      break;
+    case 64:
+      type = SampleType::float64;
+      break;
+    case 256:
+      type = SampleType::int8;
+      break;
+    case 512:
+      type = SampleType::uint16;
+      break;
+    case 768:
+      type = SampleType::uint32;
+      break;
     default:
       fail(path, "unsupported NIfTI datatype " + std::to_string(datatype) +
                      " (supported: uint8, int8, int16, uint16, int32, uint32, float32, float64)");
@@ -109,11 +128,12 @@ Volume read_nifti(const std::string& path) {
   if (vox_offset == 0) vox_offset = 352;  // some writers leave it 0 in single files
   if (!std::isfinite(vox_offset) || vox_offset < 348 || vox_offset != std::floor(vox_offset) ||
       vox_offset > 1e15)
-    fail(path, "bad NIfTI vox_offset " + std::to_string(vox_offset) + " (must be an integer >= 348)");
+    fail(path,
+         "bad NIfTI vox_offset " + std::to_string(vox_offset) + " (must be an integer >= 348)");
 
   const double slope = hv.get<float>(112), inter = hv.get<float>(116);
-  const bool scale = std::isfinite(slope) && slope != 0 && std::isfinite(inter) &&
-                     !(slope == 1 && inter == 0);
+  const bool scale =
+      std::isfinite(slope) && slope != 0 && std::isfinite(inter) && !(slope == 1 && inter == 0);
 
   std::array<double, 3> origin{0, 0, 0};
   const int qform_code = hv.get<std::int16_t>(252), sform_code = hv.get<std::int16_t>(254);
@@ -131,7 +151,8 @@ Volume read_nifti(const std::string& path) {
   if (scale) {
     for (std::size_t i = 0; i < n; ++i) {
       values[i] = slope * values[i] + inter;
-      if (!std::isfinite(values[i])) fail(path, "sample " + std::to_string(i) + " is infinite after scl_slope/scl_inter");
+      if (!std::isfinite(values[i]))
+        fail(path, "sample " + std::to_string(i) + " is infinite after scl_slope/scl_inter");
     }
   }
   return detail::make_volume(dims, spacing, origin, std::move(values), path);

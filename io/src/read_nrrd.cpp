@@ -15,20 +15,34 @@ namespace {
 
 bool nrrd_type(const std::string& t, SampleType& out) {
   static const std::pair<const char*, SampleType> kTypes[] = {
-      {"signed char", SampleType::int8},     {"int8", SampleType::int8},
-      {"int8_t", SampleType::int8},          {"uchar", SampleType::uint8},
-      {"unsigned char", SampleType::uint8},  {"uint8", SampleType::uint8},
-      {"uint8_t", SampleType::uint8},        {"short", SampleType::int16},
-      {"short int", SampleType::int16},      {"signed short", SampleType::int16},
-      {"signed short int", SampleType::int16}, {"int16", SampleType::int16},
-      {"int16_t", SampleType::int16},        {"ushort", SampleType::uint16},
-      {"unsigned short", SampleType::uint16}, {"unsigned short int", SampleType::uint16},
-      {"uint16", SampleType::uint16},        {"uint16_t", SampleType::uint16},
-      {"int", SampleType::int32},            {"signed int", SampleType::int32},
-      {"int32", SampleType::int32},          {"int32_t", SampleType::int32},
-      {"uint", SampleType::uint32},          {"unsigned int", SampleType::uint32},
-      {"uint32", SampleType::uint32},        {"uint32_t", SampleType::uint32},
-      {"float", SampleType::float32},        {"double", SampleType::float64}};
+      {"signed char", SampleType::int8},
+      {"int8", SampleType::int8},
+      {"int8_t", SampleType::int8},
+      {"uchar", SampleType::uint8},
+      {"unsigned char", SampleType::uint8},
+      {"uint8", SampleType::uint8},
+      {"uint8_t", SampleType::uint8},
+      {"short", SampleType::int16},
+      {"short int", SampleType::int16},
+      {"signed short", SampleType::int16},
+      {"signed short int", SampleType::int16},
+      {"int16", SampleType::int16},
+      {"int16_t", SampleType::int16},
+      {"ushort", SampleType::uint16},
+      {"unsigned short", SampleType::uint16},
+      {"unsigned short int", SampleType::uint16},
+      {"uint16", SampleType::uint16},
+      {"uint16_t", SampleType::uint16},
+      {"int", SampleType::int32},
+      {"signed int", SampleType::int32},
+      {"int32", SampleType::int32},
+      {"int32_t", SampleType::int32},
+      {"uint", SampleType::uint32},
+      {"unsigned int", SampleType::uint32},
+      {"uint32", SampleType::uint32},
+      {"uint32_t", SampleType::uint32},
+      {"float", SampleType::float32},
+      {"double", SampleType::float64}};
   for (const auto& [name, type] : kTypes)
     if (t == name) {
       out = type;
@@ -46,7 +60,8 @@ bool parse_vector(std::string_view s, std::vector<double>& out) {
   std::size_t start = 0;
   while (true) {
     const auto comma = s.find(',', start);
-    const auto token = detail::trim(s.substr(start, comma == std::string_view::npos ? s.npos : comma - start));
+    const auto token =
+        detail::trim(s.substr(start, comma == std::string_view::npos ? s.npos : comma - start));
     double v;
     if (!detail::parse_double(token, v)) return false;
     out.push_back(v);
@@ -134,8 +149,8 @@ Volume read_nrrd(const std::string& path) {
 
   const auto size_tokens = detail::split_ws(required("sizes"));
   if (size_tokens.size() != dimension)
-    fail(path, "NRRD 'sizes' has " + std::to_string(size_tokens.size()) + " entries, dimension is " +
-                   std::to_string(dimension));
+    fail(path, "NRRD 'sizes' has " + std::to_string(size_tokens.size()) +
+                   " entries, dimension is " + std::to_string(dimension));
   std::vector<std::size_t> sizes;
   for (auto t : size_tokens) {
     sizes.push_back(detail::parse_size_field(t, path, "NRRD size"));
@@ -144,16 +159,22 @@ Volume read_nrrd(const std::string& path) {
 
   const std::string encoding = detail::lower(required("encoding"));
   enum class Enc { raw, gzip, ascii } enc;
-  if (encoding == "raw") enc = Enc::raw;
-  else if (encoding == "gzip" || encoding == "gz") enc = Enc::gzip;
-  else if (encoding == "ascii" || encoding == "text" || encoding == "txt") enc = Enc::ascii;
-  else fail(path, "unsupported NRRD encoding " + quote(encoding) + " (supported: raw, gzip, ascii)");
+  if (encoding == "raw")
+    enc = Enc::raw;
+  else if (encoding == "gzip" || encoding == "gz")
+    enc = Enc::gzip;
+  else if (encoding == "ascii" || encoding == "text" || encoding == "txt")
+    enc = Enc::ascii;
+  else
+    fail(path, "unsupported NRRD encoding " + quote(encoding) + " (supported: raw, gzip, ascii)");
 
   bool big_endian = false;
   if (const std::string* e = field("endian")) {
     const std::string v = detail::lower(*e);
-    if (v == "big") big_endian = true;
-    else if (v != "little") fail(path, "bad NRRD endian " + quote(*e));
+    if (v == "big")
+      big_endian = true;
+    else if (v != "little")
+      fail(path, "bad NRRD endian " + quote(*e));
   } else if (sample_type_size(type) > 1 && enc != Enc::ascii) {
     fail(path, "NRRD header has no 'endian' field");
   }
@@ -171,16 +192,19 @@ Volume read_nrrd(const std::string& path) {
       if (!parse_vector(tokens[a], v)) fail(path, "bad NRRD space direction " + quote(tokens[a]));
       double norm2 = 0;
       for (double c : v) norm2 += c * c;
-      if (a < 3) spacing[a] = std::sqrt(norm2);
-      else fail(path, "NRRD axis " + std::to_string(a) + " has a space direction; only 3 spatial axes are supported");
+      if (a < 3)
+        spacing[a] = std::sqrt(norm2);
+      else
+        fail(path, "NRRD axis " + std::to_string(a) +
+                       " has a space direction; only 3 spatial axes are supported");
       ++spatial;
     }
     (void)spatial;
   } else if (const std::string* sp = field("spacings")) {
     const auto tokens = detail::split_ws(*sp);
     if (tokens.size() != dimension)
-      fail(path, "NRRD 'spacings' has " + std::to_string(tokens.size()) + " entries, dimension is " +
-                     std::to_string(dimension));
+      fail(path, "NRRD 'spacings' has " + std::to_string(tokens.size()) +
+                     " entries, dimension is " + std::to_string(dimension));
     for (std::size_t a = 0; a < dimension && a < 3; ++a) {
       double v;
       if (!detail::parse_double(tokens[a], v)) fail(path, "bad NRRD spacing " + quote(tokens[a]));
@@ -200,8 +224,10 @@ Volume read_nrrd(const std::string& path) {
   std::string detached, detached_label;
   const std::string* data_path = &path;
   if (data_file) {
-    // "LIST" and "<format> <min> <max> <step> [<dim>]" name several files; a name with spaces is one
-    if (*data_file == "LIST" || data_file->rfind("LIST ", 0) == 0 || data_file->find('%') != std::string::npos)
+    // "LIST" and "<format> <min> <max> <step> [<dim>]" name several files; a name with spaces is
+    // one
+    if (*data_file == "LIST" || data_file->rfind("LIST ", 0) == 0 ||
+        data_file->find('%') != std::string::npos)
       fail(path, "NRRD multi-file data (" + quote(*data_file) + ") is not supported");
     detached = detail::join_path(detail::directory_of(path), *data_file);
     detached_label = detail::data_file_label(path, detached);
@@ -209,7 +235,8 @@ Volume read_nrrd(const std::string& path) {
   } else if (!attached_data) {
     fail(path, "NRRD header has no data (no empty line after the header and no 'data file')");
   }
-  const std::string data_storage = data_file ? detail::read_file(detached, detached_label) : std::string();
+  const std::string data_storage =
+      data_file ? detail::read_file(detached, detached_label) : std::string();
   const std::string& data = data_file ? data_storage : file;
   std::size_t offset = data_file ? 0 : data_start;
 
@@ -219,19 +246,22 @@ Volume read_nrrd(const std::string& path) {
   }
   for (std::size_t l = 0; l < line_skip; ++l) {
     const auto nl = data.find('\n', offset);
-    if (nl == std::string::npos) fail(*data_path, "truncated data: fewer lines than NRRD 'line skip'");
+    if (nl == std::string::npos)
+      fail(*data_path, "truncated data: fewer lines than NRRD 'line skip'");
     offset = nl + 1;
   }
   long long byte_skip = 0;
   if (const std::string* bs = field("byte skip"); bs || (bs = field("byteskip"))) {
-    if (!detail::parse_long(*bs, byte_skip) || byte_skip < -1) fail(path, "bad NRRD byte skip " + quote(*bs));
+    if (!detail::parse_long(*bs, byte_skip) || byte_skip < -1)
+      fail(path, "bad NRRD byte skip " + quote(*bs));
   }
 
   const std::size_t n = detail::checked_sample_count(dims, path);
   std::vector<double> values;
   if (enc == Enc::ascii) {
     if (byte_skip < 0) fail(path, "NRRD byte skip -1 needs raw encoding");
-    if (static_cast<std::size_t>(byte_skip) > data.size() - offset) fail(*data_path, "truncated data: byte skip past the end");
+    if (static_cast<std::size_t>(byte_skip) > data.size() - offset)
+      fail(*data_path, "truncated data: byte skip past the end");
     offset += static_cast<std::size_t>(byte_skip);
     values = detail::decode_ascii_samples(std::string_view(data).substr(offset), n, *data_path);
   } else if (enc == Enc::raw) {
@@ -242,7 +272,8 @@ Volume read_nrrd(const std::string& path) {
                              std::to_string(data.size() - offset) + " present");
       offset = data.size() - bytes;
     } else {
-      if (static_cast<std::size_t>(byte_skip) > data.size() - offset) fail(*data_path, "truncated data: byte skip past the end");
+      if (static_cast<std::size_t>(byte_skip) > data.size() - offset)
+        fail(*data_path, "truncated data: byte skip past the end");
       offset += static_cast<std::size_t>(byte_skip);
     }
     detail::MemorySource source(data.data() + offset, data.size() - offset);

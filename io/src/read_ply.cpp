@@ -31,18 +31,24 @@ std::optional<PlyType> ply_type(std::string_view t) {
 std::size_t type_size(PlyType t) {
   switch (t) {
     case PlyType::int8:
-    case PlyType::uint8: return 1;
+    case PlyType::uint8:
+      return 1;
     case PlyType::int16:
-    case PlyType::uint16: return 2;
+    case PlyType::uint16:
+      return 2;
     case PlyType::int32:
     case PlyType::uint32:
-    case PlyType::float32: return 4;
-    case PlyType::float64: return 8;
+    case PlyType::float32:
+      return 4;
+    case PlyType::float64:
+      return 8;
   }
   return 8;
 }
 
-bool is_integer(PlyType t) { return t != PlyType::float32 && t != PlyType::float64; }
+bool is_integer(PlyType t) {
+  return t != PlyType::float32 && t != PlyType::float64;
+}
 
 struct Property {
   std::string name;
@@ -67,14 +73,22 @@ class PlyReader {
     if (e_ == Encoding::ascii) return c_.real("PLY value");
     const bool big = e_ == Encoding::big;
     switch (t) {
-      case PlyType::int8: return c_.binary<std::int8_t>(big, "PLY value");
-      case PlyType::uint8: return c_.binary<std::uint8_t>(big, "PLY value");
-      case PlyType::int16: return c_.binary<std::int16_t>(big, "PLY value");
-      case PlyType::uint16: return c_.binary<std::uint16_t>(big, "PLY value");
-      case PlyType::int32: return c_.binary<std::int32_t>(big, "PLY value");
-      case PlyType::uint32: return c_.binary<std::uint32_t>(big, "PLY value");
-      case PlyType::float32: return c_.binary<float>(big, "PLY value");
-      case PlyType::float64: return c_.binary<double>(big, "PLY value");
+      case PlyType::int8:
+        return c_.binary<std::int8_t>(big, "PLY value");
+      case PlyType::uint8:
+        return c_.binary<std::uint8_t>(big, "PLY value");
+      case PlyType::int16:
+        return c_.binary<std::int16_t>(big, "PLY value");
+      case PlyType::uint16:
+        return c_.binary<std::uint16_t>(big, "PLY value");
+      case PlyType::int32:
+        return c_.binary<std::int32_t>(big, "PLY value");
+      case PlyType::uint32:
+        return c_.binary<std::uint32_t>(big, "PLY value");
+      case PlyType::float32:
+        return c_.binary<float>(big, "PLY value");
+      case PlyType::float64:
+        return c_.binary<double>(big, "PLY value");
     }
     return 0;
   }

@@ -27,14 +27,22 @@ bool parse_sample_type(std::string_view name, SampleType& out) {
 
 std::string_view sample_type_name(SampleType type) {
   switch (type) {
-    case SampleType::uint8: return "uint8";
-    case SampleType::int16: return "int16";
-    case SampleType::uint16: return "uint16";
-    case SampleType::float32: return "float32";
-    case SampleType::float64: return "float64";
-    case SampleType::int8: return "int8";
-    case SampleType::int32: return "int32";
-    case SampleType::uint32: return "uint32";
+    case SampleType::uint8:
+      return "uint8";
+    case SampleType::int16:
+      return "int16";
+    case SampleType::uint16:
+      return "uint16";
+    case SampleType::float32:
+      return "float32";
+    case SampleType::float64:
+      return "float64";
+    case SampleType::int8:
+      return "int8";
+    case SampleType::int32:
+      return "int32";
+    case SampleType::uint32:
+      return "uint32";
   }
   return "?";
 }
@@ -42,13 +50,17 @@ std::string_view sample_type_name(SampleType type) {
 std::size_t sample_type_size(SampleType type) {
   switch (type) {
     case SampleType::uint8:
-    case SampleType::int8: return 1;
+    case SampleType::int8:
+      return 1;
     case SampleType::int16:
-    case SampleType::uint16: return 2;
+    case SampleType::uint16:
+      return 2;
     case SampleType::float32:
     case SampleType::int32:
-    case SampleType::uint32: return 4;
-    case SampleType::float64: return 8;
+    case SampleType::uint32:
+      return 4;
+    case SampleType::float64:
+      return 8;
   }
   return 1;
 }
@@ -57,9 +69,11 @@ Volume read_raw(const std::string& path, const RawOptions& options) {
   const std::size_t n = detail::checked_sample_count(options.dims, path);
   const std::size_t bytes = detail::checked_bytes(n, sample_type_size(options.type), path);
   std::size_t expected;
-  if (__builtin_add_overflow(bytes, options.header_bytes, &expected)) fail(path, "data size overflows");
+  if (__builtin_add_overflow(bytes, options.header_bytes, &expected))
+    fail(path, "data size overflows");
   struct stat st;
-  if (::stat(path.c_str(), &st) != 0) fail(path, std::string("cannot open: ") + std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    fail(path, std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) fail(path, "not a regular file");
   const auto file_size = static_cast<std::size_t>(st.st_size);
   if (file_size < expected)
@@ -70,13 +84,15 @@ Volume read_raw(const std::string& path, const RawOptions& options) {
   if (file_size > expected)
     fail(path, "file has " + std::to_string(file_size) + " bytes but " +
                    std::to_string(options.dims[0]) + "x" + std::to_string(options.dims[1]) + "x" +
-                   std::to_string(options.dims[2]) + " " + std::string(sample_type_name(options.type)) +
-                   " needs " + std::to_string(expected) + " (wrong --dims, --type or header size?)");
+                   std::to_string(options.dims[2]) + " " +
+                   std::string(sample_type_name(options.type)) + " needs " +
+                   std::to_string(expected) + " (wrong --dims, --type or header size?)");
   const std::string data = detail::read_file(path);
   if (data.size() != expected) fail(path, "file changed while reading");
   detail::MemorySource source(data.data() + options.header_bytes, bytes);
   auto values = detail::decode_samples(source, options.type, options.big_endian, n, path);
-  return detail::make_volume(options.dims, options.spacing, options.origin, std::move(values), path);
+  return detail::make_volume(options.dims, options.spacing, options.origin, std::move(values),
+                             path);
 }
 
 Volume read_volume(const std::string& path) {
@@ -85,8 +101,9 @@ Volume read_volume(const std::string& path) {
   if (ends_with_ci(path, ".nrrd") || ends_with_ci(path, ".nhdr")) return read_nrrd(path);
   if (ends_with_ci(path, ".mha") || ends_with_ci(path, ".mhd")) return read_metaimage(path);
   if (ends_with_ci(path, ".vti")) return read_vti(path);
-  fail(path, "unknown volume format (expected .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .vti; "
-             "raw files need --dims and --type)");
+  fail(path,
+       "unknown volume format (expected .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .vti; "
+       "raw files need --dims and --type)");
 }
 
 }  // namespace tptd::io

@@ -13,7 +13,8 @@ using detail::quote;
 Volume read_vti(const std::string& path) {
   const detail::VtkXml x = detail::scan_vtk_xml(path, "ImageData");
   if (x.pieces.size() > 1)
-    fail(path, "VTK ImageData with " + std::to_string(x.pieces.size()) + " pieces is not supported");
+    fail(path,
+         "VTK ImageData with " + std::to_string(x.pieces.size()) + " pieces is not supported");
   const detail::Tag& image = *x.dataset;
   const std::string* we = image.attr("WholeExtent");
   if (!we) fail(path, "VTK ImageData has no WholeExtent");
@@ -21,7 +22,8 @@ Volume read_vti(const std::string& path) {
   std::array<std::size_t, 3> dims{};
   for (int a = 0; a < 3; ++a) {
     const double lo = extent[2 * a], hi = extent[2 * a + 1];
-    if (lo != std::floor(lo) || hi != std::floor(hi) || hi < lo || std::fabs(lo) > 1e15 || std::fabs(hi) > 1e15)
+    if (lo != std::floor(lo) || hi != std::floor(hi) || hi < lo || std::fabs(lo) > 1e15 ||
+        std::fabs(hi) > 1e15)
       fail(path, "bad VTK WholeExtent " + quote(*we));
     dims[a] = static_cast<std::size_t>(hi - lo) + 1;
   }
@@ -39,7 +41,8 @@ Volume read_vti(const std::string& path) {
   const detail::VtkArray* chosen = nullptr;
   if (!x.point_scalars.empty()) {
     chosen = x.find("PointData", x.point_scalars);
-    if (!chosen) fail(path, "VTK PointData Scalars " + quote(x.point_scalars) + " names no DataArray");
+    if (!chosen)
+      fail(path, "VTK PointData Scalars " + quote(x.point_scalars) + " names no DataArray");
   } else {
     for (const auto& a : x.arrays)
       if (a.section == "PointData") {
@@ -50,7 +53,8 @@ Volume read_vti(const std::string& path) {
   if (!chosen) fail(path, "VTK ImageData has no point data array");
   const std::size_t n = detail::checked_sample_count(dims, path);
   if (const std::string* t = chosen->tag.attr("type"); t && (*t == "Int64" || *t == "UInt64"))
-    fail(path, "unsupported VTK DataArray type " + quote(*t) + " (64-bit integers do not convert exactly)");
+    fail(path, "unsupported VTK DataArray type " + quote(*t) +
+                   " (64-bit integers do not convert exactly)");
   auto values = detail::decode_vtk_array(x, *chosen, n, 1, "point data");
   return detail::make_volume(dims, spacing, origin, std::move(values), path);
 }

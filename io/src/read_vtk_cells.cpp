@@ -23,13 +23,20 @@ int vtk_cell_dimension(long long type) {
 
 const char* vtk_cell_name(long long type) {
   switch (type) {
-    case 11: return "a voxel (VTK type 11)";
-    case 12: return "a hexahedron (VTK type 12)";
-    case 13: return "a wedge (VTK type 13)";
-    case 14: return "a pyramid (VTK type 14)";
-    case 24: return "a quadratic tetrahedron (VTK type 24)";
-    case 42: return "a polyhedron (VTK type 42)";
-    default: return nullptr;
+    case 11:
+      return "a voxel (VTK type 11)";
+    case 12:
+      return "a hexahedron (VTK type 12)";
+    case 13:
+      return "a wedge (VTK type 13)";
+    case 14:
+      return "a pyramid (VTK type 14)";
+    case 24:
+      return "a quadratic tetrahedron (VTK type 24)";
+    case 42:
+      return "a polyhedron (VTK type 42)";
+    default:
+      return nullptr;
   }
 }
 
@@ -51,8 +58,12 @@ void add_vtk_cell(MeshBuilder& b, long long type, const std::uint64_t* ids, std:
       need(3);
       b.add_polygon(ids, 3, cell);
       return;
-    case 6: b.add_strip(ids, n, cell); return;
-    case 7: b.add_polygon(ids, n, cell); return;
+    case 6:
+      b.add_strip(ids, n, cell);
+      return;
+    case 7:
+      b.add_polygon(ids, n, cell);
+      return;
     case 8: {  // pixel: corners in x-fastest order, as a polygon 0 1 3 2
       need(4);
       const std::uint64_t q[4] = {ids[0], ids[1], ids[3], ids[2]};
@@ -67,7 +78,8 @@ void add_vtk_cell(MeshBuilder& b, long long type, const std::uint64_t* ids, std:
       need(4);
       b.add_tet(ids, cell);
       return;
-    default: break;
+    default:
+      break;
   }
   const char* name = vtk_cell_name(type);
   b.unsupported_cell(name ? name : "a nonlinear or 3-D cell of " + type_text(), cell);

@@ -103,7 +103,8 @@ class LegacyReader {
         return t.is_signed ? c_.binary<std::int16_t>(true, w) : c_.binary<std::uint16_t>(true, w);
       case 4:
         return t.is_signed ? c_.binary<std::int32_t>(true, w) : c_.binary<std::uint32_t>(true, w);
-      default: break;
+      default:
+        break;
     }
     if (t.is_signed) {
       const std::int64_t v = c_.binary<std::int64_t>(true, w);

@@ -71,7 +71,8 @@ struct Block {
     if (!zlib) {
       const std::size_t nbytes = word(0);
       if (nbytes < needed)
-        fail(path, "VTK data block has " + std::to_string(nbytes) + " bytes, " + std::to_string(needed) + " needed");
+        fail(path, "VTK data block has " + std::to_string(nbytes) + " bytes, " +
+                       std::to_string(needed) + " needed");
       if (bytes.size() - header_size < needed)
         fail(path, "truncated data: VTK data block needs " + std::to_string(needed) + " bytes, " +
                        std::to_string(bytes.size() - header_size) + " present");
@@ -87,13 +88,15 @@ struct Block {
         fail(path, "VTK compression header sizes overflow");
     }
     if (total < needed)
-      fail(path, "VTK compressed data has " + std::to_string(total) + " bytes, " + std::to_string(needed) + " needed");
+      fail(path, "VTK compressed data has " + std::to_string(total) + " bytes, " +
+                     std::to_string(needed) + " needed");
     std::string out;
     std::size_t at = (3 + nblocks) * header_size;
     for (std::size_t b = 0; b < nblocks && out.size() < needed; ++b) {
       const std::size_t csize = word(3 + b);
       if (at > bytes.size() || csize > bytes.size() - at)
-        fail(path, "truncated data: VTK compressed block " + std::to_string(b) + " is past the end");
+        fail(path,
+             "truncated data: VTK compressed block " + std::to_string(b) + " is past the end");
       const std::size_t usize = (b + 1 == nblocks && last_size) ? last_size : block_size;
       out += detail::inflate_exactly(bytes.data() + at, csize, usize, path, "VTK compressed block");
       at += csize;
@@ -102,7 +105,6 @@ struct Block {
     return out;
   }
 };
-
 
 }  // namespace
 
@@ -117,7 +119,8 @@ std::vector<double> vtk_numbers(const std::string& text, std::size_t count, cons
                                 const char* what) {
   const auto tokens = split_ws(text);
   if (tokens.size() != count)
-    fail(path, std::string("VTK ") + what + " needs " + std::to_string(count) + " numbers, got " + quote(text));
+    fail(path, std::string("VTK ") + what + " needs " + std::to_string(count) + " numbers, got " +
+                   quote(text));
   std::vector<double> out;
   for (auto t : tokens) {
     double v;
@@ -142,7 +145,8 @@ VtkXml scan_vtk_xml(const std::string& path, const char* expected_type) {
       continue;
     }
     if (!vtkfile) {
-      if (tag->name != "VTKFile") fail(path, "not a VTK XML file (first element is <" + tag->name + ">)");
+      if (tag->name != "VTKFile")
+        fail(path, "not a VTK XML file (first element is <" + tag->name + ">)");
       vtkfile = *tag;
       if (!tag->self_closing) open.push_back(tag->name);
       continue;
@@ -165,13 +169,16 @@ VtkXml scan_vtk_xml(const std::string& path, const char* expected_type) {
     if (tag->name == "AppendedData") {
       x.appended = *tag;
       const auto underscore = file.find('_', tag->end);
-      if (underscore == std::string::npos) fail(path, "malformed VTK file: no '_' starting the appended data");
+      if (underscore == std::string::npos)
+        fail(path, "malformed VTK file: no '_' starting the appended data");
       for (std::size_t i = tag->end; i < underscore; ++i)
-        if (!is_space(file[i])) fail(path, "malformed VTK file: text before the appended data's '_'");
+        if (!is_space(file[i]))
+          fail(path, "malformed VTK file: text before the appended data's '_'");
       x.appended_start = underscore + 1;
       break;
     }
-    if (tag->name == "Piece") x.pieces.push_back(*tag);
+    if (tag->name == "Piece")
+      x.pieces.push_back(*tag);
     else if (tag->name == "PointData") {
       if (const std::string* s = tag->attr("Scalars")) x.point_scalars = *s;
     } else if (tag->name == "CellData") {
@@ -188,16 +195,22 @@ VtkXml scan_vtk_xml(const std::string& path, const char* expected_type) {
   if (x.type != expected_type)
     fail(path, "VTK file type " + quote(x.type) + " is not supported (only " + expected_type + ")");
   if (const std::string* bo = vtkfile->attr("byte_order")) {
-    if (*bo == "BigEndian") x.big_endian = true;
-    else if (*bo != "LittleEndian") fail(path, "bad VTK byte_order " + quote(*bo));
+    if (*bo == "BigEndian")
+      x.big_endian = true;
+    else if (*bo != "LittleEndian")
+      fail(path, "bad VTK byte_order " + quote(*bo));
   }
   if (const std::string* ht = vtkfile->attr("header_type")) {
-    if (*ht == "UInt64") x.header_size = 8;
-    else if (*ht != "UInt32") fail(path, "unsupported VTK header_type " + quote(*ht));
+    if (*ht == "UInt64")
+      x.header_size = 8;
+    else if (*ht != "UInt32")
+      fail(path, "unsupported VTK header_type " + quote(*ht));
   }
   if (const std::string* c = vtkfile->attr("compressor")) {
-    if (*c == "vtkZLibDataCompressor") x.zlib = true;
-    else if (!c->empty()) fail(path, "unsupported VTK compressor " + quote(*c) + " (only vtkZLibDataCompressor)");
+    if (*c == "vtkZLibDataCompressor")
+      x.zlib = true;
+    else if (!c->empty())
+      fail(path, "unsupported VTK compressor " + quote(*c) + " (only vtkZLibDataCompressor)");
   }
   if (!x.dataset || x.dataset->name != expected_type)
     fail(path, std::string("VTK file has no <") + expected_type + "> element");
@@ -211,30 +224,36 @@ std::vector<double> decode_vtk_array(const VtkXml& x, const VtkArray& array, std
   const Tag& da = array.tag;
   const std::string* tname = da.attr("type");
   const VtkType type = vtk_type(tname ? *tname : "");
-  if (!type.ok) fail(path, "unsupported VTK DataArray type " + quote(tname ? *tname : "") + " of " + what);
+  if (!type.ok)
+    fail(path, "unsupported VTK DataArray type " + quote(tname ? *tname : "") + " of " + what);
   std::size_t nc = 1;
   if (const std::string* c = da.attr("NumberOfComponents"); c && !parse_size(*c, nc))
     fail(path, "bad NumberOfComponents of " + what);
   if (nc != components)
-    fail(path, "VTK DataArray " + what + " with " + quote(std::to_string(nc)) + " components is not supported (only " +
-                   std::to_string(components) + ")");
+    fail(path, "VTK DataArray " + what + " with " + quote(std::to_string(nc)) +
+                   " components is not supported (only " + std::to_string(components) + ")");
   const std::string* format = da.attr("format");
   if (!format) fail(path, "VTK DataArray " + what + " has no format");
   if (*format == "ascii")
-    return decode_ascii_samples(std::string_view(file).substr(array.begin, array.end - array.begin), count, path);
+    return decode_ascii_samples(std::string_view(file).substr(array.begin, array.end - array.begin),
+                                count, path);
   const std::size_t needed = checked_bytes(count, type.size, path);
   std::string decoded;
   std::string_view block;
   if (*format == "binary") {
-    decoded = base64_decode(std::string_view(file).substr(array.begin, array.end - array.begin), path);
+    decoded =
+        base64_decode(std::string_view(file).substr(array.begin, array.end - array.begin), path);
     block = decoded;
   } else if (*format == "appended") {
-    if (!x.appended) fail(path, "VTK DataArray " + what + " is appended but there is no <AppendedData>");
+    if (!x.appended)
+      fail(path, "VTK DataArray " + what + " is appended but there is no <AppendedData>");
     const std::string* off = da.attr("offset");
     std::size_t offset;
-    if (!off || !parse_size(*off, offset)) fail(path, "VTK appended DataArray " + what + " has a bad offset");
+    if (!off || !parse_size(*off, offset))
+      fail(path, "VTK appended DataArray " + what + " has a bad offset");
     const std::size_t start = x.appended_start;
-    if (offset > file.size() - start) fail(path, "truncated data: VTK appended offset is past the end");
+    if (offset > file.size() - start)
+      fail(path, "truncated data: VTK appended offset is past the end");
     const std::string* enc = x.appended->attr("encoding");
     if (enc && *enc == "raw") {
       // the raw block ends where the closing tag starts (or at the end of the file)
@@ -250,7 +269,8 @@ std::vector<double> decode_vtk_array(const VtkXml& x, const VtkArray& array, std
   } else {
     fail(path, "unsupported VTK DataArray format " + quote(*format));
   }
-  const std::string payload = Block{path, block, x.header_size, x.big_endian, x.zlib}.payload(needed);
+  const std::string payload =
+      Block{path, block, x.header_size, x.big_endian, x.zlib}.payload(needed);
   if (type.int64 == 0) {
     MemorySource source(payload.data(), payload.size());
     return decode_samples(source, type.sample, x.big_endian, count, path);
@@ -264,7 +284,8 @@ std::vector<double> decode_vtk_array(const VtkXml& x, const VtkArray& array, std
     if (type.int64 == 1) {
       std::int64_t v;
       std::memcpy(&v, b, 8);
-      if (v > (std::int64_t{1} << 53) || v < -(std::int64_t{1} << 53)) fail(path, "64-bit value of " + what + " too large");
+      if (v > (std::int64_t{1} << 53) || v < -(std::int64_t{1} << 53))
+        fail(path, "64-bit value of " + what + " too large");
       out[i] = static_cast<double>(v);
     } else {
       std::uint64_t v;

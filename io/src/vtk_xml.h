@@ -12,7 +12,7 @@ namespace tptd::io::detail {
 
 struct VtkArray {
   Tag tag;
-  std::string section;  // "PointData", "CellData", "Points", "Cells", or "" (elsewhere)
+  std::string section;             // "PointData", "CellData", "Points", "Cells", or "" (elsewhere)
   std::size_t begin = 0, end = 0;  // inline content
 };
 

@@ -96,7 +96,9 @@ class Out {
   std::size_t used_ = 0;
 };
 
-std::string u(std::uint64_t v) { return std::to_string(v); }
+std::string u(std::uint64_t v) {
+  return std::to_string(v);
+}
 
 // Items per encoded block (fixed: the output must not depend on the thread count).
 constexpr std::uint64_t kBlockItems = 1 << 15;
@@ -125,8 +127,10 @@ void append_le(std::string& s, T v) {
   s.append(b, sizeof(T));
 }
 
-// Items [0, count) encoded by `encode` in blocks on the options' threads, written to `out` in order.
-void write_blocks(Out& out, std::uint64_t count, const WriteOptions& o, const detail::EncodeItems& encode) {
+// Items [0, count) encoded by `encode` in blocks on the options' threads, written to `out` in
+// order.
+void write_blocks(Out& out, std::uint64_t count, const WriteOptions& o,
+                  const detail::EncodeItems& encode) {
   detail::encode_in_blocks(count, kBlockItems, thread_count(o), encode,
                            [&](const std::string& block) { out.bytes(block); });
 }
@@ -145,7 +149,8 @@ void check_indices(const std::string& path, const Cells& cells, std::size_t npoi
   for (std::size_t c = 0; c < cells.size(); ++c)
     for (std::uint32_t v : cells[c])
       if (v >= npoints)
-        throw OutputError(path + ": cell " + u(c) + " refers to point " + u(v) + " of " + u(npoints));
+        throw OutputError(path + ": cell " + u(c) + " refers to point " + u(v) + " of " +
+                          u(npoints));
 }
 
 void check_tet_mesh(const std::string& path, const TetMesh& mesh) {
@@ -158,9 +163,9 @@ void check_tet_mesh(const std::string& path, const TetMesh& mesh) {
 
 // ---- VTU ----
 
-// One appended DataArray: `count` items of `item_size` bytes, little-endian. `memory` is the payload
-// as it lies in memory when that is already the file's bytes (little-endian host, same type), else
-// nullptr and `encode` produces items [first, last).
+// One appended DataArray: `count` items of `item_size` bytes, little-endian. `memory` is the
+// payload as it lies in memory when that is already the file's bytes (little-endian host, same
+// type), else nullptr and `encode` produces items [first, last).
 struct VtuArray {
   std::uint64_t count = 0, item_size = 0;
   const void* memory = nullptr;
@@ -252,14 +257,18 @@ void write_vtu(const std::string& path, const TetMesh& mesh, const WriteOptions&
                     [&](std::uint64_t f, std::uint64_t l, std::string& s) {
                       for (std::uint64_t i = f; i < l; ++i) {
                         const std::uint32_t v = mesh.tets[i / 4][i % 4];
-                        if (wide) append_le<std::int64_t>(s, v);
-                        else append_le<std::int32_t>(s, static_cast<std::int32_t>(v));
+                        if (wide)
+                          append_le<std::int64_t>(s, v);
+                        else
+                          append_le<std::int32_t>(s, static_cast<std::int32_t>(v));
                       }
                     }});
   arrays.push_back({nt, isz, nullptr, [&](std::uint64_t f, std::uint64_t l, std::string& s) {
                       for (std::uint64_t c = f + 1; c <= l; ++c) {
-                        if (wide) append_le<std::int64_t>(s, static_cast<std::int64_t>(4 * c));
-                        else append_le<std::int32_t>(s, static_cast<std::int32_t>(4 * c));
+                        if (wide)
+                          append_le<std::int64_t>(s, static_cast<std::int64_t>(4 * c));
+                        else
+                          append_le<std::int32_t>(s, static_cast<std::int32_t>(4 * c));
                       }
                     }});
   arrays.push_back({nt, 1, nullptr, [](std::uint64_t f, std::uint64_t l, std::string& s) {
@@ -301,10 +310,10 @@ void write_vtu(const std::string& path, const TetMesh& mesh, const WriteOptions&
          "format=\"appended\" offset=\""
       << off() << "\"/>\n      </Points>\n"
       << "      <Cells>\n"
-      << "        <DataArray type=\"" << itype << "\" Name=\"connectivity\" format=\"appended\" offset=\""
-      << off() << "\"/>\n";
-  out << "        <DataArray type=\"" << itype << "\" Name=\"offsets\" format=\"appended\" offset=\""
-      << off() << "\"/>\n";
+      << "        <DataArray type=\"" << itype
+      << "\" Name=\"connectivity\" format=\"appended\" offset=\"" << off() << "\"/>\n";
+  out << "        <DataArray type=\"" << itype
+      << "\" Name=\"offsets\" format=\"appended\" offset=\"" << off() << "\"/>\n";
   out << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" << off()
       << "\"/>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
       << "  <AppendedData encoding=\"raw\">\n   _";
@@ -316,8 +325,10 @@ void write_vtu(const std::string& path, const TetMesh& mesh, const WriteOptions&
       continue;
     }
     out.le<std::uint64_t>(a.bytes());
-    if (a.memory) out.bytes(a.memory, a.bytes());
-    else write_blocks(out, a.count, o, a.encode);
+    if (a.memory)
+      out.bytes(a.memory, a.bytes());
+    else
+      write_blocks(out, a.count, o, a.encode);
   }
   out << "\n  </AppendedData>\n</VTKFile>\n";
   out.commit();
@@ -352,7 +363,8 @@ void append_point_line(std::string& s, const Point3& p) {
 void write_msh(const std::string& path, const TetMesh& mesh, bool v41, const WriteOptions& o) {
   const std::uint64_t np = mesh.points.size(), nt = mesh.tets.size();
   Out out(path);
-  out << (v41 ? "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n" : "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
+  out << (v41 ? "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+              : "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
   out << "$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n";
   auto tet_line = [&](std::string& s, std::uint64_t e) {
     for (std::uint32_t v : mesh.tets[e]) {
@@ -424,7 +436,8 @@ void write_msh(const std::string& path, const TetMesh& mesh, bool v41, const Wri
     out << "$EndElements\n";
   }
   if (!mesh.point_values.empty() && np)
-    write_msh_data(out, "NodeData", "value", np, o, [&](std::uint64_t i) { return mesh.point_values[i]; });
+    write_msh_data(out, "NodeData", "value", np, o,
+                   [&](std::uint64_t i) { return mesh.point_values[i]; });
   if (!mesh.tet_case.empty() && nt)
     write_msh_data(out, "ElementData", "case", nt, o,
                    [&](std::uint64_t i) { return static_cast<std::uint64_t>(mesh.tet_case[i]); });
@@ -466,7 +479,8 @@ void write_medit(const std::string& path, const TetMesh& mesh, const WriteOption
 
 void write_ply(const std::string& path, const TriMesh& mesh, const WriteOptions& o) {
   const bool values = !mesh.point_values.empty();
-  const bool wide = mesh.points.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
+  const bool wide =
+      mesh.points.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
   Out out(path);
   out << "ply\nformat binary_little_endian 1.0\ncomment written by tptd\nelement vertex "
       << u(mesh.points.size()) << "\nproperty double x\nproperty double y\nproperty double z\n";
@@ -479,15 +493,18 @@ void write_ply(const std::string& path, const TriMesh& mesh, const WriteOptions&
       if (values) append_le(s, mesh.point_values[i]);
     }
   });
-  write_blocks(out, mesh.triangles.size(), o, [&](std::uint64_t f, std::uint64_t l, std::string& s) {
-    for (std::uint64_t i = f; i < l; ++i) {
-      append_le<std::uint8_t>(s, 3);
-      for (std::uint32_t v : mesh.triangles[i]) {
-        if (wide) append_le<std::uint32_t>(s, v);
-        else append_le<std::int32_t>(s, static_cast<std::int32_t>(v));
-      }
-    }
-  });
+  write_blocks(out, mesh.triangles.size(), o,
+               [&](std::uint64_t f, std::uint64_t l, std::string& s) {
+                 for (std::uint64_t i = f; i < l; ++i) {
+                   append_le<std::uint8_t>(s, 3);
+                   for (std::uint32_t v : mesh.triangles[i]) {
+                     if (wide)
+                       append_le<std::uint32_t>(s, v);
+                     else
+                       append_le<std::int32_t>(s, static_cast<std::int32_t>(v));
+                   }
+                 }
+               });
   out.commit();
 }
 
@@ -530,10 +547,18 @@ void write_tet_mesh(const std::string& path, const TetMesh& mesh, TetFormat form
   if (options.compress && format != TetFormat::vtu)
     throw OutputError(path + ": compression is only available for .vtu output");
   switch (format) {
-    case TetFormat::vtu: write_vtu(path, mesh, options); return;
-    case TetFormat::msh41: write_msh(path, mesh, true, options); return;
-    case TetFormat::msh22: write_msh(path, mesh, false, options); return;
-    case TetFormat::medit: write_medit(path, mesh, options); return;
+    case TetFormat::vtu:
+      write_vtu(path, mesh, options);
+      return;
+    case TetFormat::msh41:
+      write_msh(path, mesh, true, options);
+      return;
+    case TetFormat::msh22:
+      write_msh(path, mesh, false, options);
+      return;
+    case TetFormat::medit:
+      write_medit(path, mesh, options);
+      return;
   }
   throw OutputError(path + ": unknown tetrahedral mesh format");
 }
@@ -544,8 +569,12 @@ void write_tri_mesh(const std::string& path, const TriMesh& mesh, SurfaceFormat 
   check_indices(path, mesh.triangles, mesh.points.size());
   if (options.compress) throw OutputError(path + ": compression is only available for .vtu output");
   switch (format) {
-    case SurfaceFormat::ply: write_ply(path, mesh, options); return;
-    case SurfaceFormat::obj: write_obj(path, mesh); return;
+    case SurfaceFormat::ply:
+      write_ply(path, mesh, options);
+      return;
+    case SurfaceFormat::obj:
+      write_obj(path, mesh);
+      return;
   }
   throw OutputError(path + ": unknown surface format");
 }

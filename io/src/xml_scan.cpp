@@ -4,7 +4,9 @@
 
 namespace tptd::io::detail {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
 
 std::optional<Tag> next_tag(const std::string& text, std::size_t pos, const std::string& path) {
   while (true) {
@@ -40,13 +42,16 @@ std::optional<Tag> next_tag(const std::string& text, std::size_t pos, const std:
         return tag;
       }
       if (text[i] == '/') {
-        if (i + 1 >= text.size() || text[i + 1] != '>') fail(path, "malformed XML in tag <" + tag.name);
+        if (i + 1 >= text.size() || text[i + 1] != '>')
+          fail(path, "malformed XML in tag <" + tag.name);
         tag.self_closing = true;
         tag.end = i + 2;
         return tag;
       }
       const std::size_t key_start = i;
-      while (i < text.size() && !is_space(text[i]) && text[i] != '=' && text[i] != '>' && text[i] != '/') ++i;
+      while (i < text.size() && !is_space(text[i]) && text[i] != '=' && text[i] != '>' &&
+             text[i] != '/')
+        ++i;
       const std::string key = text.substr(key_start, i - key_start);
       while (i < text.size() && is_space(text[i])) ++i;
       if (key.empty() || i >= text.size() || text[i] != '=')
@@ -57,7 +62,8 @@ std::optional<Tag> next_tag(const std::string& text, std::size_t pos, const std:
         fail(path, "malformed XML attribute " + quote(key) + " in tag <" + tag.name);
       const char q = text[i++];
       const auto close = text.find(q, i);
-      if (close == std::string::npos) fail(path, "malformed XML: unterminated attribute " + quote(key));
+      if (close == std::string::npos)
+        fail(path, "malformed XML: unterminated attribute " + quote(key));
       tag.attrs[key] = text.substr(i, close - i);
       i = close + 1;
     }

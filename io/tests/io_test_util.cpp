@@ -28,7 +28,8 @@ TempDir::~TempDir() {
 
 std::vector<std::string> TempDir::entries() const {
   std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(path_)) out.push_back(e.path().filename().string());
+  for (const auto& e : std::filesystem::directory_iterator(path_))
+    out.push_back(e.path().filename().string());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -49,11 +50,14 @@ std::string read_bytes(const std::string& path) {
   return ss.str();
 }
 
-bool exists(const std::string& path) { return std::filesystem::exists(path); }
+bool exists(const std::string& path) {
+  return std::filesystem::exists(path);
+}
 
 static std::string deflate_with(const std::string& data, int window_bits) {
   z_stream z{};
-  if (deflateInit2(&z, 6, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw std::runtime_error("deflateInit2");
+  if (deflateInit2(&z, 6, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw std::runtime_error("deflateInit2");
   std::string out(deflateBound(&z, data.size()) + 64, '\0');
   z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
   z.avail_in = static_cast<uInt>(data.size());
@@ -65,8 +69,12 @@ static std::string deflate_with(const std::string& data, int window_bits) {
   return out;
 }
 
-std::string zlib_compress(const std::string& data) { return deflate_with(data, 15); }
-std::string gzip_compress(const std::string& data) { return deflate_with(data, 15 + 16); }
+std::string zlib_compress(const std::string& data) {
+  return deflate_with(data, 15);
+}
+std::string gzip_compress(const std::string& data) {
+  return deflate_with(data, 15 + 16);
+}
 
 std::string base64_encode(const std::string& data) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -102,14 +110,30 @@ Volume sample_volume(SampleType type, std::array<std::size_t, 3> dims) {
   for (std::size_t i = 0; i < n; ++i) {
     const auto s = static_cast<long long>(i);
     switch (type) {
-      case SampleType::uint8: v.values[i] = static_cast<double>((s * 37 + 11) % 256); break;
-      case SampleType::int8: v.values[i] = static_cast<double>((s * 37) % 256 - 128); break;
-      case SampleType::int16: v.values[i] = static_cast<double>((s * 1237) % 65536 - 32768); break;
-      case SampleType::uint16: v.values[i] = static_cast<double>((s * 1237 + 5) % 65536); break;
-      case SampleType::int32: v.values[i] = static_cast<double>(s * 123457 - (1LL << 30)); break;
-      case SampleType::uint32: v.values[i] = static_cast<double>((s * 2654435761LL) % (1LL << 32)); break;
-      case SampleType::float32: v.values[i] = static_cast<double>(static_cast<float>(s * 0.37 - 5.1)); break;
-      case SampleType::float64: v.values[i] = s * 0.1 - 3.3 + 1e-7 * s * s; break;
+      case SampleType::uint8:
+        v.values[i] = static_cast<double>((s * 37 + 11) % 256);
+        break;
+      case SampleType::int8:
+        v.values[i] = static_cast<double>((s * 37) % 256 - 128);
+        break;
+      case SampleType::int16:
+        v.values[i] = static_cast<double>((s * 1237) % 65536 - 32768);
+        break;
+      case SampleType::uint16:
+        v.values[i] = static_cast<double>((s * 1237 + 5) % 65536);
+        break;
+      case SampleType::int32:
+        v.values[i] = static_cast<double>(s * 123457 - (1LL << 30));
+        break;
+      case SampleType::uint32:
+        v.values[i] = static_cast<double>((s * 2654435761LL) % (1LL << 32));
+        break;
+      case SampleType::float32:
+        v.values[i] = static_cast<double>(static_cast<float>(s * 0.37 - 5.1));
+        break;
+      case SampleType::float64:
+        v.values[i] = s * 0.1 - 3.3 + 1e-7 * s * s;
+        break;
     }
   }
   return v;
@@ -119,14 +143,30 @@ std::string encode_samples(const Volume& v, SampleType type, bool big) {
   std::string out;
   for (double x : v.values) {
     switch (type) {
-      case SampleType::uint8: put(out, static_cast<std::uint8_t>(x), big); break;
-      case SampleType::int8: put(out, static_cast<std::int8_t>(x), big); break;
-      case SampleType::int16: put(out, static_cast<std::int16_t>(x), big); break;
-      case SampleType::uint16: put(out, static_cast<std::uint16_t>(x), big); break;
-      case SampleType::int32: put(out, static_cast<std::int32_t>(x), big); break;
-      case SampleType::uint32: put(out, static_cast<std::uint32_t>(x), big); break;
-      case SampleType::float32: put(out, static_cast<float>(x), big); break;
-      case SampleType::float64: put(out, x, big); break;
+      case SampleType::uint8:
+        put(out, static_cast<std::uint8_t>(x), big);
+        break;
+      case SampleType::int8:
+        put(out, static_cast<std::int8_t>(x), big);
+        break;
+      case SampleType::int16:
+        put(out, static_cast<std::int16_t>(x), big);
+        break;
+      case SampleType::uint16:
+        put(out, static_cast<std::uint16_t>(x), big);
+        break;
+      case SampleType::int32:
+        put(out, static_cast<std::int32_t>(x), big);
+        break;
+      case SampleType::uint32:
+        put(out, static_cast<std::uint32_t>(x), big);
+        break;
+      case SampleType::float32:
+        put(out, static_cast<float>(x), big);
+        break;
+      case SampleType::float64:
+        put(out, x, big);
+        break;
     }
   }
   return out;
@@ -145,14 +185,22 @@ std::string ascii_samples(const Volume& v) {
 
 static int nifti_code(SampleType t) {
   switch (t) {
-    case SampleType::uint8: return 2;
-    case SampleType::int16: return 4;
-    case SampleType::int32: return 8;
-    case SampleType::float32: return 16;
-    case SampleType::float64: return 64;
-    case SampleType::int8: return 256;
-    case SampleType::uint16: return 512;
-    case SampleType::uint32: return 768;
+    case SampleType::uint8:
+      return 2;
+    case SampleType::int16:
+      return 4;
+    case SampleType::int32:
+      return 8;
+    case SampleType::float32:
+      return 16;
+    case SampleType::float64:
+      return 64;
+    case SampleType::int8:
+      return 256;
+    case SampleType::uint16:
+      return 512;
+    case SampleType::uint32:
+      return 768;
   }
   return 0;
 }
@@ -179,7 +227,8 @@ std::string make_nifti(const Volume& v, const NiftiOptions& o) {
   at(254, static_cast<std::int16_t>(o.sform_code));
   for (int a = 0; a < 3; ++a) at(268 + 4 * a, static_cast<float>(o.qform_code ? v.origin[a] : 0));
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) at(280 + 16 * r + 4 * c, static_cast<float>(r == c ? v.spacing[r] : 0));
+    for (int c = 0; c < 3; ++c)
+      at(280 + 16 * r + 4 * c, static_cast<float>(r == c ? v.spacing[r] : 0));
     at(280 + 16 * r + 12, static_cast<float>(o.sform_code ? v.origin[r] : 0));
   }
   h.replace(344, 4, std::string("n+1\0", 4));
@@ -194,14 +243,22 @@ std::string make_nifti(const Volume& v, const NiftiOptions& o) {
 
 static const char* nrrd_type_name(SampleType t) {
   switch (t) {
-    case SampleType::uint8: return "uchar";
-    case SampleType::int8: return "signed char";
-    case SampleType::int16: return "short";
-    case SampleType::uint16: return "unsigned short";
-    case SampleType::int32: return "int";
-    case SampleType::uint32: return "uint";
-    case SampleType::float32: return "float";
-    case SampleType::float64: return "double";
+    case SampleType::uint8:
+      return "uchar";
+    case SampleType::int8:
+      return "signed char";
+    case SampleType::int16:
+      return "short";
+    case SampleType::uint16:
+      return "unsigned short";
+    case SampleType::int32:
+      return "int";
+    case SampleType::uint32:
+      return "uint";
+    case SampleType::float32:
+      return "float";
+    case SampleType::float64:
+      return "double";
   }
   return "";
 }
@@ -222,17 +279,22 @@ std::string make_nrrd(const Volume& v, const NrrdOptions& o) {
   std::string h = "NRRD0004\n# Complete NRRD file format specification at:\n";
   h += std::string("type: ") + nrrd_type_name(o.type) + "\n";
   h += "dimension: 3\n";
-  h += "sizes: " + std::to_string(v.dims[0]) + " " + std::to_string(v.dims[1]) + " " + std::to_string(v.dims[2]) + "\n";
+  h += "sizes: " + std::to_string(v.dims[0]) + " " + std::to_string(v.dims[1]) + " " +
+       std::to_string(v.dims[2]) + "\n";
   h += "encoding: " + o.encoding + "\n";
-  if (sample_type_size(o.type) > 1) h += std::string("endian: ") + (o.big_endian ? "big" : "little") + "\n";
+  if (sample_type_size(o.type) > 1)
+    h += std::string("endian: ") + (o.big_endian ? "big" : "little") + "\n";
   if (o.space_directions) {
     h += "space: left-posterior-superior\n";
-    h += "space directions: (" + exact(v.spacing[0]) + ",0,0) (0," + exact(v.spacing[1]) + ",0) (0,0," + exact(v.spacing[2]) + ")\n";
+    h += "space directions: (" + exact(v.spacing[0]) + ",0,0) (0," + exact(v.spacing[1]) +
+         ",0) (0,0," + exact(v.spacing[2]) + ")\n";
     h += "kinds: domain domain domain\n";
   } else {
-    h += "spacings: " + exact(v.spacing[0]) + " " + exact(v.spacing[1]) + " " + exact(v.spacing[2]) + "\n";
+    h += "spacings: " + exact(v.spacing[0]) + " " + exact(v.spacing[1]) + " " +
+         exact(v.spacing[2]) + "\n";
   }
-  h += "space origin: (" + exact(v.origin[0]) + "," + exact(v.origin[1]) + "," + exact(v.origin[2]) + ")\n";
+  h += "space origin: (" + exact(v.origin[0]) + "," + exact(v.origin[1]) + "," +
+       exact(v.origin[2]) + ")\n";
   h += "content:=ignored key value\n";
   if (!o.data_file.empty()) return h + "data file: " + o.data_file + "\n";
   return h + "\n" + nrrd_data(v, o);
@@ -240,14 +302,22 @@ std::string make_nrrd(const Volume& v, const NrrdOptions& o) {
 
 static const char* met_type(SampleType t) {
   switch (t) {
-    case SampleType::uint8: return "MET_UCHAR";
-    case SampleType::int8: return "MET_CHAR";
-    case SampleType::int16: return "MET_SHORT";
-    case SampleType::uint16: return "MET_USHORT";
-    case SampleType::int32: return "MET_INT";
-    case SampleType::uint32: return "MET_UINT";
-    case SampleType::float32: return "MET_FLOAT";
-    case SampleType::float64: return "MET_DOUBLE";
+    case SampleType::uint8:
+      return "MET_UCHAR";
+    case SampleType::int8:
+      return "MET_CHAR";
+    case SampleType::int16:
+      return "MET_SHORT";
+    case SampleType::uint16:
+      return "MET_USHORT";
+    case SampleType::int32:
+      return "MET_INT";
+    case SampleType::uint32:
+      return "MET_UINT";
+    case SampleType::float32:
+      return "MET_FLOAT";
+    case SampleType::float64:
+      return "MET_DOUBLE";
   }
   return "";
 }
@@ -259,14 +329,19 @@ std::string metaimage_data(const Volume& v, const MetaOptions& o) {
 
 std::string make_metaimage_header(const Volume& v, const MetaOptions& o) {
   std::string h = "ObjectType = Image\nNDims = 3\n";
-  h += std::string("BinaryData = True\nBinaryDataByteOrderMSB = ") + (o.big_endian ? "True" : "False") + "\n";
+  h += std::string("BinaryData = True\nBinaryDataByteOrderMSB = ") +
+       (o.big_endian ? "True" : "False") + "\n";
   h += std::string("CompressedData = ") + (o.compressed ? "True" : "False") + "\n";
-  if (o.compressed) h += "CompressedDataSize = " + std::to_string(metaimage_data(v, o).size()) + "\n";
+  if (o.compressed)
+    h += "CompressedDataSize = " + std::to_string(metaimage_data(v, o).size()) + "\n";
   h += "TransformMatrix = 1 0 0 0 1 0 0 0 1\n";
-  h += "Offset = " + exact(v.origin[0]) + " " + exact(v.origin[1]) + " " + exact(v.origin[2]) + "\n";
+  h +=
+      "Offset = " + exact(v.origin[0]) + " " + exact(v.origin[1]) + " " + exact(v.origin[2]) + "\n";
   h += "CenterOfRotation = 0 0 0\nAnatomicalOrientation = RAI\n";
-  h += "ElementSpacing = " + exact(v.spacing[0]) + " " + exact(v.spacing[1]) + " " + exact(v.spacing[2]) + "\n";
-  h += "DimSize = " + std::to_string(v.dims[0]) + " " + std::to_string(v.dims[1]) + " " + std::to_string(v.dims[2]) + "\n";
+  h += "ElementSpacing = " + exact(v.spacing[0]) + " " + exact(v.spacing[1]) + " " +
+       exact(v.spacing[2]) + "\n";
+  h += "DimSize = " + std::to_string(v.dims[0]) + " " + std::to_string(v.dims[1]) + " " +
+       std::to_string(v.dims[2]) + "\n";
   h += std::string("ElementType = ") + met_type(o.type) + "\n";
   h += "ElementDataFile = " + o.data_file + "\n";
   return h;
@@ -274,14 +349,22 @@ std::string make_metaimage_header(const Volume& v, const MetaOptions& o) {
 
 static const char* vtk_type_name(SampleType t) {
   switch (t) {
-    case SampleType::uint8: return "UInt8";
-    case SampleType::int8: return "Int8";
-    case SampleType::int16: return "Int16";
-    case SampleType::uint16: return "UInt16";
-    case SampleType::int32: return "Int32";
-    case SampleType::uint32: return "UInt32";
-    case SampleType::float32: return "Float32";
-    case SampleType::float64: return "Float64";
+    case SampleType::uint8:
+      return "UInt8";
+    case SampleType::int8:
+      return "Int8";
+    case SampleType::int16:
+      return "Int16";
+    case SampleType::uint16:
+      return "UInt16";
+    case SampleType::int32:
+      return "Int32";
+    case SampleType::uint32:
+      return "UInt32";
+    case SampleType::float32:
+      return "Float32";
+    case SampleType::float64:
+      return "Float64";
   }
   return "";
 }
@@ -289,8 +372,10 @@ static const char* vtk_type_name(SampleType t) {
 std::string make_vti(const Volume& v, const VtiOptions& o) {
   const bool big = o.big_endian;
   auto header_word = [&](std::string& out, std::uint64_t x) {
-    if (o.uint64_header) put(out, x, big);
-    else put(out, static_cast<std::uint32_t>(x), big);
+    if (o.uint64_header)
+      put(out, x, big);
+    else
+      put(out, static_cast<std::uint32_t>(x), big);
   };
   const std::string raw = encode_samples(v, o.type, big);
   // VTK writes header and data as separately encoded pieces.
@@ -300,7 +385,8 @@ std::string make_vti(const Volume& v, const VtiOptions& o) {
     const std::size_t bs = 64;
     const std::size_t nblocks = (raw.size() + bs - 1) / bs;
     std::vector<std::string> blocks;
-    for (std::size_t b = 0; b < nblocks; ++b) blocks.push_back(zlib_compress(raw.substr(b * bs, bs)));
+    for (std::size_t b = 0; b < nblocks; ++b)
+      blocks.push_back(zlib_compress(raw.substr(b * bs, bs)));
     header_word(header, nblocks);
     header_word(header, bs);
     header_word(header, raw.size() % bs);
@@ -313,15 +399,19 @@ std::string make_vti(const Volume& v, const VtiOptions& o) {
   std::string extent;
   for (int a = 0; a < 3; ++a)
     extent += std::to_string(o.extent_start[a]) + " " +
-              std::to_string(o.extent_start[a] + static_cast<long>(v.dims[a]) - 1) + (a < 2 ? " " : "");
+              std::to_string(o.extent_start[a] + static_cast<long>(v.dims[a]) - 1) +
+              (a < 2 ? " " : "");
   std::string origin;
-  for (int a = 0; a < 3; ++a) origin += exact(v.origin[a] - o.extent_start[a] * v.spacing[a]) + (a < 2 ? " " : "");
+  for (int a = 0; a < 3; ++a)
+    origin += exact(v.origin[a] - o.extent_start[a] * v.spacing[a]) + (a < 2 ? " " : "");
   std::string f = "<?xml version=\"1.0\"?>\n<!-- a comment <with> brackets -->\n";
-  f += std::string("<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"") + (big ? "BigEndian" : "LittleEndian") +
-       "\" header_type=\"" + (o.uint64_header ? "UInt64" : "UInt32") + "\"" +
+  f += std::string("<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"") +
+       (big ? "BigEndian" : "LittleEndian") + "\" header_type=\"" +
+       (o.uint64_header ? "UInt64" : "UInt32") + "\"" +
        (o.zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n";
-  f += "  <ImageData WholeExtent=\"" + extent + "\" Origin=\"" + origin + "\" Spacing=\"" + exact(v.spacing[0]) +
-       " " + exact(v.spacing[1]) + " " + exact(v.spacing[2]) + "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n";
+  f += "  <ImageData WholeExtent=\"" + extent + "\" Origin=\"" + origin + "\" Spacing=\"" +
+       exact(v.spacing[0]) + " " + exact(v.spacing[1]) + " " + exact(v.spacing[2]) +
+       "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n";
   f += "    <Piece Extent=\"" + extent + "\">\n";
   f += "      <PointData Scalars=\"density\">\n";
   // a decoy array before the chosen one
@@ -331,18 +421,22 @@ std::string make_vti(const Volume& v, const VtiOptions& o) {
   if (o.format == "ascii") {
     f += "format=\"ascii\" RangeMin=\"0\">\n" + ascii_samples(v) + "\n        </DataArray>\n";
   } else if (o.format == "binary") {
-    f += "format=\"binary\">\n          " + base64_encode(header) + base64_encode(data) + "\n        </DataArray>\n";
+    f += "format=\"binary\">\n          " + base64_encode(header) + base64_encode(data) +
+         "\n        </DataArray>\n";
   } else {
     // something else first in the appended block, so that offsets matter
     const std::string filler = "0123456789AB";
-    f += "format=\"appended\" offset=\"" + std::to_string(o.format == "appended-raw" ? filler.size() : 16) + "\"/>\n";
-    appended = o.format == "appended-raw" ? filler + header + data
-                                          : base64_encode(filler) + base64_encode(header) + base64_encode(data);
+    f += "format=\"appended\" offset=\"" +
+         std::to_string(o.format == "appended-raw" ? filler.size() : 16) + "\"/>\n";
+    appended = o.format == "appended-raw"
+                   ? filler + header + data
+                   : base64_encode(filler) + base64_encode(header) + base64_encode(data);
   }
   f += "      </PointData>\n      <CellData>\n      </CellData>\n    </Piece>\n  </ImageData>\n";
   if (!appended.empty()) {
-    f += std::string("  <AppendedData encoding=\"") + (o.format == "appended-raw" ? "raw" : "base64") +
-         "\">\n   _" + appended + "\n  </AppendedData>\n";
+    f += std::string("  <AppendedData encoding=\"") +
+         (o.format == "appended-raw" ? "raw" : "base64") + "\">\n   _" + appended +
+         "\n  </AppendedData>\n";
   }
   f += "</VTKFile>\n";
   return f;

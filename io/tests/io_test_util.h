@@ -65,7 +65,7 @@ std::string make_nifti(const Volume& v, const NiftiOptions& o);
 struct NrrdOptions {
   SampleType type = SampleType::float32;
   bool big_endian = false;
-  std::string encoding = "raw";  // raw, gzip, ascii
+  std::string encoding = "raw";   // raw, gzip, ascii
   bool space_directions = false;  // else "spacings"
   std::string data_file;          // detached when not empty (then returns header only)
 };

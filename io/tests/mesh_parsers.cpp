@@ -34,7 +34,8 @@ std::istringstream section(const std::string& text, const std::string& name) {
   return std::istringstream(text.substr(start, e - start));
 }
 
-void msh_data(const std::string& text, const char* name, std::size_t count, const std::function<void(std::size_t, double)>& set) {
+void msh_data(const std::string& text, const char* name, std::size_t count,
+              const std::function<void(std::size_t, double)>& set) {
   if (text.find(std::string("$") + name + "\n") == std::string::npos) return;
   auto s = section(text, name);
   int nstr, nreal, nint;
@@ -78,7 +79,8 @@ TetMesh parse_vtu(const std::string& bytes) {
   const std::size_t np = std::stoull(match[1]), nt = std::stoull(match[2]);
   std::regex array("<DataArray type=\"(\\w+)\" Name=\"(\\w+)\"[^>]*offset=\"(\\d+)\"");
   std::map<std::string, std::pair<std::string, std::size_t>> arrays;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), array); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), array); it != std::sregex_iterator();
+       ++it)
     arrays[(*it)[2]] = {(*it)[1], base + std::stoull((*it)[3])};
   auto header = [&](const char* name, std::size_t expected) -> std::size_t {
     const auto at = arrays.at(name).second;
@@ -108,12 +110,14 @@ TetMesh parse_vtu(const std::string& bytes) {
   m.tets.resize(nt);
   for (auto& t : m.tets)
     for (auto& v : t) {
-      v = wide ? static_cast<std::uint32_t>(get<std::int64_t>(bytes, at)) : static_cast<std::uint32_t>(get<std::int32_t>(bytes, at));
+      v = wide ? static_cast<std::uint32_t>(get<std::int64_t>(bytes, at))
+               : static_cast<std::uint32_t>(get<std::int32_t>(bytes, at));
       at += isz;
     }
   at = header("offsets", nt * isz);
   for (std::size_t c = 0; c < nt; ++c) {
-    const long long off = wide ? get<std::int64_t>(bytes, at + 8 * c) : get<std::int32_t>(bytes, at + 4 * c);
+    const long long off =
+        wide ? get<std::int64_t>(bytes, at + 8 * c) : get<std::int32_t>(bytes, at + 4 * c);
     EXPECT_EQ(off, static_cast<long long>(4 * (c + 1)));
   }
   EXPECT_EQ(arrays.at("types").first, "UInt8");
@@ -139,7 +143,8 @@ TetMesh parse_msh41(const std::string& text) {
       EXPECT_EQ(param, 0);
       std::vector<std::size_t> tags(count);
       for (auto& t : tags) s >> t;
-      for (std::size_t t : tags) s >> m.points[t - 1][0] >> m.points[t - 1][1] >> m.points[t - 1][2];
+      for (std::size_t t : tags)
+        s >> m.points[t - 1][0] >> m.points[t - 1][1] >> m.points[t - 1][2];
     }
     EXPECT_TRUE(s);
   }

@@ -45,17 +45,22 @@ TEST(ReadTetMesh, VtuWrittenByTptdReadsBackExactly) {
 
 TEST(ReadTetMesh, AsciiVtuVersion2WithLeadingZeroOffsets) {
   TempDir dir;
-  write_bytes(dir.file("a.vtu"),
-              "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"2.2\">\n<UnstructuredGrid>\n"
-              "<Piece NumberOfPoints=\"5\" NumberOfCells=\"2\">\n"
-              "<PointData Scalars=\"f\"><DataArray type=\"Float32\" Name=\"f\" format=\"ascii\">1 2 3 4 5</DataArray></PointData>\n"
-              "<CellData><DataArray type=\"Int32\" Name=\"case\" format=\"ascii\">7 9</DataArray></CellData>\n"
-              "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">"
-              "0 0 0 1 0 0 0 1 0 0 0 1 1 1 1</DataArray></Points>\n"
-              "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 3 1 2 3 4</DataArray>\n"
-              "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">0 4 8</DataArray>\n"
-              "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10 10</DataArray></Cells>\n"
-              "</Piece></UnstructuredGrid></VTKFile>\n");
+  write_bytes(
+      dir.file("a.vtu"),
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+      "version=\"2.2\">\n<UnstructuredGrid>\n"
+      "<Piece NumberOfPoints=\"5\" NumberOfCells=\"2\">\n"
+      "<PointData Scalars=\"f\"><DataArray type=\"Float32\" Name=\"f\" format=\"ascii\">1 2 3 4 "
+      "5</DataArray></PointData>\n"
+      "<CellData><DataArray type=\"Int32\" Name=\"case\" format=\"ascii\">7 "
+      "9</DataArray></CellData>\n"
+      "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">"
+      "0 0 0 1 0 0 0 1 0 0 0 1 1 1 1</DataArray></Points>\n"
+      "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 3 1 2 3 "
+      "4</DataArray>\n"
+      "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">0 4 8</DataArray>\n"
+      "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10 10</DataArray></Cells>\n"
+      "</Piece></UnstructuredGrid></VTKFile>\n");
   const TetMesh r = read_tet_mesh(dir.file("a.vtu"));
   ASSERT_EQ(r.points.size(), 5u);
   EXPECT_EQ(r.points[4], (Point3{1, 1, 1}));
@@ -114,15 +119,17 @@ TEST(ReadTriMesh, PlyAndObjWrittenByTptdReadBackExactly) {
 
 TEST(ReadTriMesh, AsciiPlyAndObjWithSlashesAndNegativeIndices) {
   TempDir dir;
-  write_bytes(dir.file("a.ply"),
-              "ply\nformat ascii 1.0\ncomment x\nelement vertex 3\nproperty float x\nproperty float y\n"
-              "property float z\nproperty uchar red\nelement face 1\nproperty list uchar int vertex_index\n"
-              "end_header\n0 0 0 255\n1 0 0 0\n0 1 0 9\n3 0 1 2\n");
+  write_bytes(
+      dir.file("a.ply"),
+      "ply\nformat ascii 1.0\ncomment x\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar red\nelement face 1\nproperty list uchar int vertex_index\n"
+      "end_header\n0 0 0 255\n1 0 0 0\n0 1 0 9\n3 0 1 2\n");
   const TriMesh p = read_tri_mesh(dir.file("a.ply"));
   EXPECT_EQ(p.points.size(), 3u);
   EXPECT_TRUE(p.point_values.empty());
   EXPECT_EQ(p.triangles, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}}));
-  write_bytes(dir.file("a.obj"), "o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -3 -2 -1\n");
+  write_bytes(dir.file("a.obj"),
+              "o thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -3 -2 -1\n");
   const TriMesh o = read_tri_mesh(dir.file("a.obj"));
   EXPECT_EQ(o.triangles, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}, {0, 1, 2}}));
   // polygons are fanned from their first vertex
@@ -160,8 +167,10 @@ TEST(ReadMeshFuzz, GarbledFilesNeverCrash) {
       std::string g = good;
       for (int e = 0; e < 1 + static_cast<int>(rng() % 3); ++e) {
         const std::size_t at = rng() % g.size();
-        if (rng() % 2) g[at] = static_cast<char>(rng());
-        else g[at] = "0123456789 \n-=\"<>/e."[rng() % 21];
+        if (rng() % 2)
+          g[at] = static_cast<char>(rng());
+        else
+          g[at] = "0123456789 \n-=\"<>/e."[rng() % 21];
       }
       write_bytes(path, g);
       try {

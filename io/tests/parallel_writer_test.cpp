@@ -51,9 +51,9 @@ TEST(ParallelWriters, TetFilesAreByteIdenticalForAnyThreadCountAndParseBack) {
   TempDir dir;
   const TetMesh m = big_tet_mesh();
   const std::pair<TetFormat, const char*> formats[] = {{TetFormat::vtu, "m.vtu"},
-                                                        {TetFormat::msh41, "m.msh"},
-                                                        {TetFormat::msh22, "m22.msh"},
-                                                        {TetFormat::medit, "m.mesh"}};
+                                                       {TetFormat::msh41, "m.msh"},
+                                                       {TetFormat::msh22, "m22.msh"},
+                                                       {TetFormat::medit, "m.mesh"}};
   for (const auto& [format, name] : formats) {
     SCOPED_TRACE(name);
     write_tet_mesh(dir.file(name), m, format);  // default: one thread
@@ -64,10 +64,18 @@ TEST(ParallelWriters, TetFilesAreByteIdenticalForAnyThreadCountAndParseBack) {
     }
     TetMesh back;
     switch (format) {
-      case TetFormat::vtu: back = parse_vtu(one); break;
-      case TetFormat::msh41: back = parse_msh41(one); break;
-      case TetFormat::msh22: back = parse_msh22(one); break;
-      case TetFormat::medit: back = parse_medit(one); break;
+      case TetFormat::vtu:
+        back = parse_vtu(one);
+        break;
+      case TetFormat::msh41:
+        back = parse_msh41(one);
+        break;
+      case TetFormat::msh22:
+        back = parse_msh22(one);
+        break;
+      case TetFormat::medit:
+        back = parse_medit(one);
+        break;
     }
     EXPECT_EQ(back.points, m.points);
     EXPECT_EQ(back.tets, m.tets);

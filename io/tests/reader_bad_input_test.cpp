@@ -14,14 +14,16 @@ namespace tptd::io::test {
 namespace {
 
 // Expects read() to throw InputError "<path>: ...<needle>..." on one line.
-void expect_input_error(const std::function<void()>& read, const std::string& path, const std::string& needle) {
+void expect_input_error(const std::function<void()>& read, const std::string& path,
+                        const std::string& needle) {
   try {
     read();
     ADD_FAILURE() << "no InputError for " << path << " (expected '" << needle << "')";
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find(needle), std::string::npos) << "message: " << msg << "\nexpected to contain: " << needle;
+    EXPECT_NE(msg.find(needle), std::string::npos)
+        << "message: " << msg << "\nexpected to contain: " << needle;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
 }
@@ -30,17 +32,21 @@ void expect_volume_error(const std::string& path, const std::string& needle) {
   expect_input_error([&] { read_volume(path); }, path, needle);
 }
 
-std::string nrrd_header(const std::string& type, const std::string& sizes, const std::string& extra = "") {
-  return "NRRD0004\ntype: " + type + "\ndimension: 3\nsizes: " + sizes + "\nencoding: raw\nendian: little\n" + extra + "\n";
+std::string nrrd_header(const std::string& type, const std::string& sizes,
+                        const std::string& extra = "") {
+  return "NRRD0004\ntype: " + type + "\ndimension: 3\nsizes: " + sizes +
+         "\nencoding: raw\nendian: little\n" + extra + "\n";
 }
 
 TEST(BadInput, MissingFileForEveryFormat) {
   TempDir dir;
-  for (const char* name : {"none.nii", "none.nii.gz", "none.nrrd", "none.nhdr", "none.mha", "none.mhd", "none.vti"})
+  for (const char* name :
+       {"none.nii", "none.nii.gz", "none.nrrd", "none.nhdr", "none.mha", "none.mhd", "none.vti"})
     expect_volume_error(dir.file(name), "cannot open: No such file or directory");
   RawOptions o;
   o.dims = {2, 2, 2};
-  expect_input_error([&] { read_raw(dir.file("none.raw"), o); }, dir.file("none.raw"), "cannot open");
+  expect_input_error([&] { read_raw(dir.file("none.raw"), o); }, dir.file("none.raw"),
+                     "cannot open");
 }
 
 TEST(BadInput, DirectoryInsteadOfFile) {
@@ -49,7 +55,8 @@ TEST(BadInput, DirectoryInsteadOfFile) {
   expect_volume_error(dir.file("d.nii"), "cannot open: is a directory");
   RawOptions o;
   o.dims = {1, 1, 1};
-  expect_input_error([&] { read_raw(dir.file("d.nii"), o); }, dir.file("d.nii"), "not a regular file");
+  expect_input_error([&] { read_raw(dir.file("d.nii"), o); }, dir.file("d.nii"),
+                     "not a regular file");
 }
 
 TEST(BadInput, MissingDetachedDataFile) {
@@ -93,13 +100,15 @@ TEST(BadInput, TruncatedDataInEveryFormat) {
   na.encoding = "ascii";
   write_bytes(dir.file("ta.nrrd"), chop(make_nrrd(v, na), 30));
   expect_volume_error(dir.file("ta.nrrd"), "truncated data");
-  write_bytes(dir.file("t.mha"), chop(make_metaimage_header(v, MetaOptions{}) + metaimage_data(v, MetaOptions{}), 5));
+  write_bytes(dir.file("t.mha"),
+              chop(make_metaimage_header(v, MetaOptions{}) + metaimage_data(v, MetaOptions{}), 5));
   expect_volume_error(dir.file("t.mha"), "truncated data");
   for (const char* format : {"binary", "appended-raw", "appended-base64"}) {
     VtiOptions o;
     o.format = format;
     std::string s = make_vti(v, o);
-    const auto end = s.find(o.format == "binary" ? "\n        </DataArray>" : "\n  </AppendedData>");
+    const auto end =
+        s.find(o.format == "binary" ? "\n        </DataArray>" : "\n  </AppendedData>");
     s.erase(end - 8, 8);  // drop 8 base64 characters / raw bytes
     write_bytes(dir.file("t.vti"), s);
     SCOPED_TRACE(format);
@@ -121,7 +130,8 @@ TEST(BadInput, TruncatedHeaders) {
   expect_volume_error(dir.file("h.nrrd"), "no 'sizes' field");
   write_bytes(dir.file("h.mha"), "ObjectType = Image\nNDims = 3\n");
   expect_volume_error(dir.file("h.mha"), "no 'ElementDataFile' field");
-  write_bytes(dir.file("h.vti"), "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1");
+  write_bytes(dir.file("h.vti"),
+              "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1");
   expect_volume_error(dir.file("h.vti"), "malformed XML");
 }
 
@@ -130,16 +140,20 @@ TEST(BadInput, RawFileLargerThanDimsSay) {
   write_bytes(dir.file("big.raw"), std::string(100, 'x'));
   RawOptions r;
   r.dims = {3, 3, 3};
-  expect_input_error([&] { read_raw(dir.file("big.raw"), r); }, dir.file("big.raw"), "wrong --dims");
+  expect_input_error([&] { read_raw(dir.file("big.raw"), r); }, dir.file("big.raw"),
+                     "wrong --dims");
 }
 
 TEST(BadInput, SizesThatOverflow) {
   TempDir dir;
-  write_bytes(dir.file("o.nrrd"), nrrd_header("float", "4294967296 4294967296 4294967296") + "xxxx");
+  write_bytes(dir.file("o.nrrd"),
+              nrrd_header("float", "4294967296 4294967296 4294967296") + "xxxx");
   expect_volume_error(dir.file("o.nrrd"), "overflow");
   write_bytes(dir.file("o2.nrrd"), nrrd_header("float", "99999999999999999999999 2 2") + "xxxx");
   expect_volume_error(dir.file("o2.nrrd"), "NRRD size '99999999999999999999999' overflows size_t");
-  write_bytes(dir.file("o.mha"), "NDims = 3\nDimSize = 4294967296 4294967296 4294967296\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nxx");
+  write_bytes(dir.file("o.mha"),
+              "NDims = 3\nDimSize = 4294967296 4294967296 4294967296\nElementType = "
+              "MET_UCHAR\nElementDataFile = LOCAL\nxx");
   expect_volume_error(dir.file("o.mha"), "overflow");
   write_bytes(dir.file("o.raw"), "xx");
   RawOptions r;
@@ -155,10 +169,11 @@ TEST(BadInput, SizesAboveTheSampleCap) {
   TempDir dir;
   write_bytes(dir.file("cap.nrrd"), nrrd_header("uchar", "4096 4096 2049") + "xxxx");
   expect_volume_error(dir.file("cap.nrrd"), "exceed the limit of 2^34 samples");
-  write_bytes(dir.file("cap.vti"),
-              "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 4095 0 4095 0 2048\"><Piece>"
-              "<PointData><DataArray type=\"UInt8\" Name=\"a\" format=\"ascii\">1</DataArray></PointData>"
-              "</Piece></ImageData></VTKFile>");
+  write_bytes(
+      dir.file("cap.vti"),
+      "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 4095 0 4095 0 2048\"><Piece>"
+      "<PointData><DataArray type=\"UInt8\" Name=\"a\" format=\"ascii\">1</DataArray></PointData>"
+      "</Piece></ImageData></VTKFile>");
   expect_volume_error(dir.file("cap.vti"), "exceed the limit");
 }
 
@@ -166,7 +181,9 @@ TEST(BadInput, HugeSizesWithTinyDataAreTruncatedWithoutAllocating) {
   TempDir dir;
   write_bytes(dir.file("h.nrrd"), nrrd_header("double", "2048 2048 2048") + "xxxx");
   expect_volume_error(dir.file("h.nrrd"), "truncated data");
-  std::string gz = "NRRD0004\ntype: double\ndimension: 3\nsizes: 2048 2048 2048\nencoding: gzip\nendian: little\n\n";
+  std::string gz =
+      "NRRD0004\ntype: double\ndimension: 3\nsizes: 2048 2048 2048\nencoding: gzip\nendian: "
+      "little\n\n";
   write_bytes(dir.file("hz.nrrd"), gz + gzip_compress(std::string(1000, '\0')));
   expect_volume_error(dir.file("hz.nrrd"), "truncated data");
 }
@@ -187,38 +204,53 @@ TEST(BadInput, UnsupportedSampleTypes) {
   expect_volume_error(dir.file("c.nii"), "unsupported NIfTI datatype 32");
   write_bytes(dir.file("l.nrrd"), nrrd_header("longlong", "2 2 2") + std::string(64, '\0'));
   expect_volume_error(dir.file("l.nrrd"), "unsupported NRRD type 'longlong'");
-  write_bytes(dir.file("l.mha"), "NDims = 3\nDimSize = 2 2 2\nElementType = MET_LONG_LONG\nElementDataFile = LOCAL\n" + std::string(64, '\0'));
+  write_bytes(dir.file("l.mha"),
+              "NDims = 3\nDimSize = 2 2 2\nElementType = MET_LONG_LONG\nElementDataFile = LOCAL\n" +
+                  std::string(64, '\0'));
   expect_volume_error(dir.file("l.mha"), "unsupported MetaImage ElementType 'met_long_long'");
-  write_bytes(dir.file("l.vti"),
-              "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 0 0 0\"><Piece>"
-              "<PointData><DataArray type=\"Int64\" Name=\"a\" format=\"ascii\">1 2</DataArray></PointData>"
-              "</Piece></ImageData></VTKFile>");
+  write_bytes(
+      dir.file("l.vti"),
+      "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 0 0 0\"><Piece>"
+      "<PointData><DataArray type=\"Int64\" Name=\"a\" format=\"ascii\">1 2</DataArray></PointData>"
+      "</Piece></ImageData></VTKFile>");
   expect_volume_error(dir.file("l.vti"), "unsupported VTK DataArray type 'Int64'");
-  write_bytes(dir.file("rgb.mha"), "NDims = 3\nDimSize = 2 2 2\nElementNumberOfChannels = 3\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + std::string(24, '\0'));
+  write_bytes(dir.file("rgb.mha"),
+              "NDims = 3\nDimSize = 2 2 2\nElementNumberOfChannels = 3\nElementType = "
+              "MET_UCHAR\nElementDataFile = LOCAL\n" +
+                  std::string(24, '\0'));
   expect_volume_error(dir.file("rgb.mha"), "ElementNumberOfChannels '3' is not supported");
   write_bytes(dir.file("vec.vti"),
               "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 0 0 0\"><Piece>"
-              "<PointData><DataArray type=\"Float32\" Name=\"a\" NumberOfComponents=\"3\" format=\"ascii\">1 2 3 4 5 6</DataArray></PointData>"
+              "<PointData><DataArray type=\"Float32\" Name=\"a\" NumberOfComponents=\"3\" "
+              "format=\"ascii\">1 2 3 4 5 6</DataArray></PointData>"
               "</Piece></ImageData></VTKFile>");
   expect_volume_error(dir.file("vec.vti"), "components is not supported");
 }
 
 TEST(BadInput, UnsupportedEncodingsAndLayouts) {
   TempDir dir;
-  write_bytes(dir.file("b.nrrd"), "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\nendian: little\n\nxx");
+  write_bytes(
+      dir.file("b.nrrd"),
+      "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\nendian: little\n\nxx");
   expect_volume_error(dir.file("b.nrrd"), "unsupported NRRD encoding 'bzip2'");
   write_bytes(dir.file("list.nhdr"), nrrd_header("uchar", "2 2 2", "data file: LIST\n"));
   expect_volume_error(dir.file("list.nhdr"), "multi-file data");
-  write_bytes(dir.file("fmt.nhdr"), nrrd_header("uchar", "2 2 2", "data file: slice%03d.raw 1 2 1\n"));
+  write_bytes(dir.file("fmt.nhdr"),
+              nrrd_header("uchar", "2 2 2", "data file: slice%03d.raw 1 2 1\n"));
   expect_volume_error(dir.file("fmt.nhdr"), "multi-file data");
-  write_bytes(dir.file("lz4.vti"), "<VTKFile type=\"ImageData\" compressor=\"vtkLZ4DataCompressor\"><ImageData WholeExtent=\"0 0 0 0 0 0\"/></VTKFile>");
+  write_bytes(dir.file("lz4.vti"),
+              "<VTKFile type=\"ImageData\" compressor=\"vtkLZ4DataCompressor\"><ImageData "
+              "WholeExtent=\"0 0 0 0 0 0\"/></VTKFile>");
   expect_volume_error(dir.file("lz4.vti"), "unsupported VTK compressor 'vtkLZ4DataCompressor'");
   write_bytes(dir.file("ug.vti"), "<VTKFile type=\"UnstructuredGrid\"></VTKFile>");
   expect_volume_error(dir.file("ug.vti"), "only ImageData");
   write_bytes(dir.file("pieces.vti"),
-              "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 0 0 0\"><Piece Extent=\"0 0 0 0 0 0\">"
-              "<PointData><DataArray type=\"UInt8\" Name=\"a\" format=\"ascii\">1</DataArray></PointData></Piece>"
-              "<Piece Extent=\"1 1 0 0 0 0\"><PointData><DataArray type=\"UInt8\" Name=\"a\" format=\"ascii\">1</DataArray></PointData>"
+              "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 0 0 0\"><Piece "
+              "Extent=\"0 0 0 0 0 0\">"
+              "<PointData><DataArray type=\"UInt8\" Name=\"a\" "
+              "format=\"ascii\">1</DataArray></PointData></Piece>"
+              "<Piece Extent=\"1 1 0 0 0 0\"><PointData><DataArray type=\"UInt8\" Name=\"a\" "
+              "format=\"ascii\">1</DataArray></PointData>"
               "</Piece></ImageData></VTKFile>");
   expect_volume_error(dir.file("pieces.vti"), "2 pieces is not supported");
   write_bytes(dir.file("pair.nii"), [] {
@@ -232,9 +264,13 @@ TEST(BadInput, UnsupportedEncodingsAndLayouts) {
   n2[1] = 0x02;
   write_bytes(dir.file("n2.nii"), n2);
   expect_volume_error(dir.file("n2.nii"), "NIfTI-2 files are not supported");
-  write_bytes(dir.file("four.nrrd"), "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 2 2 3\nencoding: raw\n\n" + std::string(24, '\0'));
+  write_bytes(dir.file("four.nrrd"),
+              "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 2 2 3\nencoding: raw\n\n" +
+                  std::string(24, '\0'));
   expect_volume_error(dir.file("four.nrrd"), "only 3-D scalar volumes are supported");
-  write_bytes(dir.file("asc.mha"), "NDims = 3\nDimSize = 1 1 1\nBinaryData = False\nCompressedData = True\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n1");
+  write_bytes(dir.file("asc.mha"),
+              "NDims = 3\nDimSize = 1 1 1\nBinaryData = False\nCompressedData = True\nElementType "
+              "= MET_UCHAR\nElementDataFile = LOCAL\n1");
   expect_volume_error(dir.file("asc.mha"), "ASCII data cannot be compressed");
 }
 
@@ -265,7 +301,8 @@ TEST(BadInput, NanAndInfSamples) {
   r.dims = v.dims;
   r.type = SampleType::float32;
   write_bytes(dir.file("inf.raw"), encode_samples(v, SampleType::float32, false));
-  expect_input_error([&] { read_raw(dir.file("inf.raw"), r); }, dir.file("inf.raw"), "sample 11 is infinite");
+  expect_input_error([&] { read_raw(dir.file("inf.raw"), r); }, dir.file("inf.raw"),
+                     "sample 11 is infinite");
   // scaling can overflow a finite float64 sample
   Volume big = sample_volume(SampleType::float64);
   for (double& x : big.values) x = 1e300;
@@ -281,15 +318,20 @@ TEST(BadInput, NanAndInfSamples) {
 
 TEST(BadInput, BadSpacing) {
   TempDir dir;
-  write_bytes(dir.file("s.nrrd"), nrrd_header("uchar", "2 2 2", "spacings: 1 0 1\n") + std::string(8, '\0'));
+  write_bytes(dir.file("s.nrrd"),
+              nrrd_header("uchar", "2 2 2", "spacings: 1 0 1\n") + std::string(8, '\0'));
   expect_volume_error(dir.file("s.nrrd"), "spacing along axis 1 must be finite and > 0");
-  write_bytes(dir.file("s.mha"), "NDims = 3\nDimSize = 2 2 2\nElementSpacing = 1 1 -2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + std::string(8, '\0'));
+  write_bytes(dir.file("s.mha"),
+              "NDims = 3\nDimSize = 2 2 2\nElementSpacing = 1 1 -2\nElementType = "
+              "MET_UCHAR\nElementDataFile = LOCAL\n" +
+                  std::string(8, '\0'));
   expect_volume_error(dir.file("s.mha"), "spacing along axis 2");
   RawOptions r;
   r.dims = {1, 1, 1};
   r.spacing = {1, 1, std::numeric_limits<double>::infinity()};
   write_bytes(dir.file("s.raw"), "x");
-  expect_input_error([&] { read_raw(dir.file("s.raw"), r); }, dir.file("s.raw"), "spacing along axis 2");
+  expect_input_error([&] { read_raw(dir.file("s.raw"), r); }, dir.file("s.raw"),
+                     "spacing along axis 2");
   std::string nii = make_nifti(sample_volume(SampleType::uint8), NiftiOptions{SampleType::uint8});
   nii.replace(84, 4, std::string(4, '\0'));  // pixdim[2] = 0
   write_bytes(dir.file("s.nii"), nii);
@@ -305,11 +347,13 @@ TEST(BadInput, MalformedHeaders) {
   expect_volume_error(dir.file("m2.nrrd"), "malformed NRRD header line 2: 'type float'");
   write_bytes(dir.file("m3.nrrd"), nrrd_header("uchar", "2 2") + std::string(8, '\0'));
   expect_volume_error(dir.file("m3.nrrd"), "'sizes' has 2 entries, dimension is 3");
-  write_bytes(dir.file("m4.nrrd"), nrrd_header("uchar", "2 2 2", "space origin: 1,2,3\n") + std::string(8, '\0'));
+  write_bytes(dir.file("m4.nrrd"),
+              nrrd_header("uchar", "2 2 2", "space origin: 1,2,3\n") + std::string(8, '\0'));
   expect_volume_error(dir.file("m4.nrrd"), "bad NRRD space origin");
   write_bytes(dir.file("m.mha"), "NDims = 3\nDimSize 2 2 2\nElementDataFile = LOCAL\n");
   expect_volume_error(dir.file("m.mha"), "malformed MetaImage header line 2");
-  write_bytes(dir.file("m2.mha"), "NDims = 3\nDimSize = 2 2 x\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
+  write_bytes(dir.file("m2.mha"),
+              "NDims = 3\nDimSize = 2 2 x\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
   expect_volume_error(dir.file("m2.mha"), "bad MetaImage DimSize entry 'x'");
   std::string nii = make_nifti(v, NiftiOptions{SampleType::uint8});
   nii.replace(344, 4, "abcd");
@@ -323,9 +367,13 @@ TEST(BadInput, MalformedHeaders) {
   expect_volume_error(dir.file("m3.nii"), "bad NIfTI dim[0] = 9");
   write_bytes(dir.file("m.vti"), "<Foo/>");
   expect_volume_error(dir.file("m.vti"), "not a VTK XML file");
-  write_bytes(dir.file("m2.vti"), "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0\"/></VTKFile>");
+  write_bytes(dir.file("m2.vti"),
+              "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0\"/></VTKFile>");
   expect_volume_error(dir.file("m2.vti"), "WholeExtent needs 6 numbers");
-  write_bytes(dir.file("m3.vti"), "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 0 0 0 0 0\"><PointData><DataArray type=\"UInt8\" format=\"binary\">@@@@</DataArray></PointData></ImageData></VTKFile>");
+  write_bytes(
+      dir.file("m3.vti"),
+      "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 0 0 0 0 0\"><PointData><DataArray "
+      "type=\"UInt8\" format=\"binary\">@@@@</DataArray></PointData></ImageData></VTKFile>");
   expect_volume_error(dir.file("m3.vti"), "");
 }
 
@@ -335,12 +383,14 @@ TEST(BadInput, CorruptCompressedData) {
   NrrdOptions o;
   o.encoding = "gzip";
   std::string s = make_nrrd(v, o);
-  for (std::size_t i = s.size() - 200; i < s.size() - 100; ++i) s[i] = static_cast<char>(s[i] ^ 0x5a);
+  for (std::size_t i = s.size() - 200; i < s.size() - 100; ++i)
+    s[i] = static_cast<char>(s[i] ^ 0x5a);
   write_bytes(dir.file("c.nrrd"), s);
   expect_volume_error(dir.file("c.nrrd"), "");
   MetaOptions m;
   m.compressed = true;
-  write_bytes(dir.file("c.mha"), make_metaimage_header(v, m) + std::string(metaimage_data(v, m).size(), 'x'));
+  write_bytes(dir.file("c.mha"),
+              make_metaimage_header(v, m) + std::string(metaimage_data(v, m).size(), 'x'));
   expect_volume_error(dir.file("c.mha"), "corrupt compressed data");
 }
 
@@ -388,7 +438,8 @@ TEST(BadInput, FuzzedTruncationsAndGarblingNeverCrash) {
     }
   };
   for (const auto& [name, bytes] : files) {
-    for (std::size_t len = 0; len < bytes.size(); len += 1 + len / 64) attempt(name, bytes.substr(0, len));
+    for (std::size_t len = 0; len < bytes.size(); len += 1 + len / 64)
+      attempt(name, bytes.substr(0, len));
     const char* env = std::getenv("TPTD_FUZZ_TRIALS");  // more for a long local run
     const int trials = env ? std::atoi(env) : 300;
     for (int trial = 0; trial < trials; ++trial) {
@@ -397,10 +448,19 @@ TEST(BadInput, FuzzedTruncationsAndGarblingNeverCrash) {
       for (int e = 0; e < edits; ++e) {
         const std::size_t at = rng() % g.size();
         switch (rng() % 4) {
-          case 0: g[at] = static_cast<char>(rng()); break;
-          case 1: g[at] = "0123456789 \n-:=()<>\"e."[rng() % 22]; break;
-          case 2: g.erase(at, 1 + rng() % 8); break;
-          default: g.insert(g.begin() + static_cast<std::ptrdiff_t>(at), 1 + rng() % 4, "9\n \0"[rng() % 4]); break;
+          case 0:
+            g[at] = static_cast<char>(rng());
+            break;
+          case 1:
+            g[at] = "0123456789 \n-:=()<>\"e."[rng() % 22];
+            break;
+          case 2:
+            g.erase(at, 1 + rng() % 8);
+            break;
+          default:
+            g.insert(g.begin() + static_cast<std::ptrdiff_t>(at), 1 + rng() % 4,
+                     "9\n \0"[rng() % 4]);
+            break;
         }
         if (g.empty()) g.push_back('x');
       }

@@ -8,11 +8,13 @@
 namespace tptd::io::test {
 namespace {
 
-const SampleType kAllTypes[] = {SampleType::uint8,  SampleType::int8,   SampleType::int16,
-                                SampleType::uint16, SampleType::int32,  SampleType::uint32,
+const SampleType kAllTypes[] = {SampleType::uint8,   SampleType::int8,   SampleType::int16,
+                                SampleType::uint16,  SampleType::int32,  SampleType::uint32,
                                 SampleType::float32, SampleType::float64};
 
-std::string type_label(SampleType t) { return std::string(sample_type_name(t)); }
+std::string type_label(SampleType t) {
+  return std::string(sample_type_name(t));
+}
 
 TEST(SampleTypeNames, ParseAndNameRoundTrip) {
   for (SampleType t : kAllTypes) {
@@ -31,7 +33,8 @@ TEST(ReadRawRoundTrip, EveryTypeBothByteOrdersWithHeaderBytes) {
   for (SampleType t : kAllTypes)
     for (bool big : {false, true})
       for (std::size_t header : {0, 17}) {
-        SCOPED_TRACE(type_label(t) + (big ? " big" : " little") + " header " + std::to_string(header));
+        SCOPED_TRACE(type_label(t) + (big ? " big" : " little") + " header " +
+                     std::to_string(header));
         const Volume v = sample_volume(t);
         const std::string path = dir.file("v.raw");
         write_bytes(path, std::string(header, 'h') + encode_samples(v, t, big));
@@ -134,7 +137,8 @@ TEST(ReadNrrdRoundTrip, EveryTypeEncodingAndByteOrderAttached) {
     for (const char* enc : {"raw", "gzip", "ascii"})
       for (bool big : {false, true})
         for (bool directions : {false, true}) {
-          SCOPED_TRACE(type_label(t) + " " + enc + (big ? " big" : " little") + (directions ? " dirs" : ""));
+          SCOPED_TRACE(type_label(t) + " " + enc + (big ? " big" : " little") +
+                       (directions ? " dirs" : ""));
           const Volume v = sample_volume(t);
           NrrdOptions o;
           o.type = t;
@@ -177,8 +181,9 @@ TEST(ReadNrrdRoundTrip, DetachedDataWithByteSkipMinusOneAndLineSkip) {
 TEST(ReadNrrdRoundTrip, FourDimensionalWithTrailingOneAndCrLf) {
   TempDir dir;
   const Volume v = sample_volume(SampleType::uint8);
-  std::string h = "NRRD0005\r\ntype: uint8\r\ndimension: 4\r\nsizes: 3 4 5 1\r\nencoding: raw\r\n"
-                  "spacings: 0.5 1.25 2 nan\r\nspace origin: (-10.5,3.25,7)\r\n\r\n";
+  std::string h =
+      "NRRD0005\r\ntype: uint8\r\ndimension: 4\r\nsizes: 3 4 5 1\r\nencoding: raw\r\n"
+      "spacings: 0.5 1.25 2 nan\r\nspace origin: (-10.5,3.25,7)\r\n\r\n";
   write_bytes(dir.file("v.nrrd"), h + encode_samples(v, SampleType::uint8, false));
   expect_same_volume(v, read_volume(dir.file("v.nrrd")));
 }
@@ -310,7 +315,8 @@ TEST(ReadVolumeDispatch, ExtensionsAreCaseInsensitive) {
 
 TEST(ReadVolumeDispatch, SingleSampleAndFlatVolumes) {
   TempDir dir;
-  for (std::array<std::size_t, 3> dims : {std::array<std::size_t, 3>{1, 1, 1}, {7, 1, 1}, {2, 3, 1}}) {
+  for (std::array<std::size_t, 3> dims :
+       {std::array<std::size_t, 3>{1, 1, 1}, {7, 1, 1}, {2, 3, 1}}) {
     const Volume v = sample_volume(SampleType::float32, dims);
     write_bytes(dir.file("v.nrrd"), make_nrrd(v, NrrdOptions{}));
     expect_same_volume(v, read_volume(dir.file("v.nrrd")));

@@ -63,16 +63,22 @@ void expect_same_tets(const TetMesh& a, const TetMesh& b, bool values, bool case
 
 TetMesh parse_tet(TetFormat f, const std::string& bytes) {
   switch (f) {
-    case TetFormat::vtu: return parse_vtu(bytes);
-    case TetFormat::msh41: return parse_msh41(bytes);
-    case TetFormat::msh22: return parse_msh22(bytes);
-    case TetFormat::medit: return parse_medit(bytes);
+    case TetFormat::vtu:
+      return parse_vtu(bytes);
+    case TetFormat::msh41:
+      return parse_msh41(bytes);
+    case TetFormat::msh22:
+      return parse_msh22(bytes);
+    case TetFormat::medit:
+      return parse_medit(bytes);
   }
   return {};
 }
 
-const std::pair<TetFormat, const char*> kTetFormats[] = {
-    {TetFormat::vtu, "m.vtu"}, {TetFormat::msh41, "m.msh"}, {TetFormat::msh22, "m22.msh"}, {TetFormat::medit, "m.mesh"}};
+const std::pair<TetFormat, const char*> kTetFormats[] = {{TetFormat::vtu, "m.vtu"},
+                                                         {TetFormat::msh41, "m.msh"},
+                                                         {TetFormat::msh22, "m22.msh"},
+                                                         {TetFormat::medit, "m.mesh"}};
 
 TEST(FormatForPath, TetExtensionsCaseInsensitiveAndMsh22OnRequest) {
   EXPECT_EQ(tet_format_for("a/b.vtu"), TetFormat::vtu);
@@ -130,7 +136,8 @@ TEST(TetMeshWriters, IdenticalMeshesGiveByteIdenticalFiles) {
     SCOPED_TRACE(name);
     write_tet_mesh(dir.file(std::string("a-") + name), m, format);
     write_tet_mesh(dir.file(std::string("b-") + name), sample_tet_mesh(200), format);
-    EXPECT_EQ(read_bytes(dir.file(std::string("a-") + name)), read_bytes(dir.file(std::string("b-") + name)));
+    EXPECT_EQ(read_bytes(dir.file(std::string("a-") + name)),
+              read_bytes(dir.file(std::string("b-") + name)));
   }
 }
 
@@ -189,10 +196,12 @@ TEST(SurfaceWriters, EmptySurfaceAndDeterminism) {
   EXPECT_TRUE(parse_ply(read_bytes(dir.file("e.ply"))).points.empty());
   write_tri_mesh(dir.file("e.obj"), TriMesh{}, SurfaceFormat::obj);
   EXPECT_TRUE(parse_obj(read_bytes(dir.file("e.obj"))).points.empty());
-  for (auto [format, name] : {std::pair{SurfaceFormat::ply, "ply"}, std::pair{SurfaceFormat::obj, "obj"}}) {
+  for (auto [format, name] :
+       {std::pair{SurfaceFormat::ply, "ply"}, std::pair{SurfaceFormat::obj, "obj"}}) {
     write_tri_mesh(dir.file(std::string("a.") + name), sample_tri_mesh(), format);
     write_tri_mesh(dir.file(std::string("b.") + name), sample_tri_mesh(), format);
-    EXPECT_EQ(read_bytes(dir.file(std::string("a.") + name)), read_bytes(dir.file(std::string("b.") + name)));
+    EXPECT_EQ(read_bytes(dir.file(std::string("a.") + name)),
+              read_bytes(dir.file(std::string("b.") + name)));
   }
   TriMesh bad = sample_tri_mesh(3);
   bad.triangles[1][2] = 1000;
@@ -216,7 +225,8 @@ void expect_message_starts_with_path(const std::function<void()>& f, const std::
 TEST(AtomicOutput, MissingDirectoryIsOutputErrorAndLeavesNothing) {
   TempDir dir;
   const std::string path = dir.file("no/such/dir/m.vtu");
-  expect_message_starts_with_path([&] { write_tet_mesh(path, sample_tet_mesh(), TetFormat::vtu); }, path);
+  expect_message_starts_with_path([&] { write_tet_mesh(path, sample_tet_mesh(), TetFormat::vtu); },
+                                  path);
   EXPECT_TRUE(dir.entries().empty());
 }
 
@@ -224,20 +234,23 @@ TEST(AtomicOutput, ParentThatIsAFileIsOutputError) {
   TempDir dir;
   write_bytes(dir.file("plain"), "x");
   const std::string path = dir.file("plain/m.ply");
-  expect_message_starts_with_path([&] { write_tri_mesh(path, sample_tri_mesh(), SurfaceFormat::ply); }, path);
+  expect_message_starts_with_path(
+      [&] { write_tri_mesh(path, sample_tri_mesh(), SurfaceFormat::ply); }, path);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"plain"});
 }
 
 TEST(AtomicOutput, UnwritableLocationIsOutputErrorAndLeavesNothing) {
   // /proc accepts no new files, even for root (who ignores directory permission bits, so a chmod'ed
   // directory would prove nothing in CI).
-  expect_message_starts_with_path([&] { write_tet_mesh("/proc/tptd-test.vtu", sample_tet_mesh(), TetFormat::vtu); },
-                                  "/proc/tptd-test.vtu");
+  expect_message_starts_with_path(
+      [&] { write_tet_mesh("/proc/tptd-test.vtu", sample_tet_mesh(), TetFormat::vtu); },
+      "/proc/tptd-test.vtu");
   // A "directory" that is a regular file cannot hold the temporary file either, even for root.
   TempDir dir;
   write_bytes(dir.file("plain"), "not a directory");
   const std::string path = dir.file("plain/m.vtu");
-  expect_message_starts_with_path([&] { write_tet_mesh(path, sample_tet_mesh(), TetFormat::vtu); }, path);
+  expect_message_starts_with_path([&] { write_tet_mesh(path, sample_tet_mesh(), TetFormat::vtu); },
+                                  path);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"plain"});
   EXPECT_EQ(read_bytes(dir.file("plain")), "not a directory");
 }
@@ -245,8 +258,9 @@ TEST(AtomicOutput, UnwritableLocationIsOutputErrorAndLeavesNothing) {
 TEST(AtomicOutput, DestinationThatIsADirectoryIsOutputError) {
   TempDir dir;
   ::mkdir(dir.file("d.vtu").c_str(), 0755);
-  expect_message_starts_with_path([&] { write_tet_mesh(dir.file("d.vtu"), sample_tet_mesh(), TetFormat::vtu); },
-                                  dir.file("d.vtu"));
+  expect_message_starts_with_path(
+      [&] { write_tet_mesh(dir.file("d.vtu"), sample_tet_mesh(), TetFormat::vtu); },
+      dir.file("d.vtu"));
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"d.vtu"});
 }
 
@@ -312,7 +326,8 @@ TEST(AtomicOutput, CheckOutputWritableFailsFastAndLeavesNothing) {
   write_bytes(dir.file("old.vtu"), "old");
   EXPECT_NO_THROW(check_output_writable(dir.file("old.vtu")));
   EXPECT_EQ(read_bytes(dir.file("old.vtu")), "old");
-  expect_message_starts_with_path([&] { check_output_writable(dir.file("missing/x.vtu")); }, dir.file("missing/x.vtu"));
+  expect_message_starts_with_path([&] { check_output_writable(dir.file("missing/x.vtu")); },
+                                  dir.file("missing/x.vtu"));
   expect_message_starts_with_path([&] { check_output_writable(dir.path()); }, dir.path());
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"old.vtu"});
 }

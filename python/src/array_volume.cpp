@@ -58,9 +58,9 @@ Cell cell_from_values(py::handle values8, std::string_view value_name) {
   const py::array a = real_array(values8, "values8");
   const bool cube = a.ndim() == 3 && a.shape(0) == 2 && a.shape(1) == 2 && a.shape(2) == 2;
   if (!(a.ndim() == 1 && a.size() == 8) && !cube) {
-    const std::string got = a.ndim() == 1 ? std::to_string(a.size())
-                                          : "an array of shape " + std::string(py::str(
-                                                                        a.attr("shape")));
+    const std::string got = a.ndim() == 1
+                                ? std::to_string(a.size())
+                                : "an array of shape " + std::string(py::str(a.attr("shape")));
     throw py::value_error("expected 8 corner values, got " + got);
   }
   const auto c = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);

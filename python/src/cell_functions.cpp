@@ -15,27 +15,39 @@ namespace {
 
 const char* face_status(FaceSaddleStatus s) {
   switch (s) {
-    case FaceSaddleStatus::inside: return "inside";
-    case FaceSaddleStatus::outside: return "outside";
-    case FaceSaddleStatus::on_boundary: return "on_boundary";
-    case FaceSaddleStatus::no_critical_point: return "no_critical_point";
+    case FaceSaddleStatus::inside:
+      return "inside";
+    case FaceSaddleStatus::outside:
+      return "outside";
+    case FaceSaddleStatus::on_boundary:
+      return "on_boundary";
+    case FaceSaddleStatus::no_critical_point:
+      return "no_critical_point";
   }
   return "?";
 }
 
 const char* body_note(BodySaddleNote n) {
   switch (n) {
-    case BodySaddleNote::none: return "none";
-    case BodySaddleNote::negative_discriminant: return "negative_discriminant";
-    case BodySaddleNote::zero_discriminant: return "zero_discriminant";
-    case BodySaddleNote::singular_linear: return "singular_linear";
-    case BodySaddleNote::on_boundary: return "on_boundary";
-    case BodySaddleNote::equal_values: return "equal_values";
+    case BodySaddleNote::none:
+      return "none";
+    case BodySaddleNote::negative_discriminant:
+      return "negative_discriminant";
+    case BodySaddleNote::zero_discriminant:
+      return "zero_discriminant";
+    case BodySaddleNote::singular_linear:
+      return "singular_linear";
+    case BodySaddleNote::on_boundary:
+      return "on_boundary";
+    case BodySaddleNote::equal_values:
+      return "equal_values";
   }
   return "?";
 }
 
-py::list point(const Point3& p) { return py::list(py::make_tuple(p[0], p[1], p[2])); }
+py::list point(const Point3& p) {
+  return py::list(py::make_tuple(p[0], p[1], p[2]));
+}
 
 py::dict cell(py::handle values8, const std::string& scheme_name, int parity) {
   Scheme scheme;
@@ -53,9 +65,15 @@ py::dict cell(py::handle values8, const std::string& scheme_name, int parity) {
     s = cell_saddles(c);
     tcase = classify_tptd(s.face_count, s.body.count);
     switch (scheme) {
-      case Scheme::five_fold: decompose_five_fold(c, parity, d); break;
-      case Scheme::six_fold: decompose_six_fold(c, d); break;
-      default: decompose_tptd(c, s, d); break;
+      case Scheme::five_fold:
+        decompose_five_fold(c, parity, d);
+        break;
+      case Scheme::six_fold:
+        decompose_six_fold(c, d);
+        break;
+      default:
+        decompose_tptd(c, s, d);
+        break;
     }
     check = check_tiling(d, face_split_of(scheme, parity), &s);
   }

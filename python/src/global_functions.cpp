@@ -33,13 +33,18 @@ verify::GlobalOptions options(py::handle nudge, bool exact) {
   o.force_exact = exact;
   if (nudge.is_none()) return o;
   const std::string n = py::str(nudge);
-  if (n == "up") o.nudge = verify::Nudge::up;
-  else if (n == "down") o.nudge = verify::Nudge::down;
-  else throw py::value_error("nudge: expected None, 'up' or 'down', got '" + n + "'");
+  if (n == "up")
+    o.nudge = verify::Nudge::up;
+  else if (n == "down")
+    o.nudge = verify::Nudge::down;
+  else
+    throw py::value_error("nudge: expected None, 'up' or 'down', got '" + n + "'");
   return o;
 }
 
-py::list betti(const verify::Betti& b) { return py::list(py::make_tuple(b.b0, b.b1, b.b2)); }
+py::list betti(const verify::Betti& b) {
+  return py::list(py::make_tuple(b.b0, b.b1, b.b2));
+}
 
 py::dict topology_dict(const verify::GlobalTopology& t) {
   py::dict d;
@@ -70,7 +75,9 @@ py::dict topology_dict(const verify::GlobalTopology& t) {
   return d;
 }
 
-Volume grid(py::handle a) { return volume_from_array(a, {1, 1, 1}, {0, 0, 0}); }
+Volume grid(py::handle a) {
+  return volume_from_array(a, {1, 1, 1}, {0, 0, 0});
+}
 
 // Bad input (too few samples, NaN, alpha >= beta) is an exception, as everywhere in the module.
 void raise_bad_input(verify::GlobalStatus status, const std::string& message) {
@@ -90,8 +97,8 @@ py::dict global_topology(py::handle a, py::handle w, py::handle nudge, bool exac
   return topology_dict(t);
 }
 
-py::dict global_interval_topology(py::handle a, py::handle alpha, py::handle beta,
-                                  py::handle nudge, bool exact) {
+py::dict global_interval_topology(py::handle a, py::handle alpha, py::handle beta, py::handle nudge,
+                                  bool exact) {
   const verify::Rational lo = rational(alpha, "alpha"), hi = rational(beta, "beta");
   const verify::GlobalOptions o = options(nudge, exact);
   const Volume v = grid(a);

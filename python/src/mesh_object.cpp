@@ -47,8 +47,8 @@ Contiguous<T> checked_array(py::handle obj, const char* what, py::ssize_t column
 }
 
 template <std::size_t K>
-std::vector<std::array<std::uint32_t, K>> cells_from(const Indices& a,
-                                                     std::size_t point_count, const char* what) {
+std::vector<std::array<std::uint32_t, K>> cells_from(const Indices& a, std::size_t point_count,
+                                                     const char* what) {
   std::vector<std::array<std::uint32_t, K>> cells(std::size_t(a.shape(0)));
   const Index* src = a.data();
   for (std::size_t c = 0; c < cells.size(); ++c)
@@ -85,8 +85,7 @@ Mesh make_mesh(py::handle points, py::handle tets, py::handle triangles, py::han
     throw py::value_error("give exactly one of tets or triangles");
   if (!tets.is_none()) m.tets = checked_array<Index>(tets, "tets", 4);
   if (!triangles.is_none()) m.triangles = checked_array<Index>(triangles, "triangles", 3);
-  const py::ssize_t cells =
-      (tets.is_none() ? m.triangles : m.tets).cast<py::array>().shape(0);
+  const py::ssize_t cells = (tets.is_none() ? m.triangles : m.tets).cast<py::array>().shape(0);
   if (!values.is_none()) m.values = checked_array<double>(values, "values", 0, n);
   if (!cases.is_none()) {
     if (tets.is_none()) throw py::value_error("cases: only a tetrahedral mesh has cases");
@@ -102,8 +101,10 @@ Mesh make_mesh(py::handle points, py::handle tets, py::handle triangles, py::han
   }
   // The indices are checked here so that a Mesh is always valid (write() relies on it).
   const std::size_t count = std::size_t(n);
-  if (!tets.is_none()) (void)cells_from<4>(m.tets.cast<Indices>(), count, "tets");
-  else (void)cells_from<3>(m.triangles.cast<Indices>(), count, "triangles");
+  if (!tets.is_none())
+    (void)cells_from<4>(m.tets.cast<Indices>(), count, "tets");
+  else
+    (void)cells_from<3>(m.triangles.cast<Indices>(), count, "triangles");
   return m;
 }
 

@@ -17,12 +17,12 @@ using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using Indices = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
 
 struct Mesh {
-  Doubles points;  // (N, 3) float64, world coordinates x, y, z
-  py::object values = py::none();  // (N,) float64, the scalar at each point, or None
-  py::object tets = py::none();  // (M, 4) int64 (a tetrahedral mesh), or None
+  Doubles points;                     // (N, 3) float64, world coordinates x, y, z
+  py::object values = py::none();     // (N,) float64, the scalar at each point, or None
+  py::object tets = py::none();       // (M, 4) int64 (a tetrahedral mesh), or None
   py::object triangles = py::none();  // (M, 3) int64 (a surface), or None
-  py::object cases = py::none();  // (M,) uint8, the case code of each tet's cell, or None
-  py::dict stats;              // the run's stats (the keys of `tptd intervol --stats json`)
+  py::object cases = py::none();      // (M,) uint8, the case code of each tet's cell, or None
+  py::dict stats;                     // the run's stats (the keys of `tptd intervol --stats json`)
 };
 
 // Move the library's meshes into arrays (points and values without a copy).

@@ -34,8 +34,8 @@ std::size_t count(py::handle obj, const char* what) {
 io::RawOptions raw_options(const py::kwargs& kw) {
   for (auto [key, value] : kw) {
     const std::string k = py::str(key);
-    if (k != "dims" && k != "type" && k != "big_endian" && k != "header_bytes" &&
-        k != "spacing" && k != "origin")
+    if (k != "dims" && k != "type" && k != "big_endian" && k != "header_bytes" && k != "spacing" &&
+        k != "origin")
       throw py::type_error("read_volume() got an unexpected keyword argument '" + k + "'");
   }
   if (!kw.contains("dims")) throw py::value_error("raw input needs dims=(NX, NY, NZ)");

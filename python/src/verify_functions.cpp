@@ -16,7 +16,9 @@ py::list strings(const std::vector<std::string>& texts) {
   return out;
 }
 
-py::list betti(const verify::Betti& b) { return py::list(py::make_tuple(b.b0, b.b1, b.b2)); }
+py::list betti(const verify::Betti& b) {
+  return py::list(py::make_tuple(b.b0, b.b1, b.b2));
+}
 
 py::list partition(const verify::CornerPartition& p) {
   py::list out;
@@ -100,8 +102,7 @@ py::dict certificate_dict(const verify::Certificate& c) {
     row["index"] = r.index;
     row["lower"] = r.lower;
     row["upper"] = r.upper;
-    row["isovalue"] =
-        r.isovalue_text.empty() ? verify::rational_text(r.isovalue) : r.isovalue_text;
+    row["isovalue"] = r.isovalue_text.empty() ? verify::rational_text(r.isovalue) : r.isovalue_text;
     row["trilinear"] = topology(r.trilinear);
     row["pl"] = topology(r.pl);
     row["decided"] = r.decided;

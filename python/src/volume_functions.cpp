@@ -17,8 +17,7 @@ namespace tptd::python {
 namespace {
 
 double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 Scheme volume_scheme(const std::string& name) {
@@ -44,8 +43,7 @@ struct Input {
 
 Input input(py::handle a, py::handle spacing, py::handle origin) {
   const double t0 = now();
-  Input in{volume_from_array(a, xyz_triple(spacing, "spacing"), xyz_triple(origin, "origin")),
-           0};
+  Input in{volume_from_array(a, xyz_triple(spacing, "spacing"), xyz_triple(origin, "origin")), 0};
   in.seconds = now() - t0;
   return in;
 }
@@ -92,8 +90,8 @@ py::dict stats_dict(const char* command, const Volume& v, const volume::VolumeOp
 
 void warn_fallbacks(const volume::VolumeStats& s) {
   if (!s.tptd_fallbacks) return;
-  const std::string msg = "TPTD failed in " + std::to_string(s.tptd_fallbacks) +
-                          " cells (centre fallback)";
+  const std::string msg =
+      "TPTD failed in " + std::to_string(s.tptd_fallbacks) + " cells (centre fallback)";
   py::module_::import("warnings").attr("warn")(msg, py::handle(PyExc_RuntimeWarning));
 }
 
@@ -113,8 +111,8 @@ Mesh interval_volume(py::handle a, double alpha, double beta, const std::string&
     mesh = volume::interval_volume(in.volume, alpha, beta, o, &s);
   }
   warn_fallbacks(s);
-  return mesh_from(std::move(mesh), stats_dict("intervol", in.volume, o, s, in.seconds, alpha,
-                                               beta, nullptr));
+  return mesh_from(std::move(mesh),
+                   stats_dict("intervol", in.volume, o, s, in.seconds, alpha, beta, nullptr));
 }
 
 Mesh isosurface(py::handle a, double iso, const std::string& scheme, py::handle spacing,
@@ -130,8 +128,8 @@ Mesh isosurface(py::handle a, double iso, const std::string& scheme, py::handle 
     volume::check_volume(in.volume);
     mesh = volume::isosurface(in.volume, iso, o, &s);
   }
-  return mesh_from(std::move(mesh), stats_dict("isosurface", in.volume, o, s, in.seconds, 0, 0,
-                                               &iso));
+  return mesh_from(std::move(mesh),
+                   stats_dict("isosurface", in.volume, o, s, in.seconds, 0, 0, &iso));
 }
 
 Mesh decompose(py::handle a, const std::string& scheme, std::optional<double> iso,
@@ -179,7 +177,8 @@ The interval volume {alpha <= F <= beta} of the trilinear field of `a` as one co
 tetrahedral mesh, as `tptd intervol`: the same mesh, point for point and tet for tet.
 )doc") + kArrayDoc + R"doc(
   alpha, beta  the interval (alpha may be -inf, beta inf; alpha <= beta)
-  scheme     "tptd" (default), "ctd", "std", "6fold" or "5fold")doc" + kPlacementDoc + R"doc(
+  scheme     "tptd" (default), "ctd", "std", "6fold" or "5fold")doc" +
+                                   kPlacementDoc + R"doc(
 
 Returns a Mesh: points (N, 3) float64, tets (M, 4) int64, values (N,) float64 (points on the
 boundary surfaces have value exactly alpha or beta), cases (M,) uint8, stats (dict, the keys of
@@ -214,7 +213,8 @@ Every cell of the volume decomposed by the scheme into one conforming tetrahedra
 `tptd decompose`.
 )doc") + kArrayDoc + R"doc(
   scheme     "tptd" (default), "6fold", "5fold", or "std" / "ctd" (these need iso)
-  iso        the isovalue STD/CTD preserve (None: none))doc" + kPlacementDoc + R"doc(
+  iso        the isovalue STD/CTD preserve (None: none))doc" +
+                                    kPlacementDoc + R"doc(
 
 Returns a Mesh: points (N, 3) float64, tets (M, 4) int64, values (N,) float64, cases (M,)
 uint8, stats (dict, the keys of `tptd decompose --stats json`).)doc";

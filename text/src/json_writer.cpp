@@ -79,16 +79,26 @@ JsonWriter& JsonWriter::value(std::string_view v) {
   return *this;
 }
 
-void JsonWriter::write_string(std::string_view v) { out_ += json_string(v); }
+void JsonWriter::write_string(std::string_view v) {
+  out_ += json_string(v);
+}
 
 std::string json_string(std::string_view v) {
   std::string out = "\"";
   for (char c : v) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];

@@ -43,7 +43,15 @@ TEST(Json, StringsEscapeQuotesBackslashesAndControlCharacters) {
 
 TEST(Json, WriterSeparatesElementsAndKeepsKeyOrder) {
   JsonWriter j;
-  j.begin_object().key("b").value(1).key("a").begin_array().value(0.5).value(true).null().end_array();
+  j.begin_object()
+      .key("b")
+      .value(1)
+      .key("a")
+      .begin_array()
+      .value(0.5)
+      .value(true)
+      .null()
+      .end_array();
   j.key("s").value("x").key("nan").value(std::numeric_limits<double>::quiet_NaN()).end_object();
   EXPECT_EQ(j.str(), "{\"b\":1,\"a\":[0.5,true,null],\"s\":\"x\",\"nan\":null}");
 }

@@ -311,7 +311,8 @@ std::string check_input(const Grid& grid, const std::vector<Point3>& points,
 template <std::size_t N, class Nonempty, class Trilinear, class Name>
 CellPieces scan_cells(const Grid& grid, const std::vector<Point3>& points,
                       const std::vector<std::array<std::uint32_t, N>>& elements,
-                      const CellPiecesOptions& opt, Nonempty nonempty, Trilinear trilinear, Name name) {
+                      const CellPiecesOptions& opt, Nonempty nonempty, Trilinear trilinear,
+                      Name name) {
   if (std::string why = check_input(grid, points, elements); !why.empty()) {
     CellPieces bad;
     bad.message = why;

@@ -29,10 +29,12 @@ std::vector<int> Certificate::failing_rows() const {
 Certificate certify(const Cell& cell, Scheme scheme, const CertifyOptions& options) {
   Decomposition d;
   try {
-    if (scheme == Scheme::five_fold) d = decompose_five_fold(cell, options.five_fold_parity);
+    if (scheme == Scheme::five_fold)
+      d = decompose_five_fold(cell, options.five_fold_parity);
     else if (scheme == Scheme::std_single)
       decompose_std(cell, cell_saddles(cell), options.std_isovalue, d, &options.std_forced);
-    else d = decompose(cell, scheme);
+    else
+      d = decompose(cell, scheme);
   } catch (const std::exception& e) {
     Certificate c;
     c.cell = cell;
@@ -151,10 +153,12 @@ Certificate certify(const Cell& cell, const Decomposition& d, Scheme scheme,
       r.match = r.pl.same_as(r.trilinear);
       if (!r.match) {
         c.all_match = false;
-        if (!(r.pl.plus.betti == r.trilinear.plus.betti)) r.note += "U+ Betti differ; ";
+        if (!(r.pl.plus.betti == r.trilinear.plus.betti))
+          r.note += "U+ Betti differ; ";
         else if (r.pl.plus.corners != r.trilinear.plus.corners)
           r.note += "U+ corner partition differs; ";
-        if (!(r.pl.minus.betti == r.trilinear.minus.betti)) r.note += "U- Betti differ; ";
+        if (!(r.pl.minus.betti == r.trilinear.minus.betti))
+          r.note += "U- Betti differ; ";
         else if (r.pl.minus.corners != r.trilinear.minus.corners)
           r.note += "U- corner partition differs; ";
         if (!(r.pl.surface == r.trilinear.surface)) r.note += "S Betti differ; ";

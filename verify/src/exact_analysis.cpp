@@ -3,10 +3,10 @@
 // Q(sqrt(D))). CGAL comes in through exact_number.h: only the units that include it see CGAL.
 #include "tptd/verify/exact_analysis.h"
 
+#include <gmp.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <gmp.h>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -105,8 +105,10 @@ struct Analyzer {
   void faces() {
     face_num.assign(6, -1);
     for (int f = 0; f < 6; ++f) {
-      const double g00 = cell.values[face_corner_at(f, 0, 0)], g10 = cell.values[face_corner_at(f, 1, 0)],
-                   g11 = cell.values[face_corner_at(f, 1, 1)], g01 = cell.values[face_corner_at(f, 0, 1)];
+      const double g00 = cell.values[face_corner_at(f, 0, 0)],
+                   g10 = cell.values[face_corner_at(f, 1, 0)],
+                   g11 = cell.values[face_corner_at(f, 1, 1)],
+                   g01 = cell.values[face_corner_at(f, 0, 1)];
       ExactFace& ef = out.face[f];
       const FT G00 = K::ft(g00), G10 = K::ft(g10), G11 = K::ft(g11), G01 = K::ft(g01);
       const FT d = G00 + G11 - G10 - G01;
@@ -137,12 +139,13 @@ struct Analyzer {
         const int s = sgn(dF(f / 2, data.pos));
         ef.inward_sign = f % 2 == 0 ? s : -s;
         if (s == 0)
-          degenerate(face_num[f], "face " + std::to_string(f) +
-                                      ": the face saddle is a critical point of F (zero normal derivative)");
+          degenerate(face_num[f],
+                     "face " + std::to_string(f) +
+                         ": the face saddle is a critical point of F (zero normal derivative)");
       } else {
         // u, w in [0,1] (closed) with one of them at 0 or 1: on the boundary.
-        const bool closed = (g00 - g01) * sd >= 0 && (g11 - g10) * sd >= 0 && (g00 - g10) * sd >= 0 &&
-                            (g11 - g01) * sd >= 0;
+        const bool closed = (g00 - g01) * sd >= 0 && (g11 - g10) * sd >= 0 &&
+                            (g00 - g10) * sd >= 0 && (g11 - g01) * sd >= 0;
         ef.status = closed ? FaceStatus::on_boundary : FaceStatus::outside;
         if (closed) {
           // Ties broken by corner number: (value, corner) pairs compared lexicographically.
@@ -192,7 +195,8 @@ struct Analyzer {
     return !have || sgn(hi - lo) >= 0;
   }
 
-  // Strict/closed cube membership of a point with RT coordinates: +1 inside, 0 on the boundary, -1 outside.
+  // Strict/closed cube membership of a point with RT coordinates: +1 inside, 0 on the boundary, -1
+  // outside.
   int cube_membership(const std::array<RT, 3>& p) const {
     int result = 1;
     for (int i = 0; i < 3; ++i) {
@@ -222,8 +226,10 @@ struct Analyzer {
         const std::array<FT, 3> Pv{P, Qv, R}, bv{bx, by, bz};
         int zeros = 0, nonzero = -1;
         for (int i = 0; i < 3; ++i) {
-          if (sgn(Pv[i]) == 0) ++zeros;
-          else nonzero = i;
+          if (sgn(Pv[i]) == 0)
+            ++zeros;
+          else
+            nonzero = i;
         }
         bool meets = false;
         if (zeros == 2) {
@@ -237,7 +243,8 @@ struct Analyzer {
                 below += sgn_c <= 0;
                 above += sgn_c >= 0;
               }
-            meets = below > 0 && above > 0;  // bilinear: its range on the square is its corner range
+            meets =
+                below > 0 && above > 0;  // bilinear: its range on the square is its corner range
           }
         } else if (zeros == 3) {
           for (int axis = 0; axis < 3; ++axis)
@@ -259,7 +266,8 @@ struct Analyzer {
         b.value = k.root(Kc, FT(-2 * sigma) * h);
         const int where = cube_membership(b.pos);
         if (where == 0) {
-          degenerate(add_number(b.value), "a body critical point lies exactly on the cube's boundary");
+          degenerate(add_number(b.value),
+                     "a body critical point lies exactly on the cube's boundary");
         } else if (where > 0) {
           ExactBody& eb = out.body[n];
           eb.det_sign = sh * sigma;
@@ -273,7 +281,8 @@ struct Analyzer {
     } else {
       const FT e = cxy, f = cyz, g = cxz;
       const int se = sgn(e), sf = sgn(f), sg = sgn(g);
-      if (se == 0 && sf == 0 && sg == 0) return;  // F linear: no critical point (constant F has equal corners)
+      if (se == 0 && sf == 0 && sg == 0)
+        return;  // F linear: no critical point (constant F has equal corners)
       if (se == 0 || sf == 0 || sg == 0) {
         // Rank 2: the gradient system has no solution or a line p0 + t n of solutions, on
         // which F is constant. Degenerate only if the line meets the closed cube.
@@ -306,7 +315,8 @@ struct Analyzer {
         }
         if (consistent && line_meets_closed_cube(p0, dir))
           degenerate(add_number(K::rt(F(p0))),
-                     "xyz coefficient zero with a singular Hessian: a line of critical points meets the cube");
+                     "xyz coefficient zero with a singular Hessian: a line of critical points "
+                     "meets the cube");
         return;
       }
       const FT det = FT(2) * e * f * g;
@@ -319,7 +329,8 @@ struct Analyzer {
       b.value = K::rt(F(p));
       const int where = cube_membership(b.pos);
       if (where == 0) {
-        degenerate(add_number(b.value), "a body critical point lies exactly on the cube's boundary");
+        degenerate(add_number(b.value),
+                   "a body critical point lies exactly on the cube's boundary");
       } else if (where > 0) {
         out.body[0].det_sign = se * sf * sg;
         out.body[0].fxy_sign = se;
@@ -358,7 +369,8 @@ struct Analyzer {
       };
       if (vx.kind == VertexKind::corner && vx.index >= 0 && vx.index < 8) {
         num = corner_num[vx.index];
-        mapped_pos.push_back({K::rt(FT(double(vx.index & 1))), K::rt(FT(double((vx.index >> 1) & 1))),
+        mapped_pos.push_back({K::rt(FT(double(vx.index & 1))),
+                              K::rt(FT(double((vx.index >> 1) & 1))),
                               K::rt(FT(double((vx.index >> 2) & 1)))});
       } else if (vx.kind == VertexKind::face_saddle && vx.index >= 0 && vx.index < 6) {
         const int f = vx.index;
@@ -392,7 +404,8 @@ struct Analyzer {
     num_level.assign(n, 0);
     std::vector<int> level_rep;  // a number index per level
     for (int i = 0; i < n; ++i) {
-      if (i == 0 || sgnr(numbers[order[i]] - numbers[order[i - 1]]) != 0) level_rep.push_back(order[i]);
+      if (i == 0 || sgnr(numbers[order[i]] - numbers[order[i - 1]]) != 0)
+        level_rep.push_back(order[i]);
       num_level[order[i]] = int(level_rep.size()) - 1;
     }
     const int L = int(level_rep.size());
@@ -454,7 +467,8 @@ struct Analyzer {
       const double e = lo ? ix.sup() : ix.inf();
       const double dir = lo ? 1.0 : -1.0;
       const double big = std::numeric_limits<double>::max();
-      for (double t : {lo ? std::ceil(e) + 1 : std::floor(e) - 1, e + dir * std::abs(e), dir * big}) {
+      for (double t :
+           {lo ? std::ceil(e) + 1 : std::floor(e) - 1, e + dir * std::abs(e), dir * big}) {
         if (!std::isfinite(t)) continue;
         const int s = sgnr(K::rt(K::ft(t)) - x);
         if ((lo && s > 0) || (!lo && s < 0)) {
@@ -527,9 +541,17 @@ struct Analyzer {
         su = root_hi / den;
       }
       auto bounds = [&](const RootNumber& x, Q& l, Q& u) {
-        if (CGAL::is_zero(x.b)) { l = u = x.a; return; }
-        if (sign_of(x.b) > 0) { l = x.a + x.b * sl; u = x.a + x.b * su; }
-        else { l = x.a + x.b * su; u = x.a + x.b * sl; }
+        if (CGAL::is_zero(x.b)) {
+          l = u = x.a;
+          return;
+        }
+        if (sign_of(x.b) > 0) {
+          l = x.a + x.b * sl;
+          u = x.a + x.b * su;
+        } else {
+          l = x.a + x.b * su;
+          u = x.a + x.b * sl;
+        }
       };
       Q l1, u1, l2, u2;
       bounds(lo, l1, u1);
@@ -568,8 +590,8 @@ struct Analyzer {
       RT sum = K::rt(FT(0));
       for (const auto& t : dec->tets) {
         RT det;
-        const int s = orient(mapped_pos[t[0]], mapped_pos[t[1]], mapped_pos[t[2]], mapped_pos[t[3]],
-                             &det);
+        const int s =
+            orient(mapped_pos[t[0]], mapped_pos[t[1]], mapped_pos[t[2]], mapped_pos[t[3]], &det);
         if (s <= 0) ++bad;
         if constexpr (K::exact)
           if (opt.exact_volume) sum = sum + det;
@@ -628,7 +650,8 @@ ExactAnalysis analyze_exact(const Cell& cell, const Decomposition* decomposition
   if (decomposition)
     for (const Vertex& v : decomposition->vertices)
       for (double x : v.position)
-        if (!std::isfinite(x)) throw std::invalid_argument("decomposition vertex positions must be finite");
+        if (!std::isfinite(x))
+          throw std::invalid_argument("decomposition vertex positions must be finite");
   if (!options.force_exact && !options.exact_volume) {
     try {
       CGAL::Protect_FPU_rounding<true> protect;
@@ -667,8 +690,10 @@ ExactTexts exact_texts(const Cell& cell) {
   a.run();
   auto text = [](const RootNumber& x) {
     std::ostringstream os;
-    if (CGAL::is_zero(x.b)) os << qtext(x.a);
-    else os << qtext(x.a) << " + (" << qtext(x.b) << ")*sqrt(D)";
+    if (CGAL::is_zero(x.b))
+      os << qtext(x.a);
+    else
+      os << qtext(x.a) << " + (" << qtext(x.b) << ")*sqrt(D)";
     return os.str();
   };
   for (int i = 0; i < 8; ++i) t.corner_value[i] = rational_text(cell.values[i]);

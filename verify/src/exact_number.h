@@ -18,8 +18,8 @@
 #if defined(__x86_64__) && defined(__SSE2__)
 #include <xmmintrin.h>
 #endif
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace tptd::verify::detail {
@@ -27,10 +27,14 @@ namespace tptd::verify::detail {
 using Q = CGAL::Gmpq;
 using IA = CGAL::Interval_nt<false>;
 
-inline int sign_of(const Q& x) { return int(CGAL::sign(x)); }
+inline int sign_of(const Q& x) {
+  return int(CGAL::sign(x));
+}
 // Throws CGAL::Uncertain_conversion_exception when the interval contains 0 but is not [0,0]...
 // and also when it is exactly 0 unless both bounds are 0 (then 0 is certain).
-inline int sign_of(const IA& x) { return int(CGAL::sign(x).make_certain()); }
+inline int sign_of(const IA& x) {
+  return int(CGAL::sign(x).make_certain());
+}
 
 // Restores the whole floating-point environment on scope exit. Interval_nt<false> operations (sqrt
 // in particular) leave the rounding mode upward when used outside a Protect_FPU_rounding block;
@@ -50,8 +54,12 @@ struct FenvGuard {
   }
 #else
   std::fenv_t saved;
-  FenvGuard() { std::fegetenv(&saved); }
-  ~FenvGuard() { std::fesetenv(&saved); }
+  FenvGuard() {
+    std::fegetenv(&saved);
+  }
+  ~FenvGuard() {
+    std::fesetenv(&saved);
+  }
 #endif
   FenvGuard(const FenvGuard&) = delete;
   FenvGuard& operator=(const FenvGuard&) = delete;
@@ -79,14 +87,22 @@ struct RootNumber {
   RootNumber(const Q& a_, const Q& b_) : a(a_), b(b_) {}
 };
 
-inline RootNumber operator+(const RootNumber& x, const RootNumber& y) { return {x.a + y.a, x.b + y.b}; }
-inline RootNumber operator-(const RootNumber& x, const RootNumber& y) { return {x.a - y.a, x.b - y.b}; }
-inline RootNumber operator-(const RootNumber& x) { return {-x.a, -x.b}; }
+inline RootNumber operator+(const RootNumber& x, const RootNumber& y) {
+  return {x.a + y.a, x.b + y.b};
+}
+inline RootNumber operator-(const RootNumber& x, const RootNumber& y) {
+  return {x.a - y.a, x.b - y.b};
+}
+inline RootNumber operator-(const RootNumber& x) {
+  return {-x.a, -x.b};
+}
 inline RootNumber operator*(const RootNumber& x, const RootNumber& y) {
   if (CGAL::is_zero(x.b) && CGAL::is_zero(y.b)) return {x.a * y.a, Q(0)};
   return {x.a * y.a + x.b * y.b * root_context.D, x.a * y.b + x.b * y.a};
 }
-inline RootNumber operator*(const RootNumber& x, const Q& y) { return {x.a * y, x.b * y}; }
+inline RootNumber operator*(const RootNumber& x, const Q& y) {
+  return {x.a * y, x.b * y};
+}
 
 inline int sign_of(const RootNumber& x) {
   const int sa = sign_of(x.a), sb = sign_of(x.b);

@@ -5,10 +5,11 @@
 //
 // Every computation is one template over two number types, run first with CGAL::Interval_nt under
 // Protect_FPU_rounding (an undecided sign throws) and then, only if that threw, with CGAL::Gmpq
-// (values in Q(sqrt D) as pairs a + b sqrt(D), D the cell's discriminant), as in exact_analysis.cpp.
-// The critical values are recomputed here from the corner values with the formulas of
-// docs/verification.md ("Numbers"); which of them are levels, and their ranks, come from the cell's
-// ExactAnalysis (the two are matched below, and any mismatch leaves the cell unlocated).
+// (values in Q(sqrt D) as pairs a + b sqrt(D), D the cell's discriminant), as in
+// exact_analysis.cpp. The critical values are recomputed here from the corner values with the
+// formulas of docs/verification.md ("Numbers"); which of them are levels, and their ranks, come
+// from the cell's ExactAnalysis (the two are matched below, and any mismatch leaves the cell
+// unlocated).
 #include "global_exact.h"
 
 #include <algorithm>
@@ -79,7 +80,7 @@ struct CellNumbers {
   N num;
   struct Item {
     RV value;
-    int level = -1;      // -1: extra
+    int level = -1;  // -1: extra
     const char* kind = "";
     int face = -1;
   };
@@ -91,12 +92,16 @@ struct CellNumbers {
   void compute(const Cell& cell, const ExactAnalysis* a) {
     std::array<FT, 8> v;
     for (int i = 0; i < 8; ++i) v[i] = N::ft(cell.values[i]);
-    for (int i = 0; i < 8; ++i) items.push_back({{v[i], FT(0), false}, a ? a->corner_level[i] : -1, "sample", -1});
+    for (int i = 0; i < 8; ++i)
+      items.push_back({{v[i], FT(0), false}, a ? a->corner_level[i] : -1, "sample", -1});
     // Face saddles strictly inside their faces.
     for (int f = 0; f < 6; ++f) {
-      const double g00 = cell.values[face_corner_at(f, 0, 0)], g10 = cell.values[face_corner_at(f, 1, 0)],
-                   g11 = cell.values[face_corner_at(f, 1, 1)], g01 = cell.values[face_corner_at(f, 0, 1)];
-      const bool inside = std::min(g00, g11) > std::max(g10, g01) || std::max(g00, g11) < std::min(g10, g01);
+      const double g00 = cell.values[face_corner_at(f, 0, 0)],
+                   g10 = cell.values[face_corner_at(f, 1, 0)],
+                   g11 = cell.values[face_corner_at(f, 1, 1)],
+                   g01 = cell.values[face_corner_at(f, 0, 1)];
+      const bool inside =
+          std::min(g00, g11) > std::max(g10, g01) || std::max(g00, g11) < std::min(g10, g01);
       if (!inside) continue;  // (a face critical point on the face boundary has a corner's value)
       const FT G00 = N::ft(g00), G10 = N::ft(g10), G11 = N::ft(g11), G01 = N::ft(g01);
       const FT d = G00 + G11 - G10 - G01;
@@ -145,8 +150,10 @@ struct CellNumbers {
       if (where > 0) {
         int level = -1;
         if (a) {
-          if (found < a->body_count) level = a->body[found].level;
-          else consistent = false;
+          if (found < a->body_count)
+            level = a->body[found].level;
+          else
+            consistent = false;
         }
         items.push_back({value, level, "body saddle", -1});
         ++found;
@@ -168,7 +175,8 @@ struct CellNumbers {
       } else if (sD > 0) {
         num.set_D(D);
         for (int sigma : {sh, -sh}) {
-          const std::array<RV, 3> pos{RV{mx, FT(double(sigma)) / P, true}, RV{my, FT(double(sigma)) / Qv, true},
+          const std::array<RV, 3> pos{RV{mx, FT(double(sigma)) / P, true},
+                                      RV{my, FT(double(sigma)) / Qv, true},
                                       RV{mz, FT(double(sigma)) / R, true}};
           add_body(RV{K, FT(double(-2 * sigma)) * h, true}, membership(pos));
         }
@@ -182,12 +190,18 @@ struct CellNumbers {
         // rank 2: a line of critical points (when consistent) on which F is constant; its value is
         // F at any of its points. The point p0 used by exact_analysis.cpp, when it is defined.
         std::optional<std::array<FT, 3>> p0;
-        if (se == 0 && sf != 0 && sgg != 0) p0 = std::array<FT, 3>{-cz / g, FT(0), -cx / g};
-        else if (sf == 0 && se != 0 && sgg != 0) p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
-        else if (sgg == 0 && se != 0 && sf != 0) p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
-        else if (se != 0) p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
-        else if (sf != 0) p0 = std::array<FT, 3>{FT(0), -cz / f, -cy / f};
-        else p0 = std::array<FT, 3>{-cz / g, FT(0), -cx / g};
+        if (se == 0 && sf != 0 && sgg != 0)
+          p0 = std::array<FT, 3>{-cz / g, FT(0), -cx / g};
+        else if (sf == 0 && se != 0 && sgg != 0)
+          p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
+        else if (sgg == 0 && se != 0 && sf != 0)
+          p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
+        else if (se != 0)
+          p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
+        else if (sf != 0)
+          p0 = std::array<FT, 3>{FT(0), -cz / f, -cy / f};
+        else
+          p0 = std::array<FT, 3>{-cz / g, FT(0), -cx / g};
         items.push_back({{F(v, *p0), FT(0), false}, -1, "degenerate critical set", -1});
       } else {
         const FT det = FT(2) * e * f * g;
@@ -195,7 +209,8 @@ struct CellNumbers {
         const std::array<FT, 3> p{(-f * f * rx + f * g * ry + e * f * rz) / det,
                                   (f * g * rx - g * g * ry + e * g * rz) / det,
                                   (e * f * rx + e * g * ry - e * e * rz) / det};
-        const std::array<RV, 3> pos{RV{p[0], FT(0), false}, RV{p[1], FT(0), false}, RV{p[2], FT(0), false}};
+        const std::array<RV, 3> pos{RV{p[0], FT(0), false}, RV{p[1], FT(0), false},
+                                    RV{p[2], FT(0), false}};
         add_body(RV{F(v, p), FT(0), false}, membership(pos));
       }
     }
@@ -203,7 +218,9 @@ struct CellNumbers {
   }
 
   int compare(const RV& x, const FT& w) const { return num.sign(RV{x.a - w, x.b, x.root}); }
-  int compare(const RV& x, const RV& y) const { return num.sign(RV{x.a - y.a, x.b - y.b, x.root || y.root}); }
+  int compare(const RV& x, const RV& y) const {
+    return num.sign(RV{x.a - y.a, x.b - y.b, x.root || y.root});
+  }
 };
 
 template <class N>
@@ -322,8 +339,8 @@ CellLocation locate_in_cell(const IsoValue& w, const Cell& cell, const ExactAnal
   return out;
 }
 
-int face_saddle_vs(const IsoValue& w, double g00, double g10, double g11, double g01, bool force_exact,
-                   bool* exact) {
+int face_saddle_vs(const IsoValue& w, double g00, double g10, double g11, double g01,
+                   bool force_exact, bool* exact) {
   const FenvGuard guard;
   auto test = [&](auto tag) {
     using N = decltype(tag);
@@ -356,18 +373,23 @@ std::string regular_neighbour(const IsoValue& w, int direction, const std::vecto
     std::vector<CellNumbers<ExactNumbers>> cells;
   } cand;
   cand.cells.reserve(cells.size());
-  double bound = *nearest_sample;  // a double that is a candidate (or nearer than all): r must not pass it
+  double bound =
+      *nearest_sample;  // a double that is a candidate (or nearer than all): r must not pass it
   for (const Cell& c : cells) {
     CellNumbers<ExactNumbers> cn;
     cn.compute(c, nullptr);
     for (const auto& it : cn.items) {
       if (cn.compare(it.value, wq) * direction <= 0) continue;
-      // a double approximation of the candidate, rounded towards w (so that r between w and it is safe
-      // to test; the exact check below is what counts)
-      const double x = CGAL::to_double(it.value.a) +
-                       (it.value.root ? CGAL::to_double(it.value.b) * std::sqrt(CGAL::to_double(cn.num.root_arg)) : 0.0);
-      if (direction > 0) bound = std::min(bound, x);
-      else bound = std::max(bound, x);
+      // a double approximation of the candidate, rounded towards w (so that r between w and it is
+      // safe to test; the exact check below is what counts)
+      const double x =
+          CGAL::to_double(it.value.a) +
+          (it.value.root ? CGAL::to_double(it.value.b) * std::sqrt(CGAL::to_double(cn.num.root_arg))
+                         : 0.0);
+      if (direction > 0)
+        bound = std::min(bound, x);
+      else
+        bound = std::max(bound, x);
     }
     cand.cells.push_back(std::move(cn));
   }
@@ -383,7 +405,8 @@ std::string regular_neighbour(const IsoValue& w, int direction, const std::vecto
     return true;
   };
   const std::pair<double, double> wi = CGAL::to_interval(wq);
-  std::optional<double> t = direction > 0 ? simplest_dyadic(wi.second, bound) : simplest_dyadic(bound, wi.first);
+  std::optional<double> t =
+      direction > 0 ? simplest_dyadic(wi.second, bound) : simplest_dyadic(bound, wi.first);
   Q r = t ? Q(*t) : (wq + Q(*nearest_sample)) / 2;
   for (int i = 0; i < 4000 && !safe(r); ++i) r = (wq + r) / 2;
   if (!safe(r)) throw std::logic_error("regular_neighbour: no regular value found");

@@ -1,6 +1,7 @@
 #pragma once
-// Internal to verify/: the exact signs the whole-grid topology (global_topology.cpp) needs, computed
-// in global_exact.cpp (the one translation unit of this part that sees CGAL). No CGAL here.
+// Internal to verify/: the exact signs the whole-grid topology (global_topology.cpp) needs,
+// computed in global_exact.cpp (the one translation unit of this part that sees CGAL). No CGAL
+// here.
 #include <array>
 #include <memory>
 #include <string>
@@ -37,18 +38,19 @@ class IsoValue {
 // analysis of `cell` without a decomposition).
 struct CellLocation {
   enum Kind : unsigned char { located, critical, unlocated } kind = unlocated;
-  int interval = -1;         // when located: analysis interval j containing w
-  std::string what;          // when critical / unlocated: which number
-  int face = -1;             // when critical at a face saddle: the face
-  bool exact = false;        // GMP was needed (the interval filter could not decide)
+  int interval = -1;   // when located: analysis interval j containing w
+  std::string what;    // when critical / unlocated: which number
+  int face = -1;       // when critical at a face saddle: the face
+  bool exact = false;  // GMP was needed (the interval filter could not decide)
 };
 CellLocation locate_in_cell(const IsoValue& w, const Cell& cell, const ExactAnalysis& analysis,
                             bool force_exact);
 
 // A face with corners g00, g10, g11, g01 (cyclic) whose corners alternate in sign at w (so the
-// bilinear saddle is strictly inside): sign(saddle value - w), exact. *exact set when GMP was needed.
-int face_saddle_vs(const IsoValue& w, double g00, double g10, double g11, double g01, bool force_exact,
-                   bool* exact);
+// bilinear saddle is strictly inside): sign(saddle value - w), exact. *exact set when GMP was
+// needed.
+int face_saddle_vs(const IsoValue& w, double g00, double g10, double g11, double g01,
+                   bool force_exact, bool* exact);
 
 // The nearest regular rational on side `direction` (+1 above, -1 below) of w: a rational r with no
 // sample value and no critical-value candidate of any of `cells` in (w, r] (resp. [r, w)), where

@@ -8,9 +8,9 @@
 //           they are the union-find classes of the vertices below w (same construction for U-).
 //   b1      b0 + b2 - chi.
 //   S       Mayer-Vietoris on B = U+ u U-, U+ n U- = S.
-// Cells whose corners are all on one side of w are decided by signs (F > w on the whole cell, by the
-// maximum principle); every other cell gets verify's exact analysis, w is located among its levels
-// exactly, and its topology is method M's (method C's where M is undecided).
+// Cells whose corners are all on one side of w are decided by signs (F > w on the whole cell, by
+// the maximum principle); every other cell gets verify's exact analysis, w is located among its
+// levels exactly, and its topology is method M's (method C's where M is undecided).
 #include "tptd/verify/global_topology.h"
 
 #include <algorithm>
@@ -20,8 +20,8 @@
 #include <stdexcept>
 
 #include "global_exact.h"
-#include "union_find.h"
 #include "tptd/verify/exact_analysis.h"
+#include "union_find.h"
 
 namespace tptd::verify {
 namespace {
@@ -32,8 +32,10 @@ std::string check_grid(const Grid& g) {
   for (std::size_t d : g.dims)
     if (d < 2) return "every grid dimension must be at least 2";
   const double n = double(g.dims[0]) * double(g.dims[1]) * double(g.dims[2]);
-  if (n > double(std::numeric_limits<std::uint32_t>::max() - 1)) return "grid too large (more than 2^32 samples)";
-  if (g.values.size() != g.dims[0] * g.dims[1] * g.dims[2]) return "sample count does not match the dimensions";
+  if (n > double(std::numeric_limits<std::uint32_t>::max() - 1))
+    return "grid too large (more than 2^32 samples)";
+  if (g.values.size() != g.dims[0] * g.dims[1] * g.dims[2])
+    return "sample count does not match the dimensions";
   for (double v : g.values)
     if (!std::isfinite(v)) return "samples must be finite";
   return "";
@@ -108,8 +110,9 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
           continue;
         }
         if (loc.kind == detail::CellLocation::unlocated) {
-          if (!undecided) run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-                                        std::to_string(k) + "): " + loc.what;
+          if (!undecided)
+            run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+                          std::to_string(k) + "): " + loc.what;
           undecided = true;
           continue;
         }
@@ -119,9 +122,10 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
           t = mc33_topology(a)[loc.interval];
           ++run.method_c;
           if (!t.decided()) {
-            if (!undecided) run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-                                          std::to_string(k) + "): neither method M nor method C decides: " +
-                                          t.reason;
+            if (!undecided)
+              run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
+                            std::to_string(k) +
+                            "): neither method M nor method C decides: " + t.reason;
             undecided = true;
             continue;
           }
@@ -129,8 +133,10 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
         chi_cells_plus += t.plus.betti.b0 - t.plus.betti.b1 + t.plus.betti.b2;
         chi_cells_minus += t.minus.betti.b0 - t.minus.betti.b1 + t.minus.betti.b2;
         for (int c = 0; c < 8; ++c) {
-          if (t.plus.corners[c] >= 0) uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.plus.corners[c]]));
-          if (t.minus.corners[c] >= 0) uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.minus.corners[c]]));
+          if (t.plus.corners[c] >= 0)
+            uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.plus.corners[c]]));
+          if (t.minus.corners[c] >= 0)
+            uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.minus.corners[c]]));
         }
       }
   if (critical) {
@@ -141,8 +147,10 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
       if (side[v] > 0) above = std::min(above, g.values[v]);
       if (side[v] < 0) below = std::max(below, g.values[v]);
     }
-    run.regular_above = detail::regular_neighbour(iso, +1, touching, std::isfinite(above) ? &above : nullptr);
-    run.regular_below = detail::regular_neighbour(iso, -1, touching, std::isfinite(below) ? &below : nullptr);
+    run.regular_above =
+        detail::regular_neighbour(iso, +1, touching, std::isfinite(above) ? &above : nullptr);
+    run.regular_below =
+        detail::regular_neighbour(iso, -1, touching, std::isfinite(below) ? &below : nullptr);
     return run;
   }
   if (undecided) {
@@ -157,7 +165,8 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
   for (std::size_t k = 0; k < nz; ++k)
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i < nx; ++i) {
-        const int mult = (interior(i, nx) ? 2 : 1) * (interior(j, ny) ? 2 : 1) * (interior(k, nz) ? 2 : 1);
+        const int mult =
+            (interior(i, nx) ? 2 : 1) * (interior(j, ny) ? 2 : 1) * (interior(k, nz) ? 2 : 1);
         const std::size_t v = id(i, j, k);
         (side[v] > 0 ? chi_plus : chi_minus) += 1 - mult;
       }
@@ -167,7 +176,8 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
     for (std::size_t k = 0; k + step[axis][2] < nz; ++k)
       for (std::size_t j = 0; j + step[axis][1] < ny; ++j)
         for (std::size_t i = 0; i + step[axis][0] < nx; ++i) {
-          const std::size_t a = id(i, j, k), b = id(i + step[axis][0], j + step[axis][1], k + step[axis][2]);
+          const std::size_t a = id(i, j, k),
+                            b = id(i + step[axis][0], j + step[axis][1], k + step[axis][2]);
           if (side[a] != side[b]) continue;
           uf.unite(std::uint32_t(a), std::uint32_t(b));
           int mult = 1;
@@ -201,14 +211,15 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
           if (!(s00 == s11 && s10 == s01 && s00 != s10)) continue;
           ++run.alternating;
           bool exact = false;
-          const int s = detail::face_saddle_vs(iso, g.values[c00], g.values[c10], g.values[c11], g.values[c01],
-                                               opt.force_exact, &exact);
+          const int s = detail::face_saddle_vs(iso, g.values[c00], g.values[c10], g.values[c11],
+                                               g.values[c01], opt.force_exact, &exact);
           if (s == 0) throw std::logic_error("face saddle at w in a cell located as regular");
           (s > 0 ? chi_plus : chi_minus) += 1;  // (1 - 2) * (-1)
         }
   }
   // components
-  std::vector<std::uint8_t> root_flags(n, 0);  // 1: a root of a class; 2: the class reaches the boundary
+  std::vector<std::uint8_t> root_flags(
+      n, 0);  // 1: a root of a class; 2: the class reaches the boundary
   auto on_boundary = [&](std::size_t v) {
     const std::size_t i = v % nx, j = (v / nx) % ny, k = v / (nx * ny);
     return i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny || k + 1 == nz;
@@ -236,7 +247,8 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
   if (b0p == 0 || b0m == 0) {
     run.surface = {};
   } else {
-    run.surface = {run.plus.b0 + run.minus.b0 - 1, run.plus.b1 + run.minus.b1, run.plus.b2 + run.minus.b2};
+    run.surface = {run.plus.b0 + run.minus.b0 - 1, run.plus.b1 + run.minus.b1,
+                   run.plus.b2 + run.minus.b2};
   }
   return run;
 }
@@ -261,10 +273,14 @@ void fill(GlobalTopology& out, const Run& run) {
 
 const char* to_string(GlobalStatus s) {
   switch (s) {
-    case GlobalStatus::certified: return "certified";
-    case GlobalStatus::critical: return "critical";
-    case GlobalStatus::undecided: return "undecided";
-    case GlobalStatus::bad_input: return "bad_input";
+    case GlobalStatus::certified:
+      return "certified";
+    case GlobalStatus::critical:
+      return "critical";
+    case GlobalStatus::undecided:
+      return "undecided";
+    case GlobalStatus::bad_input:
+      return "bad_input";
   }
   return "?";
 }
@@ -323,13 +339,16 @@ Betti interval_from_thresholds(const GlobalTopology& at_a, const GlobalTopology&
   return Betti{s0 - c0 + 1, sa.b1 + sb.b1 - ca.b1 - cb.b1, sa.b2 + sb.b2 - ca.b2 - cb.b2};
 }
 
-GlobalIntervalTopology global_interval_topology(const Grid& grid, const Rational& a, const Rational& b,
-                                                const GlobalOptions& options) {
+GlobalIntervalTopology global_interval_topology(const Grid& grid, const Rational& a,
+                                                const Rational& b, const GlobalOptions& options) {
   GlobalIntervalTopology out;
   out.at_a = global_topology(grid, a, options);
   out.at_b = global_topology(grid, b, options);
   auto rank = [](GlobalStatus s) {
-    return s == GlobalStatus::bad_input ? 3 : s == GlobalStatus::critical ? 2 : s == GlobalStatus::undecided ? 1 : 0;
+    return s == GlobalStatus::bad_input   ? 3
+           : s == GlobalStatus::critical  ? 2
+           : s == GlobalStatus::undecided ? 1
+                                          : 0;
   };
   const bool a_worse = rank(out.at_a.status) >= rank(out.at_b.status);
   const GlobalTopology& worst = a_worse ? out.at_a : out.at_b;

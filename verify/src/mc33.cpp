@@ -75,8 +75,8 @@ struct Slab {
 
 // The positive / negative components of one cross-section: label per edge (square corner).
 struct SliceStructure {
-  std::array<int, 4> sign;    // +1 / -1 per edge
-  std::array<int, 4> label;   // component label (equal labels: one component)
+  std::array<int, 4> sign;   // +1 / -1 per edge
+  std::array<int, 4> label;  // component label (equal labels: one component)
 };
 
 SliceStructure slice_structure(const std::array<int, 4>& s, int qsign) {
@@ -94,8 +94,10 @@ SliceStructure slice_structure(const std::array<int, 4>& s, int qsign) {
     // The other diagonal (negative) is joined exactly when the positive one is not.
     // Either way {0,3} is the joined diagonal exactly when q > 0.
     const bool join03 = qsign > 0;
-    if (join03) uf.unite(0, 3);
-    else uf.unite(1, 2);
+    if (join03)
+      uf.unite(0, 3);
+    else
+      uf.unite(1, 2);
   }
   for (int e = 0; e < 4; ++e) r.label[e] = int(uf.find(e));
   return r;
@@ -146,7 +148,8 @@ McResult<FT> interior(const std::array<double, 8>& v, const FT& w) {
       const FT tv = -qb / (FT(2) * qa);
       if (sign_of(tv - pts[i]) > 0 && sign_of(pts[i + 1] - tv) > 0) {
         const int sv = sign_of(qa * tv * tv + qb * tv + qc);
-        if (sv == 0) throw Undecided{"cross-section face test has a double root (critical isovalue)"};
+        if (sv == 0)
+          throw Undecided{"cross-section face test has a double root (critical isovalue)"};
         if (sv != s1) {
           seq.push_back(sv);
           seq.push_back(s1);

@@ -55,7 +55,9 @@ int lorensen_case(int mask) {
   return table[mask];
 }
 
-bool adjacent(int a, int b) { return __builtin_popcount(unsigned(a ^ b)) == 1; }
+bool adjacent(int a, int b) {
+  return __builtin_popcount(unsigned(a ^ b)) == 1;
+}
 
 // The face on which corners a and b are a diagonal, -1 if none.
 int face_of_diagonal(int a, int b) {
@@ -95,8 +97,10 @@ std::string name_12_mixed(int marked, const std::array<int, 6>& j) {
   for (int k = 0; k < 8; ++k) {
     if (!((marked >> k) & 1) || k == i || k == m) continue;
     const int f = face_of_diagonal(i, k);
-    if (f >= 0 && j[f] == 1) x = k;
-    else y = k;
+    if (f >= 0 && j[f] == 1)
+      x = k;
+    else
+      y = k;
   }
   if (x < 0 || y < 0) return "?12 (unexpected)";
   return orientation(m, x, y, i) > 0 ? "12.2" : "12.3";
@@ -176,16 +180,30 @@ Mc33Configuration mc33_configuration(int mask, const std::array<int, 6>& joined,
   const int J = r.joined_faces;
   std::string n;
   switch (r.lorensen) {
-    case 3: n = J ? "3.2" : "3.1"; break;
-    case 4: n = b0 == 2 ? "4.1.1" : "4.1.2"; break;
-    case 6: n = J ? "6.2" : (b0 == 2 ? "6.1.1" : "6.1.2"); break;
+    case 3:
+      n = J ? "3.2" : "3.1";
+      break;
+    case 4:
+      n = b0 == 2 ? "4.1.1" : "4.1.2";
+      break;
+    case 6:
+      n = J ? "6.2" : (b0 == 2 ? "6.1.1" : "6.1.2");
+      break;
     case 7:
       n = J == 0 ? "7.1" : J == 1 ? "7.2" : J == 2 ? "7.3" : (b0 == 2 ? "7.4.1" : "7.4.2");
       break;
-    case 10: n = J == 1 ? "10.2" : (b0 == 2 ? "10.1.1" : "10.1.2"); break;
-    case 12: n = J == 1 ? name_12_mixed(marked, j) : (b0 == 2 ? "12.1.1" : "12.1.2"); break;
-    case 13: n = name_13(marked, j, b0); break;
-    default: n = r.lorensen >= 0 ? std::to_string(r.lorensen) : "?"; break;
+    case 10:
+      n = J == 1 ? "10.2" : (b0 == 2 ? "10.1.1" : "10.1.2");
+      break;
+    case 12:
+      n = J == 1 ? name_12_mixed(marked, j) : (b0 == 2 ? "12.1.1" : "12.1.2");
+      break;
+    case 13:
+      n = name_13(marked, j, b0);
+      break;
+    default:
+      n = r.lorensen >= 0 ? std::to_string(r.lorensen) : "?";
+      break;
   }
   if (n[0] != '?' && n != "0" && !(mc33_expected_surface(n) == c.surface))
     n = "?" + n + " with S b0=" + std::to_string(c.surface.b0) +

@@ -59,7 +59,8 @@ std::vector<Topology> morse_topology(const ExactAnalysis& a) {
   std::string why;
   for (const auto& d : a.degeneracies) {
     if (why.empty()) why = d.reason;
-    if (d.level < 0) global = true;
+    if (d.level < 0)
+      global = true;
     else {
       top_degenerate = std::max(top_degenerate, d.level);
       bottom_degenerate = std::min(bottom_degenerate, d.level);
@@ -121,8 +122,10 @@ std::vector<Topology> morse_topology(const ExactAnalysis& a) {
           for (int n : kNeighbours[k])
             if (value_level(n) < l) lower = n;
           ++s.components;
-          if (lower < 0) ++s.chi;
-          else s.unite(k, lower);
+          if (lower < 0)
+            ++s.chi;
+          else
+            s.unite(k, lower);
         }
         for (int f = 0; f < 6; ++f) {
           const ExactFace& ef = a.face[f];

@@ -19,8 +19,12 @@ namespace {
 
 using detail::UnionFind;
 
-int lowest_bit(std::uint32_t m) { return __builtin_ctz(m); }
-int popcount(std::uint32_t m) { return __builtin_popcount(m); }
+int lowest_bit(std::uint32_t m) {
+  return __builtin_ctz(m);
+}
+int popcount(std::uint32_t m) {
+  return __builtin_popcount(m);
+}
 
 struct SubcomplexInfo {
   int components = 0;
@@ -102,7 +106,8 @@ PlMesh build_pl_mesh(const Decomposition& d) {
   m.vertex_count = int(d.vertices.size());
   if (m.vertex_count > 32) throw std::length_error("PL mesh: more than 32 vertices");
   for (int i = 0; i < m.vertex_count; ++i)
-    if (d.vertices[i].kind == VertexKind::corner && d.vertices[i].index >= 0 && d.vertices[i].index < 8)
+    if (d.vertices[i].kind == VertexKind::corner && d.vertices[i].index >= 0 &&
+        d.vertices[i].index < 8)
       m.corner_vertex[d.vertices[i].index] = i;
   std::vector<std::uint32_t> edges, tris;
   edges.reserve(6 * d.tets.size());

@@ -43,7 +43,9 @@ Grid cell_grid(const std::array<double, 8>& v) {
 }
 
 // Corner k of the unit cube.
-Point3 corner(int k) { return {double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)}; }
+Point3 corner(int k) {
+  return {double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)};
+}
 Point3 mid(int a, int b) {
   const Point3 p = corner(a), q = corner(b);
   return {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};

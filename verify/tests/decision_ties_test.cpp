@@ -1,8 +1,9 @@
 // The oracle's comparison of core's TPTD decisions with the exact ones accepts core's convention
 // for face saddles on a face's boundary (F11, ExactFace::inside_by_ties): a critical point exactly
 // on a face edge of two equal corners, kept as a face saddle by the tie-break by corner number, as
-// the exact face rule check already does. It used to count only saddles strictly inside and reported
-// "case (ii): apex face has no exact face saddle" on ~10% of integer cells, all of them certified.
+// the exact face rule check already does. It used to count only saddles strictly inside and
+// reported "case (ii): apex face has no exact face saddle" on ~10% of integer cells, all of them
+// certified.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,7 +33,8 @@ TEST(DecisionTies, CaseIiApexOnATieBrokenFaceSaddleIsNoDisagreement) {
     EXPECT_EQ(cert.decomposition.decisions.tptd_case, TptdCase::ii);
     const int apex = cert.decomposition.decisions.apex_face;
     ASSERT_GE(apex, 0);
-    EXPECT_TRUE(cert.analysis.face[apex].inside_by_ties) << "the apex is not a tie-broken face saddle";
+    EXPECT_TRUE(cert.analysis.face[apex].inside_by_ties)
+        << "the apex is not a tie-broken face saddle";
     EXPECT_GT(by_ties(cert), 0);
     EXPECT_TRUE(cert.disagreements.empty()) << cert.disagreements.front();
   }
@@ -60,11 +62,13 @@ TEST(DecisionTies, AnApexWithoutAnyFaceSaddleIsStillADisagreement) {
   Decomposition d = cert.decomposition;
   int other = -1;
   for (int f = 0; f < 6; ++f)
-    if (cert.analysis.face[f].status != FaceStatus::inside && !cert.analysis.face[f].inside_by_ties) other = f;
+    if (cert.analysis.face[f].status != FaceStatus::inside && !cert.analysis.face[f].inside_by_ties)
+      other = f;
   ASSERT_GE(other, 0);
   d.decisions.apex_face = other;
   const Certificate bad = certify(c, d, Scheme::tptd);
-  EXPECT_TRUE(std::any_of(bad.disagreements.begin(), bad.disagreements.end(), [](const std::string& s) {
-    return s.find("apex face has no exact face saddle") != std::string::npos;
-  }));
+  EXPECT_TRUE(
+      std::any_of(bad.disagreements.begin(), bad.disagreements.end(), [](const std::string& s) {
+        return s.find("apex face has no exact face saddle") != std::string::npos;
+      }));
 }

@@ -55,7 +55,8 @@ TEST(Degenerate, SaddleOnAFaceEdge) {
 // D = 0 with two of P, Q, R zero: the symmetric cell (2x-1)(2y-1)(2z-1) + small linear terms
 // in one direction: a curve of critical points.
 TEST(Degenerate, ZeroDiscriminant) {
-  const Cell cell{{-1, 1, 1, -1, 1, -1, -1, 1}};  // F = -(1-2x)(1-2y)(1-2z): three lines of critical points
+  const Cell cell{
+      {-1, 1, 1, -1, 1, -1, -1, 1}};  // F = -(1-2x)(1-2y)(1-2z): three lines of critical points
   const auto c = certify(cell, Scheme::tptd);
   EXPECT_TRUE(has_reason(c, "zero discriminant"));
   for (const auto& r : c.rows) EXPECT_TRUE(r.trilinear_by_c);
@@ -78,7 +79,9 @@ TEST(Degenerate, ZeroDiscriminantCurveOutsideTheCube) {
 // normally (not degenerate).
 TEST(Degenerate, ZeroXyzCoefficientIsFine) {
   // F = 0.1 + x + 2y + 3z - 4xy - 5yz - 6xz (h = 0); corner values from the formula
-  auto F = [](double x, double y, double z) { return 0.1 + x + 2 * y + 3 * z - 4 * x * y - 5 * y * z - 6 * x * z; };
+  auto F = [](double x, double y, double z) {
+    return 0.1 + x + 2 * y + 3 * z - 4 * x * y - 5 * y * z - 6 * x * z;
+  };
   Cell cell;
   for (int k = 0; k < 8; ++k) cell.values[k] = F(k & 1, (k >> 1) & 1, (k >> 2) & 1);
   const auto c = certify(cell, Scheme::tptd);

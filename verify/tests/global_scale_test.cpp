@@ -22,7 +22,8 @@ Grid smooth_volume(std::size_t nx, std::size_t ny, std::size_t nz) {
       for (std::size_t i = 0; i < nx; ++i) {
         const double x = double(i) / 9.3, y = double(j) / 7.1, z = double(k) / 5.7;
         g.values.push_back(std::sin(x) * std::cos(y) + std::sin(y + 0.3) * std::cos(z) +
-                           std::sin(z + 0.7) * std::cos(x) + 0.2 * std::sin(3.1 * x + 2.3 * y - 1.7 * z));
+                           std::sin(z + 0.7) * std::cos(x) +
+                           0.2 * std::sin(3.1 * x + 2.3 * y - 1.7 * z));
       }
   return g;
 }
@@ -37,11 +38,12 @@ TEST(GlobalTopologyScale, LargeSmoothVolumeIsSymmetricUnderNegation) {
   for (double& v : neg.values) v = -v;
   for (const char* w : {"0.3"}) {
     const GlobalTopology t = global_topology(g, parse_rational(w));
-    std::printf("w = %s: %zu cells, %zu crossing, %zu exact, %zu by method C, %zu alternating faces; "
-                "U+ (%d,%d,%d) U- (%d,%d,%d) S (%d,%d,%d)\n",
-                w, t.cells, t.crossing_cells, t.exact_cells, t.method_c_cells, t.alternating_faces,
-                t.plus.b0, t.plus.b1, t.plus.b2, t.minus.b0, t.minus.b1, t.minus.b2, t.surface.b0,
-                t.surface.b1, t.surface.b2);
+    std::printf(
+        "w = %s: %zu cells, %zu crossing, %zu exact, %zu by method C, %zu alternating faces; "
+        "U+ (%d,%d,%d) U- (%d,%d,%d) S (%d,%d,%d)\n",
+        w, t.cells, t.crossing_cells, t.exact_cells, t.method_c_cells, t.alternating_faces,
+        t.plus.b0, t.plus.b1, t.plus.b2, t.minus.b0, t.minus.b1, t.minus.b2, t.surface.b0,
+        t.surface.b1, t.surface.b2);
     ASSERT_EQ(t.status, GlobalStatus::certified) << t.message;
     EXPECT_GT(t.crossing_cells, t.cells / 20);  // not vacuous: the level set meets many cells
     Rational minus_w = parse_rational(w);

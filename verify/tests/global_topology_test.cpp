@@ -23,7 +23,8 @@ Grid make_grid(std::size_t nx, std::size_t ny, std::size_t nz,
 }
 
 Grid cell_grid(const std::array<double, 8>& v) {
-  return make_grid(2, 2, 2, [&](std::size_t i, std::size_t j, std::size_t k) { return v[i + 2 * j + 4 * k]; });
+  return make_grid(
+      2, 2, 2, [&](std::size_t i, std::size_t j, std::size_t k) { return v[i + 2 * j + 4 * k]; });
 }
 
 GlobalTopology at(const Grid& g, const std::string& w, GlobalOptions o = {}) {
@@ -69,8 +70,10 @@ TEST(GlobalTopology, SingleCellOneCornerIsADisk) {
 TEST(GlobalTopology, SingleCellMc33Case4SeparatedAndTunnel) {
   // docs/verification.md and known_topology_test.cpp: corners 0 and 7 positive. Separated: two
   // balls, U- a ball, S two disks. Tunnel: a tube 0-7 (a ball), U- a solid torus, S an annulus.
-  expect(at(cell_grid({1, -1.1, -1.2, -1.3, -1.4, -1.5, -1.6, 1.05}), "0"), {2, 0, 0}, {1, 0, 0}, {2, 0, 0});
-  expect(at(cell_grid({10, -1.1, -1.2, -1.3, -1.4, -1.5, -1.6, 10.5}), "0"), {1, 0, 0}, {1, 1, 0}, {1, 1, 0});
+  expect(at(cell_grid({1, -1.1, -1.2, -1.3, -1.4, -1.5, -1.6, 1.05}), "0"), {2, 0, 0}, {1, 0, 0},
+         {2, 0, 0});
+  expect(at(cell_grid({10, -1.1, -1.2, -1.3, -1.4, -1.5, -1.6, 10.5}), "0"), {1, 0, 0}, {1, 1, 0},
+         {1, 1, 0});
 }
 
 TEST(GlobalTopology, AmbiguousFaceJoinsOrSeparatesAcrossTwoCells) {
@@ -168,28 +171,34 @@ TEST(GlobalTopology, FaceSaddleValueIsCritical) {
 }
 
 TEST(GlobalTopology, IntervalVolumeIsAShell) {
-  // Chebyshev shells around the centre of a 5x5x5 grid: -2 at the centre, 0 on the 26 samples around
-  // it, 2 on the boundary. {-1 <= F <= 1} lies between two spheres around the centre: a thick
-  // sphere S^2 x [0,1], (1, 0, 1); {F <= -1} a ball, {F >= 1} the box minus a ball.
+  // Chebyshev shells around the centre of a 5x5x5 grid: -2 at the centre, 0 on the 26 samples
+  // around it, 2 on the boundary. {-1 <= F <= 1} lies between two spheres around the centre: a
+  // thick sphere S^2 x [0,1], (1, 0, 1); {F <= -1} a ball, {F >= 1} the box minus a ball.
   const Grid g = make_grid(5, 5, 5, [](std::size_t i, std::size_t j, std::size_t k) {
     auto d = [](std::size_t x) { return x > 2 ? x - 2 : 2 - x; };
     const std::size_t c = std::max({d(i), d(j), d(k)});
     return c == 0 ? -2.0 : c == 1 ? 0.0 : 2.0;
   });
-  const GlobalIntervalTopology t = global_interval_topology(g, parse_rational("-1"), parse_rational("1"));
+  const GlobalIntervalTopology t =
+      global_interval_topology(g, parse_rational("-1"), parse_rational("1"));
   ASSERT_EQ(t.status, GlobalStatus::certified) << t.message;
   EXPECT_EQ(t.interval, (Betti{1, 0, 1}));
   EXPECT_EQ(t.at_a.minus, (Betti{1, 0, 0}));
   EXPECT_EQ(t.at_b.plus, (Betti{1, 0, 1}));
   // Whole range: the box. Above everything: empty.
-  EXPECT_EQ(global_interval_topology(g, parse_rational("-3"), parse_rational("3")).interval, (Betti{1, 0, 0}));
-  EXPECT_EQ(global_interval_topology(g, parse_rational("3"), parse_rational("4")).interval, (Betti{0, 0, 0}));
+  EXPECT_EQ(global_interval_topology(g, parse_rational("-3"), parse_rational("3")).interval,
+            (Betti{1, 0, 0}));
+  EXPECT_EQ(global_interval_topology(g, parse_rational("3"), parse_rational("4")).interval,
+            (Betti{0, 0, 0}));
   // An interval around the centre value only: a small ball.
-  EXPECT_EQ(global_interval_topology(g, parse_rational("-3"), parse_rational("-1")).interval, (Betti{1, 0, 0}));
+  EXPECT_EQ(global_interval_topology(g, parse_rational("-3"), parse_rational("-1")).interval,
+            (Betti{1, 0, 0}));
   // A < B is required.
-  EXPECT_EQ(global_interval_topology(g, parse_rational("1"), parse_rational("-1")).status, GlobalStatus::bad_input);
+  EXPECT_EQ(global_interval_topology(g, parse_rational("1"), parse_rational("-1")).status,
+            GlobalStatus::bad_input);
   // A critical end: nothing certified.
-  EXPECT_EQ(global_interval_topology(g, parse_rational("0"), parse_rational("1")).status, GlobalStatus::critical);
+  EXPECT_EQ(global_interval_topology(g, parse_rational("0"), parse_rational("1")).status,
+            GlobalStatus::critical);
 }
 
 TEST(GlobalTopology, BadInputIsReported) {
@@ -219,7 +228,8 @@ TEST(GlobalTopology, RationalsAreReadExactly) {
 TEST(GlobalTopology, FilterDoesNotChangeAnswers) {
   GlobalOptions exact;
   exact.force_exact = true;
-  for (const Grid& g : {ring_grid(), cavity_grid(), cell_grid({10, -1.1, -1.2, -1.3, -1.4, -1.5, -1.6, 10.5})}) {
+  for (const Grid& g :
+       {ring_grid(), cavity_grid(), cell_grid({10, -1.1, -1.2, -1.3, -1.4, -1.5, -1.6, 10.5})}) {
     for (const char* w : {"0", "1/3", "-1/7"}) {
       const GlobalTopology a = at(g, w), b = at(g, w, exact);
       EXPECT_EQ(a.status, b.status);

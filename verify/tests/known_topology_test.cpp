@@ -51,8 +51,8 @@ TEST(KnownTopology, Mc33Case412Annulus) {
 // w the two positive corners are joined on the face (3.2, S one disk), below they are not (3.1,
 // S two disks).
 TEST(KnownTopology, Mc33Case3IsNamedByTheFaceTest) {
-  const Cell joined{{1, -0.5, -0.6, 1.05, -1.1, -1.2, -1.3, -1.4}};     // saddle 0.75/3.15 > 0
-  const Cell separate{{1, -2.0, -2.1, 1.05, -1.1, -1.2, -1.3, -1.4}};   // saddle -3.15/6.15 < 0
+  const Cell joined{{1, -0.5, -0.6, 1.05, -1.1, -1.2, -1.3, -1.4}};    // saddle 0.75/3.15 > 0
+  const Cell separate{{1, -2.0, -2.1, 1.05, -1.1, -1.2, -1.3, -1.4}};  // saddle -3.15/6.15 < 0
   const auto cj = certify(joined, Scheme::tptd);
   const auto cs = certify(separate, Scheme::tptd);
   const IntervalRow* rj = row_at(cj, 0.0);
@@ -89,7 +89,8 @@ TEST(KnownTopology, IntervalVolume) {
   const auto& at_b = c.rows.back();
   EXPECT_EQ(interval_volume_from(at_a.trilinear, at_b.trilinear), (Betti{1, 0, 0}));
   // a below everything, b = 0 (the tunnel): V = {F <= 0} = U- closure: a solid torus
-  EXPECT_EQ(interval_volume_from(c.rows.front().trilinear, row_at(c, 0.0)->trilinear), (Betti{1, 1, 0}));
+  EXPECT_EQ(interval_volume_from(c.rows.front().trilinear, row_at(c, 0.0)->trilinear),
+            (Betti{1, 1, 0}));
   // a = 0 and b above everything: V = {F >= 0}: the tube
   EXPECT_EQ(interval_volume_from(row_at(c, 0.0)->trilinear, at_b.trilinear), (Betti{1, 0, 0}));
   EXPECT_EQ(interval_volume_from(row_at(c, 0.0)->pl, at_b.pl), (Betti{1, 0, 0}));

@@ -16,7 +16,8 @@ namespace {
 TetMesh cubes(const std::vector<std::array<int, 3>>& at) {
   TetMesh m;
   auto point = [&](int x, int y, int z) {
-    m.points.push_back({double(x), double(y), double(z)});  // duplicates merged by the code under test
+    m.points.push_back(
+        {double(x), double(y), double(z)});  // duplicates merged by the code under test
     m.point_values.push_back(0);
     return std::uint32_t(m.points.size() - 1);
   };
@@ -30,7 +31,8 @@ TetMesh cubes(const std::vector<std::array<int, 3>>& at) {
         if (k < 3) mask |= p[k];
       }
       auto d = [&](int a, int i) { return double(v[a][i] - v[0][i]); };
-      const double det = d(1, 0) * (d(2, 1) * d(3, 2) - d(2, 2) * d(3, 1)) - d(1, 1) * (d(2, 0) * d(3, 2) - d(2, 2) * d(3, 0)) +
+      const double det = d(1, 0) * (d(2, 1) * d(3, 2) - d(2, 2) * d(3, 1)) -
+                         d(1, 1) * (d(2, 0) * d(3, 2) - d(2, 2) * d(3, 0)) +
                          d(1, 2) * (d(2, 0) * d(3, 1) - d(2, 1) * d(3, 0));
       if (det < 0) std::swap(v[2], v[3]);
       std::array<std::uint32_t, 4> t;
@@ -77,7 +79,8 @@ TriMesh torus(int n, int m) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
       const double a = 2 * M_PI * i / n, b = 2 * M_PI * j / m;
-      t.points.push_back({(3 + std::cos(b)) * std::cos(a), (3 + std::cos(b)) * std::sin(a), std::sin(b)});
+      t.points.push_back(
+          {(3 + std::cos(b)) * std::cos(a), (3 + std::cos(b)) * std::sin(a), std::sin(b)});
       t.point_values.push_back(0);
     }
   auto id = [&](int i, int j) { return std::uint32_t(((i + n) % n) * m + (j + m) % m); };

@@ -46,15 +46,26 @@ void run_shard(std::uint64_t seed, int cells, bool short_decimals) {
     ASSERT_LE(problems.size(), 5u) << problems.front();
   }
   for (const auto& p : problems) ADD_FAILURE() << p;
-  std::printf("%d cubes, %ld intervals compared, %zu disagreements\n", cells, intervals, problems.size());
+  std::printf("%d cubes, %ld intervals compared, %zu disagreements\n", cells, intervals,
+              problems.size());
   EXPECT_GT(intervals, 8L * cells);
 }
 
-TEST(MethodsAgree, RandomShard0) { run_shard(1000, 50000, false); }
-TEST(MethodsAgree, RandomShard1) { run_shard(1001, 50000, false); }
-TEST(MethodsAgree, RandomShard2) { run_shard(1002, 50000, false); }
-TEST(MethodsAgree, RandomShard3) { run_shard(1003, 50000, false); }
-TEST(MethodsAgree, ShortDecimals) { run_shard(2000, 30000, true); }
+TEST(MethodsAgree, RandomShard0) {
+  run_shard(1000, 50000, false);
+}
+TEST(MethodsAgree, RandomShard1) {
+  run_shard(1001, 50000, false);
+}
+TEST(MethodsAgree, RandomShard2) {
+  run_shard(1002, 50000, false);
+}
+TEST(MethodsAgree, RandomShard3) {
+  run_shard(1003, 50000, false);
+}
+TEST(MethodsAgree, ShortDecimals) {
+  run_shard(2000, 30000, true);
+}
 
 // The exact-only path agrees too (spot check).
 TEST(MethodsAgree, ExactOnlyPath) {

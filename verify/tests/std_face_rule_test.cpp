@@ -1,6 +1,6 @@
-// The oracle's own STD face rule (CertifyOptions::std_isovalue / std_forced): a face is split at its
-// face saddle exactly when it is ambiguous at w (or forced by CTD with a saddle inside), else along
-// the Kuhn diagonal. Wrongly split faces must fail.
+// The oracle's own STD face rule (CertifyOptions::std_isovalue / std_forced): a face is split at
+// its face saddle exactly when it is ambiguous at w (or forced by CTD with a saddle inside), else
+// along the Kuhn diagonal. Wrongly split faces must fail.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,19 +41,22 @@ TEST(StdFaceRule, UnsplitAmbiguousFaceFails) {
   EXPECT_FALSE(c.validity.combinatorial);
   EXPECT_FALSE(c.validity.ok());
   bool mentions = false;
-  for (const auto& p : c.validity.problems) mentions |= p.find("face 4") != std::string::npos ||
-                                                         p.find("STD") != std::string::npos;
+  for (const auto& p : c.validity.problems)
+    mentions |= p.find("face 4") != std::string::npos || p.find("STD") != std::string::npos;
   EXPECT_TRUE(mentions) << test::summary(c);
 }
 
 TEST(StdFaceRule, SplitUnambiguousFaceFails) {
-  // STD(0.5) splits face 4; at w = 5 no face is ambiguous, so the same decomposition is wrong there.
+  // STD(0.5) splits face 4; at w = 5 no face is ambiguous, so the same decomposition is wrong
+  // there.
   const Decomposition d = decompose_std(kCell, 0.5);
   EXPECT_TRUE(certify(kCell, d, Scheme::std_single, at(0.5)).validity.combinatorial);
   EXPECT_FALSE(certify(kCell, d, Scheme::std_single, at(5)).validity.combinatorial);
-  EXPECT_FALSE(certify(kCell, d, Scheme::std_single, {}).validity.combinatorial);  // NaN: no isovalue
+  EXPECT_FALSE(
+      certify(kCell, d, Scheme::std_single, {}).validity.combinatorial);  // NaN: no isovalue
   // TPTD splits every face with a saddle inside: not STD's rule at 5.
-  EXPECT_FALSE(certify(kCell, decompose_tptd(kCell), Scheme::std_single, at(5)).validity.combinatorial);
+  EXPECT_FALSE(
+      certify(kCell, decompose_tptd(kCell), Scheme::std_single, at(5)).validity.combinatorial);
 }
 
 TEST(StdFaceRule, ForcedFaces) {
@@ -63,7 +66,8 @@ TEST(StdFaceRule, ForcedFaces) {
   EXPECT_TRUE(c.validity.combinatorial) << test::summary(c);
   EXPECT_EQ(c.validity.face_rule[4], 'f');
   // The forced split is required: an unsplit face 4 fails.
-  EXPECT_FALSE(certify(kCell, decompose_six_fold(kCell), Scheme::std_single, o).validity.combinatorial);
+  EXPECT_FALSE(
+      certify(kCell, decompose_six_fold(kCell), Scheme::std_single, o).validity.combinatorial);
   // Forcing a face without a saddle changes nothing (Kuhn diagonal).
   o.std_forced = {};
   o.std_forced[0] = true;
@@ -105,7 +109,8 @@ TEST(StdFaceRule, ShortDecimalCells) {
   int checked = 0;
   for (int i = 0; i < 400; ++i) {
     Cell cell = test::short_decimal_cell(rng);
-    if (i % 2) for (double& v : cell.values) v = std::round(v * 10) / 5;  // integers in [-18, 18], plateaus
+    if (i % 2)
+      for (double& v : cell.values) v = std::round(v * 10) / 5;  // integers in [-18, 18], plateaus
     CertifyOptions o = at(i % 2 ? dw(rng) + 0.5 : dw(rng) / 10.0 + 0.05);
     for (int f = 0; f < 6; ++f) o.std_forced[f] = (rng() & 3) == 0;
     o.method_c = false;

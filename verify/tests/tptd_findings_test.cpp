@@ -19,7 +19,9 @@ using tptd::verify::test::row_at;
 
 namespace {
 
-Certificate tptd_cert(const Cell& c) { return certify(c, Scheme::tptd); }
+Certificate tptd_cert(const Cell& c) {
+  return certify(c, Scheme::tptd);
+}
 
 // Fixed in core: cells that failed before and certify now. Kept as regressions.
 //   (main 5333193) R1-R3 below; (main 9b22106) R4-R8: the overlapping case-(iv) diamond (was F4),
@@ -48,11 +50,9 @@ TEST(TptdRegression, FormerFindingsCertify) {
   }
 }
 
-
-
 // F5 (fixed): case (ii) with 4 face saddles, two of them tied in decimal (0.425) but not in the
-// doubles: the double order took the wrong "second biggest" and failed on the sliver between the two
-// values. Core now orders face saddle values exactly (core/src/face_saddle_order.cpp).
+// doubles: the double order took the wrong "second biggest" and failed on the sliver between the
+// two values. Core now orders face saddle values exactly (core/src/face_saddle_order.cpp).
 TEST(TptdRegression, F5_CaseIiNearTieApexIsTheExactSecondBiggest) {
   const Cell cell{{0.8, 0.3, -0.1, 0.6, 0.2, 0.5, 0.1, -0.3}};
   const auto c = tptd_cert(cell);
@@ -61,7 +61,6 @@ TEST(TptdRegression, F5_CaseIiNearTieApexIsTheExactSecondBiggest) {
   EXPECT_TRUE(c.disagreements.empty()) << c.disagreements.front();
   EXPECT_TRUE(c.certified()) << test::summary(c);
 }
-
 
 // F7 (fixed): case (iv), short decimals, two face saddles tied in decimal (0.05 on faces 0 and 2,
 // ~1e-17 apart exactly): the fallback's choice was wrong on the sliver between them (trilinear U-
@@ -138,7 +137,8 @@ TEST(TptdRandom, EveryRandomCellCertifies) {
     EXPECT_TRUE(c.certified()) << test::summary(c);
     EXPECT_TRUE(c.mc33_agrees);
   }
-  for (const auto& [k, v] : by_case) std::printf("case %-12s %6d cells, %5d not certified\n", k.c_str(), v[0], v[1]);
+  for (const auto& [k, v] : by_case)
+    std::printf("case %-12s %6d cells, %5d not certified\n", k.c_str(), v[0], v[1]);
 }
 
 // 200,000 more (about 10 s); longer campaigns: `tptd verify --fuzz N --seed S`.
@@ -165,7 +165,8 @@ TEST(TptdRandom, ShortDecimalReport) {
     if (!c.certified()) ++by_case[key][1];
     EXPECT_TRUE(c.mc33_agrees);
   }
-  for (const auto& [k, v] : by_case) std::printf("case %-24s %6d cells, %5d not certified\n", k.c_str(), v[0], v[1]);
+  for (const auto& [k, v] : by_case)
+    std::printf("case %-24s %6d cells, %5d not certified\n", k.c_str(), v[0], v[1]);
 }
 
 }  // namespace
@@ -214,11 +215,14 @@ TEST(TptdHandBuilt, EveryExampleCellCertifies) {
     EXPECT_TRUE(c.validity.ok()) << test::summary(c);
     EXPECT_TRUE(c.mc33_agrees);
     EXPECT_TRUE(c.all_match) << test::summary(c);
-    if (c.certified()) ++certified;
-    else if (!c.all_decided) ++undecided;
+    if (c.certified())
+      ++certified;
+    else if (!c.all_decided)
+      ++undecided;
     EXPECT_TRUE(c.certified()) << test::summary(c);
   }
-  std::printf("%d example cells certified, %d with undecided (degenerate) intervals\n", certified, undecided);
+  std::printf("%d example cells certified, %d with undecided (degenerate) intervals\n", certified,
+              undecided);
 }
 
 }  // namespace

@@ -12,7 +12,9 @@ namespace tptd::volume {
 namespace {
 
 // The cell meets the isosurface w: some corner is < w and some >= w.
-bool contains(double min, double max, double w) { return min < w && w <= max; }
+bool contains(double min, double max, double w) {
+  return min < w && w <= max;
+}
 
 }  // namespace
 
@@ -37,13 +39,17 @@ void CellPolicy::decompose(const GridCell& cell, CellDecomposition& out, VolumeS
       decompose_five_fold(c, int(parity), out.d);
       break;
     }
-    case Scheme::six_fold: decompose_six_fold(c, out.d); break;
+    case Scheme::six_fold:
+      decompose_six_fold(c, out.d);
+      break;
     case Scheme::tptd:
       out.saddles = cell_saddles(c);
       decompose_tptd_cell(c, out, stats);
       break;
     case Scheme::std_single:
-    case Scheme::ctd: decompose_stratified(cell, out, stats); break;
+    case Scheme::ctd:
+      decompose_stratified(cell, out, stats);
+      break;
   }
 }
 
@@ -83,9 +89,9 @@ bool CellPolicy::forced_faces(const GridCell& cell, const CellSaddles& saddles, 
     double nmin, nmax;
     cells_.range(n[0], n[1], n[2], nmin, nmax);
     const Mode theirs_mode = mode(nmin, nmax);
-    const bool theirs = theirs_mode.kind == Mode::tptd ||
-                        (theirs_mode.kind == Mode::std_at_w &&
-                         face_ambiguous(c, saddles, f, theirs_mode.w));
+    const bool theirs =
+        theirs_mode.kind == Mode::tptd ||
+        (theirs_mode.kind == Mode::std_at_w && face_ambiguous(c, saddles, f, theirs_mode.w));
     const bool own = mine.kind == Mode::std_at_w && face_ambiguous(c, saddles, f, mine.w);
     if (theirs && !own) {
       force[f] = true;

@@ -24,11 +24,11 @@ struct PolicyLevels {
 // One cell's decomposition and what the policy decided for it (scratch, reused cell to cell).
 struct CellDecomposition {
   Decomposition d;
-  CellSaddles saddles;      // computed for TPTD, STD and CTD only
-  std::uint8_t code = 0;    // the case code (volume_mesh.h)
-  int centre_vertex = -1;   // index in d.vertices of a Steiner point at the cell centre, or -1
-  int forced_faces = 0;     // faces split only because the neighbour splits them
-  bool no_surface = false;  // STD/CTD cell holding no isosurface it keeps (6-fold, code 11)
+  CellSaddles saddles;       // computed for TPTD, STD and CTD only
+  std::uint8_t code = 0;     // the case code (volume_mesh.h)
+  int centre_vertex = -1;    // index in d.vertices of a Steiner point at the cell centre, or -1
+  int forced_faces = 0;      // faces split only because the neighbour splits them
+  bool no_surface = false;   // STD/CTD cell holding no isosurface it keeps (6-fold, code 11)
   bool forced_apex = false;  // STD cell built as pyramids from a forced face's saddle
 };
 

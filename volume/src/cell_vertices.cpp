@@ -36,8 +36,7 @@ void CellVertices::build(const GridCell& cell, const Decomposition& d, ChunkVert
     const Vertex& v = d.vertices[t];
     Base& b = base_[t];
     b.id = -1;
-    for (int a = 0; a < 3; ++a)
-      b.pos[a] = origin[a] + spacing[a] * (at[a] + v.position[a]);
+    for (int a = 0; a < 3; ++a) b.pos[a] = origin[a] + spacing[a] * (at[a] + v.position[a]);
     switch (v.kind) {
       case VertexKind::corner: {
         const int q = v.index;

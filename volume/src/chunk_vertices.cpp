@@ -35,6 +35,8 @@ void ChunkVertices::end_layer() {
   std::fill(plane_[1].begin(), plane_[1].end(), ~0u);
 }
 
-void ChunkVertices::end_chunk() { mesh_->top = std::move(carry_); }
+void ChunkVertices::end_chunk() {
+  mesh_->top = std::move(carry_);
+}
 
 }  // namespace tptd::volume

@@ -64,8 +64,8 @@ class ChunkVertices {
   std::size_t plane_size_;
   ChunkMesh* mesh_ = nullptr;
   std::size_t first_layer_index_ = 0, last_layer_index_ = 0;
-  std::size_t layer_ = 0;     // the layer being swept
-  bool first_layer_ = false;  // layer_ is the chunk's first
+  std::size_t layer_ = 0;                // the layer being swept
+  bool first_layer_ = false;             // layer_ is the chunk's first
   std::vector<std::uint32_t> plane_[2];  // corner ids on the bottom / top plane, ~0u unused
   VertexTable table_;
   KeyedIds carry_;  // the top plane's vertices, for the next layer

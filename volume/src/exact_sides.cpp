@@ -26,13 +26,18 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
     double& x = vertices.value(int(t));
     const int sg = sign[t];
     if (rule == Rule::march) {
-      if (sg >= 0 && !(x >= w)) x = sg == 0 ? w : std::nextafter(w, INFINITY);
-      else if (sg < 0 && x >= w) x = std::nextafter(w, -INFINITY);
+      if (sg >= 0 && !(x >= w))
+        x = sg == 0 ? w : std::nextafter(w, INFINITY);
+      else if (sg < 0 && x >= w)
+        x = std::nextafter(w, -INFINITY);
       continue;
     }
-    if (sg == 0) x = w;
-    else if (sg < 0 && !(x < w)) x = std::nextafter(w, -INFINITY);
-    else if (sg > 0 && !(x > w)) x = std::nextafter(w, INFINITY);
+    if (sg == 0)
+      x = w;
+    else if (sg < 0 && !(x < w))
+      x = std::nextafter(w, -INFINITY);
+    else if (sg > 0 && !(x > w))
+      x = std::nextafter(w, INFINITY);
   }
 }
 

@@ -15,8 +15,8 @@ void sweep_chunks(const Volume& volume, const std::function<ChunkSweep()>& make_
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::size_t layers = volume.dims[2] - 1;
-  unsigned threads = parallel.threads ? parallel.threads
-                                      : std::max(1u, std::thread::hardware_concurrency());
+  unsigned threads =
+      parallel.threads ? parallel.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, layers));
   // Chunks of layers, taken in order; the result does not depend on the split.
   const std::size_t chunks = threads == 1 ? 1 : std::min<std::size_t>(layers, threads * 4);

@@ -36,9 +36,8 @@ struct Parallel {
 // Every cell of `layers`, in order, into `mesh` (empty) through `vertices` (a worker's, reused
 // from chunk to chunk); adds the cells of each finished layer to `cells_done`.
 template <class CellFunctor>
-void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers,
-                   ChunkVertices& vertices, ChunkMesh& mesh,
-                   std::atomic<std::uint64_t>& cells_done, Sequential) {
+void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers, ChunkVertices& vertices,
+                   ChunkMesh& mesh, std::atomic<std::uint64_t>& cells_done, Sequential) {
   const std::size_t nx = volume.dims[0], ny = volume.dims[1];
   vertices.begin_chunk(mesh, layers.begin, layers.end);
   for (std::size_t k = layers.begin; k < layers.end; ++k) {

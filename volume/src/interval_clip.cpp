@@ -97,7 +97,8 @@ int clip_tet(const double f[4], const std::uint64_t key[4], double alpha, double
   int count = 0;
   auto emit = [&](int m, int p, int q) {
     // Outward triangle (m, p, q) coned to the apex inside: (m, q, p, apex) is positive.
-    if (count < kMaxClipTets) out[count++] = {slot[m].ref, slot[q].ref, slot[p].ref, slot[apex].ref};
+    if (count < kMaxClipTets)
+      out[count++] = {slot[m].ref, slot[q].ref, slot[p].ref, slot[apex].ref};
   };
   for (int t = 0; t < 4; ++t) {
     const int n = len[t];
@@ -109,7 +110,8 @@ int clip_tet(const double f[4], const std::uint64_t key[4], double alpha, double
       if (less(slot[poly[t][i]], slot[poly[t][m]])) m = i;
     }
     if (has_apex) continue;
-    for (int i = 1; i + 1 < n; ++i) emit(poly[t][m], poly[t][(m + i) % n], poly[t][(m + i + 1) % n]);
+    for (int i = 1; i + 1 < n; ++i)
+      emit(poly[t][m], poly[t][(m + i) % n], poly[t][(m + i + 1) % n]);
   }
   // Caps: directed edges are the reverses of the tet-face polygon edges that lie on the cap.
   for (int level = 0; level < 2; ++level) {

@@ -33,19 +33,33 @@ void IsosurfaceCells::march(const std::array<int, 4>& t,
       if (((mask >> q) & 1) == (n == 1 ? 1 : 0)) a = q;
     const int* p = kPerm[a];
     const std::uint32_t ab = x(p[0], p[1]), ac = x(p[0], p[2]), ad = x(p[0], p[3]);
-    if (n == 1) tris.push_back({ab, ad, ac});  // p[0] above: normal towards it
-    else tris.push_back({ab, ac, ad});
+    if (n == 1)
+      tris.push_back({ab, ad, ac});  // p[0] above: normal towards it
+    else
+      tris.push_back({ab, ac, ad});
     return;
   }
   // Two above {a, b}, two below {c, d}, with (a, b, c, d) an even permutation.
   int p[4];
   switch (mask) {
-    case 0b0011: p[0] = 0, p[1] = 1, p[2] = 2, p[3] = 3; break;
-    case 0b0101: p[0] = 0, p[1] = 2, p[2] = 3, p[3] = 1; break;
-    case 0b1001: p[0] = 0, p[1] = 3, p[2] = 1, p[3] = 2; break;
-    case 0b0110: p[0] = 1, p[1] = 2, p[2] = 0, p[3] = 3; break;
-    case 0b1010: p[0] = 1, p[1] = 3, p[2] = 2, p[3] = 0; break;
-    default: p[0] = 2, p[1] = 3, p[2] = 0, p[3] = 1; break;  // 0b1100
+    case 0b0011:
+      p[0] = 0, p[1] = 1, p[2] = 2, p[3] = 3;
+      break;
+    case 0b0101:
+      p[0] = 0, p[1] = 2, p[2] = 3, p[3] = 1;
+      break;
+    case 0b1001:
+      p[0] = 0, p[1] = 3, p[2] = 1, p[3] = 2;
+      break;
+    case 0b0110:
+      p[0] = 1, p[1] = 2, p[2] = 0, p[3] = 3;
+      break;
+    case 0b1010:
+      p[0] = 1, p[1] = 3, p[2] = 2, p[3] = 0;
+      break;
+    default:
+      p[0] = 2, p[1] = 3, p[2] = 0, p[3] = 1;
+      break;  // 0b1100
   }
   const std::uint32_t ac = x(p[0], p[2]), ad = x(p[0], p[3]), bd = x(p[1], p[3]),
                       bc = x(p[1], p[2]);

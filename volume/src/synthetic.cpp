@@ -8,9 +8,13 @@
 namespace tptd::volume {
 namespace {
 
-double length(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+double length(double x, double y, double z) {
+  return std::sqrt(x * x + y * y + z * z);
+}
 
-double sd_sphere(double x, double y, double z) { return length(x, y, z) - 0.6; }
+double sd_sphere(double x, double y, double z) {
+  return length(x, y, z) - 0.6;
+}
 
 // Two balls joined by a thin rod, and a thin ring around the rod: union of distance fields.
 double sd_dumbbell(double x, double y, double z) {
@@ -75,14 +79,20 @@ Volume make_synthetic(std::string_view name, std::size_t n, std::uint64_t seed) 
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < n; ++i) {
-        const double x = -half + h * double(i), y = -half + h * double(j), z = -half + h * double(k);
+        const double x = -half + h * double(i), y = -half + h * double(j),
+                     z = -half + h * double(k);
         const std::size_t idx = i + n * (j + n * k);
         double f;
-        if (name == "sphere") f = sd_sphere(x, y, z);
-        else if (name == "dumbbell") f = sd_dumbbell(x, y, z);
-        else if (name == "marschner-lobb") f = marschner_lobb(x, y, z);
-        else if (name == "tangle") f = tangle(x, y, z);
-        else f = double(splitmix64(seed * 0x100000001B3ull + idx) >> 11) * 0x1.0p-53;
+        if (name == "sphere")
+          f = sd_sphere(x, y, z);
+        else if (name == "dumbbell")
+          f = sd_dumbbell(x, y, z);
+        else if (name == "marschner-lobb")
+          f = marschner_lobb(x, y, z);
+        else if (name == "tangle")
+          f = tangle(x, y, z);
+        else
+          f = double(splitmix64(seed * 0x100000001B3ull + idx) >> 11) * 0x1.0p-53;
         v.values[idx] = f;
       }
   return v;

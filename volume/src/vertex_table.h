@@ -42,7 +42,7 @@ class VertexTable {
 
   // The slot of `k`; `found` tells whether it holds `k` (else it is the empty slot for it).
   std::size_t find(const VertexKey& k, bool& found) const {
-    std::size_t i = VertexKeyHash{}(k) & mask_;
+    std::size_t i = VertexKeyHash{}(k)&mask_;
     while (true) {
       const Entry& e = entries_[i];
       if (e.key.hi == ~0ull) {

@@ -39,8 +39,12 @@ CellDecomposition decompose_at(const Volume& v, Scheme scheme, PolicyLevels leve
   return out;
 }
 
-bool is_tptd_code(int code) { return code >= 1 && code <= 5; }
-bool is_std_code(int code) { return code >= 11 && code <= 14; }
+bool is_tptd_code(int code) {
+  return code >= 1 && code <= 5;
+}
+bool is_std_code(int code) {
+  return code >= 11 && code <= 14;
+}
 
 bool splits_face(const Decomposition& d, int face) {
   for (const Vertex& v : d.vertices)

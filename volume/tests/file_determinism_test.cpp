@@ -27,8 +27,8 @@ std::string slurp(const std::filesystem::path& p) {
 TEST(VolumeFiles, ThreadsAndRunsGiveIdenticalFiles) {
   using namespace tptd;
   using namespace tptd::volume;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("tptd_volume_files_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tptd_volume_files_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const Volume v = make_synthetic("tangle", 24);
   for (Scheme s : {Scheme::tptd, Scheme::ctd, Scheme::six_fold}) {
@@ -47,8 +47,10 @@ TEST(VolumeFiles, ThreadsAndRunsGiveIdenticalFiles) {
       for (int f = 0; f < 4; ++f) {
         const std::string bytes = slurp(dir / names[f]);
         ASSERT_FALSE(bytes.empty());
-        if (first[f].empty()) first[f] = bytes;
-        else EXPECT_TRUE(bytes == first[f]) << names[f] << " " << to_string(s) << " " << threads;
+        if (first[f].empty())
+          first[f] = bytes;
+        else
+          EXPECT_TRUE(bytes == first[f]) << names[f] << " " << to_string(s) << " " << threads;
       }
     }
   }
@@ -58,8 +60,8 @@ TEST(VolumeFiles, ThreadsAndRunsGiveIdenticalFiles) {
 TEST(VolumeFiles, WrittenIntervalVolumeReadsBackConforming) {
   using namespace tptd;
   using namespace tptd::volume;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("tptd_volume_rt_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tptd_volume_rt_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const Volume v = make_synthetic("random", 10);
   VolumeOptions o;

@@ -48,8 +48,9 @@ struct ToyCells {
     const std::uint32_t c0 = out.corner(s0, p0, v->values[s0]);
     const std::uint32_t c7 = out.corner(s7, p7, v->values[s7]);
     auto face = [&](std::size_t z, std::uint8_t flags) {
-      return out.shared(face_key(i, j, z), flags, double(z),
-                        [&] { return Point3{i + 0.5, j + 0.5, double(z)}; });
+      return out.shared(face_key(i, j, z), flags, double(z), [&] {
+        return Point3{i + 0.5, j + 0.5, double(z)};
+      });
     };
     const std::uint32_t bottom = face(k, kBottomPlane), top = face(k + 1, kTopPlane);
     out.mesh().tets.push_back({c0, c7, bottom, top});
@@ -75,8 +76,7 @@ TetMesh reference_mesh(const Volume& v) {
     for (std::size_t j = 0; j + 1 < v.dims[1]; ++j)
       for (std::size_t i = 0; i + 1 < v.dims[0]; ++i) {
         const std::uint64_t s0 = toy.sample(i, j, k), s7 = toy.sample(i + 1, j + 1, k + 1);
-        const std::uint32_t c0 =
-            id({s0, ~0ull}, {double(i), double(j), double(k)}, v.values[s0]);
+        const std::uint32_t c0 = id({s0, ~0ull}, {double(i), double(j), double(k)}, v.values[s0]);
         const std::uint32_t c7 =
             id({s7, ~0ull}, {double(i + 1), double(j + 1), k + 1.0}, v.values[s7]);
         const std::uint32_t bottom =
@@ -146,8 +146,11 @@ TEST(GridSweep, AFunctorsExceptionReachesTheCaller) {
   const Volume v = test_volume();
   for (unsigned threads : {1u, 3u}) {
     TetMesh got;
-    EXPECT_THROW(for_each_cell([&] { return ToyCells{&v, 50}; }, v, MeshOutput{&got, nullptr},
-                               nullptr, Parallel{threads, nullptr}),
+    EXPECT_THROW(for_each_cell(
+                     [&] {
+                       return ToyCells{&v, 50};
+                     },
+                     v, MeshOutput{&got, nullptr}, nullptr, Parallel{threads, nullptr}),
                  std::runtime_error)
         << threads;
   }

@@ -35,8 +35,8 @@ void expect_oriented_manifold(const TriMesh& m, const Volume& v, const std::stri
 
 TEST(Isosurface, SphereIsClosedAndOrientedOutwards) {
   const Volume v = make_synthetic("sphere", 33);
-  for (Scheme s : {Scheme::five_fold, Scheme::six_fold, Scheme::tptd, Scheme::std_single,
-                   Scheme::ctd}) {
+  for (Scheme s :
+       {Scheme::five_fold, Scheme::six_fold, Scheme::tptd, Scheme::std_single, Scheme::ctd}) {
     VolumeOptions o;
     o.scheme = s;
     const TriMesh m = isosurface(v, 0.0, o);
@@ -47,7 +47,8 @@ TEST(Isosurface, SphereIsClosedAndOrientedOutwards) {
     for (const auto& t : m.triangles) {
       const Point3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
       vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-              a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+              a[2] * (b[0] * c[1] - b[1] * c[0])) /
+             6;
     }
     const double exact = 4.0 / 3.0 * std::numbers::pi * 0.216;
     EXPECT_NEAR(vol, exact, 0.01 * exact) << to_string(s);
@@ -62,8 +63,8 @@ TEST(Isosurface, ComplexFieldsAreManifold) {
     for (Scheme s : {Scheme::six_fold, Scheme::tptd, Scheme::std_single}) {
       VolumeOptions o;
       o.scheme = s;
-      expect_oriented_manifold(isosurface(v, w, o), v, std::string(name) + " " +
-                                                          std::string(to_string(s)));
+      expect_oriented_manifold(isosurface(v, w, o), v,
+                               std::string(name) + " " + std::string(to_string(s)));
     }
   }
 }

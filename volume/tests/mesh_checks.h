@@ -35,8 +35,8 @@ inline MeshReport check_tet_mesh(const TetMesh& m, const Volume& v, double alpha
   std::map<std::array<std::uint32_t, 3>, int> faces;
   std::vector<bool> used(m.points.size());
   for (const auto& t : m.tets) {
-    const double vol = signed_volume6(m.points[t[0]], m.points[t[1]], m.points[t[2]],
-                                      m.points[t[3]]) / 6;
+    const double vol =
+        signed_volume6(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) / 6;
     r.volume += vol;
     r.min_volume = std::min(r.min_volume, vol);
     if (!(vol > 0)) ++r.nonpositive;

@@ -1,6 +1,6 @@
 // CTD and STD volumes decide single-isovalue questions exactly (finding FZ2, docs/fuzzing.md): the
-// whole-volume side of std_exact_decisions_test (core/tests/): interval volumes clip and isosurfaces
-// march saddles by their exact values. The expected topologies are the oracle's.
+// whole-volume side of std_exact_decisions_test (core/tests/): interval volumes clip and
+// isosurfaces march saddles by their exact values. The expected topologies are the oracle's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,7 +41,8 @@ std::pair<int, int> components_and_euler(const TetMesh& m) {
   }
   std::set<int> roots;
   for (auto v : verts) roots.insert(find(int(v)));
-  return {int(roots.size()), int(verts.size()) - int(edges.size()) + int(faces.size()) - int(m.tets.size())};
+  return {int(roots.size()),
+          int(verts.size()) - int(edges.size()) + int(faces.size()) - int(m.tets.size())};
 }
 
 // The FZ2 CTD cells (and F10's ctd-3c0c0c71) as one-cell volumes: the interval volume's
@@ -57,11 +58,30 @@ TEST(StdExactDecisions, CtdIntervalVolumesClipSaddlesByTheirExactValues) {
   };
   const Item items[] = {
       {"ctd-b6cdb3b3", {{-0.7, 0.9, 0.5, -1, 0.6, -0.6, -0.3, 1}}, 0, 0.042857142857142864, 2, 2},
-      {"ctd-f3a269b3", {{2, -1, -1, 2.9999999999999996, -1, 3, 2, -4}}, -2, 0.19999999999999996, 3, 3},
-      {"ctd-521f6d4c", {{-7.000000000000003, -1.5e-323, -4, -7.000000000000003, 0, -4, -6.999999999999997, 1}}, -7, -4.9, 2, 2},
-      {"ctd-8a09bfc5", {{-1, -0.8333333333333333, -0.7, 0.9, 1, 0.6, 0.5, -0.7}}, -2, -0.01428571428571426, 1, 1},
-      {"ctd-3c0c0c71", {{1, -1, -1, 1.6197048700677688e-300, -1, 2, 1, -1e-300}}, 1.8665272370064378e-301,
-       1.4932217896051502e-300, 1, 1},
+      {"ctd-f3a269b3",
+       {{2, -1, -1, 2.9999999999999996, -1, 3, 2, -4}},
+       -2,
+       0.19999999999999996,
+       3,
+       3},
+      {"ctd-521f6d4c",
+       {{-7.000000000000003, -1.5e-323, -4, -7.000000000000003, 0, -4, -6.999999999999997, 1}},
+       -7,
+       -4.9,
+       2,
+       2},
+      {"ctd-8a09bfc5",
+       {{-1, -0.8333333333333333, -0.7, 0.9, 1, 0.6, 0.5, -0.7}},
+       -2,
+       -0.01428571428571426,
+       1,
+       1},
+      {"ctd-3c0c0c71",
+       {{1, -1, -1, 1.6197048700677688e-300, -1, 2, 1, -1e-300}},
+       1.8665272370064378e-301,
+       1.4932217896051502e-300,
+       1,
+       1},
   };
   for (const auto& it : items) {
     Volume v;

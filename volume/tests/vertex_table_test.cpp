@@ -28,10 +28,18 @@ std::vector<VertexKey> random_keys(std::size_t n, std::uint64_t seed) {
     const std::uint64_t base = rng() % 100000;
     VertexKey k;
     switch (rng() % 4) {
-      case 0: k = {base, ~0ull}; break;
-      case 1: k = {kFaceTag | base, ~0ull}; break;
-      case 2: k = {kBodyTag | base, ~0ull}; break;
-      default: k = {base, ((base + 1 + rng() % 1000) << 1) | (rng() & 1)}; break;
+      case 0:
+        k = {base, ~0ull};
+        break;
+      case 1:
+        k = {kFaceTag | base, ~0ull};
+        break;
+      case 2:
+        k = {kBodyTag | base, ~0ull};
+        break;
+      default:
+        k = {base, ((base + 1 + rng() % 1000) << 1) | (rng() & 1)};
+        break;
     }
     if (seen.emplace(k, 0).second) keys.push_back(k);
   }

@@ -23,9 +23,9 @@ struct Case {
   std::size_t n;
   double alpha, beta;
 };
-const Case kCases[] = {{"random", 9, 0.4, 0.6},         {"random", 7, 0.45, 0.5},
-                       {"dumbbell", 24, -0.15, -0.01},  {"tangle", 20, -0.5, 0.5},
-                       {"marschner-lobb", 20, 0.45, 0.55}, {"sphere", 12, -INFINITY, 0.0}};
+const Case kCases[] = {
+    {"random", 9, 0.4, 0.6},   {"random", 7, 0.45, 0.5},           {"dumbbell", 24, -0.15, -0.01},
+    {"tangle", 20, -0.5, 0.5}, {"marschner-lobb", 20, 0.45, 0.55}, {"sphere", 12, -INFINITY, 0.0}};
 
 TEST(VolumeMesh, DecomposeConformsAndFillsTheBox) {
   for (const auto& c : kCases) {

@@ -23,8 +23,8 @@
 // degenerate critical point, not counted); with h == 0 and a singular linear system, none.
 //
 // Positions are doubles (closed form, Newton-polished). A counted saddle's position is then moved
-// into [kBodySaddleInset, 1 - kBodySaddleInset]^3 (coordinate by coordinate), so that it is strictly
-// inside the cube in double too; its value is F there.
+// into [kBodySaddleInset, 1 - kBodySaddleInset]^3 (coordinate by coordinate), so that it is
+// strictly inside the cube in double too; its value is F there.
 //
 // Start here: body_saddles(). Most callers want every saddle of a cell at once: cell_saddles()
 // (saddles.h).
@@ -39,18 +39,18 @@ namespace tptd {
 // case (iv)/(v) tiling test checks orientations exactly at these doubles and at the exact saddle
 // positions (docs/decomposition.md, "When a construction counts as tiling").
 inline constexpr double kBodySaddleInset = 0x1p-40;
-// |h| below this fraction of the largest bilinear coefficient counts as "tiny": the closed form then
-// cancels catastrophically, so the linear (h = 0) critical point is also tried. Every candidate is
-// polished by Newton's method on the gradient.
+// |h| below this fraction of the largest bilinear coefficient counts as "tiny": the closed form
+// then cancels catastrophically, so the linear (h = 0) critical point is also tried. Every
+// candidate is polished by Newton's method on the gradient.
 inline constexpr double kTinyXyzRatio = 1e-7;
 
 enum class BodySaddleNote : unsigned char {
-  none,              // nothing degenerate met
+  none,                   // nothing degenerate met
   negative_discriminant,  // h != 0, D < 0: no real critical points
-  zero_discriminant, // h != 0, D == 0: degenerate critical point, not counted
-  singular_linear,   // h == 0 and cxy*cyz*cxz == 0: no isolated critical point
-  on_boundary,       // a critical point lies exactly on the cube's boundary (not counted; exact)
-  equal_values       // two body saddles whose double values tie (still ordered by the sign of h)
+  zero_discriminant,      // h != 0, D == 0: degenerate critical point, not counted
+  singular_linear,        // h == 0 and cxy*cyz*cxz == 0: no isolated critical point
+  on_boundary,  // a critical point lies exactly on the cube's boundary (not counted; exact)
+  equal_values  // two body saddles whose double values tie (still ordered by the sign of h)
 };
 
 struct BodySaddles {

@@ -1,7 +1,8 @@
 #pragma once
 // A trilinear cell: eight corner values on the unit cube, corner k = x + 2y + 4z.
 //
-//   F(x,y,z) = sum_k values[k] * Bx(k) * By(k) * Bz(k),  Bx(k) = x if corner k has x=1 else 1-x, ...
+//   F(x,y,z) = sum_k values[k] * Bx(k) * By(k) * Bz(k),  Bx(k) = x if corner k has x=1 else 1-x,
+//   ...
 //
 // which is the paper's F^c (section 3) with F_{xyz} = values[x + 2y + 4z].
 //
@@ -16,7 +17,8 @@ struct Cell {
   std::array<double, 8> values{};  // values[k]: F at corner k = x + 2y + 4z
 };
 
-// The power-basis coefficients of F: F = c0 + cx x + cy y + cz z + cxy xy + cyz yz + cxz xz + cxyz xyz.
+// The power-basis coefficients of F: F = c0 + cx x + cy y + cz z + cxy xy + cyz yz + cxz xz + cxyz
+// xyz.
 struct TrilinearCoefficients {
   double c0, cx, cy, cz, cxy, cyz, cxz, cxyz;
 };

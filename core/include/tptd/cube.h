@@ -24,9 +24,15 @@ inline constexpr int kEdges = 12;
 Point3 corner_position(int corner);
 
 // The face's normal axis (0 x, 1 y, 2 z), the side it is held at (0 or 1), and the face across.
-inline constexpr int face_axis(int face) { return face / 2; }
-inline constexpr int face_side(int face) { return face % 2; }
-inline constexpr int opposite_face(int face) { return face ^ 1; }
+inline constexpr int face_axis(int face) {
+  return face / 2;
+}
+inline constexpr int face_side(int face) {
+  return face % 2;
+}
+inline constexpr int opposite_face(int face) {
+  return face ^ 1;
+}
 // The two free axes of a face, in increasing order: {u_axis, v_axis}.
 std::array<int, 2> face_free_axes(int face);
 
@@ -43,9 +49,9 @@ int face_corner(int face, int u, int v);
 Point3 face_point(int face, double u, double v);
 
 // The diagonal used on a face without a face saddle (by 6-fold, TPTD, STD, CTD): it joins the
-// face's lowest-numbered and highest-numbered corners, local (0,0)-(1,1). This is the diagonal of the
-// Freudenthal/Kuhn 6-fold decomposition around the cube diagonal 0-7, so it is the same in every cell
-// and neighbouring cells agree on it.
+// face's lowest-numbered and highest-numbered corners, local (0,0)-(1,1). This is the diagonal of
+// the Freudenthal/Kuhn 6-fold decomposition around the cube diagonal 0-7, so it is the same in
+// every cell and neighbouring cells agree on it.
 std::array<int, 2> kuhn_face_diagonal(int face);
 
 // Cube edges: edge e joins corners cube_edge(e)[0] < cube_edge(e)[1].

@@ -26,13 +26,14 @@ struct Vertex {
 // The decisions a scheme took, so that an independent oracle can check each one.
 struct TptdDecisions {
   TptdCase tptd_case = TptdCase::i;
-  int apex_face = -1;          // case (ii): the face whose saddle is the apex of the five pyramids
-  int small_pyramid_face = -1; // case (v): face joined to the small apex (body saddle 0, or collapsed)
-  int big_pyramid_face = -1;   // case (v): face joined to the big apex
-  int collapsed_face = -1;     // case (v), s_b = 1: the face whose saddle stands in for a body saddle
-  int small_corner = -1;       // case (v): corner adjacent to the three small face saddles
-  int big_corner = -1;         // case (v): corner adjacent to the three big face saddles
-  int diamond_axis = -1;       // case (iv): the axis of the octahedron diagonal used
+  int apex_face = -1;  // case (ii): the face whose saddle is the apex of the five pyramids
+  int small_pyramid_face =
+      -1;  // case (v): face joined to the small apex (body saddle 0, or collapsed)
+  int big_pyramid_face = -1;  // case (v): face joined to the big apex
+  int collapsed_face = -1;  // case (v), s_b = 1: the face whose saddle stands in for a body saddle
+  int small_corner = -1;    // case (v): corner adjacent to the three small face saddles
+  int big_corner = -1;      // case (v): corner adjacent to the three big face saddles
+  int diamond_axis = -1;    // case (iv): the axis of the octahedron diagonal used
   // Case (iv) or (v) whose paper construction does not tile this cell in double precision (see
   // docs/decomposition.md, "When the paper's construction does not tile"): the fallback used.
   bool fallback = false;

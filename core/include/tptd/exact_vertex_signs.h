@@ -11,8 +11,8 @@
 // cell centre (STD's last resort, decompose_centre_fallback) stands for F(1/2, 1/2, 1/2), the mean
 // of the corners.
 //
-// Each sign is a filtered predicate (exact_arithmetic.h): a double evaluation with an error bound on
-// the cell scaled by normalized_cell (and w scaled alike when that is exact), the exact Dyadic
+// Each sign is a filtered predicate (exact_arithmetic.h): a double evaluation with an error bound
+// on the cell scaled by normalized_cell (and w scaled alike when that is exact), the exact Dyadic
 // evaluation on the unscaled values otherwise. Exact for every finite cell and finite w.
 //
 // Start here: vertex_value_signs (what decompose_std compares, std_single.h).
@@ -24,7 +24,8 @@
 
 namespace tptd::detail {
 
-// sign(s_f - w) for face f's critical value s_f = n / d (0 when d == 0). w finite or infinite (not NaN).
+// sign(s_f - w) for face f's critical value s_f = n / d (0 when d == 0). w finite or infinite (not
+// NaN).
 // @param[in] cell        the eight corner values, finite
 // @param[in] face        0-5; its critical value is used whether or not it lies inside the face
 // @param[in] w           the isovalue
@@ -42,7 +43,8 @@ int face_saddle_value_sign(const Cell& cell, int face, double w, bool exact_only
 // @param[in] centre      see above
 // @param[in] exact_only  skip the double filter and evaluate exactly (for tests)
 // @return  #d.vertices signs, each -1, 0 or +1 (corners compared as doubles, which is exact)
-std::vector<signed char> vertex_value_signs(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
-                                            double w, int centre = -1, bool exact_only = false);
+std::vector<signed char> vertex_value_signs(const Cell& cell, const CellSaddles& saddles,
+                                            const Decomposition& d, double w, int centre = -1,
+                                            bool exact_only = false);
 
 }  // namespace tptd::detail

@@ -8,12 +8,12 @@
 //
 // Degenerate rule (one rule, used by every scheme): a face saddle counts exactly when
 // 0 < u* < 1 and 0 < v* < 1, which holds iff the face's two diagonals are separated
-// (min(g00, g11) > max(g10, g01) or max(g00, g11) < min(g10, g01)); that test compares inputs, so it
-// is exact even where u* and v* round badly. Diagonals that touch (a critical point exactly on the
-// face boundary, on an edge of two equal values) are told apart by breaking ties by corner number,
-// which is the global sample order in a volume (simulation of simplicity); such a saddle counts if
-// the tie-break separates the diagonals, and its vertex is moved kFaceSaddleInset into the face.
-// A face with d == 0 (no isolated critical point) has no face saddle.
+// (min(g00, g11) > max(g10, g01) or max(g00, g11) < min(g10, g01)); that test compares inputs, so
+// it is exact even where u* and v* round badly. Diagonals that touch (a critical point exactly on
+// the face boundary, on an edge of two equal values) are told apart by breaking ties by corner
+// number, which is the global sample order in a volume (simulation of simplicity); such a saddle
+// counts if the tie-break separates the diagonals, and its vertex is moved kFaceSaddleInset into
+// the face. A face with d == 0 (no isolated critical point) has no face saddle.
 //
 // Start here: face_saddle(). cell_saddles() (saddles.h) runs it on all six faces.
 #include "tptd/cell.h"
@@ -33,9 +33,9 @@ inline constexpr double kFaceSaddleInset = 1.0 / 1024;
 
 struct FaceSaddle {
   FaceSaddleStatus status = FaceSaddleStatus::no_critical_point;
-  double u = 0, v = 0;   // local coordinates of the critical point (when d != 0)
-  Point3 position{};     // the critical point in cube coordinates (when d != 0)
-  double value = 0;      // G at the critical point (when d != 0)
+  double u = 0, v = 0;  // local coordinates of the critical point (when d != 0)
+  Point3 position{};    // the critical point in cube coordinates (when d != 0)
+  double value = 0;     // G at the critical point (when d != 0)
   // The critical point lies exactly on the face's boundary (on an edge whose two corners are
   // equal) and the tie-break by corner number counts it as inside: `status` is inside and the
   // position is moved kFaceSaddleInset into the face.

@@ -20,7 +20,8 @@ struct TetMesh {
   std::vector<std::uint8_t> tet_case;
 };
 
-// points: n x 3; point_values: n; triangles: m x 3, consistently oriented (normal towards larger F).
+// points: n x 3; point_values: n; triangles: m x 3, consistently oriented (normal towards larger
+// F).
 struct TriMesh {
   std::vector<Point3> points;
   std::vector<double> point_values;

@@ -1,7 +1,7 @@
 #pragma once
-// 6-fold (Freudenthal/Kuhn) decomposition: six tetrahedra around the cube diagonal 0-7, identical in
-// every cell. Every face is split along kuhn_face_diagonal(face).
-// Start here: decompose_six_fold(cell).
+// 6-fold (Freudenthal/Kuhn) decomposition: six tetrahedra around the cube diagonal 0-7, identical
+// in every cell. Every face is split along kuhn_face_diagonal(face). Start here:
+// decompose_six_fold(cell).
 #include "tptd/cell.h"
 #include "tptd/decomposition.h"
 

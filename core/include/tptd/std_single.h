@@ -17,9 +17,10 @@
 // how many components contain no corner) equal those of TPTD (topologically exact for every
 // isovalue) is taken. Every decision is exact: a vertex's sign at w is that of the exact number it
 // stands for (a corner value, a face saddle value n / d, a body saddle value), never of its rounded
-// double value, and the ambiguous faces are ordered by exact saddle value (finding FZ2). Faces forced by CTD add candidates (apex at a forced face's saddle), and
-// the last resort is an apex at the cell centre (a Steiner point). If none matches, the first
-// candidate that builds is taken and StdResult::matched is false.
+// double value, and the ambiguous faces are ordered by exact saddle value (finding FZ2). Faces
+// forced by CTD add candidates (apex at a forced face's saddle), and the last resort is an apex at
+// the cell centre (a Steiner point). If none matches, the first candidate that builds is taken and
+// StdResult::matched is false.
 //
 // Start here: decompose_std(cell, w); volume/'s CTD calls the out-parameter form with
 // force_split.
@@ -48,8 +49,8 @@ struct StdResult {
 // @param[in] w        the isovalue; NaN: false
 bool face_ambiguous(const Cell& cell, const CellSaddles& saddles, int face, double w);
 
-// out: corners, the face saddles of the split faces, the body saddle used; tets positively oriented.
-// A NaN w means "no isovalue": nothing is ambiguous (6-fold, plus forced splits).
+// out: corners, the face saddles of the split faces, the body saddle used; tets positively
+// oriented. A NaN w means "no isovalue": nothing is ambiguous (6-fold, plus forced splits).
 // @param[in]  cell         the eight corner values, finite (not checked)
 // @param[in]  saddles      cell_saddles(cell)
 // @param[in]  w            the isovalue: finite, or NaN for none
@@ -88,6 +89,7 @@ SignComponents sign_components(const Decomposition& d, double w);
 // @param[in] cell, saddles  the cell and cell_saddles(cell)
 // @param[in] d              a decomposition of the cell, vertices 0-7 the corners
 // @param[in] w              the isovalue, not NaN
-SignComponents sign_components(const Cell& cell, const CellSaddles& saddles, const Decomposition& d, double w);
+SignComponents sign_components(const Cell& cell, const CellSaddles& saddles, const Decomposition& d,
+                               double w);
 
 }  // namespace tptd

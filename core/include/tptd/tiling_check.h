@@ -10,14 +10,14 @@
 namespace tptd {
 
 enum class FaceSplit {
-  kuhn,          // every face along kuhn_face_diagonal (6-fold)
-  five_fold_0,   // every face along the diagonal joining its corners of odd bit count
-  five_fold_1,   // every face along the diagonal joining its corners of even bit count
-  tptd_face_rule // 4 triangles at a face saddle where there is one, else kuhn
+  kuhn,           // every face along kuhn_face_diagonal (6-fold)
+  five_fold_0,    // every face along the diagonal joining its corners of odd bit count
+  five_fold_1,    // every face along the diagonal joining its corners of even bit count
+  tptd_face_rule  // 4 triangles at a face saddle where there is one, else kuhn
 };
 
 struct TilingReport {
-  std::string problem;  // empty when every check passed, else each failure followed by "; "
+  std::string problem;    // empty when every check passed, else each failure followed by "; "
   double min_volume = 0;  // smallest tet volume seen (infinity without tets)
 };
 

@@ -75,16 +75,23 @@ struct Scaler {
 struct Refined {
   std::size_t Nx = 0, Ny = 0, Nz = 0, n = 0;
   std::vector<i128> val;  // r^3 F (scaled)
-  std::size_t id(std::size_t i, std::size_t j, std::size_t k) const { return i + Nx * (j + Ny * k); }
-  std::array<std::size_t, 3> coords(std::size_t v) const { return {v % Nx, (v / Nx) % Ny, v / (Nx * Ny)}; }
+  std::size_t id(std::size_t i, std::size_t j, std::size_t k) const {
+    return i + Nx * (j + Ny * k);
+  }
+  std::array<std::size_t, 3> coords(std::size_t v) const {
+    return {v % Nx, (v / Nx) % Ny, v / (Nx * Ny)};
+  }
   bool in_range(std::size_t v, int mask) const {
     const auto c = coords(v);
     return c[0] + (mask & 1) < Nx && c[1] + ((mask >> 1) & 1) < Ny && c[2] + ((mask >> 2) & 1) < Nz;
   }
-  std::size_t offset(int mask) const { return (mask & 1) + Nx * ((mask >> 1) & 1) + Nx * Ny * ((mask >> 2) & 1); }
+  std::size_t offset(int mask) const {
+    return (mask & 1) + Nx * ((mask >> 1) & 1) + Nx * Ny * ((mask >> 2) & 1);
+  }
   bool on_boundary(std::size_t v) const {
     const auto c = coords(v);
-    return c[0] == 0 || c[1] == 0 || c[2] == 0 || c[0] + 1 == Nx || c[1] + 1 == Ny || c[2] + 1 == Nz;
+    return c[0] == 0 || c[1] == 0 || c[2] == 0 || c[0] + 1 == Nx || c[1] + 1 == Ny ||
+           c[2] + 1 == Nz;
   }
   // Both ends on one face of the box.
   bool edge_on_boundary(std::size_t a, std::size_t b) const {
@@ -109,12 +116,16 @@ Refined refine(const RefGrid& g, const Scaler& s, int r) {
   for (std::size_t K = 0; K < R.Nz; ++K)
     for (std::size_t J = 0; J < R.Ny; ++J)
       for (std::size_t I = 0; I < R.Nx; ++I) {
-        const std::size_t ci = std::min(I / r, nx - 2), cj = std::min(J / r, ny - 2), ck = std::min(K / r, nz - 2);
-        const long long a = (long long)(I - ci * r), b = (long long)(J - cj * r), c = (long long)(K - ck * r);
+        const std::size_t ci = std::min(I / r, nx - 2), cj = std::min(J / r, ny - 2),
+                          ck = std::min(K / r, nz - 2);
+        const long long a = (long long)(I - ci * r), b = (long long)(J - cj * r),
+                        c = (long long)(K - ck * r);
         i128 sum = 0;
         for (int q = 0; q < 8; ++q) {
-          const long long wx = (q & 1) ? a : r - a, wy = (q & 2) ? b : r - b, wz = (q & 4) ? c : r - c;
-          sum += V[(ci + (q & 1)) + nx * ((cj + ((q >> 1) & 1)) + ny * (ck + ((q >> 2) & 1)))] * (i128)(wx * wy * wz);
+          const long long wx = (q & 1) ? a : r - a, wy = (q & 2) ? b : r - b,
+                          wz = (q & 4) ? c : r - c;
+          sum += V[(ci + (q & 1)) + nx * ((cj + ((q >> 1) & 1)) + ny * (ck + ((q >> 2) & 1)))] *
+                 (i128)(wx * wy * wz);
         }
         R.val[R.id(I, J, K)] = sum;
       }
@@ -138,9 +149,9 @@ bool signs(const Refined& R, i128 threshold, std::vector<std::int8_t>& s) {
 // is connected exactly like the vertices of the other sign under 26-adjacency (two such vertices of
 // one small cube are joined through the open cells of that cube, which avoid |Q+|).
 struct Cubical {
-  int b0 = 0;      // components of |Q_s| (union-find along axis edges)
+  int b0 = 0;  // components of |Q_s| (union-find along axis edges)
   long long chi = 0;
-  int inner26 = 0; // 26-components of the vertices of sign s with no box-boundary vertex
+  int inner26 = 0;  // 26-components of the vertices of sign s with no box-boundary vertex
 };
 
 Cubical cubical(const Refined& R, const std::vector<std::int8_t>& sg, int s) {
@@ -177,8 +188,10 @@ Cubical cubical(const Refined& R, const std::vector<std::int8_t>& sg, int s) {
     for (int m = 0; m < 8; ++m) {
       const std::size_t q = p + R.offset(m);
       if (sg[q] != s) continue;
-      if (first == UINT32_MAX) first = std::uint32_t(q);
-      else all.unite(first, std::uint32_t(q));
+      if (first == UINT32_MAX)
+        first = std::uint32_t(q);
+      else
+        all.unite(first, std::uint32_t(q));
     }
   }
   out.chi = V - E + F - C;
@@ -206,8 +219,11 @@ RefLevel level_from(const Refined& R, i128 threshold) {
   out.chi_plus = int(p.chi);
   out.chi_minus = int(m.chi);
   // S by Mayer-Vietoris on the box = U+ u U- (contractible), U+ n U- = S.
-  if (p.b0 == 0 || m.b0 == 0) out.surface = {};
-  else out.surface = {out.plus.b0 + out.minus.b0 - 1, out.plus.b1 + out.minus.b1, out.plus.b2 + out.minus.b2};
+  if (p.b0 == 0 || m.b0 == 0)
+    out.surface = {};
+  else
+    out.surface = {out.plus.b0 + out.minus.b0 - 1, out.plus.b1 + out.minus.b1,
+                   out.plus.b2 + out.minus.b2};
   return out;
 }
 
@@ -246,7 +262,8 @@ RefInterval reference_interval(const RefGrid& g, double a, double b, int r, bool
   for (std::size_t p = 0; p < R.n; ++p) {
     if (!in[p]) continue;
     for (int d : {1, 2, 4})
-      if (R.in_range(p, d) && in[p + R.offset(d)]) uf.unite(std::uint32_t(p), std::uint32_t(p + R.offset(d)));
+      if (R.in_range(p, d) && in[p + R.offset(d)])
+        uf.unite(std::uint32_t(p), std::uint32_t(p + R.offset(d)));
   }
   for (std::size_t p = 0; p < R.n; ++p)
     if (in[p] && uf.find(std::uint32_t(p)) == p) ++b0;

@@ -38,7 +38,7 @@ struct RefGrid {
 };
 
 struct RefLevel {
-  bool ok = false;          // no refined sample equals w
+  bool ok = false;  // no refined sample equals w
   RefBetti plus, minus, surface;
   int chi_plus = 0, chi_minus = 0;
   bool operator==(const RefLevel& o) const {

@@ -5,10 +5,10 @@
 //
 // Convergence criterion (converged_level below): the reference's results at r = 9 and r = 17
 // refinements per cell edge agree, and at r = 17 they do not change when w moves by
-// +-2 (value range)/128 (and no refined sample may equal the isovalue); otherwise the case is discarded and
-// counted. Isovalues: the midpoint of two random samples (or the catalogue cell's interval
-// representatives); when that is critical the method must say so, and the comparison is made at
-// the regular rational it names above it instead.
+// +-2 (value range)/128 (and no refined sample may equal the isovalue); otherwise the case is
+// discarded and counted. Isovalues: the midpoint of two random samples (or the catalogue cell's
+// interval representatives); when that is critical the method must say so, and the comparison is
+// made at the regular rational it names above it instead.
 //
 // Budget: TPTD_REFERENCE_GRIDS random grids (default 60 in ctest; the full validation in
 // docs/verification.md runs 1,000+). Seed: TPTD_REFERENCE_SEED (default 1).
@@ -39,7 +39,9 @@ namespace {
 // midpoint of a grid edge, where symmetric data would hit a dyadic isovalue exactly).
 constexpr int kCoarse = 9, kFine = 17;
 
-reference::RefGrid to_ref(const Grid& g) { return {g.dims, g.values}; }
+reference::RefGrid to_ref(const Grid& g) {
+  return {g.dims, g.values};
+}
 
 double grid_range(const Grid& g) {
   const auto [lo, hi] = std::minmax_element(g.values.begin(), g.values.end());
@@ -82,23 +84,29 @@ struct Tally {
   long comparisons = 0, agreements = 0, disagreements = 0;
   long discarded = 0;          // the reference did not converge (r = 8 vs 16) or hit w exactly
   long not_representable = 0;  // values the reference cannot scale to integers
-  long critical = 0;           // isovalues the method reported critical (compared at its regular neighbour)
-  long undecided = 0;          // the method certified nothing (a failure of the method)
+  long critical = 0;   // isovalues the method reported critical (compared at its regular neighbour)
+  long undecided = 0;  // the method certified nothing (a failure of the method)
   std::vector<std::string> failures;
   void print(const char* what) const {
-    std::printf("%s: %ld comparisons, %ld agreements, %ld disagreements, %ld discarded (not converged), "
-                "%ld not representable, %ld critical isovalues moved to their regular neighbour, %ld undecided\n",
-                what, comparisons, agreements, disagreements, discarded, not_representable, critical, undecided);
+    std::printf(
+        "%s: %ld comparisons, %ld agreements, %ld disagreements, %ld discarded (not converged), "
+        "%ld not representable, %ld critical isovalues moved to their regular neighbour, %ld "
+        "undecided\n",
+        what, comparisons, agreements, disagreements, discarded, not_representable, critical,
+        undecided);
   }
 };
 
-RefBetti ref(const Betti& b) { return {b.b0, b.b1, b.b2}; }
+RefBetti ref(const Betti& b) {
+  return {b.b0, b.b1, b.b2};
+}
 std::string text(const RefBetti& b) {
   return "(" + std::to_string(b.b0) + "," + std::to_string(b.b1) + "," + std::to_string(b.b2) + ")";
 }
 
 std::string grid_text(const Grid& g) {
-  std::string s = std::to_string(g.dims[0]) + "x" + std::to_string(g.dims[1]) + "x" + std::to_string(g.dims[2]) + ":";
+  std::string s = std::to_string(g.dims[0]) + "x" + std::to_string(g.dims[1]) + "x" +
+                  std::to_string(g.dims[2]) + ":";
   char buf[40];
   for (double v : g.values) {
     std::snprintf(buf, sizeof buf, " %.17g", v);
@@ -127,7 +135,8 @@ std::optional<double> regular_double(const Grid& g, double w, Tally& t, GlobalTo
   }
   if (m.status != GlobalStatus::certified) {
     ++t.undecided;
-    t.failures.push_back(std::string("method ") + to_string(m.status) + " (" + m.message + "): " + grid_text(g));
+    t.failures.push_back(std::string("method ") + to_string(m.status) + " (" + m.message +
+                         "): " + grid_text(g));
     return std::nullopt;
   }
   *out = m;
@@ -156,9 +165,10 @@ void compare_level(const Grid& g, double w0, Tally& t) {
     ++t.disagreements;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g", *w);
-    t.failures.push_back("w = " + std::string(buf) + ": method U+ " + text(ref(m.plus)) + " U- " + text(ref(m.minus)) +
-                         " S " + text(ref(m.surface)) + ", reference " + text(fine.plus) + " " + text(fine.minus) +
-                         " " + text(fine.surface) + " on " + grid_text(g));
+    t.failures.push_back("w = " + std::string(buf) + ": method U+ " + text(ref(m.plus)) + " U- " +
+                         text(ref(m.minus)) + " S " + text(ref(m.surface)) + ", reference " +
+                         text(fine.plus) + " " + text(fine.minus) + " " + text(fine.surface) +
+                         " on " + grid_text(g));
   }
 }
 
@@ -167,7 +177,8 @@ void compare_interval(const Grid& g, double a0, double b0, Tally& t) {
   const std::optional<double> a = regular_double(g, a0, t, &ma);
   const std::optional<double> b = regular_double(g, b0, t, &mb);
   if (!a || !b || !(*a < *b)) return;
-  const GlobalIntervalTopology m = global_interval_topology(g, rational_from_double(*a), rational_from_double(*b));
+  const GlobalIntervalTopology m =
+      global_interval_topology(g, rational_from_double(*a), rational_from_double(*b));
   if (m.status != GlobalStatus::certified) {
     ++t.undecided;
     t.failures.push_back("interval: " + m.message);
@@ -181,7 +192,8 @@ void compare_interval(const Grid& g, double a0, double b0, Tally& t) {
   }
   const auto fine = reference::reference_interval(to_ref(g), *a, *b, kFine, nullptr);
   bool stable = true;
-  if (!converged_level(g, *a, &representable) || !converged_level(g, *b, &representable)) stable = false;
+  if (!converged_level(g, *a, &representable) || !converged_level(g, *b, &representable))
+    stable = false;
   if (!stable || !coarse.ok || !fine.ok || !(coarse == fine)) {
     ++t.discarded;
     return;
@@ -193,8 +205,8 @@ void compare_interval(const Grid& g, double a0, double b0, Tally& t) {
     ++t.disagreements;
     char buf[96];
     std::snprintf(buf, sizeof buf, "[%.17g, %.17g]", *a, *b);
-    t.failures.push_back("I" + std::string(buf) + ": method " + text(ref(m.interval)) + ", reference " +
-                         text(fine.interval) + " on " + grid_text(g));
+    t.failures.push_back("I" + std::string(buf) + ": method " + text(ref(m.interval)) +
+                         ", reference " + text(fine.interval) + " on " + grid_text(g));
   }
 }
 
@@ -247,7 +259,9 @@ Grid wavy(std::size_t n) {
 
 TEST(GlobalReference, ReferenceSeesTheHandDerivedTopology) {
   // The reference itself, on grids whose topology is derived by hand (global_topology_test.cpp).
-  auto lvl = [](const Grid& g, double w) { return reference::reference_level(to_ref(g), w, kFine, nullptr); };
+  auto lvl = [](const Grid& g, double w) {
+    return reference::reference_level(to_ref(g), w, kFine, nullptr);
+  };
   const auto r = lvl(ring(), 0);
   ASSERT_TRUE(r.ok);
   EXPECT_EQ(r.plus, (RefBetti{1, 1, 0}));
@@ -297,11 +311,13 @@ TEST(GlobalReference, CatalogueCellsAsSingleCellGridsAgree) {
     for (int j = 0; j <= a.level_count; ++j) {
       if (!a.isovalue_text[j].empty()) continue;  // not a double
       compare_level(g, a.isovalue[j], t);
-      if (j + 1 <= a.level_count && a.isovalue_text[j + 1].empty()) compare_interval(g, a.isovalue[j], a.isovalue[j + 1], t);
+      if (j + 1 <= a.level_count && a.isovalue_text[j + 1].empty())
+        compare_interval(g, a.isovalue[j], a.isovalue[j + 1], t);
     }
   }
   report(t, "catalogue cells");
-  EXPECT_GE(t.comparisons, 300 / long(stride));  // not vacuous: thin slivers are discarded, counted above
+  EXPECT_GE(t.comparisons,
+            300 / long(stride));  // not vacuous: thin slivers are discarded, counted above
 }
 
 TEST(GlobalReference, RandomGridsFromTheFuzzerDistributionsAgree) {
@@ -320,7 +336,8 @@ TEST(GlobalReference, RandomGridsFromTheFuzzerDistributionsAgree) {
     g.dims = {std::size_t(size(rng)), std::size_t(size(rng)), std::size_t(size(rng))};
     const std::size_t n = g.dims[0] * g.dims[1] * g.dims[2];
     for (std::size_t s = 0; s < n; ++s)
-      g.values.push_back(fuzz::fuzz_cell(dists[di], seed, std::uint64_t(gi) * 64 + s / 8).cell.values[s % 8]);
+      g.values.push_back(
+          fuzz::fuzz_cell(dists[di], seed, std::uint64_t(gi) * 64 + s / 8).cell.values[s % 8]);
     std::uniform_int_distribution<std::size_t> pick(0, n - 1);
     auto mid = [&]() { return (g.values[pick(rng)] + g.values[pick(rng)]) / 2; };
     compare_level(g, mid(), per[di]);

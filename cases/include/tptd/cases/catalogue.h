@@ -23,7 +23,8 @@ struct CatalogueCell {
   const char* kind;   // "mc33", "tptd", "std", "regression", "known_gap" or "counterexample"
   const char* label;  // the MC33 configuration or the TPTD variant the cell represents
   Cell cell;
-  double isovalue;    // mc33 entries: the isovalue (0); std entries: the isovalue STD keeps; others: 0
+  double
+      isovalue;  // mc33 entries: the isovalue (0); std entries: the isovalue STD keeps; others: 0
 };
 
 // mc33, tptd and regression entries (what `tptd prove` certifies by default). Regressions
@@ -45,7 +46,8 @@ std::span<const CatalogueCell> known_gap_cells();
 std::string tptd_variant(const Cell& cell, const verify::ExactAnalysis& exact);
 // @throws std::invalid_argument  for a NaN or infinite value (analyze_exact)
 std::string tptd_variant(const Cell& cell);
-// "" when TPTD certifies on the cell, else "invalid decomposition", "wrong topology" or "undecided".
+// "" when TPTD certifies on the cell, else "invalid decomposition", "wrong topology" or
+// "undecided".
 // @param[in] cell  the eight corner values; std::invalid_argument unless finite (certify)
 std::string tptd_failure(const Cell& cell);
 
@@ -90,17 +92,17 @@ struct FoundCell {
   Cell cell;
 };
 struct SearchReport {
-  std::vector<FoundCell> mc33;       // one per configuration found (shrunk)
-  std::vector<FoundCell> tptd;       // one per TPTD variant found (shrunk)
+  std::vector<FoundCell> mc33;  // one per configuration found (shrunk)
+  std::vector<FoundCell> tptd;  // one per TPTD variant found (shrunk)
   struct StdCell {
     std::string label;
     Cell cell;
     double isovalue;
   };
-  std::vector<StdCell> std_cells;    // one per STD case at one isovalue
-  std::vector<FoundCell> known_gaps; // variants with "no match" (the documented gap)
+  std::vector<StdCell> std_cells;          // one per STD case at one isovalue
+  std::vector<FoundCell> known_gaps;       // variants with "no match" (the documented gap)
   std::vector<FoundCell> counterexamples;  // other cells on which TPTD fails: "variant: failure"
-  std::vector<std::string> unlisted; // configuration names met that are not in MC33's list
+  std::vector<std::string> unlisted;       // configuration names met that are not in MC33's list
   long cells_tried = 0;
 };
 // @param[in] seed             the random stream

@@ -20,12 +20,12 @@ class CellStream {
   // @param[in] campaign  the seed of the campaign
   // @param[in] index     the cell's index in it
   CellStream(std::uint64_t campaign, std::uint64_t index);
-  std::uint64_t next();           // the next 64 random bits
-  double unit();                  // uniform in [0, 1): 53 random bits
-  double sym();                   // uniform in [-1, 1): 2 unit() - 1
-  long range(long lo, long hi);   // in [lo, hi], lo <= hi (modulo bias below 2^-40 for small
-                                  // ranges)
-  bool coin();                    // true or false, one bit
+  std::uint64_t next();          // the next 64 random bits
+  double unit();                 // uniform in [0, 1): 53 random bits
+  double sym();                  // uniform in [-1, 1): 2 unit() - 1
+  long range(long lo, long hi);  // in [lo, hi], lo <= hi (modulo bias below 2^-40 for small
+                                 // ranges)
+  bool coin();                   // true or false, one bit
 
  private:
   std::uint64_t state_;

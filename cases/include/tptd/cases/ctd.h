@@ -2,8 +2,8 @@
 // CTD catalogue entries (paper section 5.2, "Efficient Tetrahedrization ... Combining STD and
 // TPTD"): one cell per CTD per-cell choice, and two-cell blocks where a TPTD cell meets an STD cell
 // and the STD cell's face is split only because its TPTD neighbour splits it (the pyramid fix).
-// Found by `tptd cases search-ctd` and compiled in from src/generated/ctd_cells.inc (never edited by
-// hand).
+// Found by `tptd cases search-ctd` and compiled in from src/generated/ctd_cells.inc (never edited
+// by hand).
 //
 // Block layout: a 3x2x2 sample volume, values[i + 3 (j + 2 k)] at (i, j, k); cell A is x in [0, 1],
 // cell B is x in [1, 2]; they share the face x = 1 (face 1 of A, face 0 of B). The search puts the
@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "tptd/cell.h"
 #include "tptd/cases/cell_checks.h"
 #include "tptd/cases/homology.h"
+#include "tptd/cell.h"
 #include "tptd/verify/topology.h"
 
 namespace tptd::cases {
@@ -58,20 +58,21 @@ std::string ctd_choice(const Cell& cell, double alpha, double beta);
 CheckResult ctd_cell_check(const Cell& cell, double alpha, double beta);
 
 struct BlockCheck {
-  std::string labels[2];         // per cell: the case the volume code used ("tptd ii", "std iii", ...)
-  long pyramid_fixes = 0;        // faces forced (the shared face: 1)
+  std::string labels[2];   // per cell: the case the volume code used ("tptd ii", "std iii", ...)
+  long pyramid_fixes = 0;  // faces forced (the shared face: 1)
   long tets = 0;
-  bool conforming = false;       // every triangle in <= 2 tets; single ones on the block's boundary or a cap
-  std::string per_cell[2];       // "" or why the cell's own interval-volume tets have the wrong Betti
-  std::string oracle[2];         // "" or why the oracle does not certify the cell's decomposition
-                                 // (A: TPTD certificate; B: STD at its isovalue with the forced face)
-  MeshBetti pl;                  // the glued block's interval-volume tets
-  verify::Betti trilinear;       // the trilinear block V: U+(alpha), U-(beta) glued over the face
+  bool conforming =
+      false;  // every triangle in <= 2 tets; single ones on the block's boundary or a cap
+  std::string per_cell[2];  // "" or why the cell's own interval-volume tets have the wrong Betti
+  std::string oracle[2];    // "" or why the oracle does not certify the cell's decomposition
+                            // (A: TPTD certificate; B: STD at its isovalue with the forced face)
+  MeshBetti pl;             // the glued block's interval-volume tets
+  verify::Betti trilinear;  // the trilinear block V: U+(alpha), U-(beta) glued over the face
   int chi_trilinear = 0, b2_trilinear = 0;  // cross-check: by Mayer-Vietoris over F (ctd.cpp)
   bool trilinear_derived = false;
-  std::string problem;           // everything wrong, "" when the block passes
-  bool applicable = true;        // false: a cell is degenerate or a threshold is (near) one of its
-                                 // critical values, so the exact check does not apply
+  std::string problem;     // everything wrong, "" when the block passes
+  bool applicable = true;  // false: a cell is degenerate or a threshold is (near) one of its
+                           // critical values, so the exact check does not apply
 };
 // @param[in] values       the 12 block samples (layout above)
 // @param[in] alpha, beta  the interval
@@ -84,7 +85,8 @@ BlockCheck check_block(const std::array<double, 12>& values, double alpha, doubl
 // @param[in] seed      the random stream
 // @param[in] budget    how many random cells (and blocks) each part of the search draws
 // @param[in] progress  null, or called with one line of progress text at a time
-std::string search_ctd(std::uint64_t seed, long budget, const std::function<void(const std::string&)>& progress);
+std::string search_ctd(std::uint64_t seed, long budget,
+                       const std::function<void(const std::string&)>& progress);
 
 // Generated files: cases/tables/ctd.csv and the docs/cases.md section. Both run the checks
 // above on every entry.

@@ -18,6 +18,7 @@ struct MeshBetti {
 // @param[in] point_count  the number of points; every index in tets must be below it (not checked)
 // @param[in] tets         #tets x 4 point indices
 // @return  b0..b3 over Z/2
-MeshBetti tet_mesh_homology(std::size_t point_count, const std::vector<std::array<std::uint32_t, 4>>& tets);
+MeshBetti tet_mesh_homology(std::size_t point_count,
+                            const std::vector<std::array<std::uint32_t, 4>>& tets);
 
 }  // namespace tptd::cases

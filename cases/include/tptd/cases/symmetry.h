@@ -1,6 +1,7 @@
 #pragma once
 // The 48 symmetries of the cube (24 rotations and 24 rotation-reflections) acting on corners, faces
-// and edges, plus complement (F -> -F, w -> -w), and the 256 corner sign patterns with their classes.
+// and edges, plus complement (F -> -F, w -> -w), and the 256 corner sign patterns with their
+// classes.
 //
 // A symmetry maps the point x to y with y[i] = x[axis[i]] (or 1 - x[axis[i]] when bit i of flip is
 // set). Corner k goes to corner(k), face f to face(f), edge e to edge(e). A cell transformed by g
@@ -18,14 +19,14 @@
 namespace tptd::cases {
 
 struct CubeSymmetry {
-  int index = 0;                    // 0..47; 0 is the identity; rotations first (0..23)
+  int index = 0;                     // 0..47; 0 is the identity; rotations first (0..23)
   std::array<int, 3> axis{0, 1, 2};  // new axis i is old axis axis[i]
-  int flip = 0;                     // bit i: new axis i is reflected
-  int determinant = 1;              // +1 rotation, -1 rotation-reflection
-  std::array<int, 8> corner{};      // corner k -> corner[k]
-  std::array<int, 6> face{};        // face f -> face[f]
-  std::array<int, 12> edge{};       // edge e -> edge[e] (cube.h's numbering)
-  std::string name() const;         // e.g. "(x,y,z)->(1-y,x,z)"
+  int flip = 0;                      // bit i: new axis i is reflected
+  int determinant = 1;               // +1 rotation, -1 rotation-reflection
+  std::array<int, 8> corner{};       // corner k -> corner[k]
+  std::array<int, 6> face{};         // face f -> face[f]
+  std::array<int, 12> edge{};        // edge e -> edge[e] (cube.h's numbering)
+  std::string name() const;          // e.g. "(x,y,z)->(1-y,x,z)"
 };
 
 // All 48, rotations (determinant +1) first, each group in lexicographic (axis, flip) order.
@@ -58,15 +59,15 @@ Cell transform_cell(const Cell& cell, const CubeSymmetry& g, bool complement = f
 int transform_mask(int mask, const CubeSymmetry& g, bool complement = false);
 
 enum class SignGroup : unsigned char {
-  full48,            // 48 symmetries
-  full48_complement, // 48 symmetries and complement (14 classes)
+  full48,               // 48 symmetries
+  full48_complement,    // 48 symmetries and complement (14 classes)
   rotations_complement  // 24 rotations and complement (15 classes: Lorensen's cases 0-14)
 };
 
 struct SignClassEntry {
   int mask = 0;
-  int representative = 0;      // the smallest mask in the class
-  int class_index = 0;         // classes numbered by increasing representative
+  int representative = 0;           // the smallest mask in the class
+  int class_index = 0;              // classes numbered by increasing representative
   SignTransform to_representative;  // first transform (in enumeration order) mapping mask to it
   int orbit_size = 0;
 };

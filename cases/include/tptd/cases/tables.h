@@ -1,7 +1,8 @@
 #pragma once
-// The generated tables: everything `tptd cases regenerate` writes, as (path, content) pairs, so that
-// a test can compare them with the checked-in files. Deterministic: no time, no host, no threads.
-// Start here: generate_tables, then write_file for each (what `tptd cases regenerate` does).
+// The generated tables: everything `tptd cases regenerate` writes, as (path, content) pairs, so
+// that a test can compare them with the checked-in files. Deterministic: no time, no host, no
+// threads. Start here: generate_tables, then write_file for each (what `tptd cases regenerate`
+// does).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,7 +10,7 @@
 namespace tptd::cases {
 
 struct GeneratedFile {
-  std::string path;     // relative to the project's root
+  std::string path;  // relative to the project's root
   std::string content;
 };
 

@@ -24,12 +24,12 @@ struct Outcome {
   // certified, or what failed: invalid, wrong_topology, undecided, mc_disagreement (methods M and
   // C of the oracle differ), exception (something threw), error (the check does not apply).
   cases::CheckKind kind = cases::CheckKind::certified;
-  std::string detail;                       // what the check reported, in words
-  std::vector<int> intervals;               // tptd: the failing rows; std: {j}; ctd: {j1, j2}
-  std::vector<double> isovalues;            // std/ctd: the exact isovalues of those intervals
-  std::vector<std::string> disagreements;   // tptd: double vs exact decisions
-  bool degenerate = false;                  // the oracle reports a degeneracy of the cell
-  std::string exact_case;                   // tptd: the exact case ("i".."v")
+  std::string detail;                      // what the check reported, in words
+  std::vector<int> intervals;              // tptd: the failing rows; std: {j}; ctd: {j1, j2}
+  std::vector<double> isovalues;           // std/ctd: the exact isovalues of those intervals
+  std::vector<std::string> disagreements;  // tptd: double vs exact decisions
+  bool degenerate = false;                 // the oracle reports a degeneracy of the cell
+  std::string exact_case;                  // tptd: the exact case ("i".."v")
   bool failed() const { return kind != cases::CheckKind::certified; }
 };
 

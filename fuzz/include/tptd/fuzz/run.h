@@ -1,8 +1,9 @@
 #pragma once
 // The fuzz run: global item g = 0, 1, 2, ... is cell g / D of distribution dists[g % D] (D =
-// dists.size()), so a distribution's cells are the same whether it runs alone or in the mix. A shard
-// i/n takes the items whose cell index (g / D) is i mod n: the n shards together cover exactly the
-// unsharded run. --cells N: the items g < start + N of the unsharded run; --seconds T: stop after T.
+// dists.size()), so a distribution's cells are the same whether it runs alone or in the mix. A
+// shard i/n takes the items whose cell index (g / D) is i mod n: the n shards together cover
+// exactly the unsharded run. --cells N: the items g < start + N of the unsharded run; --seconds T:
+// stop after T.
 //
 // Start here for tptd_fuzz (namespace tptd::fuzz), the cube fuzzer behind `tptd fuzz`: run (here)
 // draws cells (distributions.h), checks each scheme on them (check.h), shrinks the failures and
@@ -24,31 +25,31 @@ struct RunOptions {
   std::vector<Dist> dists = all_distributions();
   std::vector<Scheme> schemes = {Scheme::tptd, Scheme::std_single, Scheme::ctd};
   std::uint64_t seed = 1;
-  long start = 0;              // first global item
-  long cells = -1;             // items of the unsharded run (-1: no limit)
-  double seconds = -1;         // wall-clock limit (-1: none)
-  int shard = 0, shards = 1;   // shards >= 1, 0 <= shard < shards (not checked)
-  int max_shrink = 20;         // failures shrunk per run, at most two per (dist, scheme, kind;
-                               // tptd: also exact case, disagreement topic)
-  int max_listed = 50;         // failures kept in the summary (besides the shrunk ones)
-  std::string corpus_dir;      // "" : nothing written
+  long start = 0;             // first global item
+  long cells = -1;            // items of the unsharded run (-1: no limit)
+  double seconds = -1;        // wall-clock limit (-1: none)
+  int shard = 0, shards = 1;  // shards >= 1, 0 <= shard < shards (not checked)
+  int max_shrink = 20;        // failures shrunk per run, at most two per (dist, scheme, kind;
+                              // tptd: also exact case, disagreement topic)
+  int max_listed = 50;        // failures kept in the summary (besides the shrunk ones)
+  std::string corpus_dir;     // "" : nothing written
   // Called after every cell (the caller throttles).
   std::function<void(const struct RunSummary&, double elapsed)> progress;
 };
 
 struct SchemeCounts {
-  long checked = 0;            // cells (std: (cell, interval); ctd: (cell, a, b)) checked
+  long checked = 0;  // cells (std: (cell, interval); ctd: (cell, a, b)) checked
   long certified = 0;
   long failures = 0;
-  long disagreements = 0;      // tptd: double decisions differ from the exact ones (certified or not)
+  long disagreements = 0;  // tptd: double decisions differ from the exact ones (certified or not)
   long disagreements_certified = 0;  // ... and the certificate holds anyway (not failures)
-  long skipped = 0;            // std/ctd: no (pair of) exact isovalue interval(s)
+  long skipped = 0;                  // std/ctd: no (pair of) exact isovalue interval(s)
   double seconds = 0;
 };
 
 struct DistCounts {
   long cells = 0;
-  double seconds = 0;          // checking time, shrinking left out
+  double seconds = 0;  // checking time, shrinking left out
   std::map<Scheme, SchemeCounts> schemes;
   std::map<std::pair<Scheme, cases::CheckKind>, long> failure_kinds;  // failures per scheme, kind
 };
@@ -62,17 +63,18 @@ struct Failure {
   bool shrunk = false;
   Cell shrunk_cell;
   Outcome shrunk_outcome;
-  std::string file;            // corpus file (when written or already there)
+  std::string file;  // corpus file (when written or already there)
   bool new_file = false;
-  std::string command;         // one line that reproduces it
+  std::string command;  // one line that reproduces it
 };
 
 struct RunSummary {
   RunOptions options;
   long cells = 0;
   long last_item = -1;
-  double seconds = 0;           // wall clock, shrinking included
-  double shrink_seconds = 0;    // spent shrinking (left out of the per-distribution and per-scheme rates)
+  double seconds = 0;  // wall clock, shrinking included
+  double shrink_seconds =
+      0;  // spent shrinking (left out of the per-distribution and per-scheme rates)
   int shrunk = 0;
   std::map<Dist, DistCounts> dists;
   long failures = 0;

@@ -26,7 +26,7 @@ class JsonWriter {
   JsonWriter& begin_array();
   JsonWriter& end_array();
   JsonWriter& key(std::string_view k);  // k written as json_string(k)
-  JsonWriter& value(double v);  // +-infinity as the strings "inf" / "-inf", NaN as null
+  JsonWriter& value(double v);          // +-infinity as the strings "inf" / "-inf", NaN as null
   JsonWriter& value(long long v);
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(bool v);

@@ -40,30 +40,31 @@ struct CertifyOptions {
 };
 
 struct IntervalRow {
-  int index = 0;                     // the interval j, 0..ExactAnalysis::level_count
-  double lower = 0, upper = 0;       // approximations of the bounds (-inf / +inf at the ends)
-  double isovalue = 0;               // exact dyadic (unless isovalue_text is non-empty)
-  std::string isovalue_text;         // exact "p/q"
-  Topology trilinear;                // method M (method C where M is undecided, see trilinear_by_c)
-  bool trilinear_by_c = false;       // M could not decide (degenerate Morse data); C decided
-  Topology pl;                       // the decomposition
+  int index = 0;                // the interval j, 0..ExactAnalysis::level_count
+  double lower = 0, upper = 0;  // approximations of the bounds (-inf / +inf at the ends)
+  double isovalue = 0;          // exact dyadic (unless isovalue_text is non-empty)
+  std::string isovalue_text;    // exact "p/q"
+  Topology trilinear;           // method M (method C where M is undecided, see trilinear_by_c)
+  bool trilinear_by_c = false;  // M could not decide (degenerate Morse data); C decided
+  Topology pl;                  // the decomposition
   bool mc33_checked = false;
-  bool mc33_agrees = true;           // method C == method M (when both decided)
-  std::string mc33_configuration;    // method C's MC33 configuration, "4.1.2" (Mc33Configuration)
+  bool mc33_agrees = true;         // method C == method M (when both decided)
+  std::string mc33_configuration;  // method C's MC33 configuration, "4.1.2" (Mc33Configuration)
   bool decided = true;
-  bool match = false;                // decided and PL == trilinear
-  std::string note;                  // why undecided / what differs
+  bool match = false;  // decided and PL == trilinear
+  std::string note;    // why undecided / what differs
 };
 
 struct Validity {
-  // The face rule checked per face (Scheme::std_single: 'a' ambiguous at w, split; 'f' forced, split;
-  // 'k' Kuhn diagonal; other schemes: 's' split at the saddle, 'k' Kuhn, 'o' the other diagonal).
+  // The face rule checked per face (Scheme::std_single: 'a' ambiguous at w, split; 'f' forced,
+  // split; 'k' Kuhn diagonal; other schemes: 's' split at the saddle, 'k' Kuhn, 'o' the other
+  // diagonal).
   std::array<char, 6> face_rule{};
-  bool combinatorial = false;        // identities unique, every interior triangle in exactly two
-                                     // tets (opposite orientations), boundary == prescribed faces
+  bool combinatorial = false;         // identities unique, every interior triangle in exactly two
+                                      // tets (opposite orientations), boundary == prescribed faces
   std::vector<std::string> problems;  // one entry per problem found
-  ExactValidity exact_positions;     // vertices at their exact identities
-  ExactValidity double_positions;    // vertices at the emitted doubles
+  ExactValidity exact_positions;      // vertices at their exact identities
+  ExactValidity double_positions;     // vertices at the emitted doubles
   bool ok() const {
     return combinatorial && exact_positions.all_positive && exact_positions.volume_is_one &&
            double_positions.all_positive && double_positions.volume_is_one;
@@ -73,15 +74,15 @@ struct Validity {
 struct Certificate {
   Cell cell;
   Scheme scheme = Scheme::tptd;
-  Decomposition decomposition;             // the decomposition under test
+  Decomposition decomposition;  // the decomposition under test
   ExactAnalysis analysis;
-  std::vector<IntervalRow> rows;           // one per interval, 0..analysis.level_count
+  std::vector<IntervalRow> rows;  // one per interval, 0..analysis.level_count
   Validity validity;
   std::vector<std::string> disagreements;  // double decisions vs exact ones
   std::string exact_case;                  // exact TPTD case ("i".."v", "impossible")
   bool all_decided = true;
-  bool all_match = true;                   // every decided row matches
-  bool mc33_agrees = true;                 // M == C on every row both decided
+  bool all_match = true;    // every decided row matches
+  bool mc33_agrees = true;  // M == C on every row both decided
   // Proves the scheme right on the cell: valid, every row decided and matching.
   bool certified() const { return validity.ok() && all_decided && all_match; }
   std::vector<int> failing_rows() const;  // indices of the decided rows that do not match
@@ -112,13 +113,14 @@ Certificate certify(const Cell& cell, const Decomposition& decomposition, Scheme
 // One interval on which method M and method C disagree.
 struct MethodDisagreement {
   int interval = 0;
-  double isovalue = 0;             // exact dyadic, or an approximation of the exact "p/q"
-  bool decided_half_only = false;  // M undecided (degenerate Morse data): the half M decided differs
-  Topology morse, mc33;            // M's and C's answers
+  double isovalue = 0;  // exact dyadic, or an approximation of the exact "p/q"
+  bool decided_half_only =
+      false;             // M undecided (degenerate Morse data): the half M decided differs
+  Topology morse, mc33;  // M's and C's answers
   std::string mc33_configuration;  // the interval's MC33 configuration (from C)
 };
 struct MethodComparison {
-  int compared = 0;                // intervals compared (wholly, or the half M decides)
+  int compared = 0;  // intervals compared (wholly, or the half M decides)
   std::vector<MethodDisagreement> disagreements;
 };
 // Method M vs method C on every interval of a cell (no decomposition).

@@ -30,10 +30,10 @@ enum class FaceStatus : unsigned char {
 
 struct ExactFace {
   FaceStatus status = FaceStatus::none;
-  int level = -1;            // when inside
-  int inward_sign = 0;       // sign of the derivative of F into the cube at the saddle (inside)
-  std::array<int, 2> up{};   // the two corners of the face above the saddle value (inside)
-  std::array<int, 2> down{}; // the two below
+  int level = -1;             // when inside
+  int inward_sign = 0;        // sign of the derivative of F into the cube at the saddle (inside)
+  std::array<int, 2> up{};    // the two corners of the face above the saddle value (inside)
+  std::array<int, 2> down{};  // the two below
   // On the boundary, but separated once ties are broken by corner number (core's simulation of
   // simplicity): core uses this face saddle, placed 1/1024 inside the face (the position this
   // oracle then checks), with the exact critical value.
@@ -41,11 +41,11 @@ struct ExactFace {
 };
 
 struct ExactBody {
-  int level = -1;                  // the level of the saddle's value
-  int det_sign = 0;                // sign of F_xy F_xz F_yz at the saddle (= sign of det Hessian)
-  int fxy_sign = 0;                // sign of F_xy at the saddle
-  std::array<int, 2> plus_join{};  // U+ 1-handle (det > 0): corners whose components it joins
-  std::array<int, 2> minus_join{}; // U- 1-handle (det < 0): corners whose components it joins
+  int level = -1;                   // the level of the saddle's value
+  int det_sign = 0;                 // sign of F_xy F_xz F_yz at the saddle (= sign of det Hessian)
+  int fxy_sign = 0;                 // sign of F_xy at the saddle
+  std::array<int, 2> plus_join{};   // U+ 1-handle (det > 0): corners whose components it joins
+  std::array<int, 2> minus_join{};  // U- 1-handle (det < 0): corners whose components it joins
 };
 
 struct Degeneracy {
@@ -54,28 +54,28 @@ struct Degeneracy {
 };
 
 struct ExactValidity {
-  bool checked = false;           // false: not computed (no decomposition, or validity off)
-  bool all_positive = false;      // every tet positively oriented (exact)
+  bool checked = false;       // false: not computed (no decomposition, or validity off)
+  bool all_positive = false;  // every tet positively oriented (exact)
   int non_positive_tets = 0;
-  bool volume_is_one = false;     // sum of volumes exactly 1
-  std::string volume_text;        // the exact sum (when computed exactly) or "1 (implied)"
+  bool volume_is_one = false;  // sum of volumes exactly 1
+  std::string volume_text;     // the exact sum (when computed exactly) or "1 (implied)"
 };
 
 struct ExactAnalysis {
-  std::array<double, 8> corner_values{};   // the cell
+  std::array<double, 8> corner_values{};  // the cell
   int level_count = 0;
-  std::vector<double> level_approx;        // a double near each level's exact value
-  std::vector<double> isovalue;            // level_count + 1 exact isovalues (doubles, exact dyadics)
+  std::vector<double> level_approx;  // a double near each level's exact value
+  std::vector<double> isovalue;      // level_count + 1 exact isovalues (doubles, exact dyadics)
   std::vector<std::string> isovalue_text;  // "" when isovalue[j] is exact; else the exact "p/q"
                                            // (isovalue[j] is then only an approximation)
   std::array<int, 8> corner_level{};       // the level of each corner value
   std::array<ExactFace, 6> face{};
-  int face_count = 0;                       // exact s_f
-  int body_count = 0;                       // exact s_b (strictly inside)
-  std::array<ExactBody, 2> body{};          // ascending value
-  bool body_equal_values = false;           // the two body saddles have equal values (h == 0 never has 2)
+  int face_count = 0;               // exact s_f
+  int body_count = 0;               // exact s_b (strictly inside)
+  std::array<ExactBody, 2> body{};  // ascending value
+  bool body_equal_values = false;   // the two body saddles have equal values (h == 0 never has 2)
   std::vector<Degeneracy> degeneracies;
-  std::vector<std::string> notes;           // harmless oddities (coinciding critical values...)
+  std::vector<std::string> notes;  // harmless oddities (coinciding critical values...)
 
   // The decomposition under test (when given).
   std::vector<int> vertex_level;            // per decomposition vertex
@@ -83,7 +83,7 @@ struct ExactAnalysis {
   ExactValidity valid_exact;                // with vertices at their exact identities
   ExactValidity valid_double;               // with the double coordinates emitted
 
-  bool filtered = true;                     // true when the interval filter decided everything
+  bool filtered = true;  // true when the interval filter decided everything
 };
 
 struct AnalysisOptions {
@@ -107,11 +107,11 @@ ExactAnalysis analyze_exact(const Cell& cell, const Decomposition* decomposition
 // for reports.
 struct ExactTexts {
   std::array<std::string, 8> corner_value;
-  std::array<std::string, 6> face_value;          // "" when no face saddle
+  std::array<std::string, 6> face_value;  // "" when no face saddle
   std::array<std::array<std::string, 3>, 6> face_position;
   std::array<std::string, 2> body_value;
   std::array<std::array<std::string, 3>, 2> body_position;
-  std::string discriminant;                       // D of the shared square root, "" if h == 0
+  std::string discriminant;  // D of the shared square root, "" if h == 0
   std::array<double, 6> face_value_approx{};
   std::array<std::array<double, 3>, 6> face_position_approx{};
   std::array<double, 2> body_value_approx{};

@@ -32,8 +32,8 @@ namespace tptd::verify {
 using Grid = ::tptd::Volume;
 
 // An exact rational, as text: "p/q", "p", or a decimal literal ("150.5", "-1.25e-3"), which is
-// read as the exact decimal it spells (NOT as the double nearest to it). Normalized to "p/q" (q > 0,
-// lowest terms) by normalize_rational; from_double gives the exact value of a double.
+// read as the exact decimal it spells (NOT as the double nearest to it). Normalized to "p/q" (q >
+// 0, lowest terms) by normalize_rational; from_double gives the exact value of a double.
 struct Rational {
   std::string text = "0/1";
 };
@@ -53,9 +53,9 @@ double rational_approx(const Rational& r);
 int compare_rationals(const Rational& a, const Rational& b);
 
 enum class Nudge : unsigned char {
-  none,   // a critical isovalue is reported and nothing is certified
-  up,     // a critical isovalue is replaced by the nearest regular rational above it (see below)
-  down,   // ... below it
+  none,  // a critical isovalue is reported and nothing is certified
+  up,    // a critical isovalue is replaced by the nearest regular rational above it (see below)
+  down,  // ... below it
 };
 
 struct GlobalOptions {
@@ -64,28 +64,29 @@ struct GlobalOptions {
 };
 
 enum class GlobalStatus : unsigned char {
-  certified,   // every cell decided, Betti numbers exact
-  critical,    // the isovalue is a critical value: nothing certified
-  undecided,   // some cell could not be decided (a degenerate cell whose level could not be
-               // located, or where neither Morse method M nor MC33 method C decides): nothing certified
-  bad_input,   // dims < 2 on some axis, wrong value count, a NaN or infinite sample
+  certified,  // every cell decided, Betti numbers exact
+  critical,   // the isovalue is a critical value: nothing certified
+  undecided,  // some cell could not be decided (a degenerate cell whose level could not be
+              // located, or where neither Morse method M nor MC33 method C decides): nothing
+              // certified
+  bad_input,  // dims < 2 on some axis, wrong value count, a NaN or infinite sample
 };
 const char* to_string(GlobalStatus s);  // "certified", "critical", "undecided", "bad_input"
 
 // Where an isovalue is critical: the first critical point found (in cell order).
 struct CriticalWitness {
-  std::string kind;   // "sample", "face saddle", "body saddle", "degenerate critical set"
+  std::string kind;  // "sample", "face saddle", "body saddle", "degenerate critical set"
   std::array<std::size_t, 3> where{0, 0, 0};  // the sample's index, or the cell's lowest corner
-  int face = -1;      // for a face saddle: the face (0..5, README's numbering) of that cell
+  int face = -1;  // for a face saddle: the face (0..5, README's numbering) of that cell
 };
 
 struct GlobalTopology {
   GlobalStatus status = GlobalStatus::bad_input;
-  std::string message;             // why not certified
-  Rational isovalue;               // the value the Betti numbers belong to (after a nudge)
-  Rational requested;              // the value asked for
+  std::string message;  // why not certified
+  Rational isovalue;    // the value the Betti numbers belong to (after a nudge)
+  Rational requested;   // the value asked for
   bool nudged = false;
-  Betti plus, minus, surface;      // U+ = {F >= w}, U- = {F <= w}, S = {F = w}
+  Betti plus, minus, surface;  // U+ = {F >= w}, U- = {F <= w}, S = {F = w}
   // When the requested value is critical: what makes it so, and the nearest regular rationals:
   // regular_below < w < regular_above, with no critical value of the grid in [regular_below, w)
   // and none in (w, regular_above] (each is the dyadic rational with the fewest bits that fits,
@@ -107,20 +108,22 @@ struct GlobalTopology {
 // @param[in] options  whether a critical w is nudged, and the filter
 // @return  the status, the Betti numbers of U+, U-, S when certified, the witness and regular
 //          neighbours when w is critical, and counts of the work done
-GlobalTopology global_topology(const Grid& grid, const Rational& w, const GlobalOptions& options = {});
+GlobalTopology global_topology(const Grid& grid, const Rational& w,
+                               const GlobalOptions& options = {});
 
 struct GlobalIntervalTopology {
   GlobalStatus status = GlobalStatus::bad_input;
   std::string message;
-  Betti interval;                  // I = {A <= F <= B}
-  GlobalTopology at_a, at_b;       // the two thresholds (each may be nudged by options.nudge)
+  Betti interval;             // I = {A <= F <= B}
+  GlobalTopology at_a, at_b;  // the two thresholds (each may be nudged by options.nudge)
 };
 // A < B required (else bad_input). A nudge that would make A >= B is bad_input too.
 // @param[in] grid, options  as global_topology, which runs at A and at B
 // @param[in] a, b           the thresholds A < B
 // @return  the worse status of the two thresholds (message prefixed "A: " or "B: "), or I's
 //          Betti numbers when both are certified
-GlobalIntervalTopology global_interval_topology(const Grid& grid, const Rational& a, const Rational& b,
+GlobalIntervalTopology global_interval_topology(const Grid& grid, const Rational& a,
+                                                const Rational& b,
                                                 const GlobalOptions& options = {});
 
 // I from the thresholds by Mayer-Vietoris (docs): B = I u ({F <= A} + {F >= B}), I n (...) =

@@ -8,7 +8,8 @@
 //     b0 = components, chi = V - E + F, b2 = components without boundary edges, b1 = b0 + b2 - chi.
 //   tets: every triangle in one or two tets and every vertex link (the triangles opposite the
 //     vertex) connected; b0, chi = V - E + F - T, b2 = (boundary surface components) - b0 (a
-//     compact 3-manifold in R^3 has b2 = boundary components - 1 per component), b1 = b0 + b2 - chi.
+//     compact 3-manifold in R^3 has b2 = boundary components - 1 per component), b1 = b0 + b2 -
+//     chi.
 // Otherwise `betti_claimed` is false and the counts of what is non-manifold are reported.
 //
 // Start here: mesh_topology(mesh), for a TetMesh or a TriMesh (core's mesh.h).
@@ -22,22 +23,23 @@ namespace tptd::verify {
 
 struct MeshTopology {
   bool betti_claimed = false;
-  std::string why_not;              // when not claimed
+  std::string why_not;  // when not claimed
   Betti betti;
   long long chi = 0;
-  std::size_t vertices = 0;         // after merging
+  std::size_t vertices = 0;            // after merging
   std::size_t duplicate_vertices = 0;  // input points merged into an earlier one
-  std::size_t unused_vertices = 0;  // merged points in no element
+  std::size_t unused_vertices = 0;     // merged points in no element
   std::size_t edges = 0, triangles = 0, tets = 0;
-  std::size_t degenerate_elements = 0;  // an element with a repeated (merged) vertex
-  std::size_t duplicate_elements = 0;   // the same vertex set twice
-  std::size_t boundary_edges = 0;       // triangle meshes: edges in one triangle
-  std::size_t non_manifold_edges = 0;   // triangle meshes: edges in three or more triangles
-  std::size_t boundary_triangles = 0;   // tet meshes: triangles in one tet
+  std::size_t degenerate_elements = 0;     // an element with a repeated (merged) vertex
+  std::size_t duplicate_elements = 0;      // the same vertex set twice
+  std::size_t boundary_edges = 0;          // triangle meshes: edges in one triangle
+  std::size_t non_manifold_edges = 0;      // triangle meshes: edges in three or more triangles
+  std::size_t boundary_triangles = 0;      // tet meshes: triangles in one tet
   std::size_t non_manifold_triangles = 0;  // tet meshes: triangles in three or more tets
-  std::size_t non_manifold_vertices = 0;   // vertex link not a single path/cycle (surface) or not connected (tets)
+  std::size_t non_manifold_vertices =
+      0;  // vertex link not a single path/cycle (surface) or not connected (tets)
   std::size_t inverted_tets = 0, flat_tets = 0;  // exact orientation of the merged points
-  std::size_t bad_indices = 0;          // indices out of range (then nothing else is computed)
+  std::size_t bad_indices = 0;  // indices out of range (then nothing else is computed)
   std::size_t non_finite_points = 0;
 };
 

@@ -43,7 +43,7 @@ struct Topology {
   SetTopology plus, minus;  // U+, U-
   Betti surface;            // S (decided when both plus and minus are)
   bool decided() const { return plus.decided && minus.decided; }
-  std::string reason;       // why not decided
+  std::string reason;  // why not decided
   bool same_as(const Topology& o) const {
     return plus == o.plus && minus == o.minus && surface == o.surface;
   }
@@ -74,11 +74,11 @@ std::vector<Topology> mc33_topology(const ExactAnalysis& analysis);
 // The Marching Cubes 33 configuration (Chernyaev 1995) of one isovalue interval. Configurations are
 // counted up to the 24 rotations and complement: 11/14 and 12.2/12.3 are mirror images.
 struct Mc33Configuration {
-  int lorensen = 0;            // 0..14 (sign pattern class under rotations and complement)
-  std::string name;            // "4.1.2", "13.5.1", ...; "0" for no surface; "?..." if unlisted
+  int lorensen = 0;  // 0..14 (sign pattern class under rotations and complement)
+  std::string name;  // "4.1.2", "13.5.1", ...; "0" for no surface; "?..." if unlisted
   int ambiguous_faces = 0;
-  int joined_faces = 0;        // ambiguous faces where the marked (minority sign) corners are joined
-  Betti surface;               // method C's S
+  int joined_faces = 0;  // ambiguous faces where the marked (minority sign) corners are joined
+  Betti surface;         // method C's S
   bool listed() const { return !name.empty() && name[0] != '?'; }
 };
 

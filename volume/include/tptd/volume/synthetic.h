@@ -21,7 +21,7 @@ namespace tptd::volume {
 struct SyntheticInfo {
   std::string_view name;
   std::string_view description;
-  double alpha, beta;  // a default interval
+  double alpha, beta;        // a default interval
   std::size_t default_size;  // samples per axis
 };
 

@@ -40,7 +40,7 @@ inline constexpr std::uint8_t kStdCaseBase = 10;
 
 struct VolumeOptions {
   Scheme scheme = Scheme::tptd;  // any; five_fold gives cell (i,j,k) parity (i+j+k) % 2
-  unsigned threads = 1;  // 0: std::thread::hardware_concurrency(); at most nz - 1 are used
+  unsigned threads = 1;          // 0: std::thread::hardware_concurrency(); at most nz - 1 are used
   // Called from the calling thread with the fraction of cells done, at most every ~0.1 s.
   std::function<void(double)> progress;
 };
@@ -63,7 +63,7 @@ struct VolumeStats {
   std::uint64_t tets = 0, triangles = 0, vertices = 0;
   double seconds_extract = 0;  // decomposition + clipping / marching, all threads
   double seconds_merge = 0;    // joining the per-thread pieces
-  unsigned threads = 1;  // threads used
+  unsigned threads = 1;        // threads used
 };
 
 // Common to the three functions below:
