@@ -7,7 +7,7 @@
 # all schemes; a critical value is nudged up to the nearest regular one, and the table says so).
 #
 # usage: benchmarks/audit/certify_schemes.sh [--build DIR] [--out DIR] [--docs] [--quick]
-#                                           [--only NAME[,NAME...]]
+#                                           [--only NAME[,NAME...]] [--crop N]
 #   --build DIR  the build with the tptd program (default build/)
 #   --out DIR    where results.jsonl (one certify JSON line per scheme and value) and table.md go
 #                (default out/audit-schemes)
@@ -18,6 +18,9 @@
 #   --proved-only  only the schemes that must certify (TPTD, STD; TPTD, CTD): half the time on
 #                the largest volumes
 #   --resume     keep DIR/results.jsonl and run only the values not in it yet
+#   --crop N     the real volumes (ch2, ch2better, mr-head) as their centred N^3 blocks (made by
+#                crop_volume.py into DIR/volumes/, named ch2-N etc.): the whole volumes cost
+#                one to three minutes of exact work per value
 #   --table-only no runs: the table from an existing DIR/results.jsonl (e.g. runs of --only
 #                subsets concatenated)
 # Volumes that are not installed are listed as missing. Exit status 1 when a TPTD or STD
@@ -32,6 +35,7 @@ only=""
 table_only=0
 proved_only=0
 resume=0
+crop=0
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$2; shift 2 ;;
@@ -42,13 +46,28 @@ while [ $# -gt 0 ]; do
     --table-only) table_only=1; shift ;;
     --proved-only) proved_only=1; shift ;;
     --resume) resume=1; shift ;;
+    --crop) crop=$2; shift 2 ;;
     *) echo "certify_schemes.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 tptd=$build/tptd
 [ -x "$tptd" ] || { echo "certify_schemes.sh: no $tptd (build it first)" >&2; exit 2; }
 mkdir -p "$out"
-exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" "$table_only" "$proved_only" "$resume" <<'PY'
+if [ "$crop" -gt 0 ] && [ "$table_only" -eq 0 ]; then
+  mkdir -p "$out/volumes"
+  brain=/usr/share/doc/tachyon/examples/scenes/vol/brain.256x256x109
+  for v in ch2 ch2better mr-head; do
+    case $v in
+      mr-head) src=("$brain" --dims 256,256,109 --type uint8) ;;
+      *) src=("/usr/share/mricron/templates/$v.nii.gz") ;;
+    esac
+    [ -e "${src[0]}" ] || continue
+    at=$(/usr/bin/python3 "$root/benchmarks/audit/crop_volume.py" "${src[@]}" --block "$crop" \
+      --dump "$build/benchmarks/audit/tptd_audit_dump_volume" -o "$out/volumes/$v-$crop.nrrd")
+    echo "$v: the ${crop}^3 block at $at" >&2
+  done
+fi
+exec /usr/bin/python3 - "$tptd" "$out" "$docs" "$quick" "$only" "$root" "$table_only" "$proved_only" "$resume" "$crop" <<'PY'
 import gzip, json, math, os, platform, struct, subprocess, sys, time
 import numpy as np
 
@@ -56,6 +75,7 @@ tptd, out, docs, quick, only, root = sys.argv[1], sys.argv[2], sys.argv[3] == "1
 table_only = sys.argv[7] == "1"
 proved_only = sys.argv[8] == "1"
 resume = sys.argv[9] == "1"
+crop = int(sys.argv[10])
 ISO_SCHEMES = ["tptd", "std"] + ([] if proved_only else ["5fold", "6fold"])
 INTERVAL_SCHEMES = ["tptd", "ctd"] + ([] if proved_only else ["5fold", "6fold"])
 PROVED = {("isosurface", "tptd"), ("isosurface", "std"), ("interval_volume", "tptd"), ("interval_volume", "ctd")}
@@ -96,14 +116,9 @@ def nifti(path):
 
 MR_HEAD = "/usr/share/doc/tachyon/examples/scenes/vol/brain.256x256x109"
 n_syn = 12 if quick else None
-# Hand-picked values for the synthetic volumes (their features: the sphere's radius, the dumbbell's
-# thin rod (radius 0.05) and ring (0.04) near 0, the tangle's saddles); None: quantiles.
-PICKED = {
-    "sphere": [-0.5, -0.35, -0.2, -0.05, 0.0, 0.1, 0.25, 0.4, 0.6, 0.9],
-    "dumbbell": [-0.25, -0.15, -0.1, -0.06, -0.035, -0.02, -0.01, 0.005, 0.03, 0.1],
-    "marschner-lobb": [0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.85],
-    "tangle": [-6, -4, -2, -0.5, 0, 0.5, 2, 4, 8, 15],
-}
+# Hand-picked values for the synthetic volumes (their features), shared with the peer audit.
+sys.path.insert(0, os.path.join(root, "benchmarks", "audit"))
+from peer_meshes import PICKED, read_tptd_nrrd  # noqa: E402
 VOLUMES = [
     ("sphere", ["--synthetic", "sphere", "--size", str(n_syn or 32)], lambda: synthetic("sphere", n_syn or 32)),
     ("dumbbell", ["--synthetic", "dumbbell", "--size", str(n_syn or 48)], lambda: synthetic("dumbbell", n_syn or 48)),
@@ -118,10 +133,16 @@ VOLUMES = [
     ("mr-head", [MR_HEAD, "--dims", "256,256,109", "--type", "uint8"],
      lambda: np.fromfile(MR_HEAD, dtype=np.uint8).astype(np.float64)),
 ]
+if crop:
+    def cropped(name):
+        path = os.path.join(out, "volumes", f"{name}-{crop}.nrrd")
+        return (f"{name}-{crop}", [path], lambda: read_tptd_nrrd(path)[3])
+
+    VOLUMES = [cropped(v[0]) if v[0] in ("ch2", "ch2better", "mr-head") else v for v in VOLUMES]
 if quick:
     VOLUMES = VOLUMES[:5]
 if only:
-    VOLUMES = [v for v in VOLUMES if v[0] in only.split(",")]
+    VOLUMES = [v for v in VOLUMES if v[0] in only.split(",") or v[0].rsplit("-", 1)[0] in only.split(",")]
 
 
 def short(x):
@@ -229,7 +250,8 @@ for rec in results:
         failures.append((rec["volume"], rec["kind"], "-", rec["value"], [f"exit {rec['exit']}: {rec['error']}"], None, None))
 
 def volume_line(name, vargs):
-    return f"`{' '.join(vargs).replace('/usr/share/mricron/templates/', '').replace(MR_HEAD, 'brain.256x256x109')}`"
+    text = ' '.join(os.path.relpath(x, root) if x.startswith(root) else x for x in vargs)
+    return f"`{text.replace('/usr/share/mricron/templates/', '').replace(MR_HEAD, 'brain.256x256x109')}`"
 
 md = []
 md.append("| volume | set | scheme | values | certified | failed | wrong cells (in failed) | cells with degenerate elements | non-manifold edges / triangles | inverted tets | values nudged | build + check s |")
@@ -262,7 +284,8 @@ if failures:
 else:
     md.append("Failures of a proved scheme (TPTD/STD isosurfaces, TPTD/CTD interval volumes): none.")
 md.append("")
-md.append(f"Generated by `benchmarks/audit/certify_schemes.sh{' --quick' if quick else ''}` on {platform.node()}, "
+flags = (" --quick" if quick else "") + (f" --crop {crop}" if crop else "")
+md.append(f"Generated by `benchmarks/audit/certify_schemes.sh{flags}` on {platform.node()}, "
           f"{time.strftime('%Y-%m-%d')}; raw results: `{os.path.relpath(out, root)}/results.jsonl`.")
 table = "\n".join(md) + "\n"
 open(os.path.join(out, "table.md"), "w").write(table)

@@ -225,16 +225,33 @@ def peer_versions(methods):
     return out
 
 
-def isovalue_list(values, n):
-    """n isovalues at the 5th..95th percentiles of the samples above the lowest one (the
-    background; n = 1: the median). Integer data: each percentile's floor plus 2^-20, which no
-    sample and no face saddle of integers below 2^18 in magnitude can equal (a face saddle's
-    denominator a+d-b-c is below 2^20). Other data: the percentile to 4 significant digits."""
-    above = values[values > values.min()]
+# Hand-picked isovalues for the synthetic volumes at their default sizes, around their features
+# (the sphere's radius; the dumbbell's thin rod (radius 0.05) and ring (0.04), which vanish near
+# -0.05 and -0.04; the tangle's saddles). certify_schemes.sh uses the same ones.
+PICKED = {
+    "sphere": [-0.5, -0.35, -0.2, -0.05, 0.0, 0.1, 0.25, 0.4, 0.6, 0.9],
+    "dumbbell": [-0.25, -0.15, -0.1, -0.06, -0.035, -0.02, -0.01, 0.005, 0.03, 0.1],
+    "marschner-lobb": [0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.85],
+    "tangle": [-6, -4, -2, -0.5, 0, 0.5, 2, 4, 8, 15],
+}
+
+
+def isovalue_list(values, n, picked=None):
+    """n isovalues: a synthetic volume's PICKED ones (every (len/n)-th) when given, else at the
+    5th..95th percentiles of the samples above the lowest one (the background; n = 1: the
+    median). Integer data: each percentile's floor plus 0.37, as certify_schemes.sh takes them:
+    far from every sample (a peer's float32 vertices keep the cut points off the corners) and
+    rarely a face saddle value (p/d with d = a + c - b - d, a multiple of 100 here). Other data:
+    the percentile to 4 significant digits. Values are distinct and inside the samples' range."""
+    lo, hi = float(values.min()), float(values.max())
+    if picked:
+        inside = [w for w in picked if lo < w < hi]
+        return [float(w) for w in inside[:: max(1, len(inside) // n)][:n]]
+    above = values[values > lo]
     qs = np.percentile(above if above.size else values, np.linspace(5, 95, n) if n > 1 else [50])
-    if np.all(values == np.floor(values)) and np.abs(values).max() < 2**18:
-        return [float(np.floor(q)) + 2.0**-20 for q in qs]
-    return [float("%.4g" % q) for q in qs]
+    if np.all(values == np.floor(values)):
+        return sorted({float(np.floor(q)) + 0.37 for q in qs})
+    return sorted({float("%.4g" % q) for q in qs})
 
 
 def main():
@@ -267,7 +284,8 @@ def main():
 
         with tempfile.TemporaryDirectory() as work:
             _, _, _, values = dump_volume(a, work)
-        print(" ".join("%r" % w for w in isovalue_list(values, a.print_isovalues)))
+        picked = PICKED.get(a.synthetic) if a.synthetic and not a.size else None
+        print(" ".join("%r" % w for w in isovalue_list(values, a.print_isovalues, picked)))
         return 0
     if not a.iso or not a.out:
         p.error("--iso and --out are required")

@@ -3,19 +3,30 @@
 # isosurface (peer_meshes.py), then each mesh certified by `tptd certify` when this build has it,
 # then a summary table (audit_summary.py). Usage:
 #   benchmarks/audit/run_audit.sh [--out DIR] [--volumes "ch2 brain sphere ..."] [--isovalues N]
-#                                 [--methods LIST] [--keep-meshes]
+#                                 [--methods LIST] [--keep-meshes] [--crop N]
+#                                 [--stage all|meshes|certify] [--docs]
 # Volumes: ch2, ch2better (mricron-data), brain (tachyon-doc's raw MR head), and the synthetic
 # sphere, dumbbell, marschner-lobb, tangle; default all of them, 10 isovalues each. Needs a built
 # tree (build/tptd, build/benchmarks/audit/tptd_audit_dump_volume) and
 # benchmarks/install-benchmark-deps.sh. The meshes are deleted after they are certified (they
 # reach 200 MB each on ch2) unless --keep-meshes.
+#   --crop N     the real volumes (ch2, ch2better, brain) as their centred N^3 blocks
+#                (crop_volume.py, written to DIR/volumes/), named ch2-N etc.: the full volumes cost
+#                about a minute of exact work per mesh
+#   --stage      meshes: only make the meshes (kept; e.g. while VTK 9.1 is installed);
+#                certify: only certify the meshes already in DIR; all (default): both
+#   --docs       audit_summary.py --docs: the table in docs/audit.md
 set -euo pipefail
+shopt -s nullglob
 cd "$(dirname "$0")/../.."
 out=out/audit
 volumes="ch2 ch2better brain sphere dumbbell marschner-lobb tangle"
 count=10
 methods=""
 keep=0
+crop=0
+stage=all
+docs=""
 while [ $# -gt 0 ]; do
   case $1 in
     --out) out=$2; shift 2 ;;
@@ -23,6 +34,9 @@ while [ $# -gt 0 ]; do
     --isovalues) count=$2; shift 2 ;;
     --methods) methods=$2; shift 2 ;;
     --keep-meshes) keep=1; shift ;;
+    --crop) crop=$2; shift 2 ;;
+    --stage) stage=$2; shift 2 ;;
+    --docs) docs=--docs; shift ;;
     *) echo "run_audit.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -32,6 +46,11 @@ templates=/usr/share/mricron/templates
 brain=/usr/share/doc/tachyon/examples/scenes/vol/brain.256x256x109
 
 volume_args() {
+  if [ "$crop" -gt 0 ]; then
+    case $1 in
+      ch2|ch2better|brain) echo "$out/volumes/$1-$crop.nrrd"; return ;;
+    esac
+  fi
   case $1 in
     ch2|ch2better) echo "$templates/$1.nii.gz" ;;
     brain) echo "$brain --dims 256,256,109 --type uint8" ;;
@@ -42,8 +61,12 @@ volume_args() {
 
 # The certification step: `tptd certify` comes from the exact global topology work (issue 11,
 # item 3). Until this build has it, the step is skipped with a message and the meshes are kept.
+case $stage in all|meshes|certify) ;; *) echo "run_audit.sh: bad --stage '$stage'" >&2; exit 2 ;; esac
+[ "$stage" = meshes ] && keep=1
 certify_available=0
-if "$tptd" certify --help >/dev/null 2>&1; then
+if [ "$stage" = meshes ]; then
+  :
+elif "$tptd" certify --help >/dev/null 2>&1; then
   certify_available=1
 else
   echo "run_audit.sh: '$tptd certify --help' does not work in this build: skipping the" \
@@ -52,20 +75,37 @@ fi
 
 mkdir -p "$out"
 for name in $volumes; do
+  dir=$out/$name
+  if [ "$crop" -gt 0 ] && [ "$stage" != certify ]; then
+    case $name in
+      ch2|ch2better|brain)
+        mkdir -p "$out/volumes"
+        crop_args=$(crop=0; volume_args "$name")
+        read -r -a full <<<"$crop_args"
+        at=$("$py" benchmarks/audit/crop_volume.py "${full[@]}" --block "$crop" \
+          -o "$out/volumes/$name-$crop.nrrd")
+        echo "== $name: the ${crop}^3 block at $at"
+        ;;
+    esac
+  fi
+  [ "$crop" -gt 0 ] && case $name in ch2|ch2better|brain) dir=$out/$name-$crop ;; esac
   read -r -a args <<<"$(volume_args "$name")"
   isos=$("$py" benchmarks/audit/peer_meshes.py "${args[@]}" --print-isovalues "$count")
   echo "== $name: isovalues $isos"
   for iso in $isos; do
-    dir=$out/$name
-    "$py" benchmarks/audit/peer_meshes.py "${args[@]}" --iso "$iso" --out "$dir" \
-      ${methods:+--methods "$methods"}
+    if [ "$stage" != certify ]; then
+      "$py" benchmarks/audit/peer_meshes.py "${args[@]}" --iso "$iso" --out "$dir" \
+        ${methods:+--methods "$methods"}
+    fi
     where="$dir/iso-$("$py" -c "print(repr(float('$iso')))")"  # as peer_meshes.py names it
     # ---- certification: one `tptd certify` per mesh; its exit status (0 match, 1 mismatch,
     # ---- 2 bad input, 3 non-regular isovalue) and --json report are kept next to the mesh.
     if [ "$certify_available" -eq 1 ]; then
+      # The meshes were made at the double nearest to $iso: certify that double, as "p/q".
+      exact=$("$py" -c "print('%d/%d' % float('$iso').as_integer_ratio())")
       for mesh in "$where"/*.ply; do
         status=0
-        "$tptd" certify "${args[@]}" --iso "$iso" --mesh "$mesh" --json \
+        "$tptd" certify "${args[@]}" --iso "$exact" --threads 1 --mesh "$mesh" --cells --json \
           >"${mesh%.ply}.certify.json" 2>"${mesh%.ply}.certify.log" || status=$?
         echo "$status" >"${mesh%.ply}.certify.status"
         [ "$keep" -eq 1 ] || rm -f "$mesh"
@@ -73,4 +113,4 @@ for name in $volumes; do
     fi
   done
 done
-"$py" benchmarks/audit/audit_summary.py "$out"
+[ "$stage" = meshes ] || "$py" benchmarks/audit/audit_summary.py "$out" $docs
