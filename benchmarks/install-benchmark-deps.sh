@@ -6,13 +6,14 @@
 #   python3-vtk9, python3-skimage
 #                 VTK 9.1's Python and scikit-image, for the peer isosurfaces of the audit
 #                 (benchmarks/audit/peer_meshes.py, run with Debian's /usr/bin/python3)
+#   python3-matplotlib  the audit's cell pictures (benchmarks/audit/draw_cell.py)
 # Then re-run cmake (or ./setup.sh build) so that the VTK benchmark is configured.
 set -euo pipefail
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 $sudo apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq libvtk9-dev mricron-data tachyon-doc \
-  python3-vtk9 python3-skimage >/dev/null
+  python3-vtk9 python3-skimage python3-matplotlib >/dev/null
 for p in mricron-data tachyon-doc; do
   dpkg -L "$p" | grep -E 'ch2|brain\.256' || true
 done

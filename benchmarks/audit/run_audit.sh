@@ -4,7 +4,7 @@
 # then a summary table (audit_summary.py). Usage:
 #   benchmarks/audit/run_audit.sh [--out DIR] [--volumes "ch2 brain sphere ..."] [--isovalues N]
 #                                 [--methods LIST] [--keep-meshes] [--crop N]
-#                                 [--stage all|meshes|certify] [--docs]
+#                                 [--stage all|meshes|certify] [--resume] [--docs]
 # Volumes: ch2, ch2better (mricron-data), brain (tachyon-doc's raw MR head), and the synthetic
 # sphere, dumbbell, marschner-lobb, tangle; default all of them, 10 isovalues each. Needs a built
 # tree (build/tptd, build/benchmarks/audit/tptd_audit_dump_volume) and
@@ -15,6 +15,7 @@
 #                about a minute of exact work per mesh
 #   --stage      meshes: only make the meshes (kept; e.g. while VTK 9.1 is installed);
 #                certify: only certify the meshes already in DIR; all (default): both
+#   --resume     do not certify a mesh again that has its .certify.status already
 #   --docs       audit_summary.py --docs: the table in docs/audit.md
 set -euo pipefail
 shopt -s nullglob
@@ -27,6 +28,7 @@ keep=0
 crop=0
 stage=all
 docs=""
+resume=0
 while [ $# -gt 0 ]; do
   case $1 in
     --out) out=$2; shift 2 ;;
@@ -37,6 +39,7 @@ while [ $# -gt 0 ]; do
     --crop) crop=$2; shift 2 ;;
     --stage) stage=$2; shift 2 ;;
     --docs) docs=--docs; shift ;;
+    --resume) resume=1; shift ;;
     *) echo "run_audit.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -104,6 +107,7 @@ for name in $volumes; do
       # The meshes were made at the double nearest to $iso: certify that double, as "p/q".
       exact=$("$py" -c "print('%d/%d' % float('$iso').as_integer_ratio())")
       for mesh in "$where"/*.ply; do
+        [ "$resume" -eq 1 ] && [ -e "${mesh%.ply}.certify.status" ] && continue
         status=0
         "$tptd" certify "${args[@]}" --iso "$exact" --threads 1 --mesh "$mesh" --cells --json \
           >"${mesh%.ply}.certify.json" 2>"${mesh%.ply}.certify.log" || status=$?
