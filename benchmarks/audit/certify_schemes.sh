@@ -210,7 +210,7 @@ for name, vargs, load in ([] if table_only else VOLUMES):
         code, lines, err, seconds = run(vargs + args)
         print(f"{name} {kind} {label}: exit {code} ({seconds:.0f} s)", file=sys.stderr, flush=True)
         rec = {"volume": name, "kind": kind, "value": label, "exit": code, "error": err if code in (2, 4) else "",
-               "seconds": seconds, "reports": lines}
+               "seconds": seconds, "reports": lines, "args": vargs}
         jsonl.write(json.dumps(rec) + "\n")
         jsonl.flush()
         results.append(rec)
@@ -265,8 +265,14 @@ for (vol, kind, scheme), s in rows.items():
 md.append("")
 md.append("Values per volume (isosurfaces; intervals):")
 md.append("")
-for name, vargs, _ in VOLUMES:
-    if name in missing:
+# The volumes of the results (runs of other --only / --crop subsets concatenated), then those missing.
+known = {v[0]: v[1] for v in VOLUMES}
+for rec in results:
+    known.setdefault(rec["volume"], rec.get("args", [rec["volume"]]))
+order = list(dict.fromkeys([r["volume"] for r in results] + [v[0] for v in VOLUMES]))
+for name in order:
+    vargs = known[name]
+    if name in missing or not any(r["volume"] == name for r in results):
         md.append(f"- {name}: not run (not installed, or not in the results)")
         continue
     iso = [r["value"] for r in results if r["volume"] == name and r["kind"] == "isosurface"]
