@@ -3,14 +3,15 @@
 # isosurface (peer_meshes.py), then each mesh certified by `tptd certify` when this build has it,
 # then a summary table (audit_summary.py). Usage:
 #   benchmarks/audit/run_audit.sh [--out DIR] [--volumes "ch2 brain sphere ..."] [--isovalues N]
-#                                 [--methods LIST] [--keep-meshes] [--crop N]
+#                                 [--methods LIST] [--keep-meshes] [--crop N|NAME=N,...]
 #                                 [--stage all|meshes|certify] [--resume] [--docs]
 # Volumes: ch2, ch2better (mricron-data), brain (tachyon-doc's raw MR head), and the synthetic
 # sphere, dumbbell, marschner-lobb, tangle; default all of them, 10 isovalues each. Needs a built
 # tree (build/tptd, build/benchmarks/audit/tptd_audit_dump_volume) and
 # benchmarks/install-benchmark-deps.sh. The meshes are deleted after they are certified (they
 # reach 200 MB each on ch2) unless --keep-meshes.
-#   --crop N     the real volumes (ch2, ch2better, brain) as their centred N^3 blocks
+#   --crop N     the real volumes (ch2, ch2better, brain) as their centred N^3 blocks; or
+#                NAME=N,... per volume (others whole)
 #                (crop_volume.py, written to DIR/volumes/), named ch2-N etc.: the full volumes cost
 #                about a minute of exact work per mesh
 #   --stage      meshes: only make the meshes (kept; e.g. while VTK 9.1 is installed);
@@ -48,11 +49,22 @@ py=/usr/bin/python3
 templates=/usr/share/mricron/templates
 brain=/usr/share/doc/tachyon/examples/scenes/vol/brain.256x256x109
 
+# The block size of a volume: --crop N for every real volume, or its NAME=N entry; 0: whole.
+crop_of() {
+  case $1 in ch2|ch2better|brain) ;; *) echo 0; return ;; esac
+  case $crop in
+    *=*) local e; for e in ${crop//,/ }; do [ "${e%%=*}" = "$1" ] && { echo "${e#*=}"; return; }; done
+         echo 0 ;;
+    *) echo "$crop" ;;
+  esac
+}
+
 volume_args() {
-  if [ "$crop" -gt 0 ]; then
-    case $1 in
-      ch2|ch2better|brain) echo "$out/volumes/$1-$crop.nrrd"; return ;;
-    esac
+  local n
+  n=$(crop_of "$1")
+  if [ "$n" -gt 0 ]; then
+    echo "$out/volumes/$1-$n.nrrd"
+    return
   fi
   case $1 in
     ch2|ch2better) echo "$templates/$1.nii.gz" ;;
@@ -79,19 +91,17 @@ fi
 mkdir -p "$out"
 for name in $volumes; do
   dir=$out/$name
-  if [ "$crop" -gt 0 ] && [ "$stage" != certify ]; then
-    case $name in
-      ch2|ch2better|brain)
-        mkdir -p "$out/volumes"
-        crop_args=$(crop=0; volume_args "$name")
-        read -r -a full <<<"$crop_args"
-        at=$("$py" benchmarks/audit/crop_volume.py "${full[@]}" --block "$crop" \
-          -o "$out/volumes/$name-$crop.nrrd")
-        echo "== $name: the ${crop}^3 block at $at"
-        ;;
-    esac
+  n=$(crop_of "$name")
+  if [ "$n" -gt 0 ]; then
+    dir=$out/$name-$n
+    if [ "$stage" != certify ]; then
+      mkdir -p "$out/volumes"
+      read -r -a full <<<"$(crop=0; volume_args "$name")"
+      at=$("$py" benchmarks/audit/crop_volume.py "${full[@]}" --block "$n" \
+        -o "$out/volumes/$name-$n.nrrd")
+      echo "== $name: the ${n}^3 block at $at"
+    fi
   fi
-  [ "$crop" -gt 0 ] && case $name in ch2|ch2better|brain) dir=$out/$name-$crop ;; esac
   read -r -a args <<<"$(volume_args "$name")"
   isos=$("$py" benchmarks/audit/peer_meshes.py "${args[@]}" --print-isovalues "$count")
   echo "== $name: isovalues $isos"
