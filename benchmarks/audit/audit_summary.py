@@ -97,10 +97,10 @@ def tables(rows):
     methods = [m for m in ORDER if any(r["method"] == m for r in rows)]
     volumes = sorted({r["volume"] for r in rows}, key=lambda v: [r["volume"] for r in rows].index(v))
     md = [
-        "| method | isovalues | wrong global Betti numbers | of which not a manifold | "
+        "| method | isovalues | certified | wrong global Betti numbers | of which not a manifold | "
         "not certified (critical / no mesh) | wrong cells / cells compared | cells skipped | "
-        "non-manifold edges | extraction s | certify s |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "non-manifold edges | extraction s (sum) | certify s (sum) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for m in methods:
         rs = [r for r in rows if r["method"] == m]
@@ -114,10 +114,11 @@ def tables(rows):
         compared, bad = total("cells_compared"), total("cells_wrong")
         rate = " (%.2f%%)" % (100.0 * bad / compared) if compared else ""
         md.append(
-            "| %s | %d | %d | %d | %d | %d / %d%s | %d | %d | %.2f | %.1f |"
+            "| %s | %d | %d | %d | %d | %d | %d / %d%s | %d | %d | %.2f | %.1f |"
             % (
                 m,
                 len(rs),
+                len(done),
                 len(wrong),
                 len(not_manifold),
                 len(rs) - len(done),
