@@ -34,16 +34,9 @@ constexpr const char* kHelp =
     "            fix); with --write, writes DIR/cases/src/generated/ctd_cells.inc. N: cells tried\n"
     "            (blocks: 4 N; default 20000).\n"
     "census      counts (s_f, s_b) exactly (oracle) and in double (core) over N random cells of\n"
-    "            each of two families (uniform in [-1,1]; integers in [-9,9]); reports every\n"
+    "            each of two families (uniform in [-1,1); integers in [-9,9]); reports every\n"
     "            combination the paper says cannot occur (s_f = 5; s_b = 2 with s_f < 6).\n"
     "            Exit status 1 if any such combination is met.\n";
-
-unsigned long parse_count(const std::string& s, const char* what) {
-  const double v = parse_finite_double(s, what);
-  if (v < 0 || v != double((unsigned long)v))
-    throw UsageError(std::string(what) + ": expected a non-negative integer");
-  return (unsigned long)v;
-}
 
 int run_cases(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("expected regenerate, search or census (tptd cases --help)");
@@ -65,11 +58,11 @@ int run_cases(const std::vector<std::string>& args) {
     } else if (a == "--write" && (sub == "search" || sub == "search-ctd")) {
       write = next("--write");
     } else if (a == "--seed" && sub != "regenerate") {
-      seed = parse_count(next("--seed"), "--seed");
+      seed = (unsigned long)parse_count(next("--seed"), "--seed");
     } else if (a == "--budget" && (sub == "search" || sub == "search-ctd")) {
-      budget = parse_count(next("--budget"), "--budget");
+      budget = (unsigned long)parse_count(next("--budget"), "--budget");
     } else if (a == "--cells" && sub == "census") {
-      cells = parse_count(next("--cells"), "--cells");
+      cells = (unsigned long)parse_count(next("--cells"), "--cells");
     } else {
       throw UsageError("unexpected argument '" + a + "' (tptd cases --help)");
     }

@@ -26,8 +26,8 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
   return volume::decompose_volume(v, o, a.have_iso ? a.iso : NAN, &s);
 }
 
-// --alpha and --beta are accepted (and checked, alpha <= beta) but unused, as they always were.
-constexpr AcceptedOptions kOptions{.interval = true, .iso = true, .compress = true};
+// No --alpha/--beta: the decomposition does not depend on an interval (an unknown option).
+constexpr AcceptedOptions kOptions{.interval = false, .iso = true, .compress = true};
 const VolumeCommand kDecompose{"decompose",
                                kHelp,
                                kOptions,

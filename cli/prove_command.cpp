@@ -84,7 +84,7 @@ int run_prove(const std::vector<std::string>& args) {
       o.catalogue = false;
     } else if (a == "--require") {
       o.must_pass.clear();
-      std::string list = next("--require");
+      const std::string& list = next("--require");
       size_t p = 0;
       while (p <= list.size()) {
         const size_t q = std::min(list.find(',', p), list.size());

@@ -30,7 +30,7 @@ void print_verify_help() {
       "  --exact    skip the interval filter (exact arithmetic only)\n"
       "  --tets     also print the decomposition (vertices, tets, decisions)\n"
       "  --parity   5-fold pattern (default 0)\n"
-      "  --fuzz N   certify N seeded random cells (values uniform in [-1,1]) and compare the two\n"
+      "  --fuzz N   certify N seeded random cells (values uniform in [-1,1)) and compare the two\n"
       "             trilinear methods on every interval; prints failures and a summary\n"
       "exit status: 0 every interval decided and matching and valid, 1 otherwise, 2 bad input\n");
 }

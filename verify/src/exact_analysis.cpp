@@ -13,6 +13,7 @@
 
 #include "cube_faces.h"
 #include "exact_number.h"
+#include "trilinear_form.h"
 
 namespace tptd::verify {
 namespace detail {
@@ -32,7 +33,7 @@ struct Analyzer {
   ExactAnalysis& out;
 
   std::array<FT, 8> v;
-  FT c0, cx, cy, cz, cxy, cxz, cyz, h;
+  TrilinearForm<FT> tf;
 
   struct FaceData {
     bool has_cp = false;  // d != 0
@@ -56,16 +57,9 @@ struct Analyzer {
   static int sgnr(const RT& x) { return sign_of(x); }
 
   // F at a rational point, from the coefficients.
-  FT F(const std::array<FT, 3>& p) const {
-    return c0 + cx * p[0] + cy * p[1] + cz * p[2] + cxy * p[0] * p[1] + cxz * p[0] * p[2] +
-           cyz * p[1] * p[2] + h * p[0] * p[1] * p[2];
-  }
+  FT F(const std::array<FT, 3>& p) const { return tf.value(p); }
   // dF/d(axis) at a rational point.
-  FT dF(int axis, const std::array<FT, 3>& p) const {
-    if (axis == 0) return cx + cxy * p[1] + cxz * p[2] + h * p[1] * p[2];
-    if (axis == 1) return cy + cxy * p[0] + cyz * p[2] + h * p[0] * p[2];
-    return cz + cxz * p[0] + cyz * p[1] + h * p[0] * p[1];
-  }
+  FT dF(int axis, const std::array<FT, 3>& p) const { return tf.derivative(axis, p); }
 
   int add_number(const RT& x) {
     numbers.push_back(x);
@@ -78,14 +72,7 @@ struct Analyzer {
   void run() {
     out.corner_values = cell.values;
     for (int i = 0; i < 8; ++i) v[i] = K::ft(cell.values[i]);
-    c0 = v[0];
-    cx = v[1] - v[0];
-    cy = v[2] - v[0];
-    cz = v[4] - v[0];
-    cxy = v[0] - v[1] - v[2] + v[3];
-    cxz = v[0] - v[1] - v[4] + v[5];
-    cyz = v[0] - v[2] - v[4] + v[6];
-    h = v[7] - v[6] - v[5] + v[4] - v[3] + v[2] + v[1] - v[0];
+    tf = TrilinearForm<FT>::from_corners(v);
 
     for (int i = 0; i < 8; ++i) corner_num.push_back(add_number(K::rt(v[i])));
     for (const auto& e : kEdges) {
@@ -209,21 +196,22 @@ struct Analyzer {
 
   void body() {
     body_num.assign(2, -1);
+    const FT& h = tf.h;
     const int sh = sgn(h);
     if (sh != 0) {
-      const FT mx = -cyz / h, my = -cxz / h, mz = -cxy / h;
-      const FT bx = cx - cxy * cxz / h, by = cy - cxy * cyz / h, bz = cz - cxz * cyz / h;
-      const FT P = -bx / h, Qv = -by / h, R = -bz / h;
-      const FT D = P * Qv * R;
-      const int sD = sgn(D);
+      const BodyCenter<FT> bc = body_center(tf);
+      const FT &mx = bc.m[0], &my = bc.m[1], &mz = bc.m[2];
+      const FT &P = bc.P, &Qv = bc.Q, &R = bc.R;
+      const int sD = sgn(bc.D);
       if (sD < 0) return;
-      const std::array<FT, 3> m{mx, my, mz};
-      const FT Kc = F(m);
+      const std::array<FT, 3>& m = bc.m;
+      const FT& Kc = bc.K;
       if (sD == 0) {
         // D = 0. One of P, Q, R zero: no critical point. Two zero (say b_i = b_j = 0): the curve
         // {X_k = 0, X_i X_j = -b_k / h}; three zero: the three axis-parallel lines through m. F
         // is K on all of them. Degenerate only if the set meets the closed cube.
-        const std::array<FT, 3> Pv{P, Qv, R}, bv{bx, by, bz};
+        const std::array<FT, 3> Pv{P, Qv, R};
+        const std::array<FT, 3>& bv = bc.b;
         int zeros = 0, nonzero = -1;
         for (int i = 0; i < 3; ++i) {
           if (sgn(Pv[i]) == 0)
@@ -257,7 +245,7 @@ struct Analyzer {
           out.notes.push_back("zero discriminant: no critical point in the cube");
         return;
       }
-      k.set_root(D);
+      k.set_root(bc.D);
       const int sigma_small = sh;
       int n = 0;
       for (int sigma : {sigma_small, -sigma_small}) {
@@ -279,51 +267,22 @@ struct Analyzer {
       }
       out.body_count = n;
     } else {
-      const FT e = cxy, f = cyz, g = cxz;
-      const int se = sgn(e), sf = sgn(f), sg = sgn(g);
+      const int se = sgn(tf.cxy), sf = sgn(tf.cyz), sg = sgn(tf.cxz);
       if (se == 0 && sf == 0 && sg == 0)
         return;  // F linear: no critical point (constant F has equal corners)
       if (se == 0 || sf == 0 || sg == 0) {
         // Rank 2: the gradient system has no solution or a line p0 + t n of solutions, on
         // which F is constant. Degenerate only if the line meets the closed cube.
-        bool consistent;
-        std::array<FT, 3> p0{FT(0), FT(0), FT(0)}, dir{FT(0), FT(0), FT(0)};
-        if (se == 0 && sf != 0 && sg != 0) {
-          consistent = sgn(cx * f - cy * g) == 0;
-          p0 = {-cz / g, FT(0), -cx / g};
-          dir = {f, -g, FT(0)};
-        } else if (sf == 0 && se != 0 && sg != 0) {
-          consistent = sgn(cy * g - cz * e) == 0;
-          p0 = {-cy / e, -cx / e, FT(0)};
-          dir = {FT(0), g, -e};
-        } else if (sg == 0 && se != 0 && sf != 0) {
-          consistent = sgn(cx * f - cz * e) == 0;
-          p0 = {-cy / e, -cx / e, FT(0)};
-          dir = {f, FT(0), -e};
-        } else if (se != 0) {
-          consistent = sgn(cz) == 0;
-          p0 = {-cy / e, -cx / e, FT(0)};
-          dir = {FT(0), FT(0), FT(1)};
-        } else if (sf != 0) {
-          consistent = sgn(cx) == 0;
-          p0 = {FT(0), -cz / f, -cy / f};
-          dir = {FT(1), FT(0), FT(0)};
-        } else {
-          consistent = sgn(cy) == 0;
-          p0 = {-cz / g, FT(0), -cx / g};
-          dir = {FT(0), FT(1), FT(0)};
-        }
+        const CriticalLine<FT> line = rank2_critical_line(tf, se, sf, sg);
+        const bool consistent = sgn(line.residual) == 0;
+        const std::array<FT, 3>&p0 = line.p0, &dir = line.dir;
         if (consistent && line_meets_closed_cube(p0, dir))
           degenerate(add_number(K::rt(F(p0))),
                      "xyz coefficient zero with a singular Hessian: a line of critical points "
                      "meets the cube");
         return;
       }
-      const FT det = FT(2) * e * f * g;
-      const FT rx = -cx, ry = -cy, rz = -cz;
-      const std::array<FT, 3> p{(-f * f * rx + f * g * ry + e * f * rz) / det,
-                                (f * g * rx - g * g * ry + e * g * rz) / det,
-                                (e * f * rx + e * g * ry - e * e * rz) / det};
+      const std::array<FT, 3> p = rank3_critical_point(tf);
       BodyData b;
       b.pos = {K::rt(p[0]), K::rt(p[1]), K::rt(p[2])};
       b.value = K::rt(F(p));

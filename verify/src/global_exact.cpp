@@ -22,6 +22,7 @@
 
 #include "cube_faces.h"
 #include "exact_number.h"
+#include "trilinear_form.h"
 
 namespace tptd::verify::detail {
 
@@ -116,12 +117,7 @@ struct CellNumbers {
     body(v, a);
   }
 
-  FT F(const std::array<FT, 8>& c, const std::array<FT, 3>& p) const {
-    (void)c;
-    return c0 + cx * p[0] + cy * p[1] + cz * p[2] + cxy * p[0] * p[1] + cxz * p[0] * p[2] +
-           cyz * p[1] * p[2] + h * p[0] * p[1] * p[2];
-  }
-  FT c0, cx, cy, cz, cxy, cxz, cyz, h;
+  TrilinearForm<FT> tf;
 
   // +1 strictly inside the cube, 0 on its boundary, -1 outside; coordinates m_i + s_i sqrt(D).
   int membership(const std::array<RV, 3>& p) const {
@@ -137,14 +133,7 @@ struct CellNumbers {
   }
 
   void body(const std::array<FT, 8>& v, const ExactAnalysis* a) {
-    c0 = v[0];
-    cx = v[1] - v[0];
-    cy = v[2] - v[0];
-    cz = v[4] - v[0];
-    cxy = v[0] - v[1] - v[2] + v[3];
-    cxz = v[0] - v[1] - v[4] + v[5];
-    cyz = v[0] - v[2] - v[4] + v[6];
-    h = v[7] - v[6] - v[5] + v[4] - v[3] + v[2] + v[1] - v[0];
+    tf = TrilinearForm<FT>::from_corners(v);
     int found = 0;
     auto add_body = [&](const RV& value, int where) {
       if (where > 0) {
@@ -161,57 +150,37 @@ struct CellNumbers {
         items.push_back({value, -1, "degenerate critical set", -1});
       }
     };
+    const FT& h = tf.h;
     const int sh = sg(h);
     if (sh != 0) {
-      const FT mx = -cyz / h, my = -cxz / h, mz = -cxy / h;
-      const FT bx = cx - cxy * cxz / h, by = cy - cxy * cyz / h, bz = cz - cxz * cyz / h;
-      const FT P = -bx / h, Qv = -by / h, R = -bz / h;
-      const FT D = P * Qv * R;
-      const int sD = sg(D);
-      const FT K = F(v, {mx, my, mz});
+      const BodyCenter<FT> bc = body_center(tf);
+      const int sD = sg(bc.D);
       if (sD == 0) {
         // a possible curve of critical points with the value K
-        items.push_back({{K, FT(0), false}, -1, "degenerate critical set", -1});
+        items.push_back({{bc.K, FT(0), false}, -1, "degenerate critical set", -1});
       } else if (sD > 0) {
-        num.set_D(D);
+        num.set_D(bc.D);
         for (int sigma : {sh, -sh}) {
-          const std::array<RV, 3> pos{RV{mx, FT(double(sigma)) / P, true},
-                                      RV{my, FT(double(sigma)) / Qv, true},
-                                      RV{mz, FT(double(sigma)) / R, true}};
-          add_body(RV{K, FT(double(-2 * sigma)) * h, true}, membership(pos));
+          const std::array<RV, 3> pos{RV{bc.m[0], FT(double(sigma)) / bc.P, true},
+                                      RV{bc.m[1], FT(double(sigma)) / bc.Q, true},
+                                      RV{bc.m[2], FT(double(sigma)) / bc.R, true}};
+          add_body(RV{bc.K, FT(double(-2 * sigma)) * h, true}, membership(pos));
         }
       }
     } else {
-      const FT e = cxy, f = cyz, g = cxz;
-      const int se = sg(e), sf = sg(f), sgg = sg(g);
+      const int se = sg(tf.cxy), sf = sg(tf.cyz), sgg = sg(tf.cxz);
       if (se == 0 && sf == 0 && sgg == 0) {
         // F linear: no critical point
       } else if (se == 0 || sf == 0 || sgg == 0) {
-        // rank 2: a line of critical points (when consistent) on which F is constant; its value is
-        // F at any of its points. The point p0 used by exact_analysis.cpp, when it is defined.
-        std::optional<std::array<FT, 3>> p0;
-        if (se == 0 && sf != 0 && sgg != 0)
-          p0 = std::array<FT, 3>{-cz / g, FT(0), -cx / g};
-        else if (sf == 0 && se != 0 && sgg != 0)
-          p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
-        else if (sgg == 0 && se != 0 && sf != 0)
-          p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
-        else if (se != 0)
-          p0 = std::array<FT, 3>{-cy / e, -cx / e, FT(0)};
-        else if (sf != 0)
-          p0 = std::array<FT, 3>{FT(0), -cz / f, -cy / f};
-        else
-          p0 = std::array<FT, 3>{-cz / g, FT(0), -cx / g};
-        items.push_back({{F(v, *p0), FT(0), false}, -1, "degenerate critical set", -1});
+        // rank 2: a line of critical points (when consistent) on which F is constant; its value
+        // is F at any of its points, here at the point p0 exact_analysis.cpp uses.
+        const FT value = tf.value(rank2_critical_line(tf, se, sf, sgg).p0);
+        items.push_back({{value, FT(0), false}, -1, "degenerate critical set", -1});
       } else {
-        const FT det = FT(2) * e * f * g;
-        const FT rx = -cx, ry = -cy, rz = -cz;
-        const std::array<FT, 3> p{(-f * f * rx + f * g * ry + e * f * rz) / det,
-                                  (f * g * rx - g * g * ry + e * g * rz) / det,
-                                  (e * f * rx + e * g * ry - e * e * rz) / det};
+        const std::array<FT, 3> p = rank3_critical_point(tf);
         const std::array<RV, 3> pos{RV{p[0], FT(0), false}, RV{p[1], FT(0), false},
                                     RV{p[2], FT(0), false}};
-        add_body(RV{F(v, p), FT(0), false}, membership(pos));
+        add_body(RV{tf.value(p), FT(0), false}, membership(pos));
       }
     }
     if (a && found != a->body_count) consistent = false;
