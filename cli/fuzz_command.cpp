@@ -10,6 +10,7 @@
 
 #include "args.h"
 #include "command.h"
+#include "fuzz_report.h"
 #include "fuzz_volumes.h"
 #include "tptd/fuzz/corpus.h"
 #include "tptd/fuzz/run.h"
@@ -187,15 +188,14 @@ int run_fuzz(const std::vector<std::string>& args) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last < std::chrono::milliseconds(500)) return;
       last = now;
-      std::fprintf(stderr, "\r%s\033[K", fuzz::progress_line(s, elapsed).c_str());
+      std::fprintf(stderr, "\r%s\033[K", progress_line(s, elapsed).c_str());
       std::fflush(stderr);
       printed = true;
     };
   }
   const auto s = fuzz::run(o);
-  if (printed) std::fprintf(stderr, "\r%s\033[K\n", fuzz::progress_line(s, s.seconds).c_str());
-  std::fputs((json ? fuzz::summary_json(s, timing) : fuzz::summary_text(s, timing)).c_str(),
-             stdout);
+  if (printed) std::fprintf(stderr, "\r%s\033[K\n", progress_line(s, s.seconds).c_str());
+  std::fputs((json ? summary_json(s, timing) : summary_text(s, timing)).c_str(), stdout);
   return s.exit_status();
 }
 

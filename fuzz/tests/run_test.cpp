@@ -53,16 +53,39 @@ TEST(Run, ShardsCoverExactlyTheUnshardedRun) {
   }
 }
 
-TEST(Run, SameInputSameBytes) {
+// Every count and every listed failure (timings aside) equal for equal options. The byte identity
+// of the reports is checked on the CLI (fuzz/tests/fuzz_cli_test.sh, --no-timing).
+TEST(Run, SameInputSameCounts) {
   RunOptions o;
   o.cells = 120;
   o.seed = 9;
   o.max_shrink = 1;
   const RunSummary r1 = run(o), r2 = run(o);
-  const std::string a = summary_json(r1, false), b = summary_json(r2, false);
-  EXPECT_EQ(a, b);
-  EXPECT_EQ(summary_text(r1, false), summary_text(r2, false));
-  EXPECT_EQ(a.rfind("{\"seed\":9,\"schemes\":\"tptd,std,ctd\"", 0), 0u) << a.substr(0, 80);
+  EXPECT_EQ(r1.cells, 120);
+  EXPECT_EQ(r1.cells, r2.cells);
+  EXPECT_EQ(r1.failures, r2.failures);
+  EXPECT_EQ(r1.shrunk, r2.shrunk);
+  ASSERT_EQ(r1.dists.size(), r2.dists.size());
+  for (const auto& [d, dc] : r1.dists) {
+    const DistCounts& dc2 = r2.dists.at(d);
+    EXPECT_EQ(dc.cells, dc2.cells);
+    EXPECT_EQ(dc.failure_kinds, dc2.failure_kinds);
+    ASSERT_EQ(dc.schemes.size(), dc2.schemes.size());
+    for (const auto& [sc, c] : dc.schemes) {
+      const SchemeCounts& c2 = dc2.schemes.at(sc);
+      EXPECT_EQ(c.checked, c2.checked);
+      EXPECT_EQ(c.certified, c2.certified);
+      EXPECT_EQ(c.failures, c2.failures);
+      EXPECT_EQ(c.disagreements, c2.disagreements);
+      EXPECT_EQ(c.skipped, c2.skipped);
+    }
+  }
+  ASSERT_EQ(r1.listed.size(), r2.listed.size());
+  for (size_t i = 0; i < r1.listed.size(); ++i) {
+    EXPECT_EQ(r1.listed[i].index, r2.listed[i].index);
+    EXPECT_EQ(r1.listed[i].cell.values, r2.listed[i].cell.values);
+    EXPECT_EQ(r1.listed[i].command, r2.listed[i].command);
+  }
 }
 
 TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {

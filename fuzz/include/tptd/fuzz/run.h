@@ -89,14 +89,6 @@ struct RunSummary {
 // @return  the counts per distribution and scheme, the listed failures, and exit_status()
 RunSummary run(const RunOptions& options);
 
-// Reports. with_timing = false leaves out every time and rate, so equal inputs give equal bytes.
-// @param[in] s            run's result
-// @param[in] with_timing  include times and rates
-std::string summary_text(const RunSummary& s, bool with_timing = true);
-std::string summary_json(const RunSummary& s, bool with_timing = true);
-// The one-line live status.
-// @param[in] s        the summary so far (RunOptions::progress's first argument)
-// @param[in] elapsed  seconds since the start
-std::string progress_line(const RunSummary& s, double elapsed);
+// The reports of a run are formatted by the CLI (cli/fuzz_report.h).
 
 }  // namespace tptd::fuzz

@@ -3,12 +3,14 @@
 #include <map>
 #include <sstream>
 
+#include "fuzz_report.h"
 #include "tptd/cases/text.h"
-#include "tptd/fuzz/run.h"
 #include "tptd/text/json_writer.h"
 #include "tptd/text/number.h"
 
-namespace tptd::fuzz {
+namespace tptd::cli {
+
+using namespace tptd::fuzz;
 namespace {
 
 std::string kind_text(cases::CheckKind k) {
@@ -221,4 +223,4 @@ std::string summary_json(const RunSummary& s, bool timing) {
   return j.str() + "\n";
 }
 
-}  // namespace tptd::fuzz
+}  // namespace tptd::cli
