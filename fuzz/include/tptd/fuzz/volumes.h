@@ -43,10 +43,16 @@ struct VolumeOutcome {
 const char* to_string(VolumeOutcome::Kind k);
 
 // Builds the mesh of `check` on `volume` and certifies it.
+// @param[in] volume  nx, ny, nz >= 2 samples, finite values
+// @param[in] check   the scheme and the value(s)
+// @return  the verdict, both Betti numbers and the reason of a failure
 VolumeOutcome check_volume(const Volume& volume, const VolumeCheck& check);
 
 // The smallest sub-block of `volume` (each axis at least 2 samples) on which `check` still fails
-// for the same reason (outcome_reason); `offset` is its lowest sample in `volume`.
+// for the same reason (outcome_reason).
+// @param[in]  volume  a volume on which `check` fails
+// @param[out] offset  (optional) the block's lowest sample in `volume`
+// @return  the block (its origin and spacing those of its samples in `volume`)
 Volume shrink_volume(const Volume& volume, const VolumeCheck& check,
                      std::array<std::size_t, 3>* offset = nullptr);
 
@@ -58,6 +64,7 @@ struct FuzzVolume {
 // Volume `index` of distribution `d` for `seed`; the isovalue is the midpoint of two samples, the
 // interval's ends two more such midpoints (a regular value near them where they are critical;
 // checks whose values stay critical are left out).
+// @return  the volume, its checks, and how many values were moved off critical ones
 FuzzVolume fuzz_volume(Dist d, std::uint64_t seed, std::uint64_t index);
 
 struct VolumeFailure {
@@ -105,6 +112,9 @@ struct VolumeRunSummary {
   int exit_status() const { return failures ? 1 : 0; }
 };
 
+// Failures are counted, shrunk (up to max_shrink) and listed, never thrown.
+// @param[in] options  volumes >= 0 or seconds >= 0, else the run never ends
+// @return  the counts, the first failures, the corpus files written
 VolumeRunSummary run_volumes(const VolumeRunOptions& options);
 
 // The corpus of volume failures: one text file per failure (volume-<scheme>-<hash>.vol), one
@@ -124,7 +134,8 @@ VolumeCase volume_case(const VolumeFailure& f);
 std::string volume_case_text(const VolumeCase& c);
 // Throws std::runtime_error("<path>: <problem>") on a malformed file.
 VolumeCase read_volume_case(const std::string& path);
-// "" when the case behaves as recorded, else why not.
+// @return  "" when the case behaves as recorded (open: fails with its reason; fixed: certifies),
+//          else why not
 std::string replay_volume_case(const VolumeCase& c);
 
 }  // namespace tptd::fuzz
