@@ -46,7 +46,7 @@ asan_build() {
   if [ ! -f "$dir/build.ninja" ]; then
     CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_FLAGS=-gline-tables-only -DTPTD_SANITIZE=address,undefined -DTPTD_LIBFUZZER=ON \
-      -DTPTD_BUILD_BENCHMARKS=OFF
+      -DTPTD_BUILD_BENCHMARKS=OFF -DTPTD_WERROR=ON
   fi
   cmake --build "$dir" -j "$(nproc)"
 }

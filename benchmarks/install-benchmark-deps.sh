@@ -10,6 +10,12 @@
 set -euo pipefail
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
+if dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "install ok installed"; then
+  echo "install-benchmark-deps: python3-paraview (the ParaView plugin's, paraview/) is installed;" \
+    "Debian 12's python3-vtk9, which libvtk9-dev needs, conflicts with it and apt would remove" \
+    "it. Remove python3-paraview first if you want the VTK benchmarks on this machine." >&2
+  exit 1
+fi
 $sudo apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq libvtk9-dev mricron-data tachyon-doc \
   python3-vtk9 python3-skimage >/dev/null
