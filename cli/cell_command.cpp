@@ -29,38 +29,6 @@ constexpr const char* kHelp =
     "               decisions, vertices ({kind, index, position, value}), tets, check\n"
     "Numbers are printed in shortest round-trip form. Exit status 2 on bad arguments.\n";
 
-const char* face_status(FaceSaddleStatus s) {
-  switch (s) {
-    case FaceSaddleStatus::inside:
-      return "inside";
-    case FaceSaddleStatus::outside:
-      return "outside";
-    case FaceSaddleStatus::on_boundary:
-      return "on_boundary";
-    case FaceSaddleStatus::no_critical_point:
-      return "no_critical_point";
-  }
-  return "?";
-}
-
-const char* body_note(BodySaddleNote n) {
-  switch (n) {
-    case BodySaddleNote::none:
-      return "none";
-    case BodySaddleNote::negative_discriminant:
-      return "negative_discriminant";
-    case BodySaddleNote::zero_discriminant:
-      return "zero_discriminant";
-    case BodySaddleNote::singular_linear:
-      return "singular_linear";
-    case BodySaddleNote::on_boundary:
-      return "on_boundary";
-    case BodySaddleNote::equal_values:
-      return "equal_values";
-  }
-  return "?";
-}
-
 std::string point(const Point3& p) {
   return "(" + format_double(p[0]) + ", " + format_double(p[1]) + ", " + format_double(p[2]) + ")";
 }
@@ -132,7 +100,7 @@ int run_cell(const std::vector<std::string>& args) {
     j.key("s_b").value(s.body.count);
     j.key("face_saddles").begin_array();
     for (int f = 0; f < 6; ++f) {
-      j.begin_object().key("face").value(f).key("status").value(face_status(s.face[f].status));
+      j.begin_object().key("face").value(f).key("status").value(to_string(s.face[f].status));
       if (s.face[f].status != FaceSaddleStatus::no_critical_point) {
         j.key("position");
         write_point(j, s.face[f].position);
@@ -148,7 +116,7 @@ int run_cell(const std::vector<std::string>& args) {
       j.key("value").value(s.body.value[b]).end_object();
     }
     j.end_array();
-    j.key("body_saddle_note").value(body_note(s.body.note));
+    j.key("body_saddle_note").value(to_string(s.body.note));
     const auto& dec = d.decisions;
     j.key("decisions").begin_object();
     j.key("apex_face").value(dec.apex_face);
@@ -184,14 +152,14 @@ int run_cell(const std::vector<std::string>& args) {
   for (double v : cell.values) std::printf(" %s", format_double(v).c_str());
   std::printf("\nface saddles (s_f = %d):\n", s.face_count);
   for (int f = 0; f < 6; ++f) {
-    std::printf("  face %d: %s", f, face_status(s.face[f].status));
+    std::printf("  face %d: %s", f, to_string(s.face[f].status));
     if (s.face[f].status != FaceSaddleStatus::no_critical_point) {
       std::printf(" at %s value %s", point(s.face[f].position).c_str(),
                   format_double(s.face[f].value).c_str());
     }
     std::printf("\n");
   }
-  std::printf("body saddles (s_b = %d, note %s):\n", s.body.count, body_note(s.body.note));
+  std::printf("body saddles (s_b = %d, note %s):\n", s.body.count, to_string(s.body.note));
   for (int b = 0; b < s.body.count; ++b) {
     std::printf("  %s: at %s value %s\n", b == 0 ? "small" : "big",
                 point(s.body.position[b]).c_str(), format_double(s.body.value[b]).c_str());

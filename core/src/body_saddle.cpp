@@ -194,4 +194,22 @@ BodySaddles body_saddles(const Cell& cell) {
   return out;
 }
 
+const char* to_string(BodySaddleNote n) {
+  switch (n) {
+    case BodySaddleNote::none:
+      return "none";
+    case BodySaddleNote::negative_discriminant:
+      return "negative_discriminant";
+    case BodySaddleNote::zero_discriminant:
+      return "zero_discriminant";
+    case BodySaddleNote::singular_linear:
+      return "singular_linear";
+    case BodySaddleNote::on_boundary:
+      return "on_boundary";
+    case BodySaddleNote::equal_values:
+      return "equal_values";
+  }
+  return "?";
+}
+
 }  // namespace tptd

@@ -105,4 +105,18 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   return s;
 }
 
+const char* to_string(FaceSaddleStatus s) {
+  switch (s) {
+    case FaceSaddleStatus::inside:
+      return "inside";
+    case FaceSaddleStatus::outside:
+      return "outside";
+    case FaceSaddleStatus::on_boundary:
+      return "on_boundary";
+    case FaceSaddleStatus::no_critical_point:
+      return "no_critical_point";
+  }
+  return "?";
+}
+
 }  // namespace tptd

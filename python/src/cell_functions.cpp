@@ -13,38 +13,6 @@
 namespace tptd::python {
 namespace {
 
-const char* face_status(FaceSaddleStatus s) {
-  switch (s) {
-    case FaceSaddleStatus::inside:
-      return "inside";
-    case FaceSaddleStatus::outside:
-      return "outside";
-    case FaceSaddleStatus::on_boundary:
-      return "on_boundary";
-    case FaceSaddleStatus::no_critical_point:
-      return "no_critical_point";
-  }
-  return "?";
-}
-
-const char* body_note(BodySaddleNote n) {
-  switch (n) {
-    case BodySaddleNote::none:
-      return "none";
-    case BodySaddleNote::negative_discriminant:
-      return "negative_discriminant";
-    case BodySaddleNote::zero_discriminant:
-      return "zero_discriminant";
-    case BodySaddleNote::singular_linear:
-      return "singular_linear";
-    case BodySaddleNote::on_boundary:
-      return "on_boundary";
-    case BodySaddleNote::equal_values:
-      return "equal_values";
-  }
-  return "?";
-}
-
 py::list point(const Point3& p) {
   return py::list(py::make_tuple(p[0], p[1], p[2]));
 }
@@ -90,7 +58,7 @@ py::dict cell(py::handle values8, const std::string& scheme_name, int parity) {
   for (int f = 0; f < 6; ++f) {
     py::dict face;
     face["face"] = f;
-    face["status"] = face_status(s.face[f].status);
+    face["status"] = to_string(s.face[f].status);
     if (s.face[f].status != FaceSaddleStatus::no_critical_point) {
       face["position"] = point(s.face[f].position);
       face["value"] = s.face[f].value;
@@ -107,7 +75,7 @@ py::dict cell(py::handle values8, const std::string& scheme_name, int parity) {
     bodies.append(body);
   }
   out["body_saddles"] = bodies;
-  out["body_saddle_note"] = body_note(s.body.note);
+  out["body_saddle_note"] = to_string(s.body.note);
   const TptdDecisions& dec = d.decisions;
   py::dict decisions;
   decisions["apex_face"] = dec.apex_face;

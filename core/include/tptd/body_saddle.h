@@ -52,6 +52,8 @@ enum class BodySaddleNote : unsigned char {
   on_boundary,  // a critical point lies exactly on the cube's boundary (not counted; exact)
   equal_values  // two body saddles whose double values tie (still ordered by the sign of h)
 };
+// "none", "negative_discriminant", ... (the enumerator's name, as the CLI and Python print it).
+const char* to_string(BodySaddleNote note);
 
 struct BodySaddles {
   int count = 0;                     // 0, 1 or 2 strictly inside the cube

@@ -26,6 +26,8 @@ enum class FaceSaddleStatus : unsigned char {
   on_boundary,       // critical point exactly on the face's boundary (not counted)
   no_critical_point  // d == 0: the bilinear function has no isolated critical point
 };
+// "inside", "outside", "on_boundary", "no_critical_point" (the CLI's and Python's names).
+const char* to_string(FaceSaddleStatus status);
 
 // How far inside the face a face saddle whose critical point lies on the face's boundary is placed
 // (see on_boundary_by_ties).
