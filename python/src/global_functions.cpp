@@ -196,11 +196,11 @@ piecewise trilinear field of the whole array (verify/, docs/verification.md "Who
              decimal literal read as the decimal it spells ("150.5" is 301/2))doc") +
          kGridDoc + R"doc(
 
-Keys: status ("certified", "critical" or "undecided"; bad input raises ValueError), message, isovalue (exact
-"p/q", after a nudge), requested, nudged, plus, minus, surface, witness and regular_below /
-regular_above (when critical; witness "where" is (i, j, k) in x, y, z order, "array_index" the
-same sample as a[z, y, x]), cells, crossing_cells, exact_cells, method_c_cells,
-alternating_faces.)doc")
+Keys: status ("certified", "critical" or "undecided"; bad input raises ValueError), message,
+isovalue (exact "p/q", after a nudge), requested, nudged, plus, minus, surface, witness and
+regular_below / regular_above (when critical; witness "where" is (i, j, k) in x, y, z order,
+"array_index" the same sample as a[z, y, x]), cells, crossing_cells, exact_cells,
+method_c_cells, alternating_faces.)doc")
             .c_str());
   m.def("global_interval_topology", &global_interval_topology, py::arg("a"), py::arg("alpha"),
         py::arg("beta"), py::arg("nudge") = py::none(), py::arg("exact") = false,
