@@ -56,8 +56,12 @@ tptd=$build/tptd
 mkdir -p "$out"
 crop_of() {  # the block size of real volume $1 (0: whole)
   case $crop in
-    *=*) local e; for e in ${crop//,/ }; do [ "${e%%=*}" = "$1" ] && { echo "${e#*=}"; return; }; done
-         echo 0 ;;
+    *=*)
+      local e
+      for e in ${crop//,/ }; do
+        [ "${e%%=*}" = "$1" ] && { echo "${e#*=}"; return; }
+      done
+      echo 0 ;;
     *) echo "$crop" ;;
   esac
 }

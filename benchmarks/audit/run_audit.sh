@@ -53,8 +53,12 @@ brain=/usr/share/doc/tachyon/examples/scenes/vol/brain.256x256x109
 crop_of() {
   case $1 in ch2|ch2better|brain) ;; *) echo 0; return ;; esac
   case $crop in
-    *=*) local e; for e in ${crop//,/ }; do [ "${e%%=*}" = "$1" ] && { echo "${e#*=}"; return; }; done
-         echo 0 ;;
+    *=*)
+      local e
+      for e in ${crop//,/ }; do
+        [ "${e%%=*}" = "$1" ] && { echo "${e#*=}"; return; }
+      done
+      echo 0 ;;
     *) echo "$crop" ;;
   esac
 }
@@ -76,7 +80,10 @@ volume_args() {
 
 # The certification step: `tptd certify` comes from the exact global topology work (issue 11,
 # item 3). Until this build has it, the step is skipped with a message and the meshes are kept.
-case $stage in all|meshes|certify) ;; *) echo "run_audit.sh: bad --stage '$stage'" >&2; exit 2 ;; esac
+case $stage in
+  all|meshes|certify) ;;
+  *) echo "run_audit.sh: bad --stage '$stage'" >&2; exit 2 ;;
+esac
 [ "$stage" = meshes ] && keep=1
 certify_available=0
 if [ "$stage" = meshes ]; then
