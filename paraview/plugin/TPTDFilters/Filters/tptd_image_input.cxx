@@ -41,11 +41,16 @@ tptd::Volume VolumeFromImage(vtkImageData* image, vtkDataArray* scalars) {
 
 tptd::Scheme SchemeFromIndex(int scheme) {
   switch (scheme) {
-    case 1: return tptd::Scheme::ctd;
-    case 2: return tptd::Scheme::std_single;
-    case 3: return tptd::Scheme::six_fold;
-    case 4: return tptd::Scheme::five_fold;
-    default: return tptd::Scheme::tptd;
+    case 1:
+      return tptd::Scheme::ctd;
+    case 2:
+      return tptd::Scheme::std_single;
+    case 3:
+      return tptd::Scheme::six_fold;
+    case 4:
+      return tptd::Scheme::five_fold;
+    default:
+      return tptd::Scheme::tptd;
   }
 }
 

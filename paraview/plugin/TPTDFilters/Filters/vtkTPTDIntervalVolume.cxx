@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "tptd_image_input.h"
+#include "tptd_mesh_output.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -42,35 +43,16 @@ int vtkTPTDIntervalVolume::RequestData(vtkInformation*, vtkInformationVector** i
   try {
     const tptd::Volume volume = tptd_paraview::VolumeFromImage(input, scalars);
     mesh = tptd::volume::interval_volume(volume, this->Alpha, this->Beta,
-                                         tptd_paraview::Options(this, this->Scheme,
-                                                                this->Threads));
+                                         tptd_paraview::Options(this, this->Scheme, this->Threads));
   } catch (const std::exception& e) {
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  const vtkIdType n = vtkIdType(mesh.points.size()), m = vtkIdType(mesh.tets.size());
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(n);
-  if (n) std::memcpy(coordinates->GetPointer(0), mesh.points.data(), sizeof(double) * 3 * n);
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfTuples(m + 1);
-  connectivity->SetNumberOfTuples(4 * m);
-  for (vtkIdType c = 0; c <= m; ++c) offsets->SetValue(c, 4 * c);
-  for (vtkIdType c = 0; c < m; ++c)
-    for (int k = 0; k < 4; ++k) connectivity->SetValue(4 * c + k, mesh.tets[c][k]);
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-  output->SetPoints(points);
-  output->SetCells(VTK_TETRA, cells);
-
-  vtkNew<vtkDoubleArray> values;
-  values->SetName(scalars->GetName() ? scalars->GetName() : "value");
-  values->SetNumberOfTuples(n);
-  if (n) std::memcpy(values->GetPointer(0), mesh.point_values.data(), sizeof(double) * n);
-  output->GetPointData()->SetScalars(values);
+  const vtkIdType m = vtkIdType(mesh.tets.size());
+  output->SetPoints(tptd_paraview::PointsFromMesh(mesh.points));
+  output->SetCells(VTK_TETRA, tptd_paraview::CellsFromMesh(mesh.tets));
+  output->GetPointData()->SetScalars(
+      tptd_paraview::PointValues(mesh.point_values, scalars->GetName()));
   vtkNew<vtkUnsignedCharArray> cases;
   cases->SetName("case");
   cases->SetNumberOfTuples(m);

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "tptd_image_input.h"
+#include "tptd_mesh_output.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -43,29 +44,10 @@ int vtkTPTDIsosurface::RequestData(vtkInformation*, vtkInformationVector** input
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  const vtkIdType n = vtkIdType(mesh.points.size()), m = vtkIdType(mesh.triangles.size());
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(n);
-  if (n) std::memcpy(coordinates->GetPointer(0), mesh.points.data(), sizeof(double) * 3 * n);
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfTuples(m + 1);
-  connectivity->SetNumberOfTuples(3 * m);
-  for (vtkIdType c = 0; c <= m; ++c) offsets->SetValue(c, 3 * c);
-  for (vtkIdType c = 0; c < m; ++c)
-    for (int k = 0; k < 3; ++k) connectivity->SetValue(3 * c + k, mesh.triangles[c][k]);
-  vtkNew<vtkCellArray> triangles;
-  triangles->SetData(offsets, connectivity);
-  output->SetPoints(points);
-  output->SetPolys(triangles);
-
-  vtkNew<vtkDoubleArray> values;
-  values->SetName(scalars->GetName() ? scalars->GetName() : "value");
-  values->SetNumberOfTuples(n);
-  if (n) std::memcpy(values->GetPointer(0), mesh.point_values.data(), sizeof(double) * n);
-  output->GetPointData()->SetScalars(values);
+  output->SetPoints(tptd_paraview::PointsFromMesh(mesh.points));
+  output->SetPolys(tptd_paraview::CellsFromMesh(mesh.triangles));
+  output->GetPointData()->SetScalars(
+      tptd_paraview::PointValues(mesh.point_values, scalars->GetName()));
   return 1;
 }
 
