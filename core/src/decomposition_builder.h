@@ -23,6 +23,7 @@ class DecompositionBuilder {
   int face_saddle(int face) const { return face_vertex_[face]; }  // -1 if the face has none
   int body_saddle(int which) const { return body_vertex_[which]; }
   const Point3& position(int vertex) const { return out_.vertices[vertex].position; }
+  const Vertex& vertex(int v) const { return out_.vertices[v]; }
 
   // Adds tet (a,b,c,d), swapping two vertices if needed so that it is positively oriented.
   void add_tet(int a, int b, int c, int d);

@@ -38,23 +38,6 @@ bool diagonal_joins_extremes(const int (&order)[6], int a) {
   return is_pair(order[0], order[1]) || is_pair(order[4], order[5]);
 }
 
-void add_diamond(DecompositionBuilder& b, int axis) {
-  for (int k = 0; k < 8; ++k) {
-    const auto f = corner_faces(k);
-    b.add_tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
-  }
-  for (int e = 0; e < 12; ++e) {
-    const auto c = cube_edge(e);
-    const auto f = edge_faces(e);
-    b.add_tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
-  }
-  const auto e = equator(axis);
-  for (int i = 0; i < 4; ++i) {
-    b.add_tet(b.face_saddle(2 * axis), b.face_saddle(2 * axis + 1), b.face_saddle(e[i]),
-              b.face_saddle(e[(i + 1) % 4]));
-  }
-}
-
 // The diamond's tets at the corners in `corners` (bit k: corner k): each corner tet and the edge
 // tets of each corner's edges (once), then the rest of the cube coned from
 // vertex `apex` (a face saddle or a corner outside the set). Every chosen corner keeps exactly its
@@ -172,6 +155,47 @@ void add_corner_pair_and_cone(DecompositionBuilder& b, int c, int link0, int lin
 
 }  // namespace
 
+namespace {
+
+// The octahedron's four tets around the diagonal of `axis`, in the order add_diamond lists them.
+template <class Emit>
+void for_each_octahedron_tet(const DecompositionBuilder& b, int axis, Emit&& emit) {
+  const auto e = equator(axis);
+  for (int i = 0; i < 4; ++i)
+    emit(b.face_saddle(2 * axis), b.face_saddle(2 * axis + 1), b.face_saddle(e[i]),
+         b.face_saddle(e[(i + 1) % 4]));
+}
+
+}  // namespace
+
+// False if the diamond around `axis` certainly does not tile: one of its octahedron tets is, by
+// its exact double sign, oriented opposite to the same tet with every face saddle at its face
+// centre (where the diamond tiles), which a tiling forbids (docs/decomposition.md, "Choosing case
+// (iv)'s diagonal and case (v)'s quads"). Four determinants instead of a 24-tet tiling test.
+bool octahedron_may_tile(const DecompositionBuilder& b, int axis) {
+  bool ok = true;
+  for_each_octahedron_tet(b, axis, [&](int p, int q, int r, int s) {
+    auto centre = [&](int v) { return face_point(b.vertex(v).index, 0.5, 0.5); };
+    ok = ok &&
+         may_keep_reference_orientation(b.position(p), b.position(q), b.position(r), b.position(s),
+                                        centre(p), centre(q), centre(r), centre(s));
+  });
+  return ok;
+}
+
+void add_diamond(DecompositionBuilder& b, int axis) {
+  for (int k = 0; k < 8; ++k) {
+    const auto f = corner_faces(k);
+    b.add_tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
+  }
+  for (int e = 0; e < 12; ++e) {
+    const auto c = cube_edge(e);
+    const auto f = edge_faces(e);
+    b.add_tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
+  }
+  for_each_octahedron_tet(b, axis, [&](int p, int q, int r, int s) { b.add_tet(p, q, r, s); });
+}
+
 void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   int order[6];
   faces_by_saddle_value(b.cell(), s, order);
@@ -182,6 +206,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   for (int a = 0; a < 3; ++a)
     if (diagonal_joins_extremes(order, a)) axes[n++] = a;
   for (int a : axes) {
+    if (!octahedron_may_tile(b, a)) continue;
     out.tets.clear();
     add_diamond(b, a);
     if (tets_tile_cube(out, b.exact_positions())) {

@@ -147,15 +147,9 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
     d.big_corner = p.big_corner;
   };
   for (const TwoApexPlan& plan : plans) {
-    for (unsigned mask = 0; mask < 16; ++mask) {
-      TwoApexPlan p = plan;
-      p.free_mask = mask;
-      out.tets.clear();
-      build_two_apex_prisms(p, b);
-      if (tets_tile_cube(out, b.exact_positions())) {
-        record(p);
-        return;
-      }
+    if (build_first_tiling_two_apex_prisms(plan, b) >= 0) {
+      record(plan);
+      return;
     }
   }
 

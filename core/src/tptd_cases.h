@@ -11,6 +11,12 @@ void tptd_case_iii_body_apex(DecompositionBuilder& b);
 void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b);
 void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b);
 
+// Case (iv)'s diamond around the diagonal of `axis` (8 corner, 12 edge, 4 octahedron tets), and
+// the cheap exact rejection tried before its tiling test: false only if it certainly does not
+// tile (docs/decomposition.md, "Choosing case (iv)'s diagonal and case (v)'s quads").
+void add_diamond(DecompositionBuilder& b, int axis);
+bool octahedron_may_tile(const DecompositionBuilder& b, int axis);
+
 // Faces with a face saddle, sorted by increasing saddle value, compared exactly
 // (face_saddle_order.cpp; exact ties: lower face first).
 int faces_by_saddle_value(const Cell& cell, const CellSaddles& s, int (&faces)[6]);

@@ -12,15 +12,15 @@
 
 namespace tptd::detail {
 
-void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
-  const int f = p.small_face, fb = opposite_face(f), a = face_axis(f);
-  const int A0 = p.apex_small, A1 = p.apex_big;
-  if (!p.small_collapsed) b.cone_over_face(A0, f);
-  if (!p.big_collapsed) b.cone_over_face(A1, fb);
-  // Diagonal of each lateral edge's quad, indexed by the edge's corner on f (in corner order).
-  bool p_a1[8] = {};
+namespace {
+
+// p_a1[c] for each corner c on the plan's face f: the quad of the lateral edge at c takes the
+// diagonal p-A1 (else q-A0).
+void quad_diagonals(const TwoApexPlan& p, bool (&p_a1)[8]) {
+  const int f = p.small_face, a = face_axis(f);
   int k = 0;
   for (int c = 0; c < 8; ++c) {
+    p_a1[c] = false;
     if (((c >> a) & 1) != face_side(f)) continue;
     const int q = c ^ (1 << a);
     if (c == p.small_corner) {
@@ -32,6 +32,16 @@ void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
     }
     ++k;
   }
+}
+
+// The prism tets of the plan (everything but the pyramids), in the order they are added, as
+// listed before orientation: emit(a, b, c, d, quad) with quad the corner on f whose quad diagonal
+// the tet depends on, or -1.
+template <class Emit>
+void for_each_prism_tet(const TwoApexPlan& p, const DecompositionBuilder& b, const bool (&p_a1)[8],
+                        Emit&& emit) {
+  const int f = p.small_face, a = face_axis(f);
+  const int A0 = p.apex_small, A1 = p.apex_big;
   for (int g = 0; g < 6; ++g) {
     if (face_axis(g) == a) continue;
     const int sg = b.face_saddle(g);
@@ -42,19 +52,104 @@ void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
       else
         on_fb[nfb++] = c;
     }
-    b.add_tet(sg, on_f[0], on_f[1], A0);
-    b.add_tet(sg, on_fb[0], on_fb[1], A1);
+    emit(sg, on_f[0], on_f[1], A0, -1);
+    emit(sg, on_fb[0], on_fb[1], A1, -1);
     for (int c : on_f) {
       const int q = c ^ (1 << a);
       if (p_a1[c]) {
-        b.add_tet(sg, c, q, A1);
-        b.add_tet(sg, c, A1, A0);
+        emit(sg, c, q, A1, c);
+        emit(sg, c, A1, A0, c);
       } else {
-        b.add_tet(sg, c, q, A0);
-        b.add_tet(sg, q, A1, A0);
+        emit(sg, c, q, A0, c);
+        emit(sg, q, A1, A0, c);
       }
     }
   }
+}
+
+// Where the plan's vertices sit in the reference configuration in which every quad combination
+// tiles: face saddles at their face centres, A0 (A1) a quarter of the way from the cube centre
+// to f (f') unless it is a face saddle.
+Point3 reference_position(const TwoApexPlan& p, const DecompositionBuilder& b, int v) {
+  const Vertex& x = b.vertex(v);
+  if (x.kind == VertexKind::corner) return x.position;
+  if (x.kind == VertexKind::face_saddle) return face_point(x.index, 0.5, 0.5);
+  Point3 r{0.5, 0.5, 0.5};
+  const int towards = v == p.apex_small ? p.small_face : opposite_face(p.small_face);
+  r[face_axis(towards)] = face_side(towards) ? 0.75 : 0.25;
+  return r;
+}
+
+}  // namespace
+
+bool may_keep_reference_orientation(const Point3& a, const Point3& b, const Point3& c,
+                                    const Point3& d, const Point3& ra, const Point3& rb,
+                                    const Point3& rc, const Point3& rd) {
+  // Positions in the unit cube: above 1e-14 the double sign is the exact one (add_tet).
+  const double v = signed_volume6(a, b, c, d);
+  if (!(std::abs(v) > 1e-14)) return true;
+  const double r = signed_volume6(ra, rb, rc, rd);
+  return r == 0 || (v > 0) == (r > 0);
+}
+
+void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
+  const int f = p.small_face, fb = opposite_face(f);
+  if (!p.small_collapsed) b.cone_over_face(p.apex_small, f);
+  if (!p.big_collapsed) b.cone_over_face(p.apex_big, fb);
+  bool p_a1[8];
+  quad_diagonals(p, p_a1);
+  for_each_prism_tet(p, b, p_a1, [&](int s, int c, int d, int e, int) { b.add_tet(s, c, d, e); });
+}
+
+unsigned two_apex_masks_that_may_tile(const TwoApexPlan& p, const DecompositionBuilder& b) {
+  // Tiling needs every tet to be oriented as in the reference configuration (below). The fixed
+  // prism tets and each quad's four tets per diagonal are checked once; a mask may tile only if
+  // all of its parts pass.
+  bool fixed_ok = true, quad_ok[8][2];
+  for (int option = 0; option < 2; ++option) {
+    bool p_a1[8];
+    for (int c = 0; c < 8; ++c) {
+      p_a1[c] = option == 1;
+      quad_ok[c][option] = true;
+    }
+    for_each_prism_tet(p, b, p_a1, [&](int s, int c, int d, int e, int quad) {
+      if (quad < 0 && option == 1) return;  // the fixed tets once
+      if (may_keep_reference_orientation(b.position(s), b.position(c), b.position(d), b.position(e),
+                                         reference_position(p, b, s), reference_position(p, b, c),
+                                         reference_position(p, b, d), reference_position(p, b, e)))
+        return;
+      if (quad < 0)
+        fixed_ok = false;
+      else
+        quad_ok[quad][option] = false;
+    });
+  }
+  if (!fixed_ok) return 0;
+  unsigned masks = 0;
+  for (unsigned m = 0; m < 16; ++m) {
+    TwoApexPlan q = p;
+    q.free_mask = m;
+    bool p_a1[8];
+    quad_diagonals(q, p_a1);
+    const int a = face_axis(p.small_face);
+    bool ok = true;
+    for (int c = 0; c < 8 && ok; ++c)
+      if (((c >> a) & 1) == face_side(p.small_face)) ok = quad_ok[c][p_a1[c]];
+    masks |= unsigned(ok) << m;
+  }
+  return masks;
+}
+
+int build_first_tiling_two_apex_prisms(TwoApexPlan p, DecompositionBuilder& b) {
+  const unsigned may = two_apex_masks_that_may_tile(p, b);
+  for (unsigned m = 0; m < 16; ++m) {
+    if (!((may >> m) & 1)) continue;
+    p.free_mask = m;
+    b.result().tets.clear();
+    build_two_apex_prisms(p, b);
+    if (tets_tile_cube(b.result(), b.exact_positions())) return int(m);
+  }
+  return -1;
 }
 
 namespace {
