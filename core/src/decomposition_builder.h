@@ -24,6 +24,7 @@ class DecompositionBuilder {
   int body_saddle(int which) const { return body_vertex_[which]; }
   const Point3& position(int vertex) const { return out_.vertices[vertex].position; }
   const Vertex& vertex(int v) const { return out_.vertices[v]; }
+  std::size_t vertex_count() const { return out_.vertices.size(); }
 
   // Adds tet (a,b,c,d), swapping two vertices if needed so that it is positively oriented.
   void add_tet(int a, int b, int c, int d);

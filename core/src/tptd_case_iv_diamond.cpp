@@ -168,19 +168,30 @@ void for_each_octahedron_tet(const DecompositionBuilder& b, int axis, Emit&& emi
 
 }  // namespace
 
-// False if the diamond around `axis` certainly does not tile: one of its octahedron tets is, by
-// its exact double sign, oriented opposite to the same tet with every face saddle at its face
-// centre (where the diamond tiles), which a tiling forbids (docs/decomposition.md, "Choosing case
-// (iv)'s diagonal and case (v)'s quads"). Four determinants instead of a 24-tet tiling test.
-bool octahedron_may_tile(const DecompositionBuilder& b, int axis) {
-  bool ok = true;
-  for_each_octahedron_tet(b, axis, [&](int p, int q, int r, int s) {
-    auto centre = [&](int v) { return face_point(b.vertex(v).index, 0.5, 0.5); };
-    ok = ok &&
-         may_keep_reference_orientation(b.position(p), b.position(q), b.position(r), b.position(s),
-                                        centre(p), centre(q), centre(r), centre(s));
-  });
-  return ok;
+int diamond_reference_match(const DecompositionBuilder& b, int axis) {
+  // Reference: every face saddle at its face centre, where the diamond tiles.
+  auto ref = [&](int v) {
+    const Vertex& x = b.vertex(v);
+    return x.kind == VertexKind::corner ? x.position : face_point(x.index, 0.5, 0.5);
+  };
+  int match = 1;
+  auto tet = [&](int p, int q, int r, int s) {
+    if (match < 0) return;
+    match =
+        std::min(match, reference_orientation_match(b.position(p), b.position(q), b.position(r),
+                                                    b.position(s), ref(p), ref(q), ref(r), ref(s)));
+  };
+  for_each_octahedron_tet(b, axis, tet);  // the tets that can fail first
+  for (int k = 0; k < 8; ++k) {
+    const auto f = corner_faces(k);
+    tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
+  }
+  for (int e = 0; e < 12; ++e) {
+    const auto c = cube_edge(e);
+    const auto f = edge_faces(e);
+    tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
+  }
+  return match;
 }
 
 void add_diamond(DecompositionBuilder& b, int axis) {
@@ -206,10 +217,13 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   for (int a = 0; a < 3; ++a)
     if (diagonal_joins_extremes(order, a)) axes[n++] = a;
   for (int a : axes) {
-    if (!octahedron_may_tile(b, a)) continue;
+    const int match = diamond_reference_match(b, a);
+    if (match < 0) continue;  // certainly does not tile
     out.tets.clear();
     add_diamond(b, a);
-    if (tets_tile_cube(out, b.exact_positions())) {
+    // match > 0: the oriented tets are the reference's, which tile; only the exact signs remain.
+    if (match > 0 ? tets_positive_at_exact_positions(out, *b.exact_positions())
+                  : tets_tile_cube(out, b.exact_positions())) {
       out.decisions.diamond_axis = a;
       return;
     }

@@ -12,10 +12,13 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b);
 void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b);
 
 // Case (iv)'s diamond around the diagonal of `axis` (8 corner, 12 edge, 4 octahedron tets), and
-// the cheap exact rejection tried before its tiling test: false only if it certainly does not
-// tile (docs/decomposition.md, "Choosing case (iv)'s diagonal and case (v)'s quads").
+// how its tets compare with the diamond with every face saddle at its face centre (where it
+// tiles): 1 if every tet certainly keeps that orientation (exact double signs; the oriented tets
+// are then the reference's, so only their exact signs decide the tiling), -1 if one certainly does
+// not (it cannot tile), else 0 (docs/decomposition.md, "Choosing case (iv)'s diagonal and case
+// (v)'s quads").
 void add_diamond(DecompositionBuilder& b, int axis);
-bool octahedron_may_tile(const DecompositionBuilder& b, int axis);
+int diamond_reference_match(const DecompositionBuilder& b, int axis);
 
 // Faces with a face saddle, sorted by increasing saddle value, compared exactly
 // (face_saddle_order.cpp; exact ties: lower face first).

@@ -73,23 +73,69 @@ void for_each_prism_tet(const TwoApexPlan& p, const DecompositionBuilder& b, con
 Point3 reference_position(const TwoApexPlan& p, const DecompositionBuilder& b, int v) {
   const Vertex& x = b.vertex(v);
   if (x.kind == VertexKind::corner) return x.position;
-  if (x.kind == VertexKind::face_saddle) return face_point(x.index, 0.5, 0.5);
   Point3 r{0.5, 0.5, 0.5};
-  const int towards = v == p.apex_small ? p.small_face : opposite_face(p.small_face);
-  r[face_axis(towards)] = face_side(towards) ? 0.75 : 0.25;
+  const int towards = x.kind == VertexKind::face_saddle ? x.index
+                      : v == p.apex_small               ? p.small_face
+                                                        : opposite_face(p.small_face);
+  r[face_axis(towards)] = face_side(towards) ? (x.kind == VertexKind::face_saddle ? 1 : 0.75)
+                                             : (x.kind == VertexKind::face_saddle ? 0 : 0.25);
   return r;
+}
+
+// The status of a part (the fixed tets, or one quad's tets for one diagonal): all certainly
+// oriented as in the reference, some certainly not, or neither.
+enum Part : unsigned char { kPartCertain = 0, kPartUnsure = 1, kPartRejected = 2 };
+
+struct TwoApexParts {
+  unsigned char fixed = kPartCertain;
+  unsigned char quad[8][2] = {};
+};
+
+TwoApexParts two_apex_parts(const TwoApexPlan& p, const DecompositionBuilder& b) {
+  Point3 ref[32];
+  const int n = int(b.vertex_count());
+  for (int v = 0; v < n && v < 32; ++v) ref[v] = reference_position(p, b, v);
+  TwoApexParts parts;
+  for (int option = 0; option < 2; ++option) {
+    bool p_a1[8];
+    for (bool& x : p_a1) x = option == 1;
+    for_each_prism_tet(p, b, p_a1, [&](int s, int c, int d, int e, int quad) {
+      if (quad < 0 && option == 1) return;  // the fixed tets once
+      unsigned char& part = quad < 0 ? parts.fixed : parts.quad[quad][option];
+      const int m = reference_orientation_match(b.position(s), b.position(c), b.position(d),
+                                                b.position(e), ref[s], ref[c], ref[d], ref[e]);
+      part = std::max<unsigned char>(part, m > 0   ? kPartCertain
+                                           : m < 0 ? kPartRejected
+                                                   : kPartUnsure);
+    });
+  }
+  return parts;
+}
+
+// The worst status of the parts of mask m.
+unsigned char mask_status(const TwoApexParts& parts, TwoApexPlan p, unsigned m) {
+  p.free_mask = m;
+  bool p_a1[8];
+  quad_diagonals(p, p_a1);
+  const int a = face_axis(p.small_face);
+  unsigned char status = parts.fixed;
+  for (int c = 0; c < 8; ++c)
+    if (((c >> a) & 1) == face_side(p.small_face))
+      status = std::max(status, parts.quad[c][p_a1[c]]);
+  return status;
 }
 
 }  // namespace
 
-bool may_keep_reference_orientation(const Point3& a, const Point3& b, const Point3& c,
-                                    const Point3& d, const Point3& ra, const Point3& rb,
-                                    const Point3& rc, const Point3& rd) {
+int reference_orientation_match(const Point3& a, const Point3& b, const Point3& c, const Point3& d,
+                                const Point3& ra, const Point3& rb, const Point3& rc,
+                                const Point3& rd) {
   // Positions in the unit cube: above 1e-14 the double sign is the exact one (add_tet).
   const double v = signed_volume6(a, b, c, d);
-  if (!(std::abs(v) > 1e-14)) return true;
+  if (!(std::abs(v) > 1e-14)) return 0;
   const double r = signed_volume6(ra, rb, rc, rd);
-  return r == 0 || (v > 0) == (r > 0);
+  if (r == 0) return 0;
+  return (v > 0) == (r > 0) ? 1 : -1;
 }
 
 void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
@@ -102,52 +148,24 @@ void build_two_apex_prisms(const TwoApexPlan& p, DecompositionBuilder& b) {
 }
 
 unsigned two_apex_masks_that_may_tile(const TwoApexPlan& p, const DecompositionBuilder& b) {
-  // Tiling needs every tet to be oriented as in the reference configuration (below). The fixed
-  // prism tets and each quad's four tets per diagonal are checked once; a mask may tile only if
-  // all of its parts pass.
-  bool fixed_ok = true, quad_ok[8][2];
-  for (int option = 0; option < 2; ++option) {
-    bool p_a1[8];
-    for (int c = 0; c < 8; ++c) {
-      p_a1[c] = option == 1;
-      quad_ok[c][option] = true;
-    }
-    for_each_prism_tet(p, b, p_a1, [&](int s, int c, int d, int e, int quad) {
-      if (quad < 0 && option == 1) return;  // the fixed tets once
-      if (may_keep_reference_orientation(b.position(s), b.position(c), b.position(d), b.position(e),
-                                         reference_position(p, b, s), reference_position(p, b, c),
-                                         reference_position(p, b, d), reference_position(p, b, e)))
-        return;
-      if (quad < 0)
-        fixed_ok = false;
-      else
-        quad_ok[quad][option] = false;
-    });
-  }
-  if (!fixed_ok) return 0;
+  const TwoApexParts parts = two_apex_parts(p, b);
   unsigned masks = 0;
-  for (unsigned m = 0; m < 16; ++m) {
-    TwoApexPlan q = p;
-    q.free_mask = m;
-    bool p_a1[8];
-    quad_diagonals(q, p_a1);
-    const int a = face_axis(p.small_face);
-    bool ok = true;
-    for (int c = 0; c < 8 && ok; ++c)
-      if (((c >> a) & 1) == face_side(p.small_face)) ok = quad_ok[c][p_a1[c]];
-    masks |= unsigned(ok) << m;
-  }
+  for (unsigned m = 0; m < 16; ++m)
+    masks |= unsigned(mask_status(parts, p, m) != kPartRejected) << m;
   return masks;
 }
 
 int build_first_tiling_two_apex_prisms(TwoApexPlan p, DecompositionBuilder& b) {
-  const unsigned may = two_apex_masks_that_may_tile(p, b);
+  const TwoApexParts parts = two_apex_parts(p, b);
   for (unsigned m = 0; m < 16; ++m) {
-    if (!((may >> m) & 1)) continue;
+    const unsigned char status = mask_status(parts, p, m);
+    if (status == kPartRejected) continue;
     p.free_mask = m;
     b.result().tets.clear();
     build_two_apex_prisms(p, b);
-    if (tets_tile_cube(b.result(), b.exact_positions())) return int(m);
+    if (status == kPartCertain ? tets_positive_at_exact_positions(b.result(), *b.exact_positions())
+                               : tets_tile_cube(b.result(), b.exact_positions()))
+      return int(m);
   }
   return -1;
 }
@@ -166,13 +184,6 @@ std::pair<std::uint64_t, int> oriented_key(int a, int b, int c) {
 
 std::uint64_t key_of(int a, int b, int c) {
   return oriented_key(a, b, c).first;
-}
-
-// 3. Last, as the most expensive: the orientations at the exact positions.
-bool exact_orientations_positive(const Decomposition& d, const ExactVertexPositions& exact) {
-  for (const auto& q : d.tets)
-    if (exact.orient(q[0], q[1], q[2], q[3]) != 1) return false;
-  return true;
 }
 
 }  // namespace
@@ -247,6 +258,12 @@ bool boundary_is_face_rule_small(const Decomposition& d, const std::array<int, 6
 
 }  // namespace
 
+bool tets_positive_at_exact_positions(const Decomposition& d, const ExactVertexPositions& exact) {
+  for (const auto& q : d.tets)
+    if (exact.orient(q[0], q[1], q[2], q[3]) != 1) return false;
+  return true;
+}
+
 bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
   const int n = int(d.vertices.size());
   // 1. Every tet positively oriented at the emitted doubles (exact sign; no volume threshold).
@@ -271,7 +288,7 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
     if (d.vertices[i].kind == VertexKind::face_saddle) face_vertex[d.vertices[i].index] = i;
   if (n <= 32 && d.tets.size() <= 128) {
     if (!boundary_is_face_rule_small(d, face_vertex)) return false;
-    return !exact || exact_orientations_positive(d, *exact);
+    return !exact || tets_positive_at_exact_positions(d, *exact);
   }
   std::vector<std::uint64_t> prescribed;
   prescribed.reserve(24);
@@ -314,7 +331,7 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
     i = j;
   }
   if (boundary != prescribed.size()) return false;
-  return !exact || exact_orientations_positive(d, *exact);
+  return !exact || tets_positive_at_exact_positions(d, *exact);
 }
 
 }  // namespace tptd::detail

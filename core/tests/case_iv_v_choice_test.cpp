@@ -64,8 +64,8 @@ int first_tiling_mask_by_search(TwoApexPlan p, DecompositionBuilder& b) {
   return -1;
 }
 
-TEST(CaseIvDiagonal, RejectsOnlyDiamondsThatDoNotTile) {
-  int rejected = 0, tiling = 0, not_tiling_but_tested = 0;
+TEST(CaseIvDiagonal, ReferenceMatchDecidesTheTilingTestAsTheFullTest) {
+  int rejected = 0, certain = 0, tiling = 0, unsure = 0;
   for (const Cell& c : cells()) {
     const CellSaddles s = cell_saddles(c);
     if (s.body.count != 0) continue;
@@ -75,18 +75,23 @@ TEST(CaseIvDiagonal, RejectsOnlyDiamondsThatDoNotTile) {
       d.tets.clear();
       add_diamond(b, axis);
       const bool tiles = tets_tile_cube(d, b.exact_positions());
-      const bool may = octahedron_may_tile(b, axis);
-      if (!may) {
+      const int match = diamond_reference_match(b, axis);
+      if (match < 0) {
         EXPECT_FALSE(tiles) << "axis " << axis << " cell " << c.values[0] << ' ' << c.values[1];
-        ++rejected;
+      } else if (match > 0) {
+        EXPECT_EQ(tiles, tets_positive_at_exact_positions(d, *b.exact_positions()));
       }
+      rejected += match < 0;
+      certain += match > 0;
+      unsure += match == 0;
       tiling += tiles;
-      not_tiling_but_tested += may && !tiles;
     }
   }
-  // Not vacuous: both outcomes occur, and the rejection catches most diamonds that do not tile.
+  // Not vacuous: both outcomes occur, and the cheap answer decides nearly every diamond.
   EXPECT_GT(tiling, 1000);
-  EXPECT_GT(rejected, 10 * not_tiling_but_tested);
+  EXPECT_GT(rejected, 1000);
+  EXPECT_GT(certain, 1000);
+  EXPECT_GT(rejected + certain, 20 * unsure);
 }
 
 TEST(CaseVQuadDiagonals, FirstTilingMaskEqualsThePlainSearch) {
