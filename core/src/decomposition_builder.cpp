@@ -98,13 +98,23 @@ DecompositionBuilder::DecompositionBuilder(const Cell& cell, const CellSaddles* 
   }
 }
 
+void DecompositionBuilder::compute_exact_ranks() {
+  if (exact_ranks_.size() == out_.vertices.size()) return;
+  exact_ranks_ = exact_value_ranks(cell_, *saddles_, out_);
+  boundary_.clear();
+  for (const auto& v : out_.vertices) boundary_.push_back(v.kind != VertexKind::body_saddle);
+}
+
 ThresholdTopology DecompositionBuilder::threshold_topology() {
   if (!saddles_) return detail::threshold_topology(out_);
-  if (exact_ranks_.size() != out_.vertices.size())
-    exact_ranks_ = exact_value_ranks(cell_, *saddles_, out_);
-  std::vector<bool> boundary;
-  for (const auto& v : out_.vertices) boundary.push_back(v.kind != VertexKind::body_saddle);
-  return detail::threshold_topology(out_.tets, exact_ranks_, boundary);
+  compute_exact_ranks();
+  return detail::threshold_topology(out_.tets, exact_ranks_, boundary_);
+}
+
+bool DecompositionBuilder::threshold_topology_equals(const ThresholdTopology& reference) {
+  if (!saddles_) return detail::threshold_topology(out_) == reference;
+  compute_exact_ranks();
+  return detail::threshold_topology_equals(out_.tets, exact_ranks_, boundary_, reference);
 }
 
 const ExactVertexPositions* DecompositionBuilder::exact_positions() {

@@ -55,6 +55,8 @@ class DecompositionBuilder {
   // which thresholds exist and which vertices are above each is topology-deciding (case iv/v
   // fallbacks). Ranks are computed once per builder.
   ThresholdTopology threshold_topology();
+  // threshold_topology() == reference, stopping at the first threshold that differs.
+  bool threshold_topology_equals(const ThresholdTopology& reference);
 
   // The exact critical-point positions of the vertices, for the tiling tests (built on first use;
   // nullptr without saddles).
@@ -63,7 +65,10 @@ class DecompositionBuilder {
  private:
   Cell cell_;
   const CellSaddles* saddles_ = nullptr;
+  void compute_exact_ranks();
+
   std::vector<double> exact_ranks_;
+  std::vector<bool> boundary_;
   std::unique_ptr<ExactVertexPositions> exact_positions_;
   Decomposition& out_;
   int face_vertex_[6] = {-1, -1, -1, -1, -1, -1};

@@ -55,9 +55,12 @@ int components(std::uint32_t set, const std::uint32_t* adj, std::uint32_t bounda
 
 // The same as threshold_topology_general for at most 32 vertices, with vertex sets as bit masks and
 // no allocation but the result's rows: the case (iv)/(v) fallbacks compare many candidates.
+// With `reference`, stops at the first row that differs from the reference's and sets *equal.
 ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>& tets,
                                            const std::vector<double>& values,
-                                           const std::vector<bool>& boundary) {
+                                           const std::vector<bool>& boundary,
+                                           const ThresholdTopology* reference = nullptr,
+                                           bool* equal = nullptr) {
   const int n = int(values.size());
   std::uint32_t adj[32] = {};
   std::uint32_t boundary_mask = 0;
@@ -82,6 +85,10 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   ThresholdTopology out;
   out.rows.reserve(2 * (levels.size() + 1));
+  if (reference && reference->rows.size() != 2 * (levels.size() + 1)) {
+    *equal = false;
+    return out;
+  }
   const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
   for (std::size_t i = 0; i <= levels.size(); ++i) {
     const double w = i == 0               ? levels.front() - 1
@@ -105,9 +112,14 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
       const int b1 = int(b0 + b2 - (V - E + F - T));
       std::array<int, 3 + 8> row{b0, b1, b2};
       for (int k = 0; k < 8; ++k) row[3 + k] = (in >> k) & 1 ? up_label[k] : -1;
+      if (reference && row != reference->rows[out.rows.size()]) {
+        *equal = false;
+        return out;
+      }
       out.rows.push_back(row);
     }
   }
+  if (equal) *equal = true;
   return out;
 }
 
@@ -123,6 +135,17 @@ ThresholdTopology threshold_topology(const std::vector<std::array<int, 4>>& tets
   if (values.size() <= 32 && tets.size() <= 64)
     return threshold_topology_small(tets, values, boundary);
   return threshold_topology_general(tets, values, boundary);
+}
+
+bool threshold_topology_equals(const std::vector<std::array<int, 4>>& tets,
+                               const std::vector<double>& values, const std::vector<bool>& boundary,
+                               const ThresholdTopology& reference) {
+  if (values.size() <= 32 && tets.size() <= 64) {
+    bool equal = false;
+    threshold_topology_small(tets, values, boundary, &reference, &equal);
+    return equal;
+  }
+  return threshold_topology_general(tets, values, boundary) == reference;
 }
 
 namespace {

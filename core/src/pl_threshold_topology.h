@@ -26,6 +26,11 @@ ThresholdTopology threshold_topology(const std::vector<std::array<int, 4>>& tets
                                      const std::vector<double>& values,
                                      const std::vector<bool>& boundary);
 
+// threshold_topology(tets, values, boundary) == reference, stopping at the first row that differs.
+bool threshold_topology_equals(const std::vector<std::array<int, 4>>& tets,
+                               const std::vector<double>& values, const std::vector<bool>& boundary,
+                               const ThresholdTopology& reference);
+
 // The same for a Decomposition's own vertices and tets.
 ThresholdTopology threshold_topology(const Decomposition& d);
 

@@ -16,7 +16,7 @@
 // 5 in value order), or the case (v) prisms between two opposite face saddles. See
 // docs/decomposition.md.
 #include <algorithm>
-#include <map>
+#include <array>
 #include <vector>
 
 #include "pl_threshold_topology.h"
@@ -38,21 +38,28 @@ bool diagonal_joins_extremes(const int (&order)[6], int a) {
   return is_pair(order[0], order[1]) || is_pair(order[4], order[5]);
 }
 
+// Insertion sort of a few triangles, in std::array's lexicographic order.
+void sort_triangles(std::array<int, 3>* tris, int n) {
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && tris[j] < tris[j - 1]; --j) std::swap(tris[j], tris[j - 1]);
+}
+
 // The diamond's tets at the corners in `corners` (bit k: corner k): each corner tet and the edge
 // tets of each corner's edges (once), then the rest of the cube coned from
 // vertex `apex` (a face saddle or a corner outside the set). Every chosen corner keeps exactly its
 // diamond neighbourhood.
 void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int apex) {
-  std::map<std::array<int, 3>, int> count;
+  // The stars' triangles, sorted, then walked in order with their multiplicities (as a map would).
+  std::array<std::array<int, 3>, 4 * 20> tris;  // <= 8 corner tets + 12 edge tets
+  int tri_count = 0;
   auto add = [&](int p, int q, int r, int t) {
     b.add_tet(p, q, r, t);
     std::array<int, 4> v{p, q, r, t};
     std::sort(v.begin(), v.end());
     for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> tri;
+      std::array<int, 3>& tri = tris[tri_count++];
       for (int i = 0, n = 0; i < 4; ++i)
         if (i != skip) tri[n++] = v[i];
-      ++count[tri];
     }
   };
   for (int c = 0; c < 8; ++c) {
@@ -67,9 +74,13 @@ void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int ap
     add(ends[0], ends[1], b.face_saddle(g[0]), b.face_saddle(g[1]));
   }
   // The rest is bounded by the stars' inner triangles and the face triangles they do not use.
+  sort_triangles(tris.data(), tri_count);
   std::vector<std::array<int, 3>> rest;
-  for (const auto& [tri, n] : count) {
-    if (n != 1) continue;
+  rest.reserve(tri_count + 24);
+  for (int i = 0, j = 0; i < tri_count; i = j) {
+    const std::array<int, 3>& tri = tris[i];
+    for (j = i + 1; j < tri_count && tris[j] == tri;) ++j;
+    if (j - i != 1) continue;
     bool on_cube_face = false;
     for (int f = 0; f < 6 && !on_cube_face; ++f) {
       int on = 0;
@@ -129,20 +140,25 @@ std::array<int, 6> corner_link(const DecompositionBuilder& b, int c) {
 // Two opposite corners c and 7-c, each coned over a triangulation of its link hexagon (so each
 // keeps exactly the diamond's neighbours), and the rest of the cube coned from `apex`.
 void add_corner_pair_and_cone(DecompositionBuilder& b, int c, int link0, int link1, int apex) {
-  std::map<std::array<int, 3>, int> count;
+  std::array<std::array<int, 3>, 8> tris;  // 4 triangles per hexagon triangulation
+  int tri_count = 0;
   const int corners[2] = {c, 7 - c}, links[2] = {link0, link1};
   for (int i = 0; i < 2; ++i) {
     const auto h = corner_link(b, corners[i]);
     for (const auto& t : hexagon_triangulations()[links[i]]) {
       b.add_tet(corners[i], h[t[0]], h[t[1]], h[t[2]]);
-      std::array<int, 3> tri{h[t[0]], h[t[1]], h[t[2]]};
+      std::array<int, 3>& tri = tris[tri_count++];
+      tri = {h[t[0]], h[t[1]], h[t[2]]};
       std::sort(tri.begin(), tri.end());
-      ++count[tri];
     }
   }
-  for (const auto& [tri, n] : count)
-    if (n == 1 && tri[0] != apex && tri[1] != apex && tri[2] != apex)
+  sort_triangles(tris.data(), tri_count);
+  for (int i = 0, j = 0; i < tri_count; i = j) {
+    const std::array<int, 3>& tri = tris[i];
+    for (j = i + 1; j < tri_count && tris[j] == tri;) ++j;
+    if (j - i == 1 && tri[0] != apex && tri[1] != apex && tri[2] != apex)
       b.add_tet(apex, tri[0], tri[1], tri[2]);
+  }
   for (int e = 0; e < 12; ++e) {
     const auto ends = cube_edge(e);
     if (ends[0] == c || ends[1] == c || ends[0] == 7 - c || ends[1] == 7 - c) continue;
@@ -236,7 +252,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   for (int r : {2, 3, 1, 4, 0, 5}) {
     out.tets.clear();
     b.cone_from_face_saddle(order[r]);
-    if (b.threshold_topology() == reference) {  // a face-apex cone always tiles
+    if (b.threshold_topology_equals(reference)) {  // a face-apex cone always tiles
       out.decisions.apex_face = order[r];
       out.decisions.fallback_matches_reference = true;
       return;
@@ -259,7 +275,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       if (r >= 6 && ((set >> apex) & 1)) continue;
       out.tets.clear();
       add_corner_stars_and_cone(b, set, apex);
-      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
+      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
         out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
         out.decisions.fallback_matches_reference = true;
         return;
@@ -278,7 +294,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
           if (apex == c || apex == 7 - c) continue;
           out.tets.clear();
           add_corner_pair_and_cone(b, c, l0, l1, apex);
-          if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
+          if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
             out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
             out.decisions.fallback_matches_reference = true;
             return;
@@ -297,7 +313,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       p.free_mask = mask;
       out.tets.clear();
       build_two_apex_prisms(p, b);
-      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
+      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
         out.decisions.small_pyramid_face = 2 * a;
         out.decisions.big_pyramid_face = 2 * a + 1;
         out.decisions.fallback_matches_reference = true;

@@ -203,7 +203,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
     out.tets = c;
     if (!tets_tile_cube(out, b.exact_positions())) continue;
     if (!first_valid) first_valid = &c;
-    if (b.threshold_topology() == reference) {
+    if (b.threshold_topology_equals(reference)) {
       out.decisions.fallback_matches_reference = true;
       return;
     }
