@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Instruction counts (valgrind callgrind, Ir: stable under machine load) per cell decomposition:
 # the 6-fold, cell_saddles, and TPTD on the 4096 uniform random cells of tptd_bench_decompose
-# (every case weighted as it occurs there) and per TPTD case (256 cells each).
+# (every case weighted as it occurs there) and per TPTD case (the same 256 cells of that case, each
+# once per iteration: BM_AllCaseCells).
 #   benchmarks/decompose/callgrind_profile.sh [BENCH_BINARY] [--top N]
 # --top N also prints the N functions with the most inclusive Ir inside TPTD on the random cells.
 set -euo pipefail
@@ -27,7 +28,7 @@ profile() {
 profile six_fold_random 'BM_AllRandomCells/tptd:0$' six_fold_one 0.01
 profile cell_saddles_random 'BM_Saddles$' saddles_one 1
 profile tptd_random 'BM_AllRandomCells/tptd:1$' tptd_one 0.01
-for c in 1 2 3 4 5; do profile "tptd_case_$c" "BM_Tptd/$c\$" tptd_one 1; done
+for c in 1 2 3 4 5; do profile "tptd_case_$c" "BM_AllCaseCells/case:$c\$" tptd_one 0.01; done
 if (( top > 0 )); then
   echo
   echo "inclusive Ir inside tptd_one on the random cells (top $top):"

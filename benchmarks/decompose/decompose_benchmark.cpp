@@ -152,6 +152,23 @@ void BM_AllRandomCells(benchmark::State& st) {
 }
 BENCHMARK(BM_AllRandomCells)->ArgName("tptd")->Arg(0)->Arg(1);
 
+// The 256 cells of one TPTD case (1..5), each once per iteration: every cell of the set weighs
+// the same, so per-case Ir per cell (callgrind_profile.sh) does not depend on the iteration count.
+void BM_AllCaseCells(benchmark::State& st) {
+  const auto cells = random_cells(256, int(st.range(0)));
+  Decomposition d;
+  for (auto _ : st) {
+    for (const Cell& c : cells) {
+      tptd_one(c, d);
+      benchmark::DoNotOptimize(d.tets.data());
+    }
+  }
+  st.counters["time/cell"] =
+      benchmark::Counter(double(st.iterations()) * double(cells.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_AllCaseCells)->ArgName("case")->DenseRange(1, 5);
+
 }  // namespace
 
 BENCHMARK_MAIN();

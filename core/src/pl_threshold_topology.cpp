@@ -55,7 +55,8 @@ int components(std::uint32_t set, const std::uint32_t* adj, std::uint32_t bounda
 
 // The same as threshold_topology_general for at most 32 vertices, with vertex sets as bit masks and
 // no allocation but the result's rows: the case (iv)/(v) fallbacks compare many candidates.
-// With `reference`, stops at the first row that differs from the reference's and sets *equal.
+// With `reference`: only compares, stopping at the first row that differs, and sets *equal (the
+// rows returned are then incomplete).
 ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>& tets,
                                            const std::vector<double>& values,
                                            const std::vector<bool>& boundary,
@@ -74,12 +75,11 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
     tet[t] = 1u << q[0] | 1u << q[1] | 1u << q[2] | 1u << q[3];
     for (int i = 0; i < 4; ++i) {
       adj[q[i]] |= tet[t] & ~(1u << q[i]);
-      const std::uint32_t m = tet[t] & ~(1u << q[i]);
-      bool seen = false;
-      for (int k = 0; k < tri_count && !seen; ++k) seen = tri[k] == m;
-      if (!seen) tri[tri_count++] = m;
+      tri[tri_count++] = tet[t] & ~(1u << q[i]);
     }
   }
+  std::sort(tri, tri + tri_count);
+  tri_count = int(std::unique(tri, tri + tri_count) - tri);
   std::vector<double> levels(values);
   std::sort(levels.begin(), levels.end());
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
@@ -90,7 +90,12 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
     return out;
   }
   const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
-  for (std::size_t i = 0; i <= levels.size(); ++i) {
+  // Against a reference, the thresholds from the middle outwards: candidates that differ
+  // usually differ there (docs/decomposition.md, "When the paper's construction does not tile"), so
+  // the comparison stops early.
+  const std::size_t thresholds = levels.size() + 1, mid = thresholds / 2;
+  for (std::size_t step = 0; step < thresholds; ++step) {
+    const std::size_t i = !reference ? step : step % 2 == 0 ? mid + step / 2 : mid - (step + 1) / 2;
     const double w = i == 0               ? levels.front() - 1
                      : i == levels.size() ? levels.back() + 1
                                           : (levels[i - 1] + levels[i]) / 2;
@@ -112,9 +117,12 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
       const int b1 = int(b0 + b2 - (V - E + F - T));
       std::array<int, 3 + 8> row{b0, b1, b2};
       for (int k = 0; k < 8; ++k) row[3 + k] = (in >> k) & 1 ? up_label[k] : -1;
-      if (reference && row != reference->rows[out.rows.size()]) {
-        *equal = false;
-        return out;
+      if (reference) {
+        if (row != reference->rows[2 * i + (sign == 1 ? 0 : 1)]) {
+          *equal = false;
+          return out;
+        }
+        continue;
       }
       out.rows.push_back(row);
     }

@@ -192,13 +192,15 @@ namespace {
 
 // Step 2 of tets_tile_cube for at most 32 vertices and 128 tets: the same conditions, checked in
 // an open-addressing table on the stack instead of sorted vectors.
+template <int kLogSlots>
 bool boundary_is_face_rule_small(const Decomposition& d, const std::array<int, 6>& face_vertex) {
-  constexpr int kSlots = 1024;  // > 4 * 128 + 24 triangles: the table never fills
+  // 2^kLogSlots > 4 tets + 24 triangles: the table never fills (the callers choose the size).
+  constexpr int kSlots = 1 << kLogSlots;
   // Per slot: key + 1 (bits 0-14 hold a << 10 | b << 5 | c, sorted; 0 = empty), count (bits
   // 16-17, saturating at 3), parity of the first occurrence (bit 18), prescribed (bit 19).
   std::uint32_t slot[kSlots] = {};
   auto find = [&](std::uint32_t key) -> std::uint32_t& {
-    std::uint32_t i = (key * 2654435761u) >> 22;
+    std::uint32_t i = (key * 2654435761u) >> (32 - kLogSlots);
     while (slot[i] != 0 && (slot[i] & 0xffff) != key + 1) i = (i + 1) & (kSlots - 1);
     if (slot[i] == 0) slot[i] = key + 1;
     return slot[i];
@@ -287,7 +289,11 @@ bool tets_tile_cube(const Decomposition& d, const ExactVertexPositions* exact) {
   for (int i = 0; i < n; ++i)
     if (d.vertices[i].kind == VertexKind::face_saddle) face_vertex[d.vertices[i].index] = i;
   if (n <= 32 && d.tets.size() <= 128) {
-    if (!boundary_is_face_rule_small(d, face_vertex)) return false;
+    // 256 slots up to 40 tets (at most 184 triangles; the case iv/v constructions), else 1024.
+    const bool small = d.tets.size() <= 40;
+    if (!(small ? boundary_is_face_rule_small<8>(d, face_vertex)
+                : boundary_is_face_rule_small<10>(d, face_vertex)))
+      return false;
     return !exact || tets_positive_at_exact_positions(d, *exact);
   }
   std::vector<std::uint64_t> prescribed;
