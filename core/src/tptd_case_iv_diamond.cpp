@@ -44,11 +44,15 @@ void sort_triangles(std::array<int, 3>* tris, int n) {
     for (int j = i; j > 0 && tris[j] < tris[j - 1]; --j) std::swap(tris[j], tris[j - 1]);
 }
 
+}  // namespace
+
 // The diamond's tets at the corners in `corners` (bit k: corner k): each corner tet and the edge
-// tets of each corner's edges (once), then the rest of the cube coned from
-// vertex `apex` (a face saddle or a corner outside the set). Every chosen corner keeps exactly its
-// diamond neighbourhood.
-void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int apex) {
+// tets of each corner's edges (once), added to b's tets; `rest` gets the triangles bounding the
+// rest of the cube, which cone_rest cones from an apex (a face saddle or a corner outside the
+// set). Every chosen corner keeps exactly its diamond neighbourhood. The stars and the rest depend
+// only on the set, so the candidates of one set share them.
+void add_corner_stars(DecompositionBuilder& b, unsigned corners,
+                      std::vector<std::array<int, 3>>& rest) {
   // The stars' triangles, sorted, then walked in order with their multiplicities (as a map would).
   std::array<std::array<int, 3>, 4 * 20> tris;  // <= 8 corner tets + 12 edge tets
   int tri_count = 0;
@@ -75,8 +79,7 @@ void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int ap
   }
   // The rest is bounded by the stars' inner triangles and the face triangles they do not use.
   sort_triangles(tris.data(), tri_count);
-  std::vector<std::array<int, 3>> rest;
-  rest.reserve(tri_count + 24);
+  rest.clear();
   for (int i = 0, j = 0; i < tri_count; i = j) {
     const std::array<int, 3>& tri = tris[i];
     for (j = i + 1; j < tri_count && tris[j] == tri;) ++j;
@@ -98,9 +101,36 @@ void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int ap
     if (((corners >> ends[0]) & 1) || ((corners >> ends[1]) & 1)) continue;
     for (int g : edge_faces(e)) rest.push_back({ends[0], ends[1], b.face_saddle(g)});
   }
+}
+
+// Does coning `rest` from corner `apex` give a flat tet: a triangle without the apex on one of the
+// apex's faces? Corners and face saddles on a face lie exactly in its plane at the doubles, so
+// that tet's exact double sign is 0 and the tiling test rejects the candidate (step 1).
+bool corner_cone_is_flat(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         int apex) {
+  for (const auto& t : rest) {
+    if (t[0] == apex || t[1] == apex || t[2] == apex) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int f = 2 * axis + ((apex >> axis) & 1);  // a face of the apex
+      bool all_on = true;
+      for (int v : t) {
+        const Vertex& x = b.vertex(v);
+        all_on = all_on &&
+                 (x.kind == VertexKind::corner ? ((x.index >> axis) & 1) == face_side(f)
+                                               : x.kind == VertexKind::face_saddle && x.index == f);
+      }
+      if (all_on) return true;
+    }
+  }
+  return false;
+}
+
+void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex) {
   for (const auto& t : rest)
     if (t[0] != apex && t[1] != apex && t[2] != apex) b.add_tet(apex, t[0], t[1], t[2]);
 }
+
+namespace {
 
 // The 14 triangulations of a hexagon with vertices 0..5 in cyclic order, in a fixed order.
 std::vector<std::vector<std::array<int, 3>>> triangulate_polygon(const std::vector<int>& poly) {
@@ -267,14 +297,21 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
         if (__builtin_popcount(set) == size) sets.push_back(set);
     return sets;
   }();
+  std::vector<std::array<int, 4>> star_tets;
+  std::vector<std::array<int, 3>> rest;
+  rest.reserve(4 * 20 + 24);
   for (unsigned set : corner_sets) {
+    out.tets.clear();
+    add_corner_stars(b, set, rest);
+    star_tets = out.tets;
     // Apexes: the face saddles in rank order, then the corners outside the set.
     for (int r = 0; r < 14; ++r) {
       static constexpr int kRankOrder[6] = {2, 3, 1, 4, 0, 5};
       const int apex = r < 6 ? b.face_saddle(order[kRankOrder[r]]) : r - 6;
       if (r >= 6 && ((set >> apex) & 1)) continue;
-      out.tets.clear();
-      add_corner_stars_and_cone(b, set, apex);
+      if (r >= 6 && corner_cone_is_flat(b, rest, apex)) continue;  // would not tile
+      out.tets = star_tets;
+      cone_rest(b, rest, apex);
       if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
         out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
         out.decisions.fallback_matches_reference = true;

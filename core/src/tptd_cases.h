@@ -1,5 +1,8 @@
 #pragma once
 // Internal: one function per TPTD case, each in the file named for it.
+#include <array>
+#include <vector>
+
 #include "decomposition_builder.h"
 #include "tptd/saddles.h"
 
@@ -19,6 +22,15 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b);
 // (v)'s quads").
 void add_diamond(DecompositionBuilder& b, int axis);
 int diamond_reference_match(const DecompositionBuilder& b, int axis);
+
+// Case (iv)'s "corner stars and a cone" fallback (docs/decomposition.md): the diamond's stars of a
+// corner set, added to b's tets, with the triangles bounding the rest of the cube; the rest coned
+// from an apex; and whether coning it from a corner apex gives a flat tet (so cannot tile).
+void add_corner_stars(DecompositionBuilder& b, unsigned corners,
+                      std::vector<std::array<int, 3>>& rest);
+void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex);
+bool corner_cone_is_flat(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         int apex);
 
 // Faces with a face saddle, sorted by increasing saddle value, compared exactly
 // (face_saddle_order.cpp; exact ties: lower face first).

@@ -94,6 +94,31 @@ TEST(CaseIvDiagonal, ReferenceMatchDecidesTheTilingTestAsTheFullTest) {
   EXPECT_GT(rejected + certain, 20 * unsure);
 }
 
+// The corner-star fallback skips corner apexes whose cone has a flat tet without a tiling test.
+TEST(CaseIvCornerStars, FlatCornerConesDoNotTile) {
+  int flat = 0, checked = 0;
+  std::vector<std::array<int, 3>> rest;
+  for (const Cell& c : cells()) {
+    const CellSaddles s = cell_saddles(c);
+    if (s.body.count != 0 || ++checked % 8 != 0) continue;  // every 8th case (iv) cell
+    Decomposition d;
+    DecompositionBuilder b(c, &s, d);
+    for (unsigned set = 0; set < 256; set += 7) {
+      d.tets.clear();
+      add_corner_stars(b, set, rest);
+      const std::vector<std::array<int, 4>> stars = d.tets;
+      for (int apex = 0; apex < 8; ++apex) {
+        if ((set >> apex) & 1 || !corner_cone_is_flat(b, rest, apex)) continue;
+        d.tets = stars;
+        cone_rest(b, rest, apex);
+        EXPECT_FALSE(tets_tile_cube(d, b.exact_positions())) << "set " << set << " apex " << apex;
+        ++flat;
+      }
+    }
+  }
+  EXPECT_GT(flat, 1000);
+}
+
 TEST(CaseVQuadDiagonals, FirstTilingMaskEqualsThePlainSearch) {
   std::mt19937_64 rng(3);
   int plans = 0, tiled = 0, pruned_masks = 0;
