@@ -23,6 +23,8 @@ class DecompositionBuilder {
   int face_saddle(int face) const { return face_vertex_[face]; }  // -1 if the face has none
   int body_saddle(int which) const { return body_vertex_[which]; }
   const Point3& position(int vertex) const { return out_.vertices[vertex].position; }
+  const Vertex& vertex(int v) const { return out_.vertices[v]; }
+  std::size_t vertex_count() const { return out_.vertices.size(); }
 
   // Adds tet (a,b,c,d), swapping two vertices if needed so that it is positively oriented.
   void add_tet(int a, int b, int c, int d);
@@ -53,6 +55,8 @@ class DecompositionBuilder {
   // which thresholds exist and which vertices are above each is topology-deciding (case iv/v
   // fallbacks). Ranks are computed once per builder.
   ThresholdTopology threshold_topology();
+  // threshold_topology() == reference, stopping at the first threshold that differs.
+  bool threshold_topology_equals(const ThresholdTopology& reference);
 
   // The exact critical-point positions of the vertices, for the tiling tests (built on first use;
   // nullptr without saddles).
@@ -61,7 +65,10 @@ class DecompositionBuilder {
  private:
   Cell cell_;
   const CellSaddles* saddles_ = nullptr;
+  void compute_exact_ranks();
+
   std::vector<double> exact_ranks_;
+  std::vector<bool> boundary_;
   std::unique_ptr<ExactVertexPositions> exact_positions_;
   Decomposition& out_;
   int face_vertex_[6] = {-1, -1, -1, -1, -1, -1};
