@@ -65,6 +65,7 @@ void CellVertices::build(const GridCell& cell, const Decomposition& d, ChunkVert
         b.flags = 0;
         break;
     }
+    b.written = b.value;
   }
 }
 

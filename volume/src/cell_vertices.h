@@ -25,8 +25,13 @@ class CellVertices {
   // the previous cell.
   void build(const GridCell& cell, const Decomposition& d, ChunkVertices& out);
 
+  // The value the clip and the marching see (and cut points are interpolated with).
   double value(int t) const { return base_[t].value; }
-  double& value(int t) { return base_[t].value; }  // for the snapping to exact sides
+  // For the snapping to exact sides: the value seen and the value written.
+  void set_value(int t, double x) { base_[t].value = base_[t].written = x; }
+  // For the lift off the levels (level_lift.h): the value seen only; the vertex keeps its value
+  // in the output.
+  void lift_value(int t, double x) { base_[t].value = x; }
   std::uint64_t key(int t) const { return base_[t].key; }
 
   // The id of base vertex t.
@@ -34,9 +39,9 @@ class CellVertices {
     Base& v = base_[t];
     if (v.id >= 0) return static_cast<std::uint32_t>(v.id);
     if (v.key < kFaceTag) {
-      v.id = out_->corner(v.key, v.pos, v.value);
+      v.id = out_->corner(v.key, v.pos, v.written);
     } else {
-      v.id = out_->shared(VertexKey{v.key, ~0ull}, v.flags, v.value, [&v] { return v.pos; });
+      v.id = out_->shared(VertexKey{v.key, ~0ull}, v.flags, v.written, [&v] { return v.pos; });
     }
     return static_cast<std::uint32_t>(v.id);
   }
@@ -60,7 +65,8 @@ class CellVertices {
   struct Base {
     std::uint64_t key;
     Point3 pos;
-    double value;
+    double value;    // seen by the clip and the marching
+    double written;  // in the output mesh
     std::uint8_t flags;
     std::int64_t id;  // id in the chunk's mesh, -1 until used
   };

@@ -23,21 +23,22 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
       detail::vertex_value_signs(cell, dec.saddles, d, w, dec.centre_vertex);
   for (std::size_t t = 0; t < d.vertices.size(); ++t) {
     if (d.vertices[t].kind == VertexKind::corner) continue;
-    double& x = vertices.value(int(t));
+    const double x = vertices.value(int(t));
     const int sg = sign[t];
+    double y = x;
     if (rule == Rule::march) {
       if (sg >= 0 && !(x >= w))
-        x = sg == 0 ? w : std::nextafter(w, INFINITY);
+        y = sg == 0 ? w : std::nextafter(w, INFINITY);
       else if (sg < 0 && x >= w)
-        x = std::nextafter(w, -INFINITY);
-      continue;
+        y = std::nextafter(w, -INFINITY);
+    } else if (sg == 0) {
+      y = w;
+    } else if (sg < 0 && !(x < w)) {
+      y = std::nextafter(w, -INFINITY);
+    } else if (sg > 0 && !(x > w)) {
+      y = std::nextafter(w, INFINITY);
     }
-    if (sg == 0)
-      x = w;
-    else if (sg < 0 && !(x < w))
-      x = std::nextafter(w, -INFINITY);
-    else if (sg > 0 && !(x > w))
-      x = std::nextafter(w, INFINITY);
+    vertices.set_value(int(t), y);
   }
 }
 

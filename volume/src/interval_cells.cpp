@@ -8,8 +8,9 @@ namespace tptd::volume {
 
 void IntervalCells::operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out) {
   cells_.load(i, j, k, cell_);
-  if (cell_.max < alpha_ || cell_.min > beta_) return;
-  const bool inside = alpha_ <= cell_.min && cell_.max <= beta_;
+  // A value equal to beta is above beta - eps (level_lift.h).
+  if (cell_.max < alpha_ || cell_.min >= beta_) return;
+  const bool inside = alpha_ <= cell_.min && cell_.max < beta_;
   ChunkMesh& mesh = out.mesh();
   policy_.decompose(cell_, dec_, mesh.stats);
   vertices_.build(cell_, dec_.d, out);
@@ -22,6 +23,7 @@ void IntervalCells::operator()(std::size_t i, std::size_t j, std::size_t k, Chun
     }
   } else {
     snap_to_exact_sides_for_clip(cell_.cell, dec_, alpha_, beta_, vertices_);
+    lift_.apply(vertices_, dec_.d.vertices.size());
     clip(mesh);
   }
   if (mesh.tets.size() > before) policy_.count_met(dec_, mesh.stats);

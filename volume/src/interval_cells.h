@@ -1,7 +1,8 @@
 #pragma once
 // The per-cell functor of interval_volume: the cell's tets inside [alpha, beta] as they are, the
 // others clipped to the slab by the Nielson-Sung rule (interval_clip.h) after snapping the saddle
-// values to their exact sides of alpha and beta.
+// values to their exact sides of alpha and beta and lifting the values at a level off it
+// (level_lift.h: [alpha, beta] is taken as [alpha - eps, beta - eps]).
 #include <array>
 #include <cstddef>
 
@@ -9,6 +10,7 @@
 #include "cell_vertices.h"
 #include "chunk_vertices.h"
 #include "grid_cell.h"
+#include "level_lift.h"
 #include "tptd/decomposition.h"
 #include "tptd/volume.h"
 #include "tptd/volume/interval_clip.h"
@@ -23,7 +25,8 @@ class IntervalCells {
         alpha_(alpha),
         beta_(beta),
         policy_(volume, scheme, {alpha, beta}),
-        vertices_(volume) {}
+        vertices_(volume),
+        lift_(volume, alpha, beta) {}
 
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 
@@ -36,6 +39,7 @@ class IntervalCells {
   GridCell cell_;
   CellDecomposition dec_;
   CellVertices vertices_;
+  LevelLift lift_;
   std::array<ClipRef, 4> pieces_[kMaxClipTets];
 };
 

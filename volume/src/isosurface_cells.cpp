@@ -14,6 +14,7 @@ void IsosurfaceCells::operator()(std::size_t i, std::size_t j, std::size_t k, Ch
   policy_.decompose(cell_, dec_, mesh.stats);
   vertices_.build(cell_, dec_.d, out);
   snap_to_exact_sides_for_march(cell_.cell, dec_, w_, vertices_);
+  lift_.apply(vertices_, dec_.d.vertices.size());
   const std::size_t before = mesh.tris.size();
   for (const auto& t : dec_.d.tets) march(t, mesh.tris);
   if (mesh.tris.size() > before) policy_.count_met(dec_, mesh.stats);

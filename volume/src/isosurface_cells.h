@@ -1,6 +1,7 @@
 #pragma once
 // The per-cell functor of isosurface: marching tetrahedra at w over the cell's decomposition, after
-// snapping the saddle values to their exact sides of w. Triangles point towards larger F.
+// snapping the saddle values to their exact sides of w and lifting the values at w off it
+// (level_lift.h). Triangles point towards larger F.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include "cell_vertices.h"
 #include "chunk_vertices.h"
 #include "grid_cell.h"
+#include "level_lift.h"
 #include "tptd/decomposition.h"
 #include "tptd/volume.h"
 
@@ -19,7 +21,11 @@ class IsosurfaceCells {
  public:
   // w finite.
   IsosurfaceCells(const Volume& volume, Scheme scheme, double w)
-      : cells_(volume), w_(w), policy_(volume, scheme, {w, NAN}), vertices_(volume) {}
+      : cells_(volume),
+        w_(w),
+        policy_(volume, scheme, {w, NAN}),
+        vertices_(volume),
+        lift_(volume, w, NAN) {}
 
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 
@@ -33,6 +39,7 @@ class IsosurfaceCells {
   GridCell cell_;
   CellDecomposition dec_;
   CellVertices vertices_;
+  LevelLift lift_;
 };
 
 }  // namespace tptd::volume
