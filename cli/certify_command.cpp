@@ -49,10 +49,15 @@ const char* kHelp =
     "mesh's elements inside the cell against the trilinear piece; the first --max-cells (10)\n"
     "wrong cells are listed with their MC33 configuration. Elements that fit no single cell skip\n"
     "the cells they meet.\n"
-    "--nudge up|down: at a critical value certify the nearest regular value above/below instead.\n"
+    "A mesh built here at a critical value (a sample, saddle or other critical value of the\n"
+    "trilinear field) realizes the side just below it (the value minus an infinitesimal: a clean\n"
+    "mesh); that side is certified, at the nearest regular value below (\"certified for w-\").\n"
+    "--nudge up|down: at a critical value certify the nearest regular value above/below instead\n"
+    "(a mesh built here is then built there).\n"
     "--json: one JSON object (keys in docs/certify.md). Inputs as for `tptd intervol --help`.\n"
     "exit status: 0 the topology matches, 1 it does not, 2 bad input, 3 a value is critical\n"
-    "(not regular: nothing certified; the nearest regular rationals are named), 4 the exact\n"
+    "and the mesh is read from a file, or the value is no double (not regular: nothing\n"
+    "certified; the nearest regular rationals are named), 4 the exact\n"
     "oracle could not decide some cell. With several schemes, the largest.\n";
 
 double now() {
@@ -393,6 +398,27 @@ int run_certify(const std::vector<std::string>& args) {
       t.result = at_double;
       if (t.result.status != verify::GlobalStatus::certified) break;
     }
+  }
+  // A mesh built here at a critical double realizes the side just below it (every level taken as
+  // L - eps, docs/volumes.md "Critical values"): without --nudge, that side is certified, at the
+  // regular value below (no critical value lies in [regular_below, w), so every vertex value is
+  // >= regular_below exactly when it is >= w).
+  for (Threshold& t : r.thresholds) {
+    if (!build || t.infinite || c.nudge != verify::Nudge::none ||
+        t.result.status != verify::GlobalStatus::critical ||
+        verify::compare_rationals(verify::rational_from_double(t.built_at), t.result.isovalue) != 0)
+      continue;
+    const verify::Rational below = t.result.regular_below.empty()
+                                       ? verify::rational_from_double(std::nextafter(lo, -INFINITY))
+                                       : verify::Rational{t.result.regular_below};
+    verify::GlobalTopology at = verify::global_topology(v, below, go);
+    if (at.status != verify::GlobalStatus::certified) continue;
+    at.requested = t.result.requested;
+    at.witness = t.result.witness;
+    at.regular_below = t.result.regular_below;
+    at.regular_above = t.result.regular_above;
+    t.result = at;
+    t.side_below = true;
   }
   r.t_trilinear = now() - t0;
   stage_done();

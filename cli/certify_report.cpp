@@ -64,7 +64,7 @@ void write_certify_json(const Result& r) {
     j.key("nudged").value(g.nudged);
     j.key("status").value(verify::to_string(g.status));
     j.key("critical");
-    if (g.status == verify::GlobalStatus::critical || g.nudged) {
+    if (g.status == verify::GlobalStatus::critical || g.nudged || t.side_below) {
       j.begin_object();
       j.key("kind").value(g.witness.kind);
       j.key("where").begin_array();
@@ -79,6 +79,8 @@ void write_certify_json(const Result& r) {
     }
     j.key("crossing_cells").value(static_cast<long long>(g.crossing_cells));
     j.key("exact_cells").value(static_cast<long long>(g.exact_cells));
+    j.key("side");
+    t.side_below ? j.value("below") : j.null();
     j.end_object();
   }
   j.end_array();
@@ -193,6 +195,12 @@ void print_threshold(const Threshold& t) {
     std::printf(" (not a double: the mesh is built at the double %s)",
                 format_double(t.built_at).c_str());
   if (g.nudged) std::printf(" is critical (%s); nudged to", g.witness.kind.c_str());
+  if (t.side_below)
+    std::printf(
+        " is critical (%s at (%zu, %zu, %zu)); the mesh realizes the side %s- (%s - eps), "
+        "certified at the regular value below,",
+        g.witness.kind.c_str(), g.witness.where[0], g.witness.where[1], g.witness.where[2], t.name,
+        t.name);
   std::printf(" exact %s ~ %s\n", g.isovalue.text.c_str(),
               format_double(display_double(t)).c_str());
 }
@@ -262,12 +270,17 @@ void print_certify_text(const Result& r) {
   if (r.tptd_fallbacks)
     std::printf("  WARNING: %llu cells decomposed by the TPTD centre fallback\n",
                 static_cast<unsigned long long>(r.tptd_fallbacks));
+  std::string sides;
+  for (const Threshold& t : r.thresholds)
+    if (t.side_below)
+      sides += std::string(sides.empty() ? " (certified for " : ", ") + t.name + "-";
+  if (!sides.empty()) sides += ")";
   if (r.status == "match") {
-    std::printf("  verdict: match: the mesh has the exact trilinear topology\n");
+    std::printf("  verdict: match: the mesh has the exact trilinear topology%s\n", sides.c_str());
   } else {
     std::string which;
     for (const auto& d : r.differs) which += (which.empty() ? "" : ", ") + d;
-    std::printf("  verdict: MISMATCH (%s)\n", which.c_str());
+    std::printf("  verdict: MISMATCH (%s)%s\n", which.c_str(), sides.c_str());
   }
   if (r.cells) {
     const verify::CellPieces& c = *r.cells;

@@ -25,6 +25,9 @@ struct Threshold {
   // The value is no double: the double the mesh is built at is certified.
   bool not_a_double = false;
   bool double_critical = false;  // ... and that double is critical (the value itself is regular)
+  // The double the mesh is built at is critical, and the mesh (built here, no --nudge) realizes
+  // the side just below it (docs/volumes.md, "Critical values"): result is at regular_below.
+  bool side_below = false;
   verify::GlobalTopology result;
 };
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # End-to-end checks of `tptd certify`: exit status 0 (match), 1 (mismatch, with the wrong cells
-# listed), 2 (each kind of bad input: one line on stderr), 3 (a critical value: a sample value, and
-# the face-saddle value k + 1/2 of an integer volume, with the nearest regular values named; and
-# --nudge certifies one of them), and the --json keys (docs/certify.md).
+# listed), 2 (each kind of bad input: one line on stderr), 3 (a critical value with a mesh file: a
+# sample value, and the face-saddle value k + 1/2 of an integer volume, with the nearest regular
+# values named), 0 at a critical value for a mesh built here (the side below it, "certified for
+# w-"), --nudge, and the --json keys (docs/certify.md).
 set -u
 tptd=$1
 dir=$(mktemp -d)
@@ -68,16 +69,24 @@ expect 2 "a surface given for an interval volume" "$tptd" certify --synthetic sp
 # at the centre with value (151*151 - 150*150) / 2 = 150.5 = k + 1/2. The top corners are 10..40.
 printf '\x97\x96\x96\x97\x0a\x14\x1e\x28' >"$dir/cell.raw"
 raw=("$dir/cell.raw" --dims 2,2,2 --type uint8)
-expect 3 "isovalue at a sample value" "$tptd" certify "${raw[@]}" --iso 150
+# A mesh read from a file at a critical value: nothing certified, exit 3.
+"$tptd" isosurface "${raw[@]}" --iso 150.5 -o "$dir/cell.ply" --stats none
+expect 3 "a mesh file at a sample value" "$tptd" certify "${raw[@]}" --iso 150 --mesh "$dir/cell.ply"
 contains "sample named" "critical value of the trilinear field: sample"
 contains "regular values named" "below [-0-9/]+ .*above [-0-9/]+"
-expect 3 "isovalue at a face saddle value k + 1/2" "$tptd" certify "${raw[@]}" --iso 150.5
+expect 3 "a mesh file at the face saddle value k + 1/2" "$tptd" certify "${raw[@]}" --iso 150.5 --mesh "$dir/cell.ply"
 contains "face saddle named" "face saddle at cell \(0, 0, 0\), face 4"
-expect 3 "interval bound at the face saddle value" "$tptd" certify "${raw[@]}" --alpha 20 --beta 150.5 --scheme ctd
+# A mesh built here at a critical value realizes the side just below it: certified there.
+expect 0 "built at the face saddle value: the side below certified" "$tptd" certify "${raw[@]}" --iso 150.5 --scheme tptd,std
+contains "side said" "is critical \(face saddle at \(0, 0, 0\)\); the mesh realizes the side w- "
+contains "verdict names the side" "verdict: match: .*\(certified for w-\)"
+expect 0 "built at a sample value" "$tptd" certify "${raw[@]}" --iso 150
+expect 0 "interval bound at the face saddle value, ctd" "$tptd" certify "${raw[@]}" --alpha 25 --beta 150.5 --scheme ctd
+contains "B's side" "certified for B-"
 expect 0 "--nudge up certifies the regular value above" "$tptd" certify "${raw[@]}" --iso 150.5 --nudge up
 contains "nudge said" "is critical \(face saddle\); nudged to exact"
 expect 0 "--nudge down, std" "$tptd" certify "${raw[@]}" --iso 150.5 --nudge down --scheme std
-expect 3 "json at a critical value" "$tptd" certify "${raw[@]}" --iso 150.5 --json
+expect 3 "json at a critical value (a mesh file)" "$tptd" certify "${raw[@]}" --iso 150.5 --mesh "$dir/cell.ply" --json
 python3 - "$dir/out.txt" <<'EOF' && echo "ok: critical json" || { echo "FAIL: critical json"; fail=1; }
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -85,7 +94,20 @@ t = d["thresholds"][0]
 assert d["status"] == "critical" and d["exit"] == 3, d
 assert t["status"] == "critical" and t["critical"]["kind"] == "face saddle", t
 assert t["critical"]["regular_below"] and t["critical"]["regular_above"], t
+assert t["side"] is None, t
 assert d["trilinear"] is None and d["mesh"] is None
+EOF
+expect 0 "json of the side below (built here)" "$tptd" certify "${raw[@]}" --alpha 25 --beta 150.5 --scheme tptd --json
+python3 - "$dir/out.txt" <<'EOF' && echo "ok: side json" || { echo "FAIL: side json"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))
+a, b = d["thresholds"]
+assert d["status"] == "match" and d["exit"] == 0, d
+assert a["side"] is None and a["critical"] is None and a["value"] == "25/1", a
+assert b["side"] == "below" and b["status"] == "certified" and not b["nudged"], b
+assert b["critical"]["kind"] == "face saddle" and b["value"] == b["critical"]["regular_below"], b
+m = d["mesh"]
+assert m["duplicate_vertices"] == 0 and m["degenerate_elements"] == 0 and m["flat_tets"] == 0, m
 EOF
 
 # JSON keys on a mismatch (docs/certify.md).

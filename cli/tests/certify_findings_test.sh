@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Open findings C1 and C2 (docs/audit.md, "Findings"). C1: at a regular isovalue within rounding of a face
-# saddle value, the TPTD and STD isosurfaces place the face saddle and the cut points next to it
-# at the same doubles: the mesh is pinched (a point shared by two pieces, zero-area triangles) and
-# does not certify. Smallest reproducer: the one ch2 cell (159, 103, 26), values
-# 80 79 83 92 81 88 74 97; face x = 0 has the saddle value 803/10 exactly, and the double nearest
-# to 80.3 (5650610157466419/70368744177664) is regular but 1.4e-15 below it. This test records the
-# failure exactly as found; when the extractors are fixed it fails, and the entry moves to "fixed"
-# (exit 0 expected).
+# Findings C1 and C2 (docs/audit.md, "Findings"). C1: at a regular isovalue within rounding of a
+# face saddle value, the TPTD and STD isosurfaces placed the face saddle and the cut points next to
+# it at the same doubles: the mesh was pinched and did not certify. The one ch2 cell (159, 103, 26),
+# values 80 79 83 92 81 88 74 97: face x = 0 has the saddle value 803/10 exactly, and the double
+# nearest to 80.3 (5650610157466419/70368744177664) is regular but 1.4e-15 below it; the face
+# saddle's double value is that double itself. Fixed there by the lift off the levels
+# (volume/src/level_lift.h): this cell now certifies, clean. C1 stays open where a vertex value is
+# an ulp or so from the level without being equal (ch2 at that double: 3 duplicate points left,
+# docs/audit.md). C2 (open): extreme magnitudes, recorded exactly as found.
 set -u
 tptd=$1
 dir=$(mktemp -d)
@@ -19,15 +20,18 @@ w=5650610157466419/70368744177664
 [ $s = 3 ] && echo "ok: 80.3 itself (803/10) is the face saddle value: exit 3" || { echo "FAIL: 80.3: exit $s, want 3"; fail=1; }
 for scheme in tptd std; do
   "$tptd" certify "${cell[@]}" --iso $w --scheme $scheme --json >"$dir/out.json"; s=$?
-  python3 - "$dir/out.json" "$s" <<'PY' && echo "ok: $scheme: C1 reproduced" || { echo "FAIL: $scheme: C1 not as recorded"; fail=1; }
+  python3 - "$dir/out.json" "$s" <<'PY' && echo "ok: $scheme: C1 cell fixed (clean, certified)" || { echo "FAIL: $scheme: C1 cell not fixed"; fail=1; }
 import json, sys
 d = json.load(open(sys.argv[1]))
-assert sys.argv[2] == "1", "exit " + sys.argv[2]
+assert sys.argv[2] == "0", "exit " + sys.argv[2]
 assert d["thresholds"][0]["status"] == "certified" and d["thresholds"][0]["value"] == "5650610157466419/70368744177664"
+assert d["thresholds"][0]["side"] is None
 assert d["trilinear"]["betti"] == [2, 0, 0], d["trilinear"]
 m = d["mesh"]
-assert not m["betti_claimed"] and m["duplicate_vertices"] >= 1 and m["degenerate_elements"] >= 1, m
-assert d["differs"] == ["not_manifold"] and d["cells"]["degenerate"] == 1, d["cells"]
+assert m["betti_claimed"] and m["betti"] == [2, 0, 0], m
+assert m["duplicate_vertices"] == 0 and m["degenerate_elements"] == 0, m
+assert m["non_manifold_edges"] == 0 and m["non_manifold_vertices"] == 0, m
+assert d["differs"] == [], d
 PY
 done
 "$tptd" certify "${cell[@]}" --iso $w --scheme 5fold >/dev/null; s=$?
