@@ -26,13 +26,13 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
     const double x = vertices.value(int(t));
     const int sg = sign[t];
     double y = x;
-    if (rule == Rule::march) {
-      if (sg >= 0 && !(x >= w))
-        y = sg == 0 ? w : std::nextafter(w, INFINITY);
+    if (sg == 0) {
+      y = w;  // exactly at the level: then lifted off it (level_lift.h)
+    } else if (rule == Rule::march) {
+      if (sg > 0 && !(x >= w))
+        y = std::nextafter(w, INFINITY);
       else if (sg < 0 && x >= w)
         y = std::nextafter(w, -INFINITY);
-    } else if (sg == 0) {
-      y = w;
     } else if (sg < 0 && !(x < w)) {
       y = std::nextafter(w, -INFINITY);
     } else if (sg > 0 && !(x > w)) {
