@@ -28,12 +28,18 @@ TEST(FuzzVolumes, VolumeDependsOnlyOnDistSeedAndIndex) {
 // (0, 2, 0) of a 4x4x3 volume, that face on the volume's boundary, the other samples 0: shrinking
 // finds exactly that cell (its neighbours meet w only through faces without a saddle near w).
 TEST(FuzzVolumes, ShrinkFindsTheFailingCell) {
-  const double cell[8] = {80, 79, 83, 92, 81, 88, 74, 97};
+  // Finding C2's cell (extreme magnitudes: non-finite coordinates; docs/audit.md) inside a larger
+  // volume of zeros. (This used C1's ch2 cell at 80.3, which the extractors' lift off the levels
+  // fixed: volume/src/level_lift.h.)
+  const double cell[8] = {
+      1.7976931348623157e+308, -2, -1, -1.7976931348623157e+308, -5e-324, -4.97342764e-316, 0,
+      -6.63123685e-316};
+  const double w = -7.11008579585075e+299;
   Volume v;
   v.dims = {4, 4, 3};
   v.values.assign(48, 0.0);
   for (int c = 0; c < 8; ++c) v.values[v.index(c & 1, 2 + ((c >> 1) & 1), (c >> 2) & 1)] = cell[c];
-  const VolumeCheck check{false, Scheme::tptd, 80.3, 0};
+  const VolumeCheck check{false, Scheme::tptd, w, 0};
   ASSERT_EQ(check_volume(v, check).kind, VolumeOutcome::failed);
   std::array<std::size_t, 3> offset{};
   const Volume block = shrink_volume(v, check, &offset);
@@ -42,8 +48,7 @@ TEST(FuzzVolumes, ShrinkFindsTheFailingCell) {
   EXPECT_EQ(block.values, std::vector<double>(cell, cell + 8));
   EXPECT_EQ(check_volume(block, check).kind, VolumeOutcome::failed);
   // 5-fold has no face saddle vertex: clean there.
-  EXPECT_EQ(check_volume(block, {false, Scheme::five_fold, 80.3, 0}).kind,
-            VolumeOutcome::certified);
+  EXPECT_EQ(check_volume(block, {false, Scheme::five_fold, w, 0}).kind, VolumeOutcome::certified);
 }
 
 TEST(FuzzVolumes, ShortRunOfTheCleanDistributionsCertifies) {

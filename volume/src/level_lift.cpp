@@ -5,26 +5,32 @@
 
 namespace tptd::volume {
 
-LevelLift::LevelLift(const Volume& volume, double alpha, double beta) : volume_(volume) {
+LevelLift::LevelLift(const Volume& volume, double alpha, double beta) {
   for (double l : {alpha, beta})
     if (std::isfinite(l)) level_[levels_++] = l;
-}
-
-void LevelLift::compute() {
+  if (levels_ == 0) return;
   double scale = 0;
-  for (double v : volume_.values) scale = std::max(scale, std::abs(v));
+  for (double v : volume.values) scale = std::max(scale, std::abs(v));
   for (int l = 0; l < levels_; ++l) {
     const double level = level_[l];
-    double delta = std::ldexp(std::max(scale, std::abs(level)), -20);
-    // A lifted lower level must stay below the upper one (both are levels of one interval).
-    if (l + 1 < levels_) delta = std::min(delta, (level_[l + 1] - level) / 4);
-    double up = level + delta;
-    if (!(up > level) || !std::isfinite(up)) up = std::nextafter(level, INFINITY);
-    if (!std::isfinite(up)) up = level;  // level is the largest double: nothing above it
-    if (l + 1 < levels_ && !(up < level_[l + 1])) up = level;  // adjacent doubles: nothing between
-    lifted_[l] = up;
+    const double size = std::max(scale, std::abs(level));
+    double delta = std::ldexp(size, -20);
+    // The two levels of an interval: nothing lifted or lowered may cross the other one.
+    if (levels_ == 2) delta = std::min(delta, (level_[1] - level_[0]) / 4);
+    window_[l] = std::min(std::ldexp(size, -kWindowBits), delta / 2);
+    up_[l] = level + delta;
+    down_[l] = level - delta;
+    if (!(up_[l] > level) || !std::isfinite(up_[l])) up_[l] = std::nextafter(level, INFINITY);
+    if (!(down_[l] < level) || !std::isfinite(down_[l]))
+      down_[l] = std::nextafter(level, -INFINITY);
+    if (!std::isfinite(up_[l])) up_[l] = level;  // the largest double: nothing above it
+    if (!std::isfinite(down_[l])) down_[l] = level;
   }
-  ready_ = true;
+  // Adjacent doubles alpha < beta: nothing lies between them; no lift.
+  if (levels_ == 2 && !(up_[0] < level_[1] && down_[1] > level_[0])) {
+    up_[0] = level_[0];
+    down_[1] = level_[1];
+  }
 }
 
 }  // namespace tptd::volume
