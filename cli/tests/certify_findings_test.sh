@@ -4,10 +4,9 @@
 # it at the same doubles: the mesh was pinched and did not certify. The one ch2 cell (159, 103, 26),
 # values 80 79 83 92 81 88 74 97: face x = 0 has the saddle value 803/10 exactly, and the double
 # nearest to 80.3 (5650610157466419/70368744177664) is regular but 1.4e-15 below it; the face
-# saddle's double value is that double itself. Fixed there by the lift off the levels
-# (volume/src/level_lift.h): this cell now certifies, clean. C1 stays open where a vertex value is
-# an ulp or so from the level without being equal (ch2 at that double: 3 duplicate points left,
-# docs/audit.md). C2 (open): extreme magnitudes, recorded exactly as found.
+# saddle's double value is that double itself. Fixed by the lift off the levels
+# (volume/src/level_lift.h): this cell now certifies, clean (and so does all of ch2 at that
+# double, docs/audit.md). C2 (open): extreme magnitudes, recorded exactly as found.
 set -u
 tptd=$1
 dir=$(mktemp -d)
