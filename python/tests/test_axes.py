@@ -23,10 +23,11 @@ def test_the_last_array_axis_is_x():
 
 def test_the_first_array_axis_is_z():
     a = np.broadcast_to(np.arange(5, dtype=np.float64)[:, None, None], (5, 3, 2))
-    m = tptd.interval_volume(a, 1.0, 3.0, scheme="6fold")
-    assert m.points[:, 2].min() == 1.0 and m.points[:, 2].max() == 3.0
+    # Regular bounds (sample values would be realized as 1 - eps, 3 - eps, docs/volumes.md).
+    m = tptd.interval_volume(a, 1.5, 3.5, scheme="6fold")
+    assert m.points[:, 2].min() == 1.5 and m.points[:, 2].max() == 3.5
     assert m.points[:, 0].max() == 1.0 and m.points[:, 1].max() == 2.0
-    # Boundary points carry exactly alpha or beta; the tets fill the slab 1 <= z <= 3.
+    # Boundary points carry exactly alpha or beta; the tets fill the slab 1.5 <= z <= 3.5.
     q = m.points[m.tets]
     volume = np.abs(np.einsum("ij,ij->i", np.cross(q[:, 1] - q[:, 0], q[:, 2] - q[:, 0]),
                               q[:, 3] - q[:, 0])).sum() / 6
