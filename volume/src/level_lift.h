@@ -38,7 +38,7 @@ class LevelLift {
     }
   }
 
-  // The window is 2^-kWindowBits of the data's magnitude (0: only values equal to a level).
+  // The window is 2^-kWindowBits of the data's magnitude.
   static constexpr int kWindowBits = 40;
 
  private:

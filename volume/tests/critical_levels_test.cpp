@@ -127,6 +127,29 @@ TEST(CriticalLevels, IntervalVolumesWithCriticalBoundsAreCleanAndTheSideBelow) {
   }
 }
 
+// Near-critical levels (finding C1): one ulp either side of a level that is a face saddle value,
+// the saddles are within rounding of the level; the meshes are clean too, and one ulp below it is
+// the same mesh as the side below.
+TEST(CriticalLevels, IsosurfacesAnUlpFromSaddleValuesAreClean) {
+  const Volume v = integer_volume(7);
+  for (double level : {150.5, 149.5}) {
+    for (double w : {std::nextafter(level, -INFINITY), std::nextafter(level, INFINITY)}) {
+      for (Scheme s : {Scheme::tptd, Scheme::std_single}) {
+        VolumeOptions o;
+        o.scheme = s;
+        const TriMesh m = isosurface(v, w, o);
+        const std::string what = std::string(to_string(s)) + " at " + std::to_string(w);
+        const SurfaceReport r = check_surface(m, v);
+        EXPECT_EQ(r.duplicate_points, 0u) << what;
+        EXPECT_EQ(r.zero_area, 0u) << what;
+        EXPECT_EQ(r.overshared_edges, 0u) << what;
+        EXPECT_EQ(r.unmatched_edges, 0u) << what;
+        if (w < level) EXPECT_EQ(m.triangles, isosurface(v, level, o).triangles) << what;
+      }
+    }
+  }
+}
+
 // The lift moves cut points only: a vertex at a level keeps its value in the output.
 TEST(CriticalLevels, VerticesAtALevelKeepTheirValues) {
   Volume v;
