@@ -16,7 +16,7 @@
 // 5 in value order), or the case (v) prisms between two opposite face saddles. See
 // docs/decomposition.md.
 #include <algorithm>
-#include <map>
+#include <array>
 #include <vector>
 
 #include "pl_threshold_topology.h"
@@ -38,38 +38,32 @@ bool diagonal_joins_extremes(const int (&order)[6], int a) {
   return is_pair(order[0], order[1]) || is_pair(order[4], order[5]);
 }
 
-void add_diamond(DecompositionBuilder& b, int axis) {
-  for (int k = 0; k < 8; ++k) {
-    const auto f = corner_faces(k);
-    b.add_tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
-  }
-  for (int e = 0; e < 12; ++e) {
-    const auto c = cube_edge(e);
-    const auto f = edge_faces(e);
-    b.add_tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
-  }
-  const auto e = equator(axis);
-  for (int i = 0; i < 4; ++i) {
-    b.add_tet(b.face_saddle(2 * axis), b.face_saddle(2 * axis + 1), b.face_saddle(e[i]),
-              b.face_saddle(e[(i + 1) % 4]));
-  }
+// Insertion sort of a few triangles, in std::array's lexicographic order.
+void sort_triangles(std::array<int, 3>* tris, int n) {
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && tris[j] < tris[j - 1]; --j) std::swap(tris[j], tris[j - 1]);
 }
 
+}  // namespace
+
 // The diamond's tets at the corners in `corners` (bit k: corner k): each corner tet and the edge
-// tets of each corner's edges (once), then the rest of the cube coned from
-// vertex `apex` (a face saddle or a corner outside the set). Every chosen corner keeps exactly its
-// diamond neighbourhood.
-void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int apex) {
-  std::map<std::array<int, 3>, int> count;
+// tets of each corner's edges (once), added to b's tets; `rest` gets the triangles bounding the
+// rest of the cube, which cone_rest cones from an apex (a face saddle or a corner outside the
+// set). Every chosen corner keeps exactly its diamond neighbourhood. The stars and the rest depend
+// only on the set, so the candidates of one set share them.
+void add_corner_stars(DecompositionBuilder& b, unsigned corners,
+                      std::vector<std::array<int, 3>>& rest) {
+  // The stars' triangles, sorted, then walked in order with their multiplicities (as a map would).
+  std::array<std::array<int, 3>, 4 * 20> tris;  // <= 8 corner tets + 12 edge tets
+  int tri_count = 0;
   auto add = [&](int p, int q, int r, int t) {
     b.add_tet(p, q, r, t);
     std::array<int, 4> v{p, q, r, t};
     std::sort(v.begin(), v.end());
     for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> tri;
+      std::array<int, 3>& tri = tris[tri_count++];
       for (int i = 0, n = 0; i < 4; ++i)
         if (i != skip) tri[n++] = v[i];
-      ++count[tri];
     }
   };
   for (int c = 0; c < 8; ++c) {
@@ -84,9 +78,12 @@ void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int ap
     add(ends[0], ends[1], b.face_saddle(g[0]), b.face_saddle(g[1]));
   }
   // The rest is bounded by the stars' inner triangles and the face triangles they do not use.
-  std::vector<std::array<int, 3>> rest;
-  for (const auto& [tri, n] : count) {
-    if (n != 1) continue;
+  sort_triangles(tris.data(), tri_count);
+  rest.clear();
+  for (int i = 0, j = 0; i < tri_count; i = j) {
+    const std::array<int, 3>& tri = tris[i];
+    for (j = i + 1; j < tri_count && tris[j] == tri;) ++j;
+    if (j - i != 1) continue;
     bool on_cube_face = false;
     for (int f = 0; f < 6 && !on_cube_face; ++f) {
       int on = 0;
@@ -104,9 +101,36 @@ void add_corner_stars_and_cone(DecompositionBuilder& b, unsigned corners, int ap
     if (((corners >> ends[0]) & 1) || ((corners >> ends[1]) & 1)) continue;
     for (int g : edge_faces(e)) rest.push_back({ends[0], ends[1], b.face_saddle(g)});
   }
+}
+
+// Does coning `rest` from corner `apex` give a flat tet: a triangle without the apex on one of the
+// apex's faces? Corners and face saddles on a face lie exactly in its plane at the doubles, so
+// that tet's exact double sign is 0 and the tiling test rejects the candidate (step 1).
+bool corner_cone_is_flat(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         int apex) {
+  for (const auto& t : rest) {
+    if (t[0] == apex || t[1] == apex || t[2] == apex) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int f = 2 * axis + ((apex >> axis) & 1);  // a face of the apex
+      bool all_on = true;
+      for (int v : t) {
+        const Vertex& x = b.vertex(v);
+        all_on = all_on &&
+                 (x.kind == VertexKind::corner ? ((x.index >> axis) & 1) == face_side(f)
+                                               : x.kind == VertexKind::face_saddle && x.index == f);
+      }
+      if (all_on) return true;
+    }
+  }
+  return false;
+}
+
+void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex) {
   for (const auto& t : rest)
     if (t[0] != apex && t[1] != apex && t[2] != apex) b.add_tet(apex, t[0], t[1], t[2]);
 }
+
+namespace {
 
 // The 14 triangulations of a hexagon with vertices 0..5 in cyclic order, in a fixed order.
 std::vector<std::vector<std::array<int, 3>>> triangulate_polygon(const std::vector<int>& poly) {
@@ -146,20 +170,25 @@ std::array<int, 6> corner_link(const DecompositionBuilder& b, int c) {
 // Two opposite corners c and 7-c, each coned over a triangulation of its link hexagon (so each
 // keeps exactly the diamond's neighbours), and the rest of the cube coned from `apex`.
 void add_corner_pair_and_cone(DecompositionBuilder& b, int c, int link0, int link1, int apex) {
-  std::map<std::array<int, 3>, int> count;
+  std::array<std::array<int, 3>, 8> tris;  // 4 triangles per hexagon triangulation
+  int tri_count = 0;
   const int corners[2] = {c, 7 - c}, links[2] = {link0, link1};
   for (int i = 0; i < 2; ++i) {
     const auto h = corner_link(b, corners[i]);
     for (const auto& t : hexagon_triangulations()[links[i]]) {
       b.add_tet(corners[i], h[t[0]], h[t[1]], h[t[2]]);
-      std::array<int, 3> tri{h[t[0]], h[t[1]], h[t[2]]};
+      std::array<int, 3>& tri = tris[tri_count++];
+      tri = {h[t[0]], h[t[1]], h[t[2]]};
       std::sort(tri.begin(), tri.end());
-      ++count[tri];
     }
   }
-  for (const auto& [tri, n] : count)
-    if (n == 1 && tri[0] != apex && tri[1] != apex && tri[2] != apex)
+  sort_triangles(tris.data(), tri_count);
+  for (int i = 0, j = 0; i < tri_count; i = j) {
+    const std::array<int, 3>& tri = tris[i];
+    for (j = i + 1; j < tri_count && tris[j] == tri;) ++j;
+    if (j - i == 1 && tri[0] != apex && tri[1] != apex && tri[2] != apex)
       b.add_tet(apex, tri[0], tri[1], tri[2]);
+  }
   for (int e = 0; e < 12; ++e) {
     const auto ends = cube_edge(e);
     if (ends[0] == c || ends[1] == c || ends[0] == 7 - c || ends[1] == 7 - c) continue;
@@ -172,6 +201,58 @@ void add_corner_pair_and_cone(DecompositionBuilder& b, int c, int link0, int lin
 
 }  // namespace
 
+namespace {
+
+// The octahedron's four tets around the diagonal of `axis`, in the order add_diamond lists them.
+template <class Emit>
+void for_each_octahedron_tet(const DecompositionBuilder& b, int axis, Emit&& emit) {
+  const auto e = equator(axis);
+  for (int i = 0; i < 4; ++i)
+    emit(b.face_saddle(2 * axis), b.face_saddle(2 * axis + 1), b.face_saddle(e[i]),
+         b.face_saddle(e[(i + 1) % 4]));
+}
+
+}  // namespace
+
+int diamond_reference_match(const DecompositionBuilder& b, int axis) {
+  // Reference: every face saddle at its face centre, where the diamond tiles.
+  auto ref = [&](int v) {
+    const Vertex& x = b.vertex(v);
+    return x.kind == VertexKind::corner ? x.position : face_point(x.index, 0.5, 0.5);
+  };
+  int match = 1;
+  auto tet = [&](int p, int q, int r, int s) {
+    if (match < 0) return;
+    match =
+        std::min(match, reference_orientation_match(b.position(p), b.position(q), b.position(r),
+                                                    b.position(s), ref(p), ref(q), ref(r), ref(s)));
+  };
+  for_each_octahedron_tet(b, axis, tet);  // the tets that can fail first
+  for (int k = 0; k < 8; ++k) {
+    const auto f = corner_faces(k);
+    tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
+  }
+  for (int e = 0; e < 12; ++e) {
+    const auto c = cube_edge(e);
+    const auto f = edge_faces(e);
+    tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
+  }
+  return match;
+}
+
+void add_diamond(DecompositionBuilder& b, int axis) {
+  for (int k = 0; k < 8; ++k) {
+    const auto f = corner_faces(k);
+    b.add_tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
+  }
+  for (int e = 0; e < 12; ++e) {
+    const auto c = cube_edge(e);
+    const auto f = edge_faces(e);
+    b.add_tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
+  }
+  for_each_octahedron_tet(b, axis, [&](int p, int q, int r, int s) { b.add_tet(p, q, r, s); });
+}
+
 void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   int order[6];
   faces_by_saddle_value(b.cell(), s, order);
@@ -182,9 +263,13 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   for (int a = 0; a < 3; ++a)
     if (diagonal_joins_extremes(order, a)) axes[n++] = a;
   for (int a : axes) {
+    const int match = diamond_reference_match(b, a);
+    if (match < 0) continue;  // certainly does not tile
     out.tets.clear();
     add_diamond(b, a);
-    if (tets_tile_cube(out, b.exact_positions())) {
+    // match > 0: the oriented tets are the reference's, which tile; only the exact signs remain.
+    if (match > 0 ? tets_positive_at_exact_positions(out, *b.exact_positions())
+                  : tets_tile_cube(out, b.exact_positions())) {
       out.decisions.diamond_axis = a;
       return;
     }
@@ -197,7 +282,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   for (int r : {2, 3, 1, 4, 0, 5}) {
     out.tets.clear();
     b.cone_from_face_saddle(order[r]);
-    if (b.threshold_topology() == reference) {  // a face-apex cone always tiles
+    if (b.threshold_topology_equals(reference)) {  // a face-apex cone always tiles
       out.decisions.apex_face = order[r];
       out.decisions.fallback_matches_reference = true;
       return;
@@ -212,15 +297,22 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
         if (__builtin_popcount(set) == size) sets.push_back(set);
     return sets;
   }();
+  std::vector<std::array<int, 4>> star_tets;
+  std::vector<std::array<int, 3>> rest;
+  rest.reserve(4 * 20 + 24);
   for (unsigned set : corner_sets) {
+    out.tets.clear();
+    add_corner_stars(b, set, rest);
+    star_tets = out.tets;
     // Apexes: the face saddles in rank order, then the corners outside the set.
     for (int r = 0; r < 14; ++r) {
       static constexpr int kRankOrder[6] = {2, 3, 1, 4, 0, 5};
       const int apex = r < 6 ? b.face_saddle(order[kRankOrder[r]]) : r - 6;
       if (r >= 6 && ((set >> apex) & 1)) continue;
-      out.tets.clear();
-      add_corner_stars_and_cone(b, set, apex);
-      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
+      if (r >= 6 && corner_cone_is_flat(b, rest, apex)) continue;  // would not tile
+      out.tets = star_tets;
+      cone_rest(b, rest, apex);
+      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
         out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
         out.decisions.fallback_matches_reference = true;
         return;
@@ -239,7 +331,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
           if (apex == c || apex == 7 - c) continue;
           out.tets.clear();
           add_corner_pair_and_cone(b, c, l0, l1, apex);
-          if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
+          if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
             out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
             out.decisions.fallback_matches_reference = true;
             return;
@@ -258,7 +350,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       p.free_mask = mask;
       out.tets.clear();
       build_two_apex_prisms(p, b);
-      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology() == reference) {
+      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
         out.decisions.small_pyramid_face = 2 * a;
         out.decisions.big_pyramid_face = 2 * a + 1;
         out.decisions.fallback_matches_reference = true;
