@@ -6,7 +6,7 @@
 # nearest to 80.3 (5650610157466419/70368744177664) is regular but 1.4e-15 below it; the face
 # saddle's double value is that double itself. Fixed by the lift off the levels
 # (volume/src/level_lift.h): this cell now certifies, clean (and so does all of ch2 at that
-# double, docs/audit.md). C2 (open): extreme magnitudes, recorded exactly as found.
+# double, docs/audit.md). C2 (open): extreme magnitudes, recorded exactly as found. C3 (fixed): below.
 set -u
 tptd=$1
 dir=$(mktemp -d)
@@ -48,6 +48,26 @@ d = json.load(open(sys.argv[1]))
 assert sys.argv[2] == "1", "exit " + sys.argv[2]
 assert d["trilinear"]["betti"] == [1, 0, 0], d["trilinear"]
 assert d["differs"] == ["non_finite_coordinates"] and d["mesh"]["non_finite_points"] >= 1, d["mesh"]
+PY
+done
+# C3: TPTD at a regular isovalue 2^-20 above a value three corners share (ch2 cell (79, 94, 60),
+# found by the peer audit): two interior vertices got the same doubles, the mesh was not a
+# manifold. Fixed by the same lift; origin and spacing as in ch2, since the rounding depends on them.
+{ printf 'NRRD0004\ntype: double\ndimension: 3\nsizes: 2 2 2\nencoding: raw\nendian: little\n'
+  printf 'spacings: 1.0 1.0 1.0\nspace dimension: 3\nspace origin: (-11.0,-31.0,-11.0)\n\n'
+  python3 -c 'import struct, sys; sys.stdout.buffer.write(struct.pack("<8d", 37, 39, 35, 50, 35, 38, 35, 49))'
+} >"$dir/c3.nrrd"
+for scheme in tptd std; do
+  "$tptd" certify "$dir/c3.nrrd" --iso 36700161/1048576 --scheme $scheme --json >"$dir/out.json"; s=$?
+  python3 - "$dir/out.json" "$s" <<'PY' && echo "ok: $scheme: C3 cell clean, certified" || { echo "FAIL: $scheme: C3 cell"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert sys.argv[2] == "0", "exit " + sys.argv[2]
+assert d["thresholds"][0]["status"] == "certified" and d["thresholds"][0]["side"] is None
+m = d["mesh"]
+assert m["betti_claimed"] and m["betti"] == d["trilinear"]["betti"], (m, d["trilinear"])
+assert m["duplicate_vertices"] == 0 and m["degenerate_elements"] == 0, m
+assert d["differs"] == [], d
 PY
 done
 exit $fail

@@ -144,7 +144,9 @@ TEST(CriticalLevels, IsosurfacesAnUlpFromSaddleValuesAreClean) {
         EXPECT_EQ(r.zero_area, 0u) << what;
         EXPECT_EQ(r.overshared_edges, 0u) << what;
         EXPECT_EQ(r.unmatched_edges, 0u) << what;
-        if (w < level) EXPECT_EQ(m.triangles, isosurface(v, level, o).triangles) << what;
+        if (w < level) {
+          EXPECT_EQ(m.triangles, isosurface(v, level, o).triangles) << what;
+        }
       }
     }
   }
