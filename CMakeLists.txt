@@ -60,9 +60,17 @@ endif()
 if(TPTD_BUILD_TESTS)
   add_test(NAME layering.includes COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
            -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+  # The tree that breaks the rules is written into the build tree, so that the source tree holds
+  # no CGAL include outside verify/, not even a fixture.
+  set(violation ${CMAKE_BINARY_DIR}/layering_violation)
+  file(WRITE ${violation}/core/src/uses_cgal.cpp
+       "#include <CGAL/Gmpq.h>  // CGAL only in verify\n")
+  file(WRITE ${violation}/io/src/decomposes.cpp
+       "#include \"tptd/tptd.h\"  // io sees core types only\n")
+  file(WRITE ${violation}/volume/src/reads_a_file.cpp
+       "#include \"tptd/io/read_volume.h\"  // volume may not depend on io\n")
   add_test(NAME layering.check_rejects_forbidden_includes COMMAND ${CMAKE_COMMAND}
-           -DROOT=${PROJECT_SOURCE_DIR}/cmake/tests/layering_violation
-           -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+           -DROOT=${violation} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
   set_tests_properties(layering.check_rejects_forbidden_includes PROPERTIES PASS_REGULAR_EXPRESSION
     "3 forbidden include.*uses_cgal.cpp.*decomposes.cpp.*reads_a_file.cpp")
 endif()

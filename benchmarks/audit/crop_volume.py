@@ -36,15 +36,7 @@ def write_tptd_nrrd(path, dims, spacing, origin, values):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("input", nargs="?")
-    p.add_argument("--synthetic")
-    p.add_argument("--size", type=int)
-    p.add_argument("--seed", type=int)
-    p.add_argument("--dims")
-    p.add_argument("--type", default="uint8")
-    p.add_argument("--spacing")
-    p.add_argument("--big-endian", action="store_true")
-    p.add_argument("--header-bytes", type=int, default=0)
+    peer_meshes.add_volume_arguments(p)
     p.add_argument("--block", required=True)
     p.add_argument("--at")
     p.add_argument("-o", dest="out", required=True)

@@ -77,15 +77,7 @@ def panel(ax, title):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("input", nargs="?")
-    p.add_argument("--synthetic")
-    p.add_argument("--size", type=int)
-    p.add_argument("--seed", type=int)
-    p.add_argument("--dims")
-    p.add_argument("--type", default="uint8")
-    p.add_argument("--spacing")
-    p.add_argument("--big-endian", action="store_true")
-    p.add_argument("--header-bytes", type=int, default=0)
+    peer_meshes.add_volume_arguments(p)
     p.add_argument("--dump")
     p.add_argument("--cell", required=True)
     p.add_argument("--iso", type=float, required=True)

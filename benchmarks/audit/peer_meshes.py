@@ -41,6 +41,19 @@ PEERS = [
 SCHEMES = ["tptd-5fold", "tptd-6fold", "tptd-std", "tptd-tptd"]
 
 
+def add_volume_arguments(p):
+    """tptd's volume arguments (VOLUME_ARGS) on the parser p; volume_args() turns them back."""
+    p.add_argument("input", nargs="?")
+    p.add_argument("--synthetic")
+    p.add_argument("--size", type=int)
+    p.add_argument("--seed", type=int)
+    p.add_argument("--dims")
+    p.add_argument("--type", default="uint8")
+    p.add_argument("--spacing")
+    p.add_argument("--big-endian", action="store_true")
+    p.add_argument("--header-bytes", type=int, default=0)
+
+
 def volume_args(a):
     """The volume arguments as tptd takes them."""
     if a.synthetic:
@@ -256,15 +269,7 @@ def isovalue_list(values, n, picked=None):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("input", nargs="?")
-    p.add_argument("--synthetic")
-    p.add_argument("--size", type=int)
-    p.add_argument("--seed", type=int)
-    p.add_argument("--dims")
-    p.add_argument("--type", default="uint8")
-    p.add_argument("--spacing")
-    p.add_argument("--big-endian", action="store_true")
-    p.add_argument("--header-bytes", type=int, default=0)
+    add_volume_arguments(p)
     p.add_argument("--iso", help="isovalue(s), comma-separated")
     p.add_argument("--print-isovalues", type=int, metavar="N")
     p.add_argument("--out")

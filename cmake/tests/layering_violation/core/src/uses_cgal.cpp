@@ -1,1 +1,0 @@
-#include <CGAL/Gmpq.h>  // CGAL only in verify

@@ -1,1 +1,0 @@
-#include "tptd/tptd.h"  // io sees core types only
