@@ -19,6 +19,7 @@ add_library(tptd_volume STATIC
   src/interval_cells.cpp
   src/interval_clip.cpp
   src/isosurface_cells.cpp
+  src/stream_mesh.cpp
   src/level_lift.cpp
   src/synthetic.cpp
   src/vertex_table.cpp

@@ -34,8 +34,10 @@ struct CellDecomposition {
 
 class CellPolicy {
  public:
-  CellPolicy(const Volume& volume, Scheme scheme, PolicyLevels levels)
-      : cells_(volume), scheme_(scheme), levels_(levels) {}
+  // The samples of `volume`, or of `window` (grid_cell.h); the window must hold the layers of the
+  // neighbour cells below and above too (the forced faces look at them).
+  CellPolicy(const Volume& volume, Scheme scheme, PolicyLevels levels, SampleWindow window = {})
+      : cells_(volume, window), scheme_(scheme), levels_(levels) {}
 
   // Decomposes `cell` into `out`; counts STD cells with no matching candidate and TPTD fallbacks
   // in `stats` (std_unmatched, tptd_fallbacks).

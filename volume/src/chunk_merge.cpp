@@ -8,7 +8,11 @@
 
 namespace tptd::volume {
 
-ChunkMerger::ChunkMerger(MeshOutput out, std::size_t chunks) : out_(out), chunks_(chunks) {
+ChunkMerger::ChunkMerger(MeshOutput out) : out_(out) {
+  clear_output();
+}
+
+void ChunkMerger::clear_output() {
   points().clear();
   values().clear();
   if (out_.tets) {
@@ -19,7 +23,25 @@ ChunkMerger::ChunkMerger(MeshOutput out, std::size_t chunks) : out_(out), chunks
   }
 }
 
+void ChunkMerger::begin_sweep(std::size_t chunks) {
+  chunks_ = chunks;
+}
+
+void ChunkMerger::start_piece() {
+  first_id_ += points().size();
+  clear_output();
+}
+
+void ChunkMerger::forget_planes() {
+  first_id_ = 0;
+  below_.clear();
+}
+
 void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
+  if (chunks_ == 1 && first_id_ == 0 && below_.empty() && points().empty()) {
+    take_whole(chunk, stats);
+    return;
+  }
   remap_.assign(chunk.points.size(), ~0u);
   for (const auto& [key, local] : chunk.bottom) {
     const auto it = below_.find(key);
@@ -27,7 +49,7 @@ void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
   }
   std::size_t fresh = 0;
   for (auto& r : remap_) fresh += r == ~0u;
-  if (points().size() + fresh >= 0xFFFFFFFFull)
+  if (first_id_ + points().size() + fresh >= 0xFFFFFFFFull)
     throw std::length_error("more than 2^32-1 output vertices");
   // Capacity: extrapolate from the chunks so far (untouched reserve costs no memory).
   const double scale = double(chunks_) / double(c + 1) * 1.1;
@@ -38,7 +60,7 @@ void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
   };
   ensure(points(), fresh);
   ensure(values(), fresh);
-  auto next = static_cast<std::uint32_t>(points().size());
+  auto next = static_cast<std::uint32_t>(first_id_ + points().size());
   for (std::size_t l = 0; l < remap_.size(); ++l) {
     if (remap_[l] != ~0u) continue;
     remap_[l] = next++;
@@ -64,6 +86,10 @@ void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
 
 void ChunkMerger::take_whole(ChunkMesh& chunk, VolumeStats& stats) {
   add_cell_counts(stats, chunk.stats);
+  if (chunk.points.size() >= 0xFFFFFFFFull)
+    throw std::length_error("more than 2^32-1 output vertices");
+  below_.clear();
+  for (const auto& [key, local] : chunk.top) below_.emplace(key, local);
   points() = std::move(chunk.points);
   values() = std::move(chunk.values);
   if (out_.tets) {
@@ -72,6 +98,7 @@ void ChunkMerger::take_whole(ChunkMesh& chunk, VolumeStats& stats) {
   } else {
     out_.tris->triangles = std::move(chunk.tris);
   }
+  chunk = ChunkMesh{};
 }
 
 }  // namespace tptd::volume

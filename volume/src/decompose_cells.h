@@ -14,8 +14,9 @@ namespace tptd::volume {
 class DecomposeCells {
  public:
   // iso: the isovalue STD/CTD keep (NaN: none).
-  DecomposeCells(const Volume& volume, Scheme scheme, double iso)
-      : cells_(volume), policy_(volume, scheme, {iso, NAN}), vertices_(volume) {}
+  // window: the samples (grid_cell.h; default: volume.values).
+  DecomposeCells(const Volume& volume, Scheme scheme, double iso, SampleWindow window = {})
+      : cells_(volume, window), policy_(volume, scheme, {iso, NAN}, window), vertices_(volume) {}
 
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 

@@ -10,6 +10,13 @@
 
 namespace tptd::volume {
 
+// The samples a sweep reads: values[s - first_sample] is sample s (its global index). The whole
+// volume's values, or a slab of z layers when streaming (stream_mesh.h).
+struct SampleWindow {
+  const double* values = nullptr;
+  std::size_t first_sample = 0;
+};
+
 struct GridCell {
   std::size_t index[3] = {0, 0, 0};  // (i, j, k)
   Cell cell;                         // the 8 corner values
@@ -18,7 +25,12 @@ struct GridCell {
 
 class GridCells {
  public:
-  explicit GridCells(const Volume& volume) : volume_(volume) {
+  // `volume` gives the grid (dims, spacing, origin); the samples come from `window`, or from
+  // volume.values when window.values is null.
+  explicit GridCells(const Volume& volume, SampleWindow window = {})
+      : volume_(volume),
+        values_(window.values ? window.values : volume.values.data()),
+        first_sample_(window.values ? window.first_sample : 0) {
     const std::size_t nx = volume.dims[0], nxy = volume.dims[0] * volume.dims[1];
     for (int q = 0; q < 8; ++q) offset_[q] = (q & 1) + nx * ((q >> 1) & 1) + nxy * ((q >> 2) & 1);
   }
@@ -29,7 +41,7 @@ class GridCells {
     out.index[0] = i;
     out.index[1] = j;
     out.index[2] = k;
-    const double* corner0 = volume_.values.data() + volume_.index(i, j, k);
+    const double* corner0 = values_ + (volume_.index(i, j, k) - first_sample_);
     double min = INFINITY, max = -INFINITY;
     for (int q = 0; q < 8; ++q) {
       const double x = corner0[offset_[q]];
@@ -43,7 +55,7 @@ class GridCells {
 
   // The smallest and largest corner value of cell (i, j, k).
   void range(std::size_t i, std::size_t j, std::size_t k, double& min, double& max) const {
-    const double* corner0 = volume_.values.data() + volume_.index(i, j, k);
+    const double* corner0 = values_ + (volume_.index(i, j, k) - first_sample_);
     min = INFINITY;
     max = -INFINITY;
     for (int q = 0; q < 8; ++q) {
@@ -54,6 +66,8 @@ class GridCells {
 
  private:
   const Volume& volume_;
+  const double* values_;
+  std::size_t first_sample_;
   std::size_t offset_[8];  // of corner q's sample from corner 0's in Volume::values
 };
 

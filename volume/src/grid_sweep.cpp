@@ -10,11 +10,13 @@
 
 namespace tptd::volume {
 
-void sweep_chunks(const Volume& volume, const std::function<ChunkSweep()>& make_sweep,
-                  MeshOutput out, Parallel parallel, VolumeStats* stats) {
+void sweep_chunks(const Volume& volume, LayerRange range,
+                  const std::function<ChunkSweep()>& make_sweep, ChunkMerger& merger,
+                  Parallel parallel, VolumeStats& s) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const std::size_t layers = volume.dims[2] - 1;
+  const std::size_t layers = range.end - range.begin;
+  if (layers == 0) return;
   unsigned threads =
       parallel.threads ? parallel.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, layers));
@@ -33,15 +35,16 @@ void sweep_chunks(const Volume& volume, const std::function<ChunkSweep()>& make_
     try {
       ChunkSweep sweep = make_sweep();
       for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
-        const LayerRange range{layers * c / chunks, layers * (c + 1) / chunks};
+        const LayerRange chunk{range.begin + layers * c / chunks,
+                               range.begin + layers * (c + 1) / chunks};
         // Capacity from the sizes per layer of the chunks finished so far (capacity only: the
         // output does not depend on it).
-        reserve_from_rate(meshes[c], out.tets != nullptr, range.end - range.begin,
-                          layers_done.load(), points_done.load(), elements_done.load());
-        sweep(range, meshes[c], cells_done);
+        reserve_from_rate(meshes[c], merger.tets(), chunk.end - chunk.begin, layers_done.load(),
+                          points_done.load(), elements_done.load());
+        sweep(chunk, meshes[c], cells_done);
         points_done += meshes[c].points.size();
         elements_done += meshes[c].tets.size() + meshes[c].tris.size();
-        layers_done += range.end - range.begin;
+        layers_done += chunk.end - chunk.begin;
         std::lock_guard<std::mutex> lock(mutex);
         finished[c] = 1;
         cv.notify_all();
@@ -58,11 +61,11 @@ void sweep_chunks(const Volume& volume, const std::function<ChunkSweep()>& make_
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
 
-  VolumeStats s;
-  s.cells = std::uint64_t(volume.dims[0] - 1) * (volume.dims[1] - 1) * layers;
+  const std::uint64_t cells = std::uint64_t(volume.dims[0] - 1) * (volume.dims[1] - 1) * layers;
+  s.cells += cells;
   s.threads = threads;
-  ChunkMerger merger(out, chunks);
-  const double total = double(s.cells);
+  merger.begin_sweep(chunks);
+  const double total = double(cells);
   auto t1 = t0;
   bool extract_done = false;
   std::size_t merged = 0;
@@ -97,14 +100,10 @@ void sweep_chunks(const Volume& volume, const std::function<ChunkSweep()>& make_
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   if (!extract_done) t1 = Clock::now();
-  if (chunks == 1) merger.take_whole(meshes[0], s);  // nothing to join
-  s.vertices = merger.vertices();
-  s.tets = out.tets ? out.tets->tets.size() : 0;
-  s.triangles = out.tris ? out.tris->triangles.size() : 0;
+  if (chunks == 1) merger.add(0, meshes[0], s);  // (moved when nothing is below it)
   const auto t2 = Clock::now();
-  s.seconds_extract = std::chrono::duration<double>(t1 - t0).count();
-  s.seconds_merge = std::chrono::duration<double>(t2 - t1).count();
-  if (stats) *stats = s;
+  s.seconds_extract += std::chrono::duration<double>(t1 - t0).count();
+  s.seconds_merge += std::chrono::duration<double>(t2 - t1).count();
 }
 
 }  // namespace tptd::volume

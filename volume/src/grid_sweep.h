@@ -54,24 +54,39 @@ void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers, Chun
 // One worker's sweep of one chunk (its functor and vertices live in the closure).
 using ChunkSweep = std::function<void(LayerRange, ChunkMesh&, std::atomic<std::uint64_t>&)>;
 
-// The parallel engine: the layers split into chunks, taken in order by `threads` workers (each
-// made by make_sweep on its own thread), joined in order into `out` by the calling thread while the
-// workers go on. Fills every field of `stats` (when not null). Rethrows a worker's exception.
-void sweep_chunks(const Volume& volume, const std::function<ChunkSweep()>& make_sweep,
-                  MeshOutput out, Parallel parallel, VolumeStats* stats);
+// The parallel engine: the cell layers of `layers` split into chunks, taken in order by
+// `parallel.threads` workers (each made by make_sweep on its own thread), joined in order into
+// `merger` by the calling thread while the workers go on. Adds to `stats` the cells, the cell
+// counts, the two times and sets the threads; vertices, tets and triangles are the caller's.
+// Rethrows a worker's exception.
+void sweep_chunks(const Volume& volume, LayerRange layers,
+                  const std::function<ChunkSweep()>& make_sweep, ChunkMerger& merger,
+                  Parallel parallel, VolumeStats& stats);
+
+// The ChunkSweep of functors from make_functor() (called once per worker, concurrently).
+template <class MakeFunctor>
+std::function<ChunkSweep()> chunk_sweeps(const MakeFunctor& make_functor, const Volume& volume) {
+  return [&make_functor, &volume]() -> ChunkSweep {
+    return [&volume, f = make_functor(), vertices = ChunkVertices(volume.dims[0], volume.dims[1])](
+               LayerRange layers, ChunkMesh& mesh, std::atomic<std::uint64_t>& done) mutable {
+      for_each_cell(f, volume, layers, vertices, mesh, done, Sequential{});
+    };
+  };
+}
 
 // Every cell of the volume, on the threads of `parallel`, one functor per thread from
 // make_functor() (called concurrently), into `out`.
 template <class MakeFunctor>
 void for_each_cell(const MakeFunctor& make_functor, const Volume& volume, MeshOutput out,
                    VolumeStats* stats, Parallel parallel) {
-  const auto make_sweep = [&]() -> ChunkSweep {
-    return [&volume, f = make_functor(), vertices = ChunkVertices(volume.dims[0], volume.dims[1])](
-               LayerRange layers, ChunkMesh& mesh, std::atomic<std::uint64_t>& done) mutable {
-      for_each_cell(f, volume, layers, vertices, mesh, done, Sequential{});
-    };
-  };
-  sweep_chunks(volume, make_sweep, out, parallel, stats);
+  ChunkMerger merger(out);
+  VolumeStats s;
+  sweep_chunks(volume, LayerRange{0, volume.dims[2] - 1}, chunk_sweeps(make_functor, volume),
+               merger, parallel, s);
+  s.vertices = merger.vertices();
+  s.tets = out.tets ? out.tets->tets.size() : 0;
+  s.triangles = out.tris ? out.tris->triangles.size() : 0;
+  if (stats) *stats = s;
 }
 
 }  // namespace tptd::volume

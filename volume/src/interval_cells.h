@@ -19,14 +19,16 @@ namespace tptd::volume {
 
 class IntervalCells {
  public:
-  // alpha < beta; alpha may be -inf, beta +inf.
-  IntervalCells(const Volume& volume, Scheme scheme, double alpha, double beta)
-      : cells_(volume),
+  // alpha < beta; alpha may be -inf, beta +inf; magnitude: max |sample| over the whole volume
+  // (level_lift.h); window: the samples (grid_cell.h; default: volume.values).
+  IntervalCells(const Volume& volume, Scheme scheme, double alpha, double beta, double magnitude,
+                SampleWindow window = {})
+      : cells_(volume, window),
         alpha_(alpha),
         beta_(beta),
-        policy_(volume, scheme, {alpha, beta}),
+        policy_(volume, scheme, {alpha, beta}, window),
         vertices_(volume),
-        lift_(volume, alpha, beta) {}
+        lift_(magnitude, alpha, beta) {}
 
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 

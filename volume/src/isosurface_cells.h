@@ -19,13 +19,15 @@ namespace tptd::volume {
 
 class IsosurfaceCells {
  public:
-  // w finite.
-  IsosurfaceCells(const Volume& volume, Scheme scheme, double w)
-      : cells_(volume),
+  // w finite; magnitude: max |sample| over the whole volume (level_lift.h); window: the samples
+  // (grid_cell.h; default: volume.values).
+  IsosurfaceCells(const Volume& volume, Scheme scheme, double w, double magnitude,
+                  SampleWindow window = {})
+      : cells_(volume, window),
         w_(w),
-        policy_(volume, scheme, {w, NAN}),
+        policy_(volume, scheme, {w, NAN}, window),
         vertices_(volume),
-        lift_(volume, w, NAN) {}
+        lift_(magnitude, w, NAN) {}
 
   void operator()(std::size_t i, std::size_t j, std::size_t k, ChunkVertices& out);
 

@@ -5,12 +5,17 @@
 
 namespace tptd::volume {
 
-LevelLift::LevelLift(const Volume& volume, double alpha, double beta) {
+double max_abs_sample(const Volume& volume) {
+  double scale = 0;
+  for (double v : volume.values) scale = std::max(scale, std::abs(v));
+  return scale;
+}
+
+LevelLift::LevelLift(double magnitude, double alpha, double beta) {
   for (double l : {alpha, beta})
     if (std::isfinite(l)) level_[levels_++] = l;
   if (levels_ == 0) return;
-  double scale = 0;
-  for (double v : volume.values) scale = std::max(scale, std::abs(v));
+  const double scale = magnitude;
   for (int l = 0; l < levels_; ++l) {
     const double level = level_[l];
     const double size = std::max(scale, std::abs(level));

@@ -21,10 +21,14 @@
 
 namespace tptd::volume {
 
+// max |v| over the samples of `volume` (0 for none).
+double max_abs_sample(const Volume& volume);
+
 class LevelLift {
  public:
-  // Levels alpha < beta, either infinite or NaN for none (an isosurface: {w, NaN}).
-  LevelLift(const Volume& volume, double alpha, double beta);
+  // Levels alpha < beta, either infinite or NaN for none (an isosurface: {w, NaN}); magnitude:
+  // max |v| over the volume (max_abs_sample).
+  LevelLift(double magnitude, double alpha, double beta);
 
   // Moves the values seen of base vertices 0..count-1 that are within the window of a level.
   void apply(CellVertices& vertices, std::size_t count) const {

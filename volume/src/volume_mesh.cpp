@@ -8,6 +8,7 @@
 #include "grid_sweep.h"
 #include "interval_cells.h"
 #include "isosurface_cells.h"
+#include "level_lift.h"
 
 // The whole-volume API: each algorithm is its per-cell functor run by the grid sweep.
 namespace tptd::volume {
@@ -20,18 +21,23 @@ Parallel parallel_of(const VolumeOptions& options) {
 }  // namespace
 
 void check_volume(const Volume& v) {
+  check_grid(v);
+  const std::size_t n = v.dims[0] * v.dims[1] * v.dims[2];
+  if (v.values.size() != n) throw std::invalid_argument("volume: values.size() != nx*ny*nz");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v.values[i]))
+      throw std::invalid_argument("volume: sample " + std::to_string(i) + " is NaN or Inf");
+}
+
+void check_grid(const Volume& v) {
   for (int a = 0; a < 3; ++a)
     if (v.dims[a] < 2) throw std::invalid_argument("a volume needs at least 2 samples per axis");
   const std::size_t n = v.dims[0] * v.dims[1] * v.dims[2];
   if (n / v.dims[0] / v.dims[1] != v.dims[2] || n > (std::size_t(1) << 40))
     throw std::invalid_argument("volume too large");
-  if (v.values.size() != n) throw std::invalid_argument("volume: values.size() != nx*ny*nz");
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(v.spacing[a]) || !(v.spacing[a] > 0) || !std::isfinite(v.origin[a]))
       throw std::invalid_argument("volume: spacing must be finite and > 0, origin finite");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(v.values[i]))
-      throw std::invalid_argument("volume: sample " + std::to_string(i) + " is NaN or Inf");
 }
 
 TetMesh decompose_volume(const Volume& volume, const VolumeOptions& options, double iso,
@@ -53,7 +59,8 @@ TetMesh interval_volume(const Volume& volume, double alpha, double beta,
     if (stats) *stats = VolumeStats{};
     return m;
   }
-  const auto make = [&] { return IntervalCells(volume, options.scheme, alpha, beta); };
+  const double magnitude = max_abs_sample(volume);
+  const auto make = [&] { return IntervalCells(volume, options.scheme, alpha, beta, magnitude); };
   for_each_cell(make, volume, MeshOutput{&m, nullptr}, stats, parallel_of(options));
   return m;
 }
@@ -63,7 +70,8 @@ TriMesh isosurface(const Volume& volume, double w, const VolumeOptions& options,
   if (!std::isfinite(w)) throw std::invalid_argument("the isovalue must be finite");
   check_volume(volume);
   TriMesh m;
-  const auto make = [&] { return IsosurfaceCells(volume, options.scheme, w); };
+  const double magnitude = max_abs_sample(volume);
+  const auto make = [&] { return IsosurfaceCells(volume, options.scheme, w, magnitude); };
   for_each_cell(make, volume, MeshOutput{nullptr, &m}, stats, parallel_of(options));
   return m;
 }

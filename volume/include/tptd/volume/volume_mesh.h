@@ -106,4 +106,8 @@ std::string case_code_name(int code);
 // @param[in] volume  the volume to check
 void check_volume(const Volume& volume);
 
+// check_volume's checks of the grid alone (dims, size, spacing, origin); volume.values is not
+// looked at (the streaming sweep reads the samples later).
+void check_grid(const Volume& volume);
+
 }  // namespace tptd::volume
