@@ -65,37 +65,79 @@ const SyntheticInfo* find_synthetic(std::string_view name) {
   return nullptr;
 }
 
-Volume make_synthetic(std::string_view name, std::size_t n, std::uint64_t seed) {
+namespace {
+
+void check_synthetic(std::string_view name, std::size_t n) {
   if (!find_synthetic(name))
     throw std::invalid_argument("unknown synthetic volume '" + std::string(name) + "'");
   if (n < 2 || n > 2048) throw std::invalid_argument("synthetic volume size must be in 2..2048");
-  Volume v;
-  v.dims = {n, n, n};
+}
+
+VolumeGrid synthetic_grid(std::string_view name, std::size_t n) {
+  VolumeGrid g;
+  g.dims = {n, n, n};
   const double half = name == "tangle" ? 3.0 : 1.0;
   const double h = 2 * half / double(n - 1);
-  v.spacing = {h, h, h};
-  v.origin = {-half, -half, -half};
-  v.values.resize(n * n * n);
-  for (std::size_t k = 0; k < n; ++k)
+  g.spacing = {h, h, h};
+  g.origin = {-half, -half, -half};
+  return g;
+}
+
+// Layers [k0, k0 + count) of the volume into out, x fastest.
+void fill_layers(std::string_view name, const VolumeGrid& g, std::uint64_t seed, std::size_t k0,
+                 std::size_t count, double* out) {
+  double (*field)(double, double, double) = name == "sphere"           ? sd_sphere
+                                            : name == "dumbbell"       ? sd_dumbbell
+                                            : name == "marschner-lobb" ? marschner_lobb
+                                            : name == "tangle"         ? tangle
+                                                                       : nullptr;
+  const std::size_t n = g.dims[0];
+  const double lo = g.origin[0], h = g.spacing[0];
+  for (std::size_t k = k0; k < k0 + count; ++k)
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < n; ++i) {
-        const double x = -half + h * double(i), y = -half + h * double(j),
-                     z = -half + h * double(k);
+        const double x = lo + h * double(i), y = lo + h * double(j), z = lo + h * double(k);
         const std::size_t idx = i + n * (j + n * k);
-        double f;
-        if (name == "sphere")
-          f = sd_sphere(x, y, z);
-        else if (name == "dumbbell")
-          f = sd_dumbbell(x, y, z);
-        else if (name == "marschner-lobb")
-          f = marschner_lobb(x, y, z);
-        else if (name == "tangle")
-          f = tangle(x, y, z);
-        else
-          f = double(splitmix64(seed * 0x100000001B3ull + idx) >> 11) * 0x1.0p-53;
-        v.values[idx] = f;
+        *out++ = field ? field(x, y, z)
+                       : double(splitmix64(seed * 0x100000001B3ull + idx) >> 11) * 0x1.0p-53;
       }
+}
+
+class SyntheticLayers final : public LayerSource {
+ public:
+  SyntheticLayers(std::string_view name, std::size_t n, std::uint64_t seed)
+      : name_(name), seed_(seed) {
+    grid_ = synthetic_grid(name, n);
+  }
+  void read_layers(std::size_t k0, std::size_t count, double* out) override {
+    if (k0 + count > grid_.dims[2]) throw std::out_of_range("read_layers: past the last layer");
+    fill_layers(name_, grid_, seed_, k0, count, out);
+  }
+  std::size_t stored_sample_bytes() const override { return 0; }  // computed, not stored
+
+ private:
+  std::string name_;
+  std::uint64_t seed_;
+};
+
+}  // namespace
+
+Volume make_synthetic(std::string_view name, std::size_t n, std::uint64_t seed) {
+  check_synthetic(name, n);
+  const VolumeGrid g = synthetic_grid(name, n);
+  Volume v;
+  v.dims = g.dims;
+  v.spacing = g.spacing;
+  v.origin = g.origin;
+  v.values.resize(n * n * n);
+  fill_layers(name, g, seed, 0, n, v.values.data());
   return v;
+}
+
+std::unique_ptr<LayerSource> synthetic_layers(std::string_view name, std::size_t n,
+                                              std::uint64_t seed) {
+  check_synthetic(name, n);
+  return std::make_unique<SyntheticLayers>(name, n, seed);
 }
 
 }  // namespace tptd::volume

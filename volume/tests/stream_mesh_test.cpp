@@ -4,6 +4,7 @@
 // read once, in increasing layer order; a rank's share of slabs is the same pieces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -240,6 +241,25 @@ TEST(StreamMesh, SlabHeightFitsTheMemoryBudget) {
   EXPECT_EQ(slab_layers_for(g, std::size_t(1) << 40, 100), 999u);  // never more than the layers
   EXPECT_EQ(slab_count(g, 10), 100u);
   EXPECT_EQ(slab_count(g, 7), 143u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SyntheticLayers, ServeTheSamplesOfMakeSynthetic) {
+  for (const auto& info : tptd::volume::synthetic_volumes()) {
+    const tptd::Volume v = tptd::volume::make_synthetic(info.name, 7, 11);
+    const auto layers = tptd::volume::synthetic_layers(info.name, 7, 11);
+    EXPECT_EQ(layers->grid().dims, v.dims);
+    EXPECT_EQ(layers->grid().spacing, v.spacing);
+    EXPECT_EQ(layers->grid().origin, v.origin);
+    std::vector<double> got(7 * 7 * 3);
+    layers->read_layers(2, 3, got.data());
+    EXPECT_TRUE(std::equal(got.begin(), got.end(), v.values.begin() + 2 * 49)) << info.name;
+    EXPECT_THROW(layers->read_layers(5, 3, got.data()), std::out_of_range);
+  }
+  EXPECT_THROW(tptd::volume::synthetic_layers("nope", 7), std::invalid_argument);
 }
 
 }  // namespace

@@ -10,10 +10,12 @@
 // Start here: make_synthetic(name, n); synthetic_volumes() lists the names.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "tptd/layer_source.h"
 #include "tptd/volume.h"
 
 namespace tptd::volume {
@@ -38,5 +40,11 @@ const SyntheticInfo* find_synthetic(std::string_view name);
 //          others [-1,1]^3)
 // @throws std::invalid_argument  for an unknown name or n outside 2..2048
 Volume make_synthetic(std::string_view name, std::size_t n, std::uint64_t seed = 1);
+
+// The same volume, computed layer by layer as the streaming sweep asks for it (stream_mesh.h):
+// identical samples, none held.
+// @throws std::invalid_argument  as make_synthetic
+std::unique_ptr<LayerSource> synthetic_layers(std::string_view name, std::size_t n,
+                                              std::uint64_t seed = 1);
 
 }  // namespace tptd::volume
