@@ -23,6 +23,7 @@ endif()
 
 option(TPTD_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TPTD_BUILD_VERIFY "Build the exact oracle (needs CGAL, GMP, Boost)" ON)
+option(TPTD_MPI "Build tptd with MPI (Open MPI): mpirun -n P tptd intervol ... -o OUT.pvtu" OFF)
 option(TPTD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Sanitizers for every target (docs/sanitizers-and-libfuzzer.md): e.g.

@@ -5,11 +5,19 @@
 # that the cli tests link them too.
 add_library(tptd_cli_common STATIC
   args.cpp
+  mpi_context.cpp
   volume_common.cpp
   volume_run.cpp
   volume_stats.cpp)
 target_include_directories(tptd_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptd_cli_common PUBLIC tptd_volume tptd_io tptd_core tptd_text)
+# MPI (optional, -DTPTD_MPI=ON): mpi_context.cpp alone sees it (README, "Running on several
+# machines").
+if(TPTD_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(tptd_cli_common PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(tptd_cli_common PRIVATE TPTD_HAVE_MPI=1)
+endif()
 
 set(TPTD_CLI_SOURCES
   cell_command.cpp
