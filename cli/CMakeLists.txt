@@ -6,6 +6,7 @@
 add_library(tptd_cli_common STATIC
   args.cpp
   mpi_context.cpp
+  shard_merge.cpp
   volume_common.cpp
   volume_run.cpp
   volume_stats.cpp)
@@ -29,12 +30,13 @@ set(TPTD_CLI_SOURCES
 set(TPTD_CLI_LIBRARIES tptd_cli_common tptd_volume tptd_io tptd_core tptd_text)
 if(TARGET tptd_verify)
   list(APPEND TPTD_CLI_SOURCES
-    certificate_report.cpp verify_command.cpp prove_command.cpp prove_report.cpp
+    certificate_report.cpp verify_command.cpp prove_command.cpp prove_merge.cpp prove_report.cpp
     cases_command.cpp certify_command.cpp certify_report.cpp)
   list(APPEND TPTD_CLI_LIBRARIES tptd_cases tptd_verify)
 endif()
 if(TARGET tptd_fuzz)
-  list(APPEND TPTD_CLI_SOURCES fuzz_command.cpp fuzz_report.cpp fuzz_volumes_command.cpp)
+  list(APPEND TPTD_CLI_SOURCES fuzz_command.cpp fuzz_merge.cpp fuzz_report.cpp
+    fuzz_volumes_command.cpp)
   list(APPEND TPTD_CLI_LIBRARIES tptd_fuzz)
 endif()
 add_executable(tptd ${TPTD_CLI_SOURCES})

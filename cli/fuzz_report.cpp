@@ -43,6 +43,12 @@ std::string schemes_text(const RunOptions& o) {
   return t;
 }
 
+std::string dists_text(const RunOptions& o) {
+  std::string t;
+  for (Dist d : o.dists) t += (t.empty() ? "" : ",") + std::string(to_string(d));
+  return t;
+}
+
 }  // namespace
 
 std::string progress_line(const RunSummary& s, double elapsed) {
@@ -113,7 +119,7 @@ std::string summary_text(const RunSummary& s, bool timing) {
   if (!s.disagreement_examples.empty()) {
     os << "decision disagreements on certified cells (not failures; first "
        << s.disagreement_examples.size() << "):\n";
-    for (const auto& e : s.disagreement_examples) os << "  " << e << "\n";
+    for (const auto& e : s.disagreement_examples) os << "  " << e.text << "\n";
   }
   return os.str();
 }
@@ -132,6 +138,16 @@ std::string summary_json(const RunSummary& s, bool timing) {
       .value(schemes_text(o))
       .key("shard")
       .value(std::to_string(o.shard) + "/" + std::to_string(o.shards))
+      .key("dists")
+      .value(dists_text(o))
+      .key("cells_limit")
+      .value(ll(o.cells))
+      .key("seconds_limit")
+      .value(o.seconds)
+      .key("max_shrink")
+      .value(o.max_shrink)
+      .key("max_listed")
+      .value(o.max_listed)
       .key("start")
       .value(ll(o.start))
       .key("last_item")
@@ -187,8 +203,19 @@ std::string summary_json(const RunSummary& s, bool timing) {
     for (double v : c.values) j.value(v);
     j.end_array();
   };
+  auto numbers = [&j](const auto& xs) {
+    j.begin_array();
+    for (auto x : xs) j.value(x);
+    j.end_array();
+  };
   for (const auto& f : s.listed) {
     j.begin_object()
+        .key("item")
+        .value(ll(f.item))
+        .key("shrink_key")
+        .value(f.shrink_key)
+        .key("shrink_done")
+        .value(f.shrunk)
         .key("scheme")
         .value(to_string(f.outcome.scheme))
         .key("kind")
@@ -204,21 +231,27 @@ std::string summary_json(const RunSummary& s, bool timing) {
     j.key("shrunk");
     values(f.shrunk_cell);
     j.key("shrunk_kind").value(cases::to_string(f.shrunk_outcome.kind)).key("intervals");
-    j.begin_array();
-    for (int k : f.shrunk_outcome.intervals) j.value(k);
-    j.end_array().key("isovalues").begin_array();
-    for (double w : f.shrunk_outcome.isovalues) j.value(w);
-    j.end_array()
-        .key("detail")
-        .value(f.shrunk_outcome.detail)
+    numbers(f.shrunk_outcome.intervals);
+    j.key("isovalues");
+    numbers(f.shrunk_outcome.isovalues);
+    j.key("detail").value(f.shrunk_outcome.detail).key("found_intervals");
+    numbers(f.outcome.intervals);
+    j.key("found_isovalues");
+    numbers(f.outcome.isovalues);
+    j.key("found_detail")
+        .value(f.outcome.detail)
         .key("file")
         .value(f.file)
+        .key("new_file")
+        .value(f.new_file)
         .key("command")
         .value(f.command)
         .end_object();
   }
   j.end_array().key("disagreement_examples").begin_array();
-  for (const auto& e : s.disagreement_examples) j.value(e);
+  for (const auto& e : s.disagreement_examples) j.value(e.text);
+  j.end_array().key("disagreement_items").begin_array();
+  for (const auto& e : s.disagreement_examples) j.value(ll(e.item));
   j.end_array().end_object();
   return j.str() + "\n";
 }

@@ -86,4 +86,38 @@ void ProcessGroup::barrier() const {
 #endif
 }
 
+
+std::vector<std::string> ProcessGroup::gather(const std::string& mine) const {
+#ifdef TPTD_HAVE_MPI
+  if (mpi_) {
+    const int length = int(mine.size());
+    std::vector<int> lengths(rank_ == 0 ? size_t(size_) : 0), offsets(lengths.size());
+    MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::vector<char> all;
+    if (rank_ == 0) {
+      long total = 0;
+      for (size_t r = 0; r < lengths.size(); ++r) {
+        offsets[r] = int(total);
+        total += lengths[r];
+      }
+      all.resize(size_t(total));
+    }
+    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(),
+                MPI_CHAR, 0, MPI_COMM_WORLD);
+    std::vector<std::string> out;
+    for (size_t r = 0; r < lengths.size(); ++r)
+      out.emplace_back(all.data() + offsets[r], size_t(lengths[r]));
+    return out;
+  }
+#endif
+  return {mine};
+}
+
+int ProcessGroup::broadcast(int value) const {
+#ifdef TPTD_HAVE_MPI
+  if (mpi_) MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
+#endif
+  return value;
+}
+
 }  // namespace tptd::cli

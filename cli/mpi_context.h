@@ -2,8 +2,10 @@
 // The process group a run belongs to: one process, or the ranks of an `mpirun` when tptd is built
 // with -DTPTD_MPI=ON and started by mpirun (Open MPI's OMPI_COMM_WORLD_SIZE, or PMI_SIZE, in the
 // environment). MPI is initialized on first use only then; every other run is one rank of one.
-// Only what the volume commands need: reductions of counts and times and a barrier.
+// What the volume commands need (reductions of counts and times, a barrier) and what prove and
+// fuzz need (every rank's report gathered on rank 0, rank 0's exit status on every rank).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace tptd::cli {
@@ -21,6 +23,10 @@ class ProcessGroup {
   void max(std::vector<double>& values) const;
   bool all(bool ok) const;
   void barrier() const;
+  // Rank 0 gets every rank's string, in rank order; the other ranks get an empty vector.
+  std::vector<std::string> gather(const std::string& mine) const;
+  // Rank 0's value, on every rank.
+  int broadcast(int value) const;
 
   ~ProcessGroup();
   ProcessGroup(const ProcessGroup&) = delete;

@@ -1,12 +1,17 @@
 // tptd prove: the proof-of-correctness run (cases/prove.h).
 #include <algorithm>
 #include <cstdio>
+#include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "args.h"
 #include "command.h"
+#include "mpi_context.h"
+#include "prove_merge.h"
 #include "prove_report.h"
+#include "shard_merge.h"
 #include "tptd/cases/prove.h"
 
 namespace tptd::cli {
@@ -15,6 +20,9 @@ namespace {
 constexpr const char* kHelp =
     "usage: tptd prove [--random N] [--seed S] [--shard i/n] [--json | --markdown] [--known-gaps]\n"
     "                  [--no-catalogue] [--no-shrink] [--require LIST] [--random-blocks N]\n"
+    "       tptd prove --merge FILE... [--json | --markdown]\n"
+    "       mpirun -n P tptd prove ...   (a TPTD_MPI build: rank r runs shard r/P, rank 0 "
+    "prints)\n"
     "\n"
     "Exact certificates (the oracle, verify/) of TPTD on every catalogue entry (cases/: one cell "
     "per\n"
@@ -33,6 +41,13 @@ constexpr const char* kHelp =
     "  --shard i/n   only items whose index (catalogue first, then random cells) is i mod n; the "
     "n\n"
     "                shards of a campaign together cover exactly the unsharded run\n"
+    "  --merge F...  add up the --json outputs F... of the n shards i/n of one campaign (each\n"
+    "                once, same options and seed) and report as the unsharded run would (times\n"
+    "                apart: the longest shard's wall clock, per-scheme times added up)\n"
+    "under mpirun (TPTD_MPI build): rank r of P runs shard r/P (with --shard i/n: shard i + r*n "
+    "of\n"
+    "n*P, together shard i/n), the ranks' results are added up as --merge does and rank 0 alone\n"
+    "prints; every rank exits with the campaign's status\n"
     "  --known-gaps  also the known-gap cells of the catalogue (they fail)\n"
     "  --no-std      skip STD (certified at single isovalues: every interval of a catalogue "
     "entry,\n"
@@ -52,15 +67,76 @@ constexpr const char* kHelp =
     "exit status: 0 every required scheme certified on every cell (and methods M and C agree),\n"
     "1 otherwise, 2 bad arguments\n";
 
+std::string report(const ProveShard& s, bool json, bool markdown) {
+  return json       ? prove_json(s.result, s.lines)
+         : markdown ? prove_markdown(s.result, s.lines)
+                    : prove_text(s.result, s.lines);
+}
+
+int run_merge(const std::vector<std::string>& files, bool json, bool markdown) {
+  std::vector<ProveShard> shards;
+  try {
+    const auto texts = read_shard_files(files);
+    for (size_t k = 0; k < texts.size(); ++k) {
+      try {
+        shards.push_back(read_prove_json(texts[k]));
+      } catch (const std::exception& e) {
+        throw std::runtime_error(files[k] + ": " + e.what());
+      }
+    }
+    const ProveShard merged = merge_prove_shards(shards, files);
+    std::fputs(report(merged, json, markdown).c_str(), stdout);
+    return merged.result.exit_status();
+  } catch (const std::exception& e) {
+    throw UsageError(std::string("--merge: ") + e.what());
+  }
+}
+
+// Under mpirun: this rank's part of shard o.shard/o.shards, added up on rank 0.
+int run_ranks(cases::ProveOptions o, bool json, bool markdown) {
+  const ProcessGroup& group = ProcessGroup::world();
+  const int shard = o.shard, shards = o.shards;
+  o.shard = shard + group.rank() * shards;
+  o.shards = shards * group.size();
+  const auto texts = group.gather(prove_json(cases::prove(o)));
+  int status = 0;
+  if (group.rank() == 0) {
+    try {
+      std::vector<ProveShard> parts;
+      std::vector<std::string> names;
+      for (size_t r = 0; r < texts.size(); ++r) {
+        parts.push_back(read_prove_json(texts[r]));
+        names.push_back("rank " + std::to_string(r));
+      }
+      const ProveShard merged = merge_prove_shards(parts, names, shard, shards);
+      std::fputs(report(merged, json, markdown).c_str(), stdout);
+      std::fflush(stdout);
+      status = merged.result.exit_status();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tptd prove: error: %s\n", e.what());
+      status = 2;
+    }
+  }
+  return group.broadcast(status);
+}
+
 int run_prove(const std::vector<std::string>& args) {
   cases::ProveOptions o;
   bool json = false, markdown = false;
+  std::vector<std::string> merge_files;
+  std::string campaign_option;  // the first option that --merge does not take
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto next = [&](const char* what) -> const std::string& { return option_value(args, i, what); };
+    if (a != "--json" && a != "--markdown" && a != "--merge" && campaign_option.empty())
+      campaign_option = a;
     if (is_help(a)) {
       std::fputs(kHelp, stdout);
       return 0;
+    } else if (a == "--merge") {
+      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
+        merge_files.push_back(args[++i]);
+      if (merge_files.empty()) throw UsageError("--merge: expected the shards' --json files");
     } else if (a == "--random") {
       o.random = parse_count(next("--random"), "--random");
     } else if (a == "--random-blocks") {
@@ -107,9 +183,18 @@ int run_prove(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument '" + a + "' (tptd prove --help)");
     }
   }
+  if (!merge_files.empty()) {
+    if (!campaign_option.empty())
+      throw UsageError(
+          "--merge takes only --json or --markdown (the campaign's options come "
+          "from the files), not " +
+          campaign_option);
+    return run_merge(merge_files, json, markdown);
+  }
+  if (ProcessGroup::world().distributed()) return run_ranks(o, json, markdown);
   const auto r = cases::prove(o);
-  const std::string report = json ? prove_json(r) : markdown ? prove_markdown(r) : prove_text(r);
-  std::fputs(report.c_str(), stdout);
+  const std::string text = json ? prove_json(r) : markdown ? prove_markdown(r) : prove_text(r);
+  std::fputs(text.c_str(), stdout);
   return r.exit_status();
 }
 

@@ -23,7 +23,7 @@ using text::format_double_fixed;
 
 // One line per finding of a failure: the certificate's failing rows, or what the STD / CTD check
 // found where.
-std::vector<std::string> failure_lines(const ProveFailure& f) {
+std::vector<std::string> lines_of(const ProveFailure& f) {
   std::vector<std::string> lines;
   if (f.scheme == "std") {
     lines.push_back("at isovalue " + format_double_fixed(f.isovalues.at(0)) + ": " + f.detail);
@@ -82,7 +82,23 @@ std::string configuration_markdown(const ProveResult& r) {
 
 }  // namespace
 
+FailureLines prove_failure_lines(const ProveResult& r) {
+  FailureLines lines;
+  for (const auto& f : r.failures) lines.push_back(lines_of(f));
+  return lines;
+}
+
 std::string prove_text(const ProveResult& r) {
+  return prove_text(r, prove_failure_lines(r));
+}
+std::string prove_json(const ProveResult& r) {
+  return prove_json(r, prove_failure_lines(r));
+}
+std::string prove_markdown(const ProveResult& r) {
+  return prove_markdown(r, prove_failure_lines(r));
+}
+
+std::string prove_text(const ProveResult& r, const FailureLines& lines) {
   std::ostringstream os;
   const auto& sch = cases::prove_schemes();
   const auto& o = r.options;
@@ -173,12 +189,13 @@ std::string prove_text(const ProveResult& r) {
   const std::string names = required_names(o);
   os << "\nfailures of " << names << ": " << r.failures.size() << " (" << gaps << " known gap, "
      << r.failures.size() - gaps << " new)\n";
-  for (const auto& f : r.failures) {
+  for (size_t k = 0; k < r.failures.size(); ++k) {
+    const auto& f = r.failures[k];
     os << "  " << (f.known_gap ? "KNOWN GAP " : "NEW FAILURE ") << f.scheme << " " << f.source
        << " [" << f.variant << "]: " << cases::values_text(f.cell) << "\n";
     if (!(f.shrunk.values == f.cell.values))
       os << "    shrunk to: " << cases::values_text(f.shrunk) << "\n";
-    for (const auto& line : failure_lines(f)) os << "    interval " << line << "\n";
+    for (const auto& line : lines.at(k)) os << "    interval " << line << "\n";
   }
   if (r.mc_disagreements) {
     os << "method M / method C disagreements: " << r.mc_disagreements << "\n";
@@ -192,7 +209,7 @@ std::string prove_text(const ProveResult& r) {
   return os.str();
 }
 
-std::string prove_json(const ProveResult& r) {
+std::string prove_json(const ProveResult& r, const FailureLines& lines) {
   const auto& sch = cases::prove_schemes();
   const auto& o = r.options;
   text::JsonWriter j;
@@ -209,6 +226,20 @@ std::string prove_json(const ProveResult& r) {
       .value(o.catalogue)
       .key("known_gaps")
       .value(o.known_gaps)
+      .key("random_blocks")
+      .value(static_cast<long long>(o.random_blocks))
+      .key("std")
+      .value(o.std_single)
+      .key("ctd")
+      .value(o.ctd)
+      .key("shrink")
+      .value(o.shrink)
+      .key("max_shrunk")
+      .value(o.max_shrunk)
+      .key("require")
+      .begin_array();
+  for (const auto& n : o.must_pass) j.value(n);
+  j.end_array()
       .key("cells")
       .value(static_cast<long long>(r.items))
       .key("seconds")
@@ -275,9 +306,20 @@ std::string prove_json(const ProveResult& r) {
       j.key(sch[s].name).value(static_cast<long long>(cs.failing[s]));
     j.end_object().end_object();
   }
-  j.end_object().key("failures").begin_array();
-  for (const auto& f : r.failures) {
+  j.end_object()
+      .key("random_block_fixes")
+      .value(static_cast<long long>(r.ctd_random_block_fixes))
+      .key("random_blocks_skipped")
+      .value(static_cast<long long>(r.ctd_random_blocks_skipped))
+      .key("failures")
+      .begin_array();
+  for (size_t k = 0; k < r.failures.size(); ++k) {
+    const auto& f = r.failures[k];
     j.begin_object()
+        .key("item")
+        .value(static_cast<long long>(f.item))
+        .key("shrinkable")
+        .value(f.shrinkable)
         .key("source")
         .value(f.source)
         .key("scheme")
@@ -292,19 +334,30 @@ std::string prove_json(const ProveResult& r) {
     j.end_array().key("shrunk").begin_array();
     for (double v : f.shrunk.values) j.value(v);
     j.end_array().key("intervals").begin_array();
-    for (const auto& line : failure_lines(f)) j.value(line);
+    for (const auto& line : lines.at(k)) j.value(line);
     j.end_array().end_object();
   }
   j.end_array()
       .key("mc_disagreements")
       .value(static_cast<long long>(r.mc_disagreements))
-      .key("exit_status")
-      .value(r.exit_status())
-      .end_object();
+      .key("mc_disagreement_cells")
+      .begin_array();
+  for (const auto& c : r.mc_disagreement_cells) {
+    j.begin_object()
+        .key("item")
+        .value(static_cast<long long>(c.item))
+        .key("source")
+        .value(c.source)
+        .key("values")
+        .begin_array();
+    for (double v : c.cell.values) j.value(v);
+    j.end_array().end_object();
+  }
+  j.end_array().key("exit_status").value(r.exit_status()).end_object();
   return j.str() + "\n";
 }
 
-std::string prove_markdown(const ProveResult& r) {
+std::string prove_markdown(const ProveResult& r, const FailureLines& failure_lines) {
   std::ostringstream os;
   const auto& sch = cases::prove_schemes();
   const auto& o = r.options;
@@ -375,7 +428,7 @@ std::string prove_markdown(const ProveResult& r) {
      << (r.failures.size() > 25 ? " (the first 25 listed)" : "") << "\n\n";
   for (size_t i = 0; i < r.failures.size() && i < 25; ++i) {
     const auto& f = r.failures[i];
-    const auto lines = failure_lines(f);
+    const auto& lines = failure_lines.at(i);
     os << "- " << f.scheme << (f.known_gap ? ", known gap, " : ", ") << f.source << " ["
        << f.variant << "]: `" << cases::values_text(f.cell) << "`"
        << (f.shrunk.values == f.cell.values ? ""

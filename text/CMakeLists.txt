@@ -1,8 +1,9 @@
-# text (tptd_text, include/tptd/text/, namespace tptd::text): the one JSON writer, the one
-# shortest-round-trip number formatter and CSV quoting, for every text output (verify, cases,
-# fuzz, cli). Depends on nothing of ours.
+# text (tptd_text, include/tptd/text/, namespace tptd::text): the one JSON writer (and a reader
+# for our own outputs), the one shortest-round-trip number formatter and CSV quoting, for every
+# text output (verify, cases, fuzz, cli). Depends on nothing of ours.
 add_library(tptd_text STATIC
   src/csv.cpp
+  src/json_reader.cpp
   src/json_writer.cpp
   src/number.cpp)
 target_include_directories(tptd_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <iterator>
 #include <utility>
 
 #include "tptd/cases/catalogue.h"
@@ -68,15 +69,17 @@ class FailureLog {
   // A failure of `scheme` on `cell` from `source`, under the --require name `required`: recorded
   // when that scheme must pass, then shrunk while the budget lasts if `still_fails` is given.
   // Returns the record for the caller to complete, or nullptr when the scheme need not pass.
-  ProveFailure* add(const std::string& required, std::string scheme, std::string source,
+  ProveFailure* add(const std::string& required, std::string scheme, long item, std::string source,
                     const Cell& cell, bool with_variant, const StillFails& still_fails = {}) {
     if (!result_.must_pass(required)) return nullptr;
     ProveFailure f;
+    f.item = item;
+    f.shrinkable = bool(still_fails);
     f.source = std::move(source);
     f.scheme = std::move(scheme);
     f.cell = f.shrunk = cell;
     if (with_variant) f.variant = tptd_variant(cell);
-    if (options_.shrink && still_fails && shrunk_ < options_.max_shrunk) {
+    if (options_.shrink && f.shrinkable && shrunk_ < options_.max_shrunk) {
       ++shrunk_;
       f.shrunk = shrink(cell, still_fails);
     }
@@ -129,7 +132,7 @@ void tally_certificate(const verify::Certificate& c, size_t s, const Item& item,
       if (s == 0) {
         ++res.mc_disagreements;
         if (res.mc_disagreement_cells.size() < 20)
-          res.mc_disagreement_cells.push_back({item.source, item.cell});
+          res.mc_disagreement_cells.push_back({item.source, item.cell, item.g});
       }
       continue;
     }
@@ -173,7 +176,8 @@ TptdIntervals certify_schemes(const Item& item, ProveResult& res, FailureLog& lo
         const auto ct = verify::certify(t, scheme, copt);
         return ct.analysis.degeneracies.empty() && fails(ct);
       };
-    ProveFailure* f = log.add(sch[s].name, sch[s].name, item.source, item.cell, true, still_fails);
+    ProveFailure* f =
+        log.add(sch[s].name, sch[s].name, item.g, item.source, item.cell, true, still_fails);
     if (!f) continue;
     f->known_gap =
         c.decomposition.decisions.fallback && !c.decomposition.decisions.fallback_matches_reference;
@@ -208,15 +212,16 @@ void check_ctd_pairs(const Item& item, const TptdIntervals& tptd, const ProveOpt
     ++res.ctd_stats.intervals;
     if (check.certified()) continue;
     ++res.ctd_stats.failed_cells;
-    ProveFailure* f = log.add("ctd", "ctd", item.source, item.cell, true, [j1, j2](const Cell& t) {
-      const auto an = verify::analyze_exact(t, nullptr, kCellOnly);
-      if (!an.degeneracies.empty() || j2 > size_t(an.level_count) ||
-          !an.isovalue_text[j1].empty() || !an.isovalue_text[j2].empty())
-        return false;
-      const auto m = verify::morse_topology(an);
-      if (!m[j1].decided() || !m[j2].decided()) return false;
-      return !ctd_check_at(t, an.isovalue[j1], an.isovalue[j2], m[j1], m[j2]).certified();
-    });
+    ProveFailure* f =
+        log.add("ctd", "ctd", item.g, item.source, item.cell, true, [j1, j2](const Cell& t) {
+          const auto an = verify::analyze_exact(t, nullptr, kCellOnly);
+          if (!an.degeneracies.empty() || j2 > size_t(an.level_count) ||
+              !an.isovalue_text[j1].empty() || !an.isovalue_text[j2].empty())
+            return false;
+          const auto m = verify::morse_topology(an);
+          if (!m[j1].decided() || !m[j2].decided()) return false;
+          return !ctd_check_at(t, an.isovalue[j1], an.isovalue[j2], m[j1], m[j2]).certified();
+        });
     if (!f) continue;
     f->isovalues = {a, b};
     f->detail = check.detail;
@@ -253,12 +258,14 @@ void check_std_isovalues(const Item& item, const TptdIntervals& tptd, const Prov
     if (check.kind == CheckKind::invalid) ++res.std_stats.invalid_cells;
     // The shrunk cell keeps the failure at the same interval index (the levels move with the
     // values).
-    ProveFailure* f = log.add("std", "std", item.source, item.cell, true, [j](const Cell& t) {
-      const auto an = verify::analyze_exact(t, nullptr, kCellOnly);
-      if (!an.degeneracies.empty() || j > size_t(an.level_count) || !an.isovalue_text[j].empty())
-        return false;
-      return !std_check_at(t, an, int(j)).certified();
-    });
+    ProveFailure* f =
+        log.add("std", "std", item.g, item.source, item.cell, true, [j](const Cell& t) {
+          const auto an = verify::analyze_exact(t, nullptr, kCellOnly);
+          if (!an.degeneracies.empty() || j > size_t(an.level_count) ||
+              !an.isovalue_text[j].empty())
+            return false;
+          return !std_check_at(t, an, int(j)).certified();
+        });
     if (!f) continue;
     f->isovalues = {tptd.isovalue[j]};
     f->detail = check.detail;
@@ -289,7 +296,8 @@ void check_ctd_catalogue(long first_g, const ProveOptions& o, ProveResult& res, 
     if (problem.empty()) continue;
     ++st.failed_cells;
     const Cell cell = block ? block_cell(en.values, 0) : ctd_entry_cell(en);
-    ProveFailure* f = log.add("ctd", block ? "ctd block" : "ctd", en.id, cell, false);
+    ProveFailure* f =
+        log.add("ctd", block ? "ctd block" : "ctd", first_g + long(e), en.id, cell, false);
     if (!f) continue;
     f->isovalues = {en.alpha, en.beta};
     f->detail = problem;
@@ -357,7 +365,8 @@ void check_random_blocks(long first_g, const ProveOptions& o, ProveResult& res, 
     res.ctd_random_block_fixes += b.pyramid_fixes;
     if (b.problem.empty()) continue;
     ++res.ctd_block_stats.failed_cells;
-    ProveFailure* f = log.add("ctd", "ctd block", "random block #" + std::to_string(i), a, false);
+    ProveFailure* f =
+        log.add("ctd", "ctd block", first_g + i, "random block #" + std::to_string(i), a, false);
     if (!f) continue;
     f->isovalues = {alpha, beta};
     f->block_values.assign(v.begin(), v.end());
@@ -403,6 +412,91 @@ ProveResult prove(const ProveOptions& o) {
     check_random_blocks(total + long(ctd_entries().size()), o, res, log);
   res.seconds = since(t0);
   return res;
+}
+
+bool same_campaign(const ProveOptions& a, const ProveOptions& b) {
+  return a.random == b.random && a.seed == b.seed && a.shards == b.shards &&
+         a.catalogue == b.catalogue && a.known_gaps == b.known_gaps && a.shrink == b.shrink &&
+         a.max_shrunk == b.max_shrunk && a.must_pass == b.must_pass &&
+         a.std_single == b.std_single && a.random_blocks == b.random_blocks && a.ctd == b.ctd;
+}
+
+namespace {
+
+void add_stats(SchemeStats& t, const SchemeStats& p) {
+  t.cells += p.cells;
+  t.intervals += p.intervals;
+  t.failed_cells += p.failed_cells;
+  t.failing_intervals += p.failing_intervals;
+  t.undecided_cells += p.undecided_cells;
+  t.undecided_intervals += p.undecided_intervals;
+  t.invalid_cells += p.invalid_cells;
+  t.degenerate_cells += p.degenerate_cells;
+  t.seconds += p.seconds;
+}
+
+// `a` and `b` each in item order (one shard's items are disjoint from another's): one list in
+// item order, a record of a shard before any later item's.
+template <class T>
+std::vector<T> merge_by_item(const std::vector<T>& a, const std::vector<T>& b) {
+  std::vector<T> out;
+  out.reserve(a.size() + b.size());
+  std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out),
+             [](const T& x, const T& y) { return x.item < y.item; });
+  return out;
+}
+
+}  // namespace
+
+void add(ProveResult& total, const ProveResult& part) {
+  total.items += part.items;
+  if (total.schemes.size() < part.schemes.size()) total.schemes.resize(part.schemes.size());
+  for (size_t s = 0; s < part.schemes.size(); ++s) add_stats(total.schemes[s], part.schemes[s]);
+  for (const auto& [name, cs] : part.configurations) {
+    ConfigStats& t = total.configurations[name];
+    t.intervals += cs.intervals;
+    if (t.failing.size() < cs.failing.size()) t.failing.resize(cs.failing.size());
+    for (size_t s = 0; s < cs.failing.size(); ++s) t.failing[s] += cs.failing[s];
+  }
+  total.failures = merge_by_item(total.failures, part.failures);
+  // One run shrinks the first max_shrunk shrinkable failures it meets; a shard the first ones
+  // of its own, a superset of its share of the campaign's first ones.
+  int shrunk = 0;
+  for (auto& f : total.failures) {
+    if (!f.shrinkable) continue;
+    if (total.options.shrink && shrunk < total.options.max_shrunk)
+      ++shrunk;
+    else
+      f.shrunk = f.cell;
+  }
+  add_stats(total.std_stats, part.std_stats);
+  total.std_face_checks += part.std_face_checks;
+  total.std_faces_ambiguous += part.std_faces_ambiguous;
+  for (const auto& [name, v] : part.std_configurations) {
+    auto& t = total.std_configurations[name];
+    t[0] += v[0];
+    t[1] += v[1];
+  }
+  add_stats(total.ctd_stats, part.ctd_stats);
+  add_stats(total.ctd_block_stats, part.ctd_block_stats);
+  total.ctd_random_block_fixes += part.ctd_random_block_fixes;
+  total.ctd_random_blocks_skipped += part.ctd_random_blocks_skipped;
+  total.mc_disagreements += part.mc_disagreements;
+  total.mc_disagreement_cells =
+      merge_by_item(total.mc_disagreement_cells, part.mc_disagreement_cells);
+  if (total.mc_disagreement_cells.size() > 20) total.mc_disagreement_cells.resize(20);
+  total.seconds = std::max(total.seconds, part.seconds);
+}
+
+ProveResult merge_shards(const std::vector<ProveResult>& shards) {
+  ProveResult total;
+  if (shards.empty()) return total;
+  total.options = shards.front().options;
+  total.options.shard = 0;
+  total.options.shards = 1;
+  total.schemes.resize(prove_schemes().size());
+  for (const auto& s : shards) add(total, s);
+  return total;
 }
 
 }  // namespace tptd::cases

@@ -118,3 +118,61 @@ TEST(Prove, FailuresOfARequiredSchemeAreListedAndShrunk) {
     EXPECT_FALSE(tptd::verify::certify(f.shrunk, tptd::Scheme::six_fold).certified());
   }
 }
+
+// The shards of a campaign added up (merge_shards) are the unsharded run, times apart: counts,
+// failures in item order and the shrink budget spent as one run spends it.
+TEST(Prove, MergedShardsAreTheUnshardedRun) {
+  ProveOptions o;
+  o.catalogue = false;
+  o.random = 40;
+  o.seed = 3;
+  o.max_shrunk = 3;
+  o.must_pass = {"6fold", "tptd"};
+  const auto whole = prove(o);
+  ASSERT_GT(whole.failures.size(), 4u);  // more failures than the shrink budget
+  for (int n : {2, 3}) {
+    std::vector<ProveResult> shards;
+    for (int i = n - 1; i >= 0; --i) {  // any order
+      o.shard = i;
+      o.shards = n;
+      shards.push_back(prove(o));
+      EXPECT_TRUE(same_campaign(shards.front().options, shards.back().options));
+    }
+    const auto m = merge_shards(shards);
+    EXPECT_EQ(m.options.shard, 0);
+    EXPECT_EQ(m.options.shards, 1);
+    EXPECT_EQ(m.items, whole.items);
+    auto same = [](const SchemeStats& a, const SchemeStats& b) {
+      return a.cells == b.cells && a.intervals == b.intervals && a.failed_cells == b.failed_cells &&
+             a.failing_intervals == b.failing_intervals &&
+             a.undecided_cells == b.undecided_cells &&
+             a.undecided_intervals == b.undecided_intervals &&
+             a.invalid_cells == b.invalid_cells && a.degenerate_cells == b.degenerate_cells;
+    };
+    ASSERT_EQ(m.schemes.size(), whole.schemes.size());
+    for (size_t s = 0; s < m.schemes.size(); ++s) EXPECT_TRUE(same(m.schemes[s], whole.schemes[s]));
+    EXPECT_TRUE(same(m.std_stats, whole.std_stats));
+    EXPECT_TRUE(same(m.ctd_stats, whole.ctd_stats));
+    EXPECT_TRUE(same(m.ctd_block_stats, whole.ctd_block_stats));
+    EXPECT_EQ(m.std_face_checks, whole.std_face_checks);
+    EXPECT_EQ(m.std_faces_ambiguous, whole.std_faces_ambiguous);
+    EXPECT_EQ(m.std_configurations, whole.std_configurations);
+    ASSERT_EQ(m.configurations.size(), whole.configurations.size());
+    for (const auto& [k, v] : whole.configurations) {
+      EXPECT_EQ(m.configurations.at(k).intervals, v.intervals) << k;
+      EXPECT_EQ(m.configurations.at(k).failing, v.failing) << k;
+    }
+    ASSERT_EQ(m.failures.size(), whole.failures.size());
+    for (size_t i = 0; i < m.failures.size(); ++i) {
+      const auto &a = m.failures[i], &b = whole.failures[i];
+      EXPECT_EQ(a.item, b.item);
+      EXPECT_EQ(a.source, b.source);
+      EXPECT_EQ(a.scheme, b.scheme);
+      EXPECT_EQ(a.cell.values, b.cell.values);
+      EXPECT_EQ(a.shrunk.values, b.shrunk.values) << i;
+      EXPECT_EQ(a.rows.size(), b.rows.size());
+    }
+    EXPECT_EQ(m.mc_disagreements, whole.mc_disagreements);
+    EXPECT_EQ(m.exit_status(), whole.exit_status());
+  }
+}

@@ -70,12 +70,14 @@ struct ConfigStats {
 };
 
 struct ProveFailure {
-  std::string source;      // catalogue id, "random #i" or "random block #i"
-  std::string scheme;      // "tptd", "6fold", "5fold/0", "5fold/1", "std", "ctd", "ctd block"
-  Cell cell;               // ctd blocks: cell A
-  Cell shrunk;             // == cell when not shrunk
-  std::string variant;     // TPTD variant of the cell ("" for the CTD catalogue and blocks)
-  bool known_gap = false;  // a documented gap: fallback without a matching alternative
+  long item = 0;            // global item index (the run lists failures in item order)
+  bool shrinkable = false;  // has a shrink predicate: counts against ProveOptions::max_shrunk
+  std::string source;       // catalogue id, "random #i" or "random block #i"
+  std::string scheme;       // "tptd", "6fold", "5fold/0", "5fold/1", "std", "ctd", "ctd block"
+  Cell cell;                // ctd blocks: cell A
+  Cell shrunk;              // == cell when not shrunk
+  std::string variant;      // TPTD variant of the cell ("" for the CTD catalogue and blocks)
+  bool known_gap = false;   // a documented gap: fallback without a matching alternative
   // tptd, 6fold, 5fold/*: the certificate's rows that are undecided or do not match, and whether
   // the decomposition is invalid.
   std::vector<verify::IntervalRow> rows;
@@ -90,6 +92,7 @@ struct ProveFailure {
 struct McDisagreement {
   std::string source;
   Cell cell;
+  long item = 0;  // global item index
 };
 
 struct ProveResult {
@@ -132,5 +135,17 @@ struct ProveResult {
 //          a must-pass scheme (with shrink, the first max_shrunk shrunk) and the first 20 cells
 //          with M/C disagreements
 ProveResult prove(const ProveOptions& options);
+
+// Whether two runs are shards of one campaign: every option equal but the shard index.
+bool same_campaign(const ProveOptions& a, const ProveOptions& b);
+// Adds the result of one shard to `total` (shards of one campaign, total.options the campaign's):
+// every count added, per-scheme seconds added (checking time), total.seconds the longest (shards
+// run side by side); failures and M/C disagreement cells merged in item order, then the shrink
+// budget and the first-20 rule of one run applied, so that the campaign's shards added up give
+// exactly the unsharded run's result, times apart.
+void add(ProveResult& total, const ProveResult& part);
+// @param[in] shards  the results of shards 0..n-1 of one campaign, any order
+// @return  the unsharded run's result (options.shard 0 of 1), times apart
+ProveResult merge_shards(const std::vector<ProveResult>& shards);
 
 }  // namespace tptd::cases
