@@ -5,13 +5,17 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "args.h"
 #include "command.h"
+#include "fuzz_merge.h"
 #include "fuzz_report.h"
 #include "fuzz_volumes.h"
+#include "mpi_context.h"
+#include "shard_merge.h"
 #include "tptd/fuzz/corpus.h"
 #include "tptd/fuzz/run.h"
 
@@ -23,6 +27,8 @@ constexpr const char* kHelp =
     "                 [--shard i/n] [--dist NAME[,NAME...]|all] [--json] [--corpus DIR]\n"
     "                 [--max-shrink K] [--progress | --no-progress] [--no-timing]\n"
     "       tptd fuzz --replay FILE|DIR\n"
+    "       tptd fuzz --merge FILE... [--json] [--no-timing]\n"
+    "       mpirun -n P tptd fuzz ...   (a TPTD_MPI build: rank r runs shard r/P, rank 0 prints)\n"
     "       tptd fuzz --volumes ...   (whole volumes: tptd fuzz --volumes --help)\n"
     "\n"
     "Seeded cells from several distributions, each checked exactly (the oracle, verify/): TPTD by "
@@ -50,6 +56,14 @@ constexpr const char* kHelp =
     "  --replay P    replay a corpus file or every .cell file of a directory: status fixed "
     "entries\n"
     "                must certify, status open ones must fail exactly as recorded\n"
+    "  --merge F...  add up the --json outputs F... of the n shards i/n of one campaign (each\n"
+    "                once, same options and seed) and report as the unsharded run would (times\n"
+    "                apart; exact unless a shard spent its whole --max-shrink budget: then the\n"
+    "                listing may differ, and a note says so on stderr)\n"
+    "under mpirun (TPTD_MPI build): rank r of P runs shard r/P (with --shard i/n: shard i + r*n "
+    "of\n"
+    "n*P, together shard i/n), the ranks' summaries are added up as --merge does and rank 0 alone\n"
+    "prints; every rank exits with the campaign's status (--replay, --volumes: not split)\n"
     "exit status: 0 no failure (replay: every entry as recorded), 1 otherwise, 2 bad arguments\n";
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -98,6 +112,70 @@ int run_replay(const std::string& path) {
   return bad ? 1 : 0;
 }
 
+std::string report(const fuzz::RunSummary& s, bool json, bool timing) {
+  return json ? summary_json(s, timing) : summary_text(s, timing);
+}
+
+void note_inexact_listing(bool listing_exact) {
+  if (!listing_exact)
+    std::fputs(
+        "tptd fuzz: a shard spent its whole shrink budget (--max-shrink): the counts are "
+        "the campaign's, the listed failures may differ from one run's\n",
+        stderr);
+}
+
+int run_merge(const std::vector<std::string>& files, bool json, bool timing) {
+  try {
+    const auto texts = read_shard_files(files);
+    std::vector<fuzz::RunSummary> shards;
+    for (size_t k = 0; k < texts.size(); ++k) {
+      try {
+        shards.push_back(read_fuzz_json(texts[k]));
+      } catch (const std::exception& e) {
+        throw std::runtime_error(files[k] + ": " + e.what());
+      }
+    }
+    bool exact = true;
+    const auto merged = merge_fuzz_shards(shards, files, &exact);
+    note_inexact_listing(exact);
+    std::fputs(report(merged, json, timing).c_str(), stdout);
+    return merged.exit_status();
+  } catch (const std::exception& e) {
+    throw UsageError(std::string("--merge: ") + e.what());
+  }
+}
+
+// Under mpirun: this rank's part of shard o.shard/o.shards, added up on rank 0.
+int run_ranks(fuzz::RunOptions o, bool json, bool timing) {
+  const ProcessGroup& group = ProcessGroup::world();
+  const int shard = o.shard, shards = o.shards;
+  o.shard = shard + group.rank() * shards;
+  o.shards = shards * group.size();
+  if (group.rank() != 0) o.progress = nullptr;
+  const auto texts = group.gather(summary_json(fuzz::run(o), true));
+  int status = 0;
+  if (group.rank() == 0) {
+    try {
+      std::vector<fuzz::RunSummary> parts;
+      std::vector<std::string> names;
+      for (size_t r = 0; r < texts.size(); ++r) {
+        parts.push_back(read_fuzz_json(texts[r]));
+        names.push_back("rank " + std::to_string(r));
+      }
+      bool exact = true;
+      const auto merged = merge_fuzz_shards(parts, names, &exact, shard, shards);
+      note_inexact_listing(exact);
+      std::fputs(report(merged, json, timing).c_str(), stdout);
+      std::fflush(stdout);
+      status = merged.exit_status();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tptd fuzz: error: %s\n", e.what());
+      status = 2;
+    }
+  }
+  return group.broadcast(status);
+}
+
 int run_fuzz(const std::vector<std::string>& args) {
   for (const auto& a : args)
     if (a == "--volumes") return run_fuzz_volumes(args);
@@ -105,12 +183,20 @@ int run_fuzz(const std::vector<std::string>& args) {
   bool json = false, timing = true, have_cells = false;
   int progress = isatty(2) ? 1 : 0;
   std::string replay_path;
+  std::vector<std::string> merge_files;
+  std::string campaign_option;  // the first option that --merge does not take
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto next = [&](const char* what) -> const std::string& { return option_value(args, i, what); };
+    if (a != "--json" && a != "--no-timing" && a != "--merge" && campaign_option.empty())
+      campaign_option = a;
     if (is_help(a)) {
       std::fputs(kHelp, stdout);
       return 0;
+    } else if (a == "--merge") {
+      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
+        merge_files.push_back(args[++i]);
+      if (merge_files.empty()) throw UsageError("--merge: expected the shards' --json files");
     } else if (a == "--dist") {
       const std::string& v = next("--dist");
       o.dists.clear();
@@ -177,6 +263,14 @@ int run_fuzz(const std::vector<std::string>& args) {
     if (args.size() != 2) throw UsageError("--replay takes no other options");
     return run_replay(replay_path);
   }
+  if (!merge_files.empty()) {
+    if (!campaign_option.empty())
+      throw UsageError(
+          "--merge takes only --json or --no-timing (the campaign's options come "
+          "from the files), not " +
+          campaign_option);
+    return run_merge(merge_files, json, timing);
+  }
   if (o.dists.empty()) throw UsageError("--dist: no distribution");
   if (o.schemes.empty()) throw UsageError("--schemes: no scheme");
   if (!have_cells && o.seconds < 0) o.cells = 6000;
@@ -192,6 +286,11 @@ int run_fuzz(const std::vector<std::string>& args) {
       std::fflush(stderr);
       printed = true;
     };
+  }
+  if (ProcessGroup::world().distributed()) {
+    const int status = run_ranks(o, json, timing);
+    if (printed) std::fputs("\n", stderr);
+    return status;
   }
   const auto s = fuzz::run(o);
   if (printed) std::fprintf(stderr, "\r%s\033[K\n", progress_line(s, s.seconds).c_str());

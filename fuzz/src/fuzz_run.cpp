@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <chrono>
 #include <exception>
+#include <iterator>
 #include <map>
 
 #include "tptd/cases/text.h"
@@ -29,6 +31,25 @@ bool pick_ctd(const std::vector<int>& js, std::uint64_t h, int* j1, int* j2) {
   *j1 = js[std::min(a, b)];
   *j2 = js[std::max(a, b)];
   return true;
+}
+
+// Whether a run shrinks a failure with `outcome`, having shrunk `shrunk_total` failures and
+// `shrunk_of_kind` of its shrink key.
+bool shrinks(const RunOptions& o, int shrunk_total, int shrunk_of_kind, const Outcome& outcome) {
+  return shrunk_total < o.max_shrink && shrunk_of_kind < 2 &&
+         outcome.kind != cases::CheckKind::exception;
+}
+
+// The reproducer of a failure not in a corpus file (f.shrunk_cell set).
+std::string unwritten_command(const Failure& f, std::uint64_t seed) {
+  if (f.outcome.scheme == Scheme::tptd) {
+    CorpusEntry e;
+    e.scheme = Scheme::tptd;
+    e.cell = f.shrunk_cell;
+    return reproduce_command(e, "");
+  }
+  return "tptd fuzz --dist " + std::string(to_string(f.dist)) + " --seed " + std::to_string(seed) +
+         " --start " + std::to_string(f.index) + " --cells 1";
 }
 
 }  // namespace
@@ -91,8 +112,8 @@ RunSummary run(const RunOptions& o) {
           ++cnt.disagreements_certified;
           if (s.disagreement_examples.size() < 20)
             s.disagreement_examples.push_back(
-                std::string(to_string(d)) + " #" + std::to_string(index) + ": " +
-                cases::values_text(fc.cell) + ": " + out.disagreements.front());
+                {g, std::string(to_string(d)) + " #" + std::to_string(index) + ": " +
+                        cases::values_text(fc.cell) + ": " + out.disagreements.front()});
         }
       }
       if (!out.failed()) {
@@ -117,10 +138,11 @@ RunSummary run(const RunOptions& o) {
           shrink_key +=
               " " + out.disagreements.front().substr(0, out.disagreements.front().find(':'));
       }
-      const bool to_shrink = shrunk_total < o.max_shrink && shrunk_per_kind[shrink_key] < 2 &&
-                             out.kind != cases::CheckKind::exception;
+      const bool to_shrink = shrinks(o, shrunk_total, shrunk_per_kind[shrink_key], out);
       if (!to_shrink && long(s.listed.size()) >= o.max_listed) continue;
       Failure f;
+      f.item = g;
+      f.shrink_key = shrink_key;
       f.dist = d;
       f.index = index;
       f.variant = fc.variant;
@@ -165,13 +187,8 @@ RunSummary run(const RunOptions& o) {
           f.file = std::string("(not written: ") + ex.what() + ")";
         }
       }
-      f.command =
-          f.file.empty() || f.file[0] == '('
-              ? (sc == Scheme::tptd ? reproduce_command(e, "")
-                                    : "tptd fuzz --dist " + std::string(to_string(d)) + " --seed " +
-                                          std::to_string(o.seed) + " --start " +
-                                          std::to_string(index) + " --cells 1")
-              : reproduce_command(e, f.file);
+      f.command = f.file.empty() || f.file[0] == '(' ? unwritten_command(f, o.seed)
+                                                     : reproduce_command(e, f.file);
       s.listed.push_back(std::move(f));
     }
     dc.seconds += since(tc) - shrink_in_cell;
@@ -180,6 +197,92 @@ RunSummary run(const RunOptions& o) {
   s.seconds = since(t0);
   s.shrunk = shrunk_total;
   return s;
+}
+
+bool same_campaign(const RunOptions& a, const RunOptions& b) {
+  return a.dists == b.dists && a.schemes == b.schemes && a.seed == b.seed && a.start == b.start &&
+         a.cells == b.cells && a.seconds == b.seconds && a.shards == b.shards &&
+         a.max_shrink == b.max_shrink && a.max_listed == b.max_listed;
+}
+
+namespace {
+
+template <class T>
+std::vector<T> merge_by_item(const std::vector<T>& a, const std::vector<T>& b) {
+  std::vector<T> out;
+  out.reserve(a.size() + b.size());
+  std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out),
+             [](const T& x, const T& y) { return x.item < y.item; });
+  return out;
+}
+
+}  // namespace
+
+bool add(RunSummary& total, const RunSummary& part) {
+  const RunOptions& o = total.options;
+  total.cells += part.cells;
+  total.last_item = std::max(total.last_item, part.last_item);
+  total.seconds = std::max(total.seconds, part.seconds);
+  total.shrink_seconds += part.shrink_seconds;
+  for (const auto& [d, pc] : part.dists) {
+    DistCounts& tc = total.dists[d];
+    tc.cells += pc.cells;
+    tc.seconds += pc.seconds;
+    for (const auto& [sc, p] : pc.schemes) {
+      SchemeCounts& t = tc.schemes[sc];
+      t.checked += p.checked;
+      t.certified += p.certified;
+      t.failures += p.failures;
+      t.disagreements += p.disagreements;
+      t.disagreements_certified += p.disagreements_certified;
+      t.skipped += p.skipped;
+      t.seconds += p.seconds;
+    }
+    for (const auto& [k, n] : pc.failure_kinds) tc.failure_kinds[k] += n;
+  }
+  total.failures += part.failures;
+  // One run's shrink and listing decisions, replayed on the failures in item order: every failure
+  // one run shrinks or lists is listed by its shard (unless that shard ran out of shrink budget).
+  std::vector<Failure> merged = merge_by_item(total.listed, part.listed);
+  total.listed.clear();
+  std::map<std::string, int> shrunk_per_kind;
+  int shrunk_total = 0;
+  for (auto& f : merged) {
+    const bool to_shrink = shrinks(o, shrunk_total, shrunk_per_kind[f.shrink_key], f.outcome);
+    if (!to_shrink && long(total.listed.size()) >= o.max_listed) continue;
+    if (to_shrink) {
+      ++shrunk_total;
+      ++shrunk_per_kind[f.shrink_key];
+    } else if (f.shrunk || !f.file.empty()) {
+      f.shrunk = false;
+      f.shrunk_cell = f.cell;
+      f.shrunk_outcome = f.outcome;
+      f.file.clear();
+      f.new_file = false;
+      f.command = unwritten_command(f, o.seed);
+    }
+    total.listed.push_back(std::move(f));
+  }
+  total.shrunk = shrunk_total;
+  total.disagreement_examples =
+      merge_by_item(total.disagreement_examples, part.disagreement_examples);
+  if (total.disagreement_examples.size() > 20) total.disagreement_examples.resize(20);
+  return part.options.max_shrink == 0 || part.shrunk < part.options.max_shrink;
+}
+
+RunSummary merge_shards(const std::vector<RunSummary>& shards, bool* listing_exact) {
+  RunSummary total;
+  bool exact = true;
+  if (!shards.empty()) {
+    total.options = shards.front().options;
+    total.options.shard = 0;
+    total.options.shards = 1;
+    for (Dist d : total.options.dists)
+      for (Scheme sc : total.options.schemes) total.dists[d].schemes[sc];
+    for (const auto& s : shards) exact &= add(total, s);
+  }
+  if (listing_exact) *listing_exact = exact;
+  return total;
 }
 
 }  // namespace tptd::fuzz

@@ -55,6 +55,7 @@ struct DistCounts {
 };
 
 struct Failure {
+  long item = 0;  // global item g (index = cell index g / D of dist)
   Dist dist;
   std::uint64_t index = 0;
   std::string variant;
@@ -65,7 +66,14 @@ struct Failure {
   Outcome shrunk_outcome;
   std::string file;  // corpus file (when written or already there)
   bool new_file = false;
-  std::string command;  // one line that reproduces it
+  std::string command;     // one line that reproduces it
+  std::string shrink_key;  // what the cap of two shrunk failures per kind counts
+};
+
+// A decision disagreement on a certified cell (not a failure), as the reports list it.
+struct DisagreementExample {
+  long item = 0;     // global item
+  std::string text;  // "dist #i: v0..v7: what differs"
 };
 
 struct RunSummary {
@@ -79,7 +87,7 @@ struct RunSummary {
   std::map<Dist, DistCounts> dists;
   long failures = 0;
   std::vector<Failure> listed;
-  std::vector<std::string> disagreement_examples;  // first few "dist #i: v0..v7: ..." (certified)
+  std::vector<DisagreementExample> disagreement_examples;  // the first 20
   int exit_status() const { return failures ? 1 : 0; }
 };
 
@@ -88,6 +96,23 @@ struct RunSummary {
 // @param[in] options  dists non-empty; cells >= 0 or seconds >= 0, else the run never ends
 // @return  the counts per distribution and scheme, the listed failures, and exit_status()
 RunSummary run(const RunOptions& options);
+
+// Whether two runs are shards of one campaign: every option but the shard index, the corpus
+// directory and the progress callback equal.
+bool same_campaign(const RunOptions& a, const RunOptions& b);
+// Adds one shard's summary to `total` (shards of one campaign, total.options the campaign's):
+// counts added, checking times added, total.seconds the longest (shards run side by side); the
+// listed failures and disagreement examples merged in item order, then the shrink budget, the
+// cap per kind and the listing limit of one run applied: a failure a shard shrank that one run
+// would not is listed unshrunk (its corpus file, written by the shard, stays).
+// @return  false when the shard spent its whole shrink budget (then it may have left unshrunk, or
+//          unlisted, a failure one run would shrink: the listing may differ from the unsharded
+//          run's; the counts never do)
+bool add(RunSummary& total, const RunSummary& part);
+// @param[in]  shards         the summaries of shards 0..n-1 of one campaign, any order
+// @param[out] listing_exact  (optional) whether every add() returned true
+// @return  the unsharded run's summary (shard 0 of 1), times apart
+RunSummary merge_shards(const std::vector<RunSummary>& shards, bool* listing_exact = nullptr);
 
 // The reports of a run are formatted by the CLI (cli/fuzz_report.h).
 
