@@ -60,6 +60,12 @@ if(TPTD_BUILD_TESTS AND TARGET tptd_verify)
   # Singular isovalues: clean meshes of the side below at saddle and sample values, certified
   add_test(NAME cli.certify_singular_isovalues COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_singular_test.sh $<TARGET_FILE:tptd>)
   if(TARGET tptd_fuzz)
+    # tptd prove --merge / tptd fuzz --merge: shards added up == the unsharded run; bad merges.
+    add_test(NAME cli.prove_fuzz_merge_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/shard_merge_test.sh $<TARGET_FILE:tptd>)
+    if(TPTD_MPI)
+      # Under mpirun (2 ranks, this machine only): the same reports as one process.
+      add_test(NAME cli.prove_fuzz_under_mpirun COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/mpirun_prove_fuzz_test.sh $<TARGET_FILE:tptd> ${MPIEXEC_EXECUTABLE})
+    endif()
     add_test(NAME cli.fuzz_volumes_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz_volumes_test.sh $<TARGET_FILE:tptd>)
     add_test(NAME cli.fuzz_volumes_corpus_replay COMMAND tptd fuzz --volumes --replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/volumes)
   endif()
