@@ -140,3 +140,95 @@ TEST(Run, FailuresAreShrunkAndWritten) {
   EXPECT_EQ(replay(read_entry(path)), "");
   fs::remove_all(dir);
 }
+
+// merge_shards of real shards: every count of the unsharded run (timings aside).
+TEST(Run, MergedShardsCountAsTheUnshardedRun) {
+  RunOptions o;
+  o.cells = 240;
+  o.seed = 3;
+  const RunSummary whole = run(o);
+  std::vector<RunSummary> parts;
+  for (int i = 0; i < 3; ++i) {
+    o.shard = i;
+    o.shards = 3;
+    parts.push_back(run(o));
+  }
+  bool exact = false;
+  const RunSummary m = merge_shards(parts, &exact);
+  EXPECT_TRUE(exact);
+  EXPECT_EQ(m.options.shards, 1);
+  EXPECT_EQ(m.cells, whole.cells);
+  EXPECT_EQ(m.last_item, whole.last_item);
+  EXPECT_EQ(m.failures, whole.failures);
+  EXPECT_EQ(m.shrunk, whole.shrunk);
+  ASSERT_EQ(m.dists.size(), whole.dists.size());
+  for (const auto& [d, dc] : whole.dists) {
+    EXPECT_EQ(m.dists.at(d).cells, dc.cells);
+    EXPECT_EQ(m.dists.at(d).failure_kinds, dc.failure_kinds);
+    for (const auto& [sc, c] : dc.schemes) {
+      const auto& t = m.dists.at(d).schemes.at(sc);
+      EXPECT_EQ(t.checked, c.checked);
+      EXPECT_EQ(t.certified, c.certified);
+      EXPECT_EQ(t.failures, c.failures);
+      EXPECT_EQ(t.disagreements, c.disagreements);
+      EXPECT_EQ(t.disagreements_certified, c.disagreements_certified);
+      EXPECT_EQ(t.skipped, c.skipped);
+    }
+  }
+  EXPECT_EQ(m.listed.size(), whole.listed.size());
+}
+
+// The shrink and listing decisions of one run, replayed on the shards' listed failures in item
+// order: at most two shrunk per shrink key, max_shrink in all, the others listed (unshrunk) while
+// fewer than max_listed are listed.
+TEST(Run, MergeShrinksAndListsAsOneRun) {
+  RunOptions o;
+  o.dists = {Dist::uniform};
+  o.schemes = {Scheme::tptd};
+  o.shards = 2;
+  o.max_shrink = 20;
+  o.max_listed = 3;
+  auto failure = [](long item, const char* key) {
+    Failure f;
+    f.item = item;
+    f.index = std::uint64_t(item);
+    f.dist = Dist::uniform;
+    f.shrink_key = key;
+    f.outcome.kind = cases::CheckKind::wrong_topology;
+    f.cell = Cell{{1, 2, 3, 4, 5, 6, 7, double(item)}};
+    f.shrunk = true;
+    f.shrunk_cell = Cell{{1, 0, 0, 0, 0, 0, 0, double(item)}};
+    f.shrunk_outcome.kind = cases::CheckKind::wrong_topology;
+    f.file = "corpus/tptd-" + std::to_string(item) + ".cell";
+    f.command = "tptd fuzz --replay " + f.file;
+    return f;
+  };
+  RunSummary a, b;
+  a.options = b.options = o;
+  b.options.shard = 1;
+  a.listed = {failure(0, "k"), failure(2, "k"), failure(6, "j")};
+  b.listed = {failure(1, "k"), failure(3, "j"), failure(5, "j")};
+  a.shrunk = b.shrunk = 3;
+  a.failures = b.failures = 3;
+  bool exact = false;
+  const RunSummary m = merge_shards({b, a}, &exact);
+  EXPECT_TRUE(exact);
+  EXPECT_EQ(m.failures, 6);
+  // One run: 0 k shrunk, 1 k shrunk, 2 k third of its key: listed unshrunk (3 listed), 3 j and
+  // 5 j shrunk, 6 j third of its key with the list full: left out.
+  ASSERT_EQ(m.listed.size(), 5u);
+  const long items[] = {0, 1, 2, 3, 5};
+  const bool shrunk[] = {true, true, false, true, true};
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(m.listed[i].item, items[i]);
+    EXPECT_EQ(m.listed[i].shrunk, shrunk[i]) << i;
+    EXPECT_EQ(m.listed[i].shrunk_cell.values == m.listed[i].cell.values, !shrunk[i]) << i;
+    EXPECT_EQ(m.listed[i].file.empty(), !shrunk[i]) << i;
+  }
+  EXPECT_EQ(m.listed[2].command, "tptd verify 1 2 3 4 5 6 7 2 --scheme tptd");
+  EXPECT_EQ(m.shrunk, 4);
+  // A shard that spent its whole shrink budget: the listing is not guaranteed.
+  a.options.max_shrink = b.options.max_shrink = 3;
+  merge_shards({a, b}, &exact);
+  EXPECT_FALSE(exact);
+}
