@@ -44,10 +44,7 @@ constexpr const char* kHelp =
     "  --merge F...  add up the --json outputs F... of the n shards i/n of one campaign (each\n"
     "                once, same options and seed) and report as the unsharded run would (times\n"
     "                apart: the longest shard's wall clock, per-scheme times added up)\n"
-    "under mpirun (TPTD_MPI build): rank r of P runs shard r/P (with --shard i/n: shard i + r*n "
-    "of\n"
-    "n*P, together shard i/n), the ranks' results are added up as --merge does and rank 0 alone\n"
-    "prints; every rank exits with the campaign's status\n"
+
     "  --known-gaps  also the known-gap cells of the catalogue (they fail)\n"
     "  --no-std      skip STD (certified at single isovalues: every interval of a catalogue "
     "entry,\n"
@@ -64,6 +61,10 @@ constexpr const char* kHelp =
     "  --markdown    the tables in Markdown (docs/proof.md)\n"
     "  --require L   comma-separated schemes that must pass (default tptd,std,ctd; e.g. 6fold to\n"
     "                see the failure listing and shrinking at work)\n"
+    "under mpirun (TPTD_MPI build): rank r of P runs shard r/P (with --shard i/n: shard i + r*n "
+    "of\n"
+    "n*P, together shard i/n), the ranks' results are added up as --merge does and rank 0 alone\n"
+    "prints; every rank exits with the campaign's status\n"
     "exit status: 0 every required scheme certified on every cell (and methods M and C agree),\n"
     "1 otherwise, 2 bad arguments\n";
 
