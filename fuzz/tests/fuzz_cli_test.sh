@@ -34,7 +34,7 @@ st=$?
 if [ $st -gt 1 ]; then echo "FAIL: fuzz run exit $st"; cat "$tmp/a.err"; fail=1; fi
 cmp -s "$tmp/a.json" "$tmp/b.json" && echo "ok: deterministic json" || { echo "FAIL: json differs"; fail=1; }
 case "$(cat "$tmp/a.json")" in
-  '{"seed":1,"schemes":"tptd,std,ctd","shard":"0/1","start":0,"last_item":299,"cells":300,"failures":'*'"distributions":[{"name":"uniform","cells":50,'*) echo "ok: json summary" ;;
+  '{"seed":1,"schemes":"tptd,std,ctd","shard":"0/1","dists":"uniform,ints,decimal,perturbed,extreme,boundary","cells_limit":300,"seconds_limit":-1,"max_shrink":2,"max_listed":50,"start":0,"last_item":299,"cells":300,"failures":'*'"distributions":[{"name":"uniform","cells":50,'*) echo "ok: json summary" ;;
   *) echo "FAIL: json summary: $(head -c 300 "$tmp/a.json")"; fail=1 ;;
 esac
 [ -s "$tmp/a.err" ] && { echo "FAIL: stderr not empty without --progress"; head -c 300 "$tmp/a.err"; fail=1; }
