@@ -19,7 +19,11 @@ same() {  # description filter file1 file2
   fi
 }
 status() {  # description expected-status got-status
-  if [ "$2" = "$3" ]; then echo "ok: $1 (exit $3)"; else echo "FAIL: $1: exit $3, want $2"; fail=1; fi
+  if [ "$2" = "$3" ]; then
+    echo "ok: $1 (exit $3)"
+  else
+    echo "FAIL: $1: exit $3, want $2"; fail=1
+  fi
 }
 
 "$tptd" prove --random 2000 --json >"$dir/one.json"
@@ -37,7 +41,8 @@ status "prove (failing), one process" 1 $?
 status "prove (failing) under mpirun" 1 $?
 status "prove (failing) under mpirun, rank 0" 1 "$(cat "$dir/rank0")"
 status "prove (failing) under mpirun, rank 1" 1 "$(cat "$dir/rank1")"
-same "prove --shard 1/2 under mpirun (shards 1/4 and 3/4)" untimed_json "$dir/one.json" "$dir/mpi.json"
+same "prove --shard 1/2 under mpirun (shards 1/4 and 3/4)" untimed_json "$dir/one.json" \
+  "$dir/mpi.json"
 
 "$tptd" fuzz --cells 1200 --json --no-timing >"$dir/one.json"
 "${mpirun[@]}" "$tptd" fuzz --cells 1200 --json --no-timing >"$dir/mpi.json"

@@ -39,7 +39,8 @@ prove=(prove --no-catalogue --random 100 --seed 3 --require 6fold,tptd)
 "$tptd" "${prove[@]}" --json >"$dir/p.json"
 "$tptd" "${prove[@]}" >"$dir/p.txt"
 "$tptd" "${prove[@]}" --markdown >"$dir/p.md"
-grep -q '"failures":[0-9][0-9]' "$dir/p.json" || { echo "FAIL: the prove campaign fails too little"; fail=1; }
+grep -q '"failures":[0-9][0-9]' "$dir/p.json" ||
+  { echo "FAIL: the prove campaign fails too little"; fail=1; }
 for n in 2 3; do
   files=()
   for ((i = n - 1; i >= 0; i--)); do
@@ -57,7 +58,8 @@ check_status 1 "prove --merge: the campaign's exit status" "$tptd" prove --merge
 "$tptd" prove --no-catalogue --random 100 --seed 4 --require 6fold,tptd --shard 1/3 --json \
   >"$dir/seed4.json"
 echo '{"random":160,"seed":3' >"$dir/cut.json"
-check_status 2 "prove --merge: a missing shard" "$tptd" prove --merge "$dir/p0-3.json" "$dir/p1-3.json"
+check_status 2 "prove --merge: a missing shard" \
+  "$tptd" prove --merge "$dir/p0-3.json" "$dir/p1-3.json"
 check_status 2 "prove --merge: a duplicate shard" \
   "$tptd" prove --merge "$dir/p0-3.json" "$dir/p1-3.json" "$dir/p1-3.json" "$dir/p2-3.json"
 check_status 2 "prove --merge: mixed seeds" \

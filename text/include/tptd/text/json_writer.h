@@ -6,7 +6,8 @@
 //
 // Start here for tptd_text (namespace tptd::text), the text output every library and the CLI
 // share: JsonWriter and json_string here, format_double and format_double_fixed (number.h),
-// csv_field (csv.h), and parse_json (json_reader.h) to read our own outputs back. tptd_text depends on nothing else of ours.
+// csv_field (csv.h), and parse_json (json_reader.h) to read our own outputs back. tptd_text
+// depends on nothing else of ours.
 #include <string>
 #include <string_view>
 #include <vector>
