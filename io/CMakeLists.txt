@@ -9,6 +9,8 @@ add_library(tptd_io STATIC
   src/io_internal.cpp
   src/mesh_builder.cpp
   src/mesh_cursor.cpp
+  src/mesh_layouts.cpp
+  src/mesh_out.cpp
   src/parallel_blocks.cpp
   src/read_medit.cpp
   src/read_mesh.cpp
@@ -18,6 +20,7 @@ add_library(tptd_io STATIC
   src/read_nrrd.cpp
   src/read_obj.cpp
   src/read_ply.cpp
+  src/read_pvtu.cpp
   src/read_stl.cpp
   src/read_volume.cpp
   src/read_vti.cpp
@@ -25,9 +28,13 @@ add_library(tptd_io STATIC
   src/read_vtk_legacy.cpp
   src/read_vtp.cpp
   src/read_vtu.cpp
+  src/spool_file.cpp
   src/vtk_xml.cpp
   src/vtk_xml_cells.cpp
+  src/vtu_writer.cpp
   src/write_mesh.cpp
+  src/write_mesh_stream.cpp
+  src/write_pvtu.cpp
   src/write_volume.cpp
   src/xml_scan.cpp)
 target_include_directories(tptd_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

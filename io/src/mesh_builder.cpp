@@ -90,7 +90,7 @@ void MeshBuilder::unsupported_cell(const std::string& what, std::uint64_t cell) 
 }
 
 void MeshBuilder::check_indices_and_values(std::size_t cells, const char* what) const {
-  if (cells == 0)
+  if (cells == 0 && !allow_empty_)
     fail(path_, std::string("empty mesh: no ") + what + " (" + u(points_.size()) + " points)");
   if (!point_values_.empty() && point_values_.size() != points_.size())
     fail(path_, u(point_values_.size()) + " point values for " + u(points_.size()) + " points");

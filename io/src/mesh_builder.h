@@ -25,6 +25,8 @@ class MeshBuilder {
   const std::string& path() const { return path_; }
   bool wants_tets() const { return kind_ == MeshKind::tetrahedral; }
   void set_cell_word(std::string word) { cell_word_ = std::move(word); }
+  // finish_*() accept a mesh without cells (a piece of a .pvtu may be empty).
+  void allow_empty() { allow_empty_ = true; }
 
   // Reserves room for n more points; the caller has checked n against the bytes left.
   void reserve_points(std::size_t n);
@@ -63,7 +65,7 @@ class MeshBuilder {
 
   MeshKind kind_;
   std::string path_, cell_word_;
-  bool points_complete_ = false;
+  bool points_complete_ = false, allow_empty_ = false;
   std::vector<Point3> points_;
   std::vector<double> point_values_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;

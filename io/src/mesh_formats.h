@@ -16,6 +16,9 @@ void read_vtu(MeshBuilder& builder);         // read_vtu.cpp (VTK XML Unstructur
 void read_vtp(MeshBuilder& builder);         // read_vtp.cpp (VTK XML PolyData)
 void read_msh(MeshBuilder& builder);         // read_msh.cpp (Gmsh 2.2 and 4.1)
 void read_medit(MeshBuilder& builder);       // read_medit.cpp (.mesh)
+// Partitioned VTK (read_pvtu.cpp): the index and each of its .vtu pieces, concatenated.
+TetMesh read_pvtu_tets(const std::string& path);
+TriMesh read_pvtu_surface(const std::string& path);
 
 // Shared by the VTK readers (read_vtk_cells.cpp): one VTK cell of type `type` with `n` point
 // ids, added to the builder (0-D/1-D cells ignored, 2-D cells as polygons/strips, tets as tets,

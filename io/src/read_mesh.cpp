@@ -11,6 +11,7 @@ using detail::MeshBuilder;
 using detail::MeshKind;
 
 TetMesh read_tet_mesh(const std::string& path) {
+  if (ends_with_ci(path, ".pvtu")) return detail::read_pvtu_tets(path);
   MeshBuilder b(MeshKind::tetrahedral, path);
   if (ends_with_ci(path, ".vtu"))
     detail::read_vtu(b);
@@ -21,12 +22,14 @@ TetMesh read_tet_mesh(const std::string& path) {
   else if (ends_with_ci(path, ".mesh"))
     detail::read_medit(b);
   else
-    detail::fail(
-        path, "unknown tetrahedral mesh format for reading (expected .vtu, .vtk, .msh or .mesh)");
+    detail::fail(path,
+                 "unknown tetrahedral mesh format for reading (expected .vtu, .pvtu, .vtk, .msh or "
+                 ".mesh)");
   return b.finish_tets();
 }
 
 TriMesh read_tri_mesh(const std::string& path) {
+  if (ends_with_ci(path, ".pvtu")) return detail::read_pvtu_surface(path);
   MeshBuilder b(MeshKind::surface, path);
   if (ends_with_ci(path, ".ply"))
     detail::read_ply(b);
@@ -47,7 +50,7 @@ TriMesh read_tri_mesh(const std::string& path) {
   else
     detail::fail(path,
                  "unknown surface format for reading (expected .ply, .obj, .stl, .vtk, .vtu, "
-                 ".vtp, .msh or .mesh)");
+                 ".pvtu, .vtp, .msh or .mesh)");
   return b.finish_surface();
 }
 

@@ -1,0 +1,169 @@
+// TetFileStream / TriFileStream: a sectioned format (mesh_layouts.h) written piece by piece. Each
+// section but the numbers-only ones goes to its own spool file (spool_file.h) as pieces come;
+// commit() writes text 0, section 0, text 1, ... into an AtomicFile, freeing each spool once
+// copied, so the disk holds about one output size plus the largest section at the peak.
+#include "tptd/io/write_mesh_stream.h"
+
+#include "mesh_checks.h"
+#include "mesh_layouts.h"
+#include "mesh_out.h"
+#include "spool_file.h"
+
+namespace tptd::io {
+
+namespace detail {
+
+namespace {
+
+const std::vector<std::array<std::uint32_t, 4>>& cells_of(const TetMesh& m) {
+  return m.tets;
+}
+const std::vector<std::array<std::uint32_t, 3>>& cells_of(const TriMesh& m) {
+  return m.triangles;
+}
+// Whether a piece has case codes (none for surfaces), and a check that they fit its tets.
+bool has_cases(const std::string& path, const TetMesh& m) {
+  check_cases(path, m);
+  return !m.tet_case.empty();
+}
+bool has_cases(const std::string&, const TriMesh&) {
+  return false;
+}
+
+// A per-array choice (values or cases present) that every non-empty piece must make alike.
+class Presence {
+ public:
+  void see(const std::string& path, std::uint64_t items, bool present, const char* what) {
+    if (items == 0) return;
+    if (known_ && present != present_)
+      throw OutputError(path + ": a piece " + (present ? "has " : "has no ") + what +
+                        " unlike the pieces before it");
+    known_ = true;
+    present_ = present;
+  }
+  bool present() const { return known_ && present_; }
+
+ private:
+  bool known_ = false, present_ = false;
+};
+
+}  // namespace
+
+template <typename Mesh>
+class SectionStream {
+ public:
+  SectionStream(const std::string& path, const Layout<Mesh>& layout, const WriteOptions& o)
+      : path_(path), layout_(layout), options_(o) {
+    if (o.compress) throw OutputError(path + ": compression is only available for .vtu output");
+    check_output_writable(path);
+    for (const Section<Mesh>& s : layout_.sections)
+      spools_.push_back(s.numbers_only ? nullptr : std::make_unique<SpoolFile>(path));
+  }
+
+  void add(const Mesh& piece, std::uint64_t first_vertex) {
+    if (state_ != State::open)
+      throw OutputError(path_ + (state_ == State::committed ? ": piece added after commit"
+                                                            : ": piece added after a failure"));
+    if (first_vertex != totals_.points)
+      throw OutputError(path_ + ": a piece starts at vertex " + u(first_vertex) + ", not at " +
+                        u(totals_.points) + " (the points so far)");
+    check_values_and_size(path_, piece, first_vertex);
+    const bool cases = has_cases(path_, piece);
+    check_indices(path_, cells_of(piece), first_vertex + piece.points.size(), totals_.cells);
+    values_.see(path_, piece.points.size(), !piece.point_values.empty(), "point values");
+    cases_.see(path_, cells_of(piece).size(), cases, "case codes");
+
+    state_ = State::failed;  // until the piece is written whole
+    const PieceAt<Mesh> at{piece, first_vertex, totals_.cells};
+    for (std::size_t i = 0; i < layout_.sections.size(); ++i) {
+      if (!spools_[i]) continue;
+      const Section<Mesh>& section = layout_.sections[i];
+      SpoolFile& spool = *spools_[i];
+      encode_in_blocks(
+          item_count(section.items, piece), kBlockItems, thread_count(options_),
+          [&](std::uint64_t f, std::uint64_t l, std::string& s) { section.encode(at, f, l, s); },
+          [&](const std::string& block) { spool.append(block); });
+    }
+    if (layout_.needs_bounds) totals_.add_bounds(piece.points);
+    totals_.points += piece.points.size();
+    totals_.cells += cells_of(piece).size();
+    totals_.values = values_.present();
+    totals_.cases = cases_.present();
+    state_ = State::open;
+  }
+
+  void commit() {
+    if (state_ != State::open)
+      throw OutputError(
+          path_ + (state_ == State::committed ? ": committed twice" : ": commit after a failure"));
+    state_ = State::failed;
+    static const Mesh kNone{};
+    const PieceAt<Mesh> none{kNone, 0, 0};
+    Out out(path_);
+    for (std::size_t i = 0; i < layout_.sections.size(); ++i) {
+      const Section<Mesh>& section = layout_.sections[i];
+      out << layout_.text(i, totals_);
+      if (spools_[i]) {
+        out.spool(*spools_[i]);
+        spools_[i].reset();
+      } else {
+        write_blocks(out, item_count(section.items, totals_), options_,
+                     [&](std::uint64_t f, std::uint64_t l, std::string& s) {
+                       section.encode(none, f, l, s);
+                     });
+      }
+    }
+    out << layout_.text(layout_.sections.size(), totals_);
+    out.commit();
+    state_ = State::committed;
+  }
+
+ private:
+  enum class State { open, failed, committed };
+  std::string path_;
+  const Layout<Mesh>& layout_;
+  WriteOptions options_;
+  std::vector<std::unique_ptr<SpoolFile>> spools_;  // null for numbers-only sections
+  MeshTotals totals_;
+  Presence values_, cases_;
+  State state_ = State::open;
+};
+
+}  // namespace detail
+
+namespace {
+
+const detail::Layout<TetMesh>& streamable(const std::string& path, TetFormat format) {
+  if (format == TetFormat::vtu)
+    throw OutputError(path +
+                      ": .vtu cannot be written piece by piece (its header holds the arrays' "
+                      "sizes); write partitioned VTK (.pvtu) instead");
+  return detail::tet_layout(format);
+}
+
+}  // namespace
+
+TetFileStream::TetFileStream(const std::string& path, TetFormat format, const WriteOptions& options)
+    : impl_(std::make_unique<detail::SectionStream<TetMesh>>(path, streamable(path, format),
+                                                             options)) {}
+TetFileStream::~TetFileStream() = default;
+void TetFileStream::add(const TetMesh& piece, std::uint64_t first_vertex) {
+  impl_->add(piece, first_vertex);
+}
+void TetFileStream::commit() {
+  impl_->commit();
+}
+
+TriFileStream::TriFileStream(const std::string& path, SurfaceFormat format,
+                             const WriteOptions& options)
+    : impl_(std::make_unique<detail::SectionStream<TriMesh>>(path, detail::tri_layout(format),
+                                                             options)) {}
+TriFileStream::~TriFileStream() = default;
+void TriFileStream::add(const TriMesh& piece, std::uint64_t first_vertex) {
+  impl_->add(piece, first_vertex);
+}
+void TriFileStream::commit() {
+  impl_->commit();
+}
+
+}  // namespace tptd::io
