@@ -14,7 +14,8 @@
 
 namespace tptd::io {
 
-// .vtu (VTK XML UnstructuredGrid), .vtk (legacy UNSTRUCTURED_GRID), .msh (Gmsh 2.2 / 4.1,
+// .vtu (VTK XML UnstructuredGrid), .pvtu (its partitioned form: the pieces concatenated, ids
+// shifted, vertices not merged), .vtk (legacy UNSTRUCTURED_GRID), .msh (Gmsh 2.2 / 4.1,
 // ASCII or binary), .mesh (Medit). Linear tetrahedra are read; triangles, quads, lines and
 // points in the file are ignored; any other 3-D cell (hexahedron, prism, quadratic tet, ...)
 // is an error. point_values: a point array "value" where the format has one (else the .vtu /
@@ -25,10 +26,10 @@ namespace tptd::io {
 // @throws InputError  as above
 TetMesh read_tet_mesh(const std::string& path);
 
-// .ply, .obj, .stl, .vtk (POLYDATA or UNSTRUCTURED_GRID), .vtu, .vtp, .msh, .mesh. Triangles are
-// read as stored; polygons and quads become the fan (v0, v_i, v_i+1) of their vertices in order,
-// triangle strips their triangles (orientation kept either way); points and lines are ignored;
-// a tetrahedron or other 3-D cell is an error (read such a file with read_tet_mesh).
+// .ply, .obj, .stl, .vtk (POLYDATA or UNSTRUCTURED_GRID), .vtu, .pvtu, .vtp, .msh, .mesh. Triangles
+// are read as stored; polygons and quads become the fan (v0, v_i, v_i+1) of their vertices in
+// order, triangle strips their triangles (orientation kept either way); points and lines are
+// ignored; a tetrahedron or other 3-D cell is an error (read such a file with read_tet_mesh).
 // point_values: the vertex property / point array "value" (else the active scalars of .vtk,
 // .vtu, .vtp), else empty.
 // @param[in] path  the file; its extension picks the format

@@ -48,8 +48,8 @@ class TetFileStream final : public TetSink {
   // The next piece (mesh_sink.h): first_vertex must be the number of points added so far; every
   // index < that plus piece.points.size(); point_values / tet_case empty or one per point / tet,
   // the same choice for every piece that has points / tets (as the concatenated mesh must be).
-  // @throws OutputError  for a bad piece (nothing of it is written) or a failed write; after it
-  //                      the stream only accepts destruction
+  // @throws OutputError  for a bad piece (then nothing of it is written and the stream goes on)
+  //                      or a failed write (then only destruction is left)
   void add(const TetMesh& piece, std::uint64_t first_vertex) override;
   // Writes the file; then add() and commit() throw.
   void commit();
