@@ -3,6 +3,7 @@
 // concatenated: a piece's ids are shifted by the points before it, vertices are not merged.
 // point_values / tet_case are kept when every piece with points / cells has them.
 #include <limits>
+#include <type_traits>
 
 #include "io_internal.h"
 #include "mesh_formats.h"
