@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -92,6 +93,37 @@ void AtomicFile::write(const void* data, std::size_t size) {
     }
   }
   buffer_.append(p, size);
+}
+
+void AtomicFile::append_file(int fd, std::uint64_t size) {
+  if (fd_ < 0 || committed_) throw OutputError(path_ + ": write after close");
+  flush();
+  loff_t in = 0;
+  bool kernel_copy = true;
+  while (static_cast<std::uint64_t>(in) < size) {
+    const std::size_t chunk =
+        static_cast<std::size_t>(std::min<std::uint64_t>(size - in, std::uint64_t{1} << 30));
+    if (kernel_copy) {
+      errno = 0;
+      const ssize_t n = ::copy_file_range(fd, &in, fd_, nullptr, chunk, 0);
+      if (n > 0) continue;
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL || errno == EOPNOTSUPP ||
+                    errno == EBADF)) {
+        kernel_copy = false;  // not between these files: copy through a buffer
+        continue;
+      }
+      if (n == 0) errno = 0;
+      fail("write failed");
+    }
+    std::string buffer(std::min<std::size_t>(chunk, 1u << 20), '\0');
+    errno = 0;
+    const ssize_t r = ::pread(fd, buffer.data(), buffer.size(), in);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) fail("read of a temporary file failed");
+    write_through(buffer.data(), static_cast<std::size_t>(r));
+    in += r;
+  }
 }
 
 void AtomicFile::commit() {

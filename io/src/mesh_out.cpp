@@ -18,7 +18,7 @@ void write_blocks(Out& out, std::uint64_t count, const WriteOptions& o, const En
 
 void Out::spool(SpoolFile& file) {
   flush();
-  file.read_all([&](const std::string& chunk) { file_.write(chunk); });
+  file.copy_into(file_);
 }
 
 }  // namespace tptd::io::detail

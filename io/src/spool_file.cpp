@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "tptd/io/atomic_file.h"
 #include "tptd/io/errors.h"
 
 namespace tptd::io::detail {
@@ -79,19 +80,9 @@ void SpoolFile::append(const std::string& bytes) {
   size_ += bytes.size();
 }
 
-bool SpoolFile::read_chunk(std::uint64_t at, std::string& chunk) {
-  if (at >= size_) return false;
-  chunk.resize(static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, size_ - at)));
-  std::size_t done = 0;
-  while (done < chunk.size()) {
-    errno = 0;
-    const ssize_t r =
-        ::pread(fd_, chunk.data() + done, chunk.size() - done, static_cast<off_t>(at + done));
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) fail("read of a temporary file failed");
-    done += static_cast<std::size_t>(r);
-  }
-  return true;
+void SpoolFile::copy_into(AtomicFile& file) {
+  flush();
+  file.append_file(fd_, size_);
 }
 
 }  // namespace tptd::io::detail

@@ -2,11 +2,15 @@
 // Internal: a temporary file without a name, for the sections of a streamed mesh file
 // (write_mesh_stream.cpp). It is created in the destination's directory and unlinked at once, so
 // that nothing is left behind whatever happens to the process (the space is freed when it is
-// closed); appends are buffered; Out::spool copies it, through a bounded buffer, into the final
-// file.
+// closed); appends are buffered; Out::spool copies it into the final file (copy_file_range, or
+// through a bounded buffer).
 #include <cstddef>
 #include <cstdint>
 #include <string>
+
+namespace tptd::io {
+class AtomicFile;
+}
 
 namespace tptd::io::detail {
 
@@ -21,28 +25,19 @@ class SpoolFile {
 
   void append(const std::string& bytes);  // throws OutputError
   std::uint64_t size() const { return size_; }
-  // Calls sink(data, n) for every chunk of the content, in order (at most 1 MiB at a time).
-  template <typename Sink>
-  void read_all(Sink&& sink);
+  // Appends the whole content to `file` (AtomicFile::append_file).
+  void copy_into(AtomicFile& file);
   // Frees the space (the content is lost).
   void close();
 
  private:
   void flush();
   void write_through(const char* data, std::size_t size);
-  bool read_chunk(std::uint64_t at, std::string& chunk);
   [[noreturn]] void fail(const std::string& what) const;
   std::string destination_;
   int fd_ = -1;
   std::uint64_t size_ = 0;
   std::string buffer_;
 };
-
-template <typename Sink>
-void SpoolFile::read_all(Sink&& sink) {
-  flush();
-  std::string chunk;
-  for (std::uint64_t at = 0; read_chunk(at, chunk); at += chunk.size()) sink(chunk);
-}
 
 }  // namespace tptd::io::detail

@@ -4,15 +4,19 @@
 // count; a stream not committed leaves nothing; bad pieces are OutputErrors. Partitioned VTK: the
 // pieces and the index read back (read_mesh.h) as the pieces concatenated, also when two streams
 // (two MPI ranks) write disjoint pieces.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "io_test_util.h"
+#include "tptd/io/atomic_file.h"
 #include "tptd/io/read_mesh.h"
 #include "tptd/io/write_mesh.h"
 #include "tptd/io/write_mesh_stream.h"
@@ -581,6 +585,38 @@ TEST(PvtuReader, MissingPieceOrNoPiecesIsInputError) {
   EXPECT_THROW(read_tet_mesh(index), InputError);
   write_bytes(index, "<VTKFile type=\"UnstructuredGrid\"></VTKFile>");
   EXPECT_THROW(read_tet_mesh(index), InputError);
+}
+
+}  // namespace
+}  // namespace tptd::io::test
+
+namespace tptd::io::test {
+namespace {
+
+// Out::spool's copy: from a file in the same directory (copy_file_range) and from a memfd (on
+// another file system: copy_file_range or, where the kernel refuses, the buffered copy).
+TEST(AtomicFileAppend, AppendFileCopiesTheOtherFilesBytesAfterWhatWasWritten) {
+  TempDir dir;
+  std::string payload;
+  for (unsigned i = 0; i < 3000000; ++i) payload += static_cast<char>('a' + (i * 7919u) % 26);
+  write_bytes(dir.file("src"), payload);
+  const int same_fs = ::open(dir.file("src").c_str(), O_RDONLY | O_CLOEXEC);
+  const int memfd = ::memfd_create("tptd-test", MFD_CLOEXEC);
+  ASSERT_GE(same_fs, 0);
+  ASSERT_GE(memfd, 0);
+  ASSERT_EQ(::write(memfd, payload.data(), payload.size()), static_cast<ssize_t>(payload.size()));
+  for (int fd : {same_fs, memfd}) {
+    AtomicFile out(dir.file("out"));
+    out.write("head:");
+    out.append_file(fd, payload.size() - 5);
+    out.write(":tail");
+    out.commit();
+    EXPECT_EQ(
+        read_bytes(dir.file("out")) == "head:" + payload.substr(0, payload.size() - 5) + ":tail",
+        true);
+  }
+  ::close(same_fs);
+  ::close(memfd);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 //
 // Start here: write_file_atomically for a whole string; AtomicFile for streamed writes.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -24,6 +25,9 @@ class AtomicFile {
   // @param[in] data, size  size bytes at data; after commit() or a failure: OutputError
   void write(const void* data, std::size_t size);  // buffered; throws OutputError
   void write(std::string_view text) { write(text.data(), text.size()); }
+  // Appends bytes [0, size) of the open file `fd` (copy_file_range, else read and write through
+  // a bounded buffer). A failure is an OutputError as for write().
+  void append_file(int fd, std::uint64_t size);
   void commit();  // throws OutputError (and removes the temp file)
 
   const std::string& path() const { return path_; }
