@@ -1,7 +1,8 @@
 # io (tptd_io, include/tptd/io/, namespace tptd::io): file formats only. Volume readers (raw,
 # NRRD, NIfTI, MetaImage, VTI) and writers, mesh readers (one file per format) and writers
-# (whole meshes, or streamed piece by piece: write_mesh_stream.h), atomic files. Uses core's plain types (Volume, TetMesh, TriMesh) and nothing else of ours; zlib
-# is private to it.
+# (whole meshes, or streamed piece by piece: write_mesh_stream.h), atomic files. Uses core's
+# plain types (Volume, TetMesh, TriMesh) and the mesh sinks it implements (TetSink, TriSink),
+# nothing else of ours; zlib is private to it.
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 add_library(tptd_io STATIC
