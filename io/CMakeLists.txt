@@ -1,7 +1,8 @@
 # io (tptd_io, include/tptd/io/, namespace tptd::io): file formats only. Volume readers (raw,
-# NRRD, NIfTI, MetaImage, VTI) and writers, mesh readers (one file per format) and writers,
-# atomic files. Uses core's plain types (Volume, TetMesh, TriMesh) and nothing else of ours; zlib
-# is private to it.
+# NRRD, NIfTI, MetaImage, VTI) and writers, mesh readers (one file per format) and writers
+# (whole meshes, or streamed piece by piece: write_mesh_stream.h), atomic files. Uses core's
+# plain types (Volume, TetMesh, TriMesh) and the mesh sinks it implements (TetSink, TriSink),
+# nothing else of ours; zlib is private to it.
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 add_library(tptd_io STATIC
@@ -9,6 +10,8 @@ add_library(tptd_io STATIC
   src/io_internal.cpp
   src/mesh_builder.cpp
   src/mesh_cursor.cpp
+  src/mesh_layouts.cpp
+  src/mesh_out.cpp
   src/parallel_blocks.cpp
   src/read_medit.cpp
   src/read_mesh.cpp
@@ -18,6 +21,7 @@ add_library(tptd_io STATIC
   src/read_nrrd.cpp
   src/read_obj.cpp
   src/read_ply.cpp
+  src/read_pvtu.cpp
   src/read_stl.cpp
   src/read_volume.cpp
   src/read_vti.cpp
@@ -25,9 +29,13 @@ add_library(tptd_io STATIC
   src/read_vtk_legacy.cpp
   src/read_vtp.cpp
   src/read_vtu.cpp
+  src/spool_file.cpp
   src/vtk_xml.cpp
   src/vtk_xml_cells.cpp
+  src/vtu_writer.cpp
   src/write_mesh.cpp
+  src/write_mesh_stream.cpp
+  src/write_pvtu.cpp
   src/write_volume.cpp
   src/xml_scan.cpp)
 target_include_directories(tptd_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
