@@ -35,12 +35,18 @@ same "prove --random 2000 --json under mpirun" untimed_json "$dir/one.json" "$di
 prove=(prove --no-catalogue --random 100 --seed 3 --require 6fold,tptd --shard 1/2 --json)
 "$tptd" "${prove[@]}" >"$dir/one.json"
 status "prove (failing), one process" 1 $?
-# Each rank records its own exit status (rank 1's shard alone would pass or fail on its own).
-"${mpirun[@]}" bash -c '"$0" "$@"; s=$?; echo $s >"'"$dir"'/rank$OMPI_COMM_WORLD_RANK"; exit $s' \
-  "$tptd" "${prove[@]}" >"$dir/mpi.json" 2>"$dir/err"
+"${mpirun[@]}" "$tptd" "${prove[@]}" >"$dir/mpi.json" 2>"$dir/err"
 status "prove (failing) under mpirun" 1 $?
+# One random cell (item 0, on which 6-fold fails): rank 1's shard is empty and would pass on its
+# own; every rank exits with the campaign's 1. Each rank records its exit status and exits 0, so
+# that mpirun does not stop the other rank before it has written its own.
+one=(prove --no-catalogue --random 1 --seed 1 --require 6fold --no-std --no-ctd)
+"$tptd" "${one[@]}" --shard 1/2 >/dev/null
+status "prove: the empty shard alone" 0 $?
+"${mpirun[@]}" bash -c '"$0" "$@" >/dev/null 2>&1; echo $? >"'"$dir"'/rank$OMPI_COMM_WORLD_RANK"' \
+  "$tptd" "${one[@]}"
 status "prove (failing) under mpirun, rank 0" 1 "$(cat "$dir/rank0")"
-status "prove (failing) under mpirun, rank 1" 1 "$(cat "$dir/rank1")"
+status "prove (failing) under mpirun, rank 1 (its shard empty)" 1 "$(cat "$dir/rank1")"
 same "prove --shard 1/2 under mpirun (shards 1/4 and 3/4)" untimed_json "$dir/one.json" \
   "$dir/mpi.json"
 
