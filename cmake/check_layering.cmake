@@ -22,8 +22,8 @@ set(allowed_verify verify core text)
 set(allowed_cases cases verify volume core text)
 set(allowed_fuzz fuzz cases verify volume io core text)
 set(allowed_cli cli cases verify volume io core text fuzz)
-# io sees core's plain types and nothing else of it.
-set(core_types_headers tptd/mesh.h tptd/volume.h tptd/geometry.h)
+# io sees core's plain types (and LayerSource, which it implements) and nothing else of it.
+set(core_types_headers tptd/mesh.h tptd/volume.h tptd/geometry.h tptd/layer_source.h)
 set(libraries core text io volume verify cases fuzz cli)
 
 set(violations "")

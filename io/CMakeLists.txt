@@ -6,6 +6,7 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 add_library(tptd_io STATIC
   src/atomic_file.cpp
+  src/input_file.cpp
   src/io_internal.cpp
   src/mesh_builder.cpp
   src/mesh_cursor.cpp
@@ -20,11 +21,13 @@ add_library(tptd_io STATIC
   src/read_ply.cpp
   src/read_stl.cpp
   src/read_volume.cpp
+  src/read_volume_layers.cpp
   src/read_vti.cpp
   src/read_vtk_cells.cpp
   src/read_vtk_legacy.cpp
   src/read_vtp.cpp
   src/read_vtu.cpp
+  src/volume_layout.cpp
   src/vtk_xml.cpp
   src/vtk_xml_cells.cpp
   src/write_mesh.cpp

@@ -1,15 +1,13 @@
 #include "io_internal.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <bit>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <limits>
+
+#include "input_file.h"
 
 namespace tptd::io::detail {
 
@@ -43,30 +41,9 @@ std::string data_file_label(const std::string& header, const std::string& data_p
   return header + ": data file " + quote(data_path);
 }
 
-std::string read_file(const std::string& file_path, const std::string& label) {
-  const std::string& path = label.empty() ? file_path : label;
-  if (file_path.find('\0') != std::string::npos)
-    fail(path, "cannot open: file name contains a NUL byte");
-  struct stat st;
-  if (::stat(file_path.c_str(), &st) != 0)
-    fail(path, std::string("cannot open: ") + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) fail(path, "cannot open: is a directory");
-  errno = 0;
-  std::ifstream in(file_path, std::ios::binary);
-  if (!in)
-    fail(path, std::string("cannot open: ") + (errno ? std::strerror(errno) : "unknown error"));
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) fail(path, "cannot read (not a regular file?)");
-  in.seekg(0, std::ios::beg);
-  std::string data;
-  try {
-    data.resize(static_cast<std::size_t>(size));
-  } catch (const std::bad_alloc&) {
-    fail(path, "out of memory reading " + std::to_string(size) + " bytes");
-  }
-  if (size > 0 && !in.read(data.data(), size)) fail(path, "read error");
-  return data;
+std::string read_file(const std::string& path, const std::string& label) {
+  const InputFile file(path, label);
+  return file.read_string(0, file.size());
 }
 
 std::string directory_of(const std::string& path) {
@@ -97,34 +74,45 @@ std::size_t MemorySource::read(char* out, std::size_t n) {
   return got;
 }
 
-InflateSource::InflateSource(const char* data, std::size_t size, std::string path)
-    : data_(data), size_(size), path_(std::move(path)) {
+InflateSource::InflateSource(std::unique_ptr<ByteSource> compressed, std::string path)
+    : in_(std::move(compressed)), buffer_(std::size_t{1} << 18), path_(std::move(path)) {
   if (inflateInit2(&z_, 15 + 32) != Z_OK) fail(path_, "zlib initialisation failed");
+  z_.next_in = reinterpret_cast<Bytef*>(buffer_.data());
 }
+
+InflateSource::InflateSource(const char* data, std::size_t size, std::string path)
+    : InflateSource(std::make_unique<MemorySource>(data, size), std::move(path)) {}
 
 InflateSource::~InflateSource() {
   inflateEnd(&z_);
 }
 
-std::size_t InflateSource::max_remaining() const {
-  // deflate cannot expand more than about 1032:1; a generous bound that still rejects absurd sizes
-  const std::size_t left = size_ - pos_ + z_.avail_in;
-  if (done_) return 0;
-  if (left > std::numeric_limits<std::size_t>::max() / 1100)
+std::size_t inflated_bound(std::size_t compressed_bytes) {
+  if (compressed_bytes > std::numeric_limits<std::size_t>::max() / 1100)
     return std::numeric_limits<std::size_t>::max();
-  return left * 1100 + 65536;
+  return compressed_bytes * 1100 + 65536;
+}
+
+std::size_t InflateSource::max_remaining() const {
+  if (done_) return 0;
+  return inflated_bound(in_->max_remaining() + z_.avail_in);
+}
+
+void InflateSource::refill() {
+  const std::size_t kept = z_.avail_in;
+  std::memmove(buffer_.data(), z_.next_in, kept);
+  const std::size_t want = buffer_.size() - kept;
+  const std::size_t got = input_ended_ ? 0 : in_->read(buffer_.data() + kept, want);
+  if (got < want) input_ended_ = true;  // a source gives fewer bytes only when it ends
+  z_.next_in = reinterpret_cast<Bytef*>(buffer_.data());
+  z_.avail_in = static_cast<uInt>(kept + got);
 }
 
 std::size_t InflateSource::read(char* out, std::size_t n) {
   std::size_t produced = 0;
   const std::size_t kChunk = std::size_t{1} << 30;
   while (produced < n && !done_) {
-    if (z_.avail_in == 0 && pos_ < size_) {
-      const std::size_t feed = std::min(size_ - pos_, kChunk);
-      z_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data_ + pos_));
-      z_.avail_in = static_cast<uInt>(feed);
-      pos_ += feed;
-    }
+    if (z_.avail_in == 0) refill();
     const std::size_t want = std::min(n - produced, kChunk);
     z_.next_out = reinterpret_cast<Bytef*>(out + produced);
     z_.avail_out = static_cast<uInt>(want);
@@ -132,22 +120,22 @@ std::size_t InflateSource::read(char* out, std::size_t n) {
     produced += want - z_.avail_out;
     if (rc == Z_STREAM_END) {
       // another gzip member?
-      const bool more_in_buffer = z_.avail_in >= 2;
-      const unsigned char* next = more_in_buffer ? z_.next_in : nullptr;
+      if (z_.avail_in < 2 && !input_ended_) refill();
+      const unsigned char* next = z_.avail_in >= 2 ? z_.next_in : nullptr;
       if (next && next[0] == 0x1f && next[1] == 0x8b) {
         inflateReset(&z_);
       } else {
         done_ = true;
       }
     } else if (rc == Z_BUF_ERROR) {
-      if (z_.avail_in == 0 && pos_ >= size_)
+      if (z_.avail_in == 0 && input_ended_)
         done_ = true;  // input ended: truncated stream
       else
         fail(path_, "corrupt compressed data (zlib made no progress)");
     } else if (rc != Z_OK) {
       fail(path_,
            std::string("corrupt compressed data (zlib: ") + (z_.msg ? z_.msg : "error") + ")");
-    } else if (z_.avail_in == 0 && pos_ >= size_ && z_.avail_out != 0) {
+    } else if (z_.avail_in == 0 && input_ended_ && z_.avail_out != 0) {
       done_ = true;  // no more input and inflate made what it could: truncated
     }
   }
@@ -245,14 +233,57 @@ void check_finite(const double* v, std::size_t count, std::size_t first, const s
 
 }  // namespace
 
+void fail_short_samples(const std::string& path, std::size_t expected, std::size_t got) {
+  fail(path, "truncated data: expected " + std::to_string(expected) + " bytes of samples, got " +
+                 std::to_string(got));
+}
+
+void check_samples_fit(std::size_t n, SampleType type, std::size_t available,
+                       const std::string& path) {
+  const std::size_t total = checked_bytes(n, sample_type_size(type), path);
+  if (total > available)
+    fail(path, "truncated data: " + std::to_string(n) + " samples need " + std::to_string(total) +
+                   " bytes, the file has at most " + std::to_string(available));
+}
+
+void convert_samples(const char* in, std::size_t count, SampleType type, bool big_endian,
+                     std::size_t first, const std::string& path, double* out) {
+  const bool swap = big_endian != (std::endian::native == std::endian::big);
+  switch (type) {
+    case SampleType::uint8:
+      convert<std::uint8_t>(in, count, swap, out);
+      break;
+    case SampleType::int8:
+      convert<std::int8_t>(in, count, swap, out);
+      break;
+    case SampleType::int16:
+      convert<std::int16_t>(in, count, swap, out);
+      break;
+    case SampleType::uint16:
+      convert<std::uint16_t>(in, count, swap, out);
+      break;
+    case SampleType::int32:
+      convert<std::int32_t>(in, count, swap, out);
+      break;
+    case SampleType::uint32:
+      convert<std::uint32_t>(in, count, swap, out);
+      break;
+    case SampleType::float32:
+      convert<float>(in, count, swap, out);
+      check_finite(out, count, first, path);
+      break;
+    case SampleType::float64:
+      convert<double>(in, count, swap, out);
+      check_finite(out, count, first, path);
+      break;
+  }
+}
+
 std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big_endian,
                                    std::size_t n, const std::string& path) {
   const std::size_t size = sample_type_size(type);
-  const std::size_t total = checked_bytes(n, size, path);
-  if (total > source.max_remaining())
-    fail(path, "truncated data: " + std::to_string(n) + " samples need " + std::to_string(total) +
-                   " bytes, the file has at most " + std::to_string(source.max_remaining()));
-  const bool swap = big_endian != (std::endian::native == std::endian::big);
+  check_samples_fit(n, type, source.max_remaining(), path);
+  const std::size_t total = n * size;
   std::vector<double> values;
   // Reserve (address space only: pages are touched as samples are decoded, so a lying header of
   // compressed data costs nothing real); if even that fails, grow with the data for compressed
@@ -273,43 +304,13 @@ std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big
   while (done < n) {
     const std::size_t count = std::min(per_chunk, n - done);
     const std::size_t got = source.read(buffer.data(), count * size);
-    if (got != count * size)
-      fail(path, "truncated data: expected " + std::to_string(total) + " bytes of samples, got " +
-                     std::to_string(done * size + got));
+    if (got != count * size) fail_short_samples(path, total, done * size + got);
     try {
       values.resize(done + count);
     } catch (const std::bad_alloc&) {
       fail(path, "out of memory for " + std::to_string(n) + " samples");
     }
-    double* out = values.data() + done;
-    switch (type) {
-      case SampleType::uint8:
-        convert<std::uint8_t>(buffer.data(), count, swap, out);
-        break;
-      case SampleType::int8:
-        convert<std::int8_t>(buffer.data(), count, swap, out);
-        break;
-      case SampleType::int16:
-        convert<std::int16_t>(buffer.data(), count, swap, out);
-        break;
-      case SampleType::uint16:
-        convert<std::uint16_t>(buffer.data(), count, swap, out);
-        break;
-      case SampleType::int32:
-        convert<std::int32_t>(buffer.data(), count, swap, out);
-        break;
-      case SampleType::uint32:
-        convert<std::uint32_t>(buffer.data(), count, swap, out);
-        break;
-      case SampleType::float32:
-        convert<float>(buffer.data(), count, swap, out);
-        check_finite(out, count, done, path);
-        break;
-      case SampleType::float64:
-        convert<double>(buffer.data(), count, swap, out);
-        check_finite(out, count, done, path);
-        break;
-    }
+    convert_samples(buffer.data(), count, type, big_endian, done, path, values.data() + done);
     done += count;
   }
   return values;
@@ -342,10 +343,8 @@ std::vector<double> decode_ascii_samples(std::string_view text, std::size_t n,
   return values;
 }
 
-Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing,
-                   const std::array<double, 3>& origin, std::vector<double> values,
-                   const std::string& path) {
-  const std::size_t n = checked_sample_count(dims, path);
+void check_geometry(const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+                    const std::string& path) {
   for (int a = 0; a < 3; ++a) {
     if (!std::isfinite(spacing[a]) || spacing[a] <= 0)
       fail(path, "spacing along axis " + std::to_string(a) + " must be finite and > 0, got " +
@@ -353,6 +352,13 @@ Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<doub
     if (!std::isfinite(origin[a]))
       fail(path, "origin along axis " + std::to_string(a) + " is not finite");
   }
+}
+
+Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing,
+                   const std::array<double, 3>& origin, std::vector<double> values,
+                   const std::string& path) {
+  const std::size_t n = checked_sample_count(dims, path);
+  check_geometry(spacing, origin, path);
   if (values.size() != n) fail(path, "internal error: sample count mismatch");
   Volume v;
   v.dims = dims;

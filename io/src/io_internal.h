@@ -55,10 +55,12 @@ class MemorySource : public ByteSource {
   std::size_t size_, pos_ = 0;
 };
 
-// zlib or gzip (detected from the stream header; concatenated gzip members are followed).
+// zlib or gzip (detected from the stream header; concatenated gzip members are followed),
+// inflating `compressed` a buffer at a time.
 class InflateSource : public ByteSource {
  public:
-  InflateSource(const char* data, std::size_t size, std::string path);
+  InflateSource(std::unique_ptr<ByteSource> compressed, std::string path);
+  InflateSource(const char* data, std::size_t size, std::string path);  // of bytes in memory
   ~InflateSource() override;
   InflateSource(const InflateSource&) = delete;
   InflateSource& operator=(const InflateSource&) = delete;
@@ -66,10 +68,14 @@ class InflateSource : public ByteSource {
   std::size_t max_remaining() const override;
 
  private:
+  // Moves the unread input to the front of the buffer and reads more after it.
+  void refill();
+
   z_stream z_{};
-  const char* data_;
-  std::size_t size_, pos_ = 0;
+  std::unique_ptr<ByteSource> in_;
+  std::vector<char> buffer_;
   std::string path_;
+  bool input_ended_ = false;
   bool done_ = false;
 };
 
@@ -86,6 +92,20 @@ std::size_t checked_sample_count(const std::array<std::size_t, 3>& dims, const s
 // count * size, checked against overflow.
 std::size_t checked_bytes(std::size_t count, std::size_t size, const std::string& path);
 
+// deflate's largest expansion (about 1032:1) with a margin: an upper bound on the bytes that
+// `compressed_bytes` of zlib/gzip data can inflate to.
+std::size_t inflated_bound(std::size_t compressed_bytes);
+// InputError "truncated data: <n> samples need <bytes> bytes, the file has at most <available>"
+// unless n samples of `type` fit in `available` bytes.
+void check_samples_fit(std::size_t n, SampleType type, std::size_t available,
+                       const std::string& path);
+// InputError "truncated data: expected <expected> bytes of samples, got <got>".
+[[noreturn]] void fail_short_samples(const std::string& path, std::size_t expected,
+                                     std::size_t got);
+// Converts `count` stored samples of `type` at `in` to double into `out`; InputError "sample <i>
+// is NaN|infinite" with i counted from `first` (the index of in's first sample in the volume).
+void convert_samples(const char* in, std::size_t count, SampleType type, bool big_endian,
+                     std::size_t first, const std::string& path, double* out);
 // Reads n samples of `type` from `source` and converts them to double; InputError if the data
 // ends early ("truncated") or a sample is NaN/Inf.
 std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big_endian,
@@ -94,6 +114,9 @@ std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big
 std::vector<double> decode_ascii_samples(std::string_view text, std::size_t n,
                                          const std::string& path);
 
+// InputError unless every spacing is finite and > 0 and every origin coordinate finite.
+void check_geometry(const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+                    const std::string& path);
 // Checks spacing (finite, > 0), origin (finite) and sizes, and assembles the Volume.
 Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing,
                    const std::array<double, 3>& origin, std::vector<double> values,

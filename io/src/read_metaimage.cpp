@@ -2,7 +2,7 @@
 #include <cmath>
 #include <map>
 
-#include "io_internal.h"
+#include "volume_layout.h"
 
 namespace tptd::io {
 
@@ -24,19 +24,20 @@ bool parse_bool(const std::string& v, bool& out) {
 
 }  // namespace
 
-Volume read_metaimage(const std::string& path) {
-  const std::string file = detail::read_file(path);
+namespace detail {
+
+VolumeLayout metaimage_layout(const std::string& path) {
+  VolumeLayout layout;
+  layout.path = path;
+  const auto file = std::make_shared<const InputFile>(path);
   std::map<std::string, std::string> fields;
-  std::size_t pos = 0, data_start = std::string::npos;
+  std::size_t data_start = std::string::npos;
   int line_number = 0;
   std::string data_file;
-  while (pos < file.size()) {
-    std::size_t end = file.find('\n', pos);
-    const bool last = end == std::string::npos;
-    if (last) end = file.size();
-    std::string_view line(file.data() + pos, end - pos);
+  LineReader lines(*file, 0);
+  std::string_view line;
+  while (lines.next(line)) {
     ++line_number;
-    pos = last ? file.size() : end + 1;
     line = detail::trim(line);
     if (line.empty()) continue;
     const auto eq = line.find('=');
@@ -51,7 +52,7 @@ Volume read_metaimage(const std::string& path) {
     fields[key] = value;
     if (key == "elementdatafile") {
       data_file = value;
-      data_start = pos;
+      data_start = lines.offset();
       break;
     }
     if (line_number > 1000)
@@ -148,8 +149,8 @@ Volume read_metaimage(const std::string& path) {
   const std::size_t n = detail::checked_sample_count(dims, path);
   const std::size_t bytes = detail::checked_bytes(n, sample_type_size(type), path);
 
-  std::string detached_storage, data_path = path;
-  const std::string* data = &file;
+  std::string data_path = path;
+  layout.data = file;
   std::size_t offset = data_start;
   if (detail::lower(data_file) == "local") {
     if (header_size > 0) fail(path, "MetaImage HeaderSize with LOCAL data is not supported");
@@ -160,26 +161,24 @@ Volume read_metaimage(const std::string& path) {
                      " is not supported (only LOCAL or one file)");
     const std::string detached = detail::join_path(detail::directory_of(path), data_file);
     data_path = detail::data_file_label(path, detached);
-    detached_storage = detail::read_file(detached, data_path);
-    data = &detached_storage;
-    offset = 0;
+    layout.data = std::make_shared<const InputFile>(detached, data_path);
+    const std::size_t data_size = layout.data->size();
     if (header_size == -1) {
       if (compressed) fail(path, "MetaImage HeaderSize -1 with CompressedData is not supported");
-      if (bytes > data->size())
+      if (bytes > data_size)
         fail(data_path, "truncated data: " + std::to_string(bytes) + " bytes of samples needed, " +
-                            std::to_string(data->size()) + " present");
-      offset = data->size() - bytes;
+                            std::to_string(data_size) + " present");
+      offset = data_size - bytes;
     } else {
-      if (static_cast<std::size_t>(header_size) > data->size())
+      if (static_cast<std::size_t>(header_size) > data_size)
         fail(data_path, "truncated data: HeaderSize is past the end of the file");
       offset = static_cast<std::size_t>(header_size);
     }
   }
-  std::size_t available = data->size() - offset;
-  std::vector<double> values;
+  std::size_t available = layout.data->size() - offset;
   if (!binary) {
     if (compressed) fail(path, "MetaImage ASCII data cannot be compressed");
-    values = detail::decode_ascii_samples(std::string_view(*data).substr(offset), n, data_path);
+    layout.encoding = SampleEncoding::ascii;
   } else if (compressed) {
     if (have_compressed_size) {
       if (compressed_size > available)
@@ -187,13 +186,24 @@ Volume read_metaimage(const std::string& path) {
                             " but only " + std::to_string(available) + " bytes follow");
       available = compressed_size;
     }
-    detail::InflateSource source(data->data() + offset, available, data_path);
-    values = detail::decode_samples(source, type, big_endian, n, data_path);
-  } else {
-    detail::MemorySource source(data->data() + offset, available);
-    values = detail::decode_samples(source, type, big_endian, n, data_path);
+    layout.encoding = SampleEncoding::compressed;
   }
-  return detail::make_volume(dims, spacing, origin, std::move(values), path);
+  layout.dims = dims;
+  layout.spacing = spacing;
+  layout.origin = origin;
+  layout.type = type;
+  layout.big_endian = big_endian;
+  layout.data_label = data_path;
+  layout.data_offset = offset;
+  layout.data_size = available;
+  finish_layout(layout);
+  return layout;
+}
+
+}  // namespace detail
+
+Volume read_metaimage(const std::string& path) {
+  return detail::read_layout(detail::metaimage_layout(path));
 }
 
 }  // namespace tptd::io

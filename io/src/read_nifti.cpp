@@ -6,7 +6,7 @@
 #include <cstring>
 #include <memory>
 
-#include "io_internal.h"
+#include "volume_layout.h"
 
 namespace tptd::io {
 
@@ -30,15 +30,18 @@ struct HeaderView {
 
 }  // namespace
 
-Volume read_nifti(const std::string& path) {
-  const std::string file = detail::read_file(path);
-  const bool gz = file.size() >= 2 && static_cast<unsigned char>(file[0]) == 0x1f &&
-                  static_cast<unsigned char>(file[1]) == 0x8b;
-  std::unique_ptr<detail::ByteSource> source;
-  if (gz)
-    source = std::make_unique<detail::InflateSource>(file.data(), file.size(), path);
-  else
-    source = std::make_unique<detail::MemorySource>(file.data(), file.size());
+namespace detail {
+
+VolumeLayout nifti_layout(const std::string& path) {
+  VolumeLayout layout;
+  layout.path = layout.data_label = path;
+  const auto file = std::make_shared<const InputFile>(path);
+  layout.data = file;
+  unsigned char gzip_magic[2] = {0, 0};
+  const bool gz = file->read_at(0, reinterpret_cast<char*>(gzip_magic), 2) == 2 &&
+                  gzip_magic[0] == 0x1f && gzip_magic[1] == 0x8b;
+  std::unique_ptr<ByteSource> source = std::make_unique<FileSource>(file, 0, file->size());
+  if (gz) source = std::make_unique<InflateSource>(std::move(source), path);
 
   unsigned char header[348];
   const std::size_t got = source->read(reinterpret_cast<char*>(header), sizeof header);
@@ -143,19 +146,34 @@ Volume read_nifti(const std::string& path) {
     origin = {hv.get<float>(268), hv.get<float>(272), hv.get<float>(276)};
   }
 
-  const std::size_t n = detail::checked_sample_count(dims, path);
-  const std::size_t skip = static_cast<std::size_t>(vox_offset) - 348;
-  if (source->skip(skip) != skip) fail(path, "truncated NIfTI file: vox_offset is past the end");
-  const bool big_endian = swap != (std::endian::native == std::endian::big);
-  auto values = detail::decode_samples(*source, type, big_endian, n, path);
-  if (scale) {
-    for (std::size_t i = 0; i < n; ++i) {
-      values[i] = slope * values[i] + inter;
-      if (!std::isfinite(values[i]))
-        fail(path, "sample " + std::to_string(i) + " is infinite after scl_slope/scl_inter");
-    }
+  layout.dims = dims;
+  layout.spacing = spacing;
+  layout.origin = origin;
+  layout.type = type;
+  layout.big_endian = swap != (std::endian::native == std::endian::big);
+  layout.scaled = scale;
+  layout.slope = slope;
+  layout.inter = inter;
+  const auto data_start = static_cast<std::size_t>(vox_offset);
+  const char* past_the_end = "truncated NIfTI file: vox_offset is past the end";
+  if (gz) {
+    layout.encoding = SampleEncoding::compressed;
+    layout.data_size = file->size();
+    layout.inflated_skip = data_start;
+    layout.inflated_skip_problem = past_the_end;
+  } else {
+    if (data_start > file->size()) fail(path, past_the_end);
+    layout.data_offset = data_start;
+    layout.data_size = file->size() - data_start;
   }
-  return detail::make_volume(dims, spacing, origin, std::move(values), path);
+  finish_layout(layout);
+  return layout;
+}
+
+}  // namespace detail
+
+Volume read_nifti(const std::string& path) {
+  return detail::read_layout(detail::nifti_layout(path));
 }
 
 }  // namespace tptd::io

@@ -4,7 +4,7 @@
 #include <map>
 #include <memory>
 
-#include "io_internal.h"
+#include "volume_layout.h"
 
 namespace tptd::io {
 
@@ -93,30 +93,31 @@ std::vector<std::string> split_vectors(std::string_view s) {
 
 }  // namespace
 
-Volume read_nrrd(const std::string& path) {
-  const std::string file = detail::read_file(path);
-  if (file.compare(0, 7, "NRRD000") != 0 || file.size() < 8 || file[7] < '1' || file[7] > '9')
+namespace detail {
+
+VolumeLayout nrrd_layout(const std::string& path) {
+  VolumeLayout layout;
+  layout.path = path;
+  const auto file = std::make_shared<const InputFile>(path);
+  char magic[8];
+  if (file->read_at(0, magic, 8) != 8 || std::string_view(magic, 7) != "NRRD000" ||
+      magic[7] < '1' || magic[7] > '9')
     fail(path, "not a NRRD file (no 'NRRD000x' magic)");
+  LineReader lines(*file, 0);
+  if (!lines.skip_line()) fail(path, "malformed NRRD header (no line after the magic)");
+  std::string_view line;
 
   // Header lines up to the first empty line (or the end of the file).
   std::map<std::string, std::string> fields;
-  std::size_t pos = file.find('\n');
-  if (pos == std::string::npos) fail(path, "malformed NRRD header (no line after the magic)");
-  ++pos;
   bool attached_data = false;
-  std::size_t data_start = file.size();
+  std::size_t data_start = file->size();
   int line_number = 1;
-  while (pos < file.size()) {
-    std::size_t end = file.find('\n', pos);
-    const bool last = end == std::string::npos;
-    if (last) end = file.size();
-    std::string_view line(file.data() + pos, end - pos);
+  while (lines.next(line)) {
     ++line_number;
-    pos = last ? file.size() : end + 1;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty()) {
       attached_data = true;
-      data_start = pos;
+      data_start = lines.offset();
       break;
     }
     if (line[0] == '#') continue;
@@ -235,57 +236,60 @@ Volume read_nrrd(const std::string& path) {
   } else if (!attached_data) {
     fail(path, "NRRD header has no data (no empty line after the header and no 'data file')");
   }
-  const std::string data_storage =
-      data_file ? detail::read_file(detached, detached_label) : std::string();
-  const std::string& data = data_file ? data_storage : file;
+  layout.data = data_file ? std::make_shared<const InputFile>(detached, detached_label) : file;
+  layout.data_label = *data_path;
+  const InputFile& data = *layout.data;
   std::size_t offset = data_file ? 0 : data_start;
 
   std::size_t line_skip = 0;
   if (const std::string* ls = field("line skip"); ls || (ls = field("lineskip"))) {
     if (!detail::parse_size(*ls, line_skip)) fail(path, "bad NRRD line skip " + quote(*ls));
   }
-  for (std::size_t l = 0; l < line_skip; ++l) {
-    const auto nl = data.find('\n', offset);
-    if (nl == std::string::npos)
+  LineReader data_lines(data, offset);
+  for (std::size_t l = 0; l < line_skip; ++l)
+    if (!data_lines.skip_line())
       fail(*data_path, "truncated data: fewer lines than NRRD 'line skip'");
-    offset = nl + 1;
-  }
+  offset = data_lines.offset();
   long long byte_skip = 0;
   if (const std::string* bs = field("byte skip"); bs || (bs = field("byteskip"))) {
     if (!detail::parse_long(*bs, byte_skip) || byte_skip < -1)
       fail(path, "bad NRRD byte skip " + quote(*bs));
   }
 
-  const std::size_t n = detail::checked_sample_count(dims, path);
-  std::vector<double> values;
-  if (enc == Enc::ascii) {
+  layout.dims = dims;
+  layout.spacing = spacing;
+  layout.origin = origin;
+  layout.type = type;
+  layout.big_endian = big_endian;
+  const auto skip = static_cast<std::size_t>(byte_skip);
+  if (enc == Enc::gzip) {
     if (byte_skip < 0) fail(path, "NRRD byte skip -1 needs raw encoding");
-    if (static_cast<std::size_t>(byte_skip) > data.size() - offset)
-      fail(*data_path, "truncated data: byte skip past the end");
-    offset += static_cast<std::size_t>(byte_skip);
-    values = detail::decode_ascii_samples(std::string_view(data).substr(offset), n, *data_path);
-  } else if (enc == Enc::raw) {
+    layout.encoding = SampleEncoding::compressed;
+    layout.inflated_skip = skip;
+    layout.inflated_skip_problem = "truncated data: byte skip past the end";
+  } else if (enc == Enc::raw && byte_skip == -1) {
+    const std::size_t n = detail::checked_sample_count(dims, path);
     const std::size_t bytes = detail::checked_bytes(n, sample_type_size(type), path);
-    if (byte_skip == -1) {
-      if (bytes > data.size() - offset)
-        fail(*data_path, "truncated data: " + std::to_string(bytes) + " bytes of samples needed, " +
-                             std::to_string(data.size() - offset) + " present");
-      offset = data.size() - bytes;
-    } else {
-      if (static_cast<std::size_t>(byte_skip) > data.size() - offset)
-        fail(*data_path, "truncated data: byte skip past the end");
-      offset += static_cast<std::size_t>(byte_skip);
-    }
-    detail::MemorySource source(data.data() + offset, data.size() - offset);
-    values = detail::decode_samples(source, type, big_endian, n, *data_path);
+    if (bytes > data.size() - offset)
+      fail(*data_path, "truncated data: " + std::to_string(bytes) + " bytes of samples needed, " +
+                           std::to_string(data.size() - offset) + " present");
+    offset = data.size() - bytes;
   } else {
     if (byte_skip < 0) fail(path, "NRRD byte skip -1 needs raw encoding");
-    detail::InflateSource source(data.data() + offset, data.size() - offset, *data_path);
-    const auto skip = static_cast<std::size_t>(byte_skip);
-    if (source.skip(skip) != skip) fail(*data_path, "truncated data: byte skip past the end");
-    values = detail::decode_samples(source, type, big_endian, n, *data_path);
+    if (skip > data.size() - offset) fail(*data_path, "truncated data: byte skip past the end");
+    offset += skip;
+    layout.encoding = enc == Enc::raw ? SampleEncoding::raw : SampleEncoding::ascii;
   }
-  return detail::make_volume(dims, spacing, origin, std::move(values), path);
+  layout.data_offset = offset;
+  layout.data_size = data.size() - offset;
+  finish_layout(layout);
+  return layout;
+}
+
+}  // namespace detail
+
+Volume read_nrrd(const std::string& path) {
+  return detail::read_layout(detail::nrrd_layout(path));
 }
 
 }  // namespace tptd::io

@@ -3,9 +3,8 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 
-#include "io_internal.h"
+#include "volume_layout.h"
 
 namespace tptd::io {
 
@@ -65,9 +64,11 @@ std::size_t sample_type_size(SampleType type) {
   return 1;
 }
 
-Volume read_raw(const std::string& path, const RawOptions& options) {
-  const std::size_t n = detail::checked_sample_count(options.dims, path);
-  const std::size_t bytes = detail::checked_bytes(n, sample_type_size(options.type), path);
+namespace detail {
+
+VolumeLayout raw_layout(const std::string& path, const RawOptions& options) {
+  const std::size_t n = checked_sample_count(options.dims, path);
+  const std::size_t bytes = checked_bytes(n, sample_type_size(options.type), path);
   std::size_t expected;
   if (__builtin_add_overflow(bytes, options.header_bytes, &expected))
     fail(path, "data size overflows");
@@ -75,35 +76,58 @@ Volume read_raw(const std::string& path, const RawOptions& options) {
   if (::stat(path.c_str(), &st) != 0)
     fail(path, std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) fail(path, "not a regular file");
-  const auto file_size = static_cast<std::size_t>(st.st_size);
+  VolumeLayout layout;
+  layout.path = layout.data_label = path;
+  layout.data = std::make_shared<const InputFile>(path);
+  const std::size_t file_size = layout.data->size();
+  const std::string shape =
+      std::to_string(options.dims[0]) + "x" + std::to_string(options.dims[1]) + "x" +
+      std::to_string(options.dims[2]) + " " + std::string(sample_type_name(options.type)) +
+      " needs " + std::to_string(expected);
   if (file_size < expected)
-    fail(path, "truncated data: " + std::to_string(options.dims[0]) + "x" +
-                   std::to_string(options.dims[1]) + "x" + std::to_string(options.dims[2]) + " " +
-                   std::string(sample_type_name(options.type)) + " needs " +
-                   std::to_string(expected) + " bytes, the file has " + std::to_string(file_size));
+    fail(path, "truncated data: " + shape + " bytes, the file has " + std::to_string(file_size));
   if (file_size > expected)
-    fail(path, "file has " + std::to_string(file_size) + " bytes but " +
-                   std::to_string(options.dims[0]) + "x" + std::to_string(options.dims[1]) + "x" +
-                   std::to_string(options.dims[2]) + " " +
-                   std::string(sample_type_name(options.type)) + " needs " +
-                   std::to_string(expected) + " (wrong --dims, --type or header size?)");
-  const std::string data = detail::read_file(path);
-  if (data.size() != expected) fail(path, "file changed while reading");
-  detail::MemorySource source(data.data() + options.header_bytes, bytes);
-  auto values = detail::decode_samples(source, options.type, options.big_endian, n, path);
-  return detail::make_volume(options.dims, options.spacing, options.origin, std::move(values),
-                             path);
+    fail(path, "file has " + std::to_string(file_size) + " bytes but " + shape +
+                   " (wrong --dims, --type or header size?)");
+  layout.dims = options.dims;
+  layout.spacing = options.spacing;
+  layout.origin = options.origin;
+  layout.type = options.type;
+  layout.big_endian = options.big_endian;
+  layout.data_offset = options.header_bytes;
+  layout.data_size = bytes;
+  finish_layout(layout);
+  return layout;
 }
 
-Volume read_volume(const std::string& path) {
-  using detail::ends_with_ci;
-  if (ends_with_ci(path, ".nii") || ends_with_ci(path, ".nii.gz")) return read_nifti(path);
-  if (ends_with_ci(path, ".nrrd") || ends_with_ci(path, ".nhdr")) return read_nrrd(path);
-  if (ends_with_ci(path, ".mha") || ends_with_ci(path, ".mhd")) return read_metaimage(path);
-  if (ends_with_ci(path, ".vti")) return read_vti(path);
+VolumeFormat volume_format(const std::string& path) {
+  if (ends_with_ci(path, ".nii") || ends_with_ci(path, ".nii.gz")) return VolumeFormat::nifti;
+  if (ends_with_ci(path, ".nrrd") || ends_with_ci(path, ".nhdr")) return VolumeFormat::nrrd;
+  if (ends_with_ci(path, ".mha") || ends_with_ci(path, ".mhd")) return VolumeFormat::metaimage;
+  if (ends_with_ci(path, ".vti")) return VolumeFormat::vti;
   fail(path,
        "unknown volume format (expected .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .vti; "
        "raw files need --dims and --type)");
+}
+
+}  // namespace detail
+
+Volume read_raw(const std::string& path, const RawOptions& options) {
+  return detail::read_layout(detail::raw_layout(path, options));
+}
+
+Volume read_volume(const std::string& path) {
+  switch (detail::volume_format(path)) {
+    case detail::VolumeFormat::nifti:
+      return read_nifti(path);
+    case detail::VolumeFormat::nrrd:
+      return read_nrrd(path);
+    case detail::VolumeFormat::metaimage:
+      return read_metaimage(path);
+    case detail::VolumeFormat::vti:
+      break;
+  }
+  return read_vti(path);
 }
 
 }  // namespace tptd::io

@@ -2,7 +2,7 @@
 // PointData's Scalars attribute (else the first one) with one component.
 #include <cmath>
 
-#include "io_internal.h"
+#include "volume_layout.h"
 #include "vtk_xml.h"
 
 namespace tptd::io {
@@ -10,7 +10,9 @@ namespace tptd::io {
 using detail::fail;
 using detail::quote;
 
-Volume read_vti(const std::string& path) {
+namespace detail {
+
+Volume read_vti_whole(const std::string& path, std::size_t& stored_sample_bytes) {
   const detail::VtkXml x = detail::scan_vtk_xml(path, "ImageData");
   if (x.pieces.size() > 1)
     fail(path,
@@ -56,7 +58,16 @@ Volume read_vti(const std::string& path) {
     fail(path, "unsupported VTK DataArray type " + quote(*t) +
                    " (64-bit integers do not convert exactly)");
   auto values = detail::decode_vtk_array(x, *chosen, n, 1, "point data");
+  const std::string* type = chosen->tag.attr("type");
+  stored_sample_bytes = vtk_type_size(type ? *type : "");
   return detail::make_volume(dims, spacing, origin, std::move(values), path);
+}
+
+}  // namespace detail
+
+Volume read_vti(const std::string& path) {
+  std::size_t stored_sample_bytes;
+  return detail::read_vti_whole(path, stored_sample_bytes);
 }
 
 }  // namespace tptd::io

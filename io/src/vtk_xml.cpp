@@ -41,6 +41,14 @@ VtkType vtk_type(const std::string& t) {
   return out;
 }
 
+}  // namespace
+
+std::size_t vtk_type_size(const std::string& type) {
+  return vtk_type(type).size;
+}
+
+namespace {
+
 struct Block {
   const std::string& path;
   std::string_view bytes;

@@ -44,6 +44,9 @@ VtkXml scan_vtk_xml(const std::string& path, const char* expected_type);
 std::vector<double> decode_vtk_array(const VtkXml& xml, const VtkArray& array, std::size_t count,
                                      std::size_t components, const std::string& what);
 
+// Bytes per value of a DataArray type ("Float32": 4, ...); 0 for an unknown type.
+std::size_t vtk_type_size(const std::string& type);
+
 // Whitespace-separated numbers of an attribute, exactly `count` of them.
 std::vector<double> vtk_numbers(const std::string& text, std::size_t count, const std::string& path,
                                 const char* what);
