@@ -100,6 +100,10 @@ std::string base64_encode(const std::string& data) {
   return out;
 }
 
+std::string type_label(SampleType t) {
+  return std::string(sample_type_name(t));
+}
+
 Volume sample_volume(SampleType type, std::array<std::size_t, 3> dims) {
   Volume v;
   v.dims = dims;
@@ -440,6 +444,32 @@ std::string make_vti(const Volume& v, const VtiOptions& o) {
   }
   f += "</VTKFile>\n";
   return f;
+}
+
+RawOptions raw_options(const Volume& v, SampleType type, bool big_endian,
+                       std::size_t header_bytes) {
+  RawOptions o;
+  o.dims = v.dims;
+  o.type = type;
+  o.big_endian = big_endian;
+  o.header_bytes = header_bytes;
+  o.spacing = v.spacing;
+  o.origin = v.origin;
+  return o;
+}
+
+void expect_input_error(const std::function<void()>& f, const std::string& path,
+                        const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no InputError for " << path << " (expected '" << needle << "')";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(needle), std::string::npos)
+        << "message: " << msg << "\nexpected to contain: " << needle;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
 }
 
 void expect_same_volume(const Volume& expected, const Volume& actual) {

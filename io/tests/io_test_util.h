@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ void put(std::string& out, T v, bool big_endian = false) {
     for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
   out.append(reinterpret_cast<const char*>(b), sizeof(T));
 }
+
+// Every sample type, and its name for SCOPED_TRACE.
+inline constexpr std::array<SampleType, 8> kAllTypes{
+    SampleType::uint8, SampleType::int8,   SampleType::int16,   SampleType::uint16,
+    SampleType::int32, SampleType::uint32, SampleType::float32, SampleType::float64};
+std::string type_label(SampleType t);
 
 // A small volume whose values are exactly representable in `type` and differ from sample to
 // sample; spacing and origin exactly representable as float.
@@ -93,6 +100,13 @@ struct VtiOptions {
 };
 std::string make_vti(const Volume& v, const VtiOptions& o);
 
+// The options that read back a raw file of v's samples as `type` after `header_bytes` bytes.
+RawOptions raw_options(const Volume& v, SampleType type, bool big_endian, std::size_t header_bytes);
+
 void expect_same_volume(const Volume& expected, const Volume& actual);
+
+// Expects f() to throw InputError "<path>: ...<needle>..." on one line.
+void expect_input_error(const std::function<void()>& f, const std::string& path,
+                        const std::string& needle);
 
 }  // namespace tptd::io::test

@@ -13,21 +13,6 @@
 namespace tptd::io::test {
 namespace {
 
-// Expects read() to throw InputError "<path>: ...<needle>..." on one line.
-void expect_input_error(const std::function<void()>& read, const std::string& path,
-                        const std::string& needle) {
-  try {
-    read();
-    ADD_FAILURE() << "no InputError for " << path << " (expected '" << needle << "')";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find(needle), std::string::npos)
-        << "message: " << msg << "\nexpected to contain: " << needle;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  }
-}
-
 void expect_volume_error(const std::string& path, const std::string& needle) {
   expect_input_error([&] { read_volume(path); }, path, needle);
 }

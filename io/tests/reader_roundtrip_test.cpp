@@ -8,14 +8,6 @@
 namespace tptd::io::test {
 namespace {
 
-const SampleType kAllTypes[] = {SampleType::uint8,   SampleType::int8,   SampleType::int16,
-                                SampleType::uint16,  SampleType::int32,  SampleType::uint32,
-                                SampleType::float32, SampleType::float64};
-
-std::string type_label(SampleType t) {
-  return std::string(sample_type_name(t));
-}
-
 TEST(SampleTypeNames, ParseAndNameRoundTrip) {
   for (SampleType t : kAllTypes) {
     SampleType parsed = SampleType::uint8;
@@ -38,14 +30,7 @@ TEST(ReadRawRoundTrip, EveryTypeBothByteOrdersWithHeaderBytes) {
         const Volume v = sample_volume(t);
         const std::string path = dir.file("v.raw");
         write_bytes(path, std::string(header, 'h') + encode_samples(v, t, big));
-        RawOptions o;
-        o.dims = v.dims;
-        o.type = t;
-        o.big_endian = big;
-        o.header_bytes = header;
-        o.spacing = v.spacing;
-        o.origin = v.origin;
-        expect_same_volume(v, read_raw(path, o));
+        expect_same_volume(v, read_raw(path, raw_options(v, t, big, header)));
       }
 }
 

@@ -16,10 +16,6 @@
 namespace tptd::io::test {
 namespace {
 
-const SampleType kAllTypes[] = {SampleType::uint8,   SampleType::int8,   SampleType::int16,
-                                SampleType::uint16,  SampleType::int32,  SampleType::uint32,
-                                SampleType::float32, SampleType::float64};
-
 // nz = 7: slabs of h = 1, 2, 3 and nz - 1 = 6 layers end differently (clipped or not).
 constexpr std::array<std::size_t, 3> kDims{3, 4, 7};
 
@@ -70,21 +66,6 @@ void expect_sweeps_equal(const std::function<std::unique_ptr<LayerSource>()>& op
 void expect_file_sweeps_equal(const std::string& path, const Volume& expected, SampleType stored) {
   expect_sweeps_equal([&] { return open_volume_layers(path); }, expected, read_volume(path),
                       sample_type_size(stored));
-}
-
-std::string type_label(SampleType t) {
-  return std::string(sample_type_name(t));
-}
-
-RawOptions raw_options(const Volume& v, SampleType t, bool big, std::size_t header) {
-  RawOptions o;
-  o.dims = v.dims;
-  o.type = t;
-  o.big_endian = big;
-  o.header_bytes = header;
-  o.spacing = v.spacing;
-  o.origin = v.origin;
-  return o;
 }
 
 TEST(VolumeLayers, RawEveryTypeBothByteOrdersSweepsExactly) {
@@ -253,19 +234,6 @@ TEST(VolumeLayers, StartingLaterAndSkippingForwardGiveTheRightLayers) {
     expect_layers(*s, 3, 1);  // the last layer served, alone
     expect_layers(*s, 5, 2);  // skipping layer 4, up to the end
     expect_layers(*s, 0, 3);  // back to the start (outside the contract; a stream starts over)
-  }
-}
-
-// Expects f() to throw InputError "<path>: ...<needle>...".
-void expect_input_error(const std::function<void()>& f, const std::string& path,
-                        const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError for " << path << " (expected '" << needle << "')";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find(needle), std::string::npos) << msg << "\nexpected: " << needle;
   }
 }
 
