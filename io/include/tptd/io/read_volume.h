@@ -8,8 +8,8 @@
 // Start here for tptd_io (namespace tptd::io), the file formats: read_volume (here) and read_raw
 // read volumes (read_volume_layers.h reads them z layer by layer); write_mesh.h writes TetMesh /
 // TriMesh, write_volume.h a Volume; read_mesh.h reads meshes back; every writer goes through
-// atomic_file.h; errors.h holds the two exceptions. tptd_io depends on core's plain types only
-// (zlib is private to it).
+// atomic_file.h; errors.h holds the two exceptions. tptd_io depends on core's plain types and
+// LayerSource only (zlib is private to it).
 #include <array>
 #include <cstddef>
 #include <string>
