@@ -75,7 +75,11 @@ std::size_t MemorySource::read(char* out, std::size_t n) {
 }
 
 InflateSource::InflateSource(std::unique_ptr<ByteSource> compressed, std::string path)
-    : in_(std::move(compressed)), buffer_(std::size_t{1} << 18), path_(std::move(path)) {
+    : in_(std::move(compressed)), path_(std::move(path)) {
+  // a small input (a VTK block) needs no more buffer than its size
+  const std::size_t kBuffer = std::size_t{1} << 18;
+  buffer_.resize(in_->exact() ? std::clamp<std::size_t>(in_->max_remaining(), 2, kBuffer)
+                              : kBuffer);
   if (inflateInit2(&z_, 15 + 32) != Z_OK) fail(path_, "zlib initialisation failed");
   z_.next_in = reinterpret_cast<Bytef*>(buffer_.data());
 }
