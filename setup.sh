@@ -14,7 +14,7 @@ PACKAGES=(cmake ninja-build g++ make pkg-config python3 libgtest-dev libgmock-de
           libcgal-dev libgmp-dev libmpfr-dev libboost-dev zlib1g-dev
           clang-14 libclang-rt-14-dev llvm-14
           pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-meshio
-          python3-matplotlib)
+          python3-matplotlib libopenmpi-dev openmpi-bin)
 
 install_dependencies() {
   local missing=()
@@ -33,7 +33,7 @@ install_dependencies() {
 build() {
   local dir=${TPTD_BUILD_DIR:-build}
   if [ ! -f "$dir/build.ninja" ]; then
-    cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTPTD_WERROR=ON
+    cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTPTD_WERROR=ON -DTPTD_MPI=ON
   fi
   cmake --build "$dir" -j "$(nproc)"
 }

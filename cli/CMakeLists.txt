@@ -5,14 +5,16 @@
 # that the cli tests link them too.
 add_library(tptd_cli_common STATIC
   args.cpp
+  memory_budget.cpp
   mpi_context.cpp
   volume_common.cpp
   volume_run.cpp
-  volume_stats.cpp)
+  volume_stats.cpp
+  volume_stream.cpp)
 target_include_directories(tptd_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tptd_cli_common PUBLIC tptd_volume tptd_io tptd_core tptd_text)
-# MPI (optional, -DTPTD_MPI=ON): mpi_context.cpp alone sees it (README, "Running on several
-# machines").
+# MPI (optional, -DTPTD_MPI=ON): mpi_context.cpp alone sees it (docs/volumes.md, "Streaming and
+# memory"; the README's mpirun example).
 if(TPTD_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_link_libraries(tptd_cli_common PRIVATE MPI::MPI_CXX)
@@ -48,6 +50,13 @@ if(TPTD_BUILD_TESTS)
   gtest_discover_tests(tptd_cli_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli.single_cell_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:tptd>)
   add_test(NAME cli.volume_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/volume_cli_test.sh $<TARGET_FILE:tptd>)
+  # Streaming by slabs (issue 13): streamed = in memory byte for byte, .pvtu pieces, refusals.
+  add_test(NAME cli.streaming COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/stream_cli_test.sh $<TARGET_FILE:tptd>)
+  if(TPTD_MPI)
+    # The same, plus 2 MPI ranks on this machine only: shared memory and loopback, no network.
+    set(TPTD_MPIRUN "${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca btl self,vader --mca oob_tcp_if_include lo")
+    add_test(NAME cli.streaming_mpi_2_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/stream_cli_test.sh $<TARGET_FILE:tptd> "${TPTD_MPIRUN}")
+  endif()
 endif()
 if(TPTD_BUILD_TESTS AND TARGET tptd_verify)
   # tptd certify: exit statuses 0/1/2/3, the --json keys, and meshes written by our own commands

@@ -1,4 +1,6 @@
 // tptd intervol: the tetrahedral mesh of the interval volume alpha <= F <= beta.
+#include <cmath>
+
 #include "command.h"
 #include "tptd/volume/synthetic.h"
 #include "volume_run.h"
@@ -9,7 +11,7 @@ namespace {
 const char* kHelp =
     "usage: tptd intervol (INPUT | --synthetic NAME [--size N] [--seed S])\n"
     "                     [--alpha A] [--beta B] [--scheme tptd|ctd|std|6fold|5fold]\n"
-    "                     [--threads N] [-o OUT.vtu|.msh|.mesh] [--msh22]"
+    "                     [--threads N] [-o OUT.vtu|.pvtu|.msh|.mesh] [--msh22]"
     " [--stats table|json|none]\n"
     "\n"
     "The interval volume V(A, B) = {A <= F <= B} of the trilinear field, as one conforming\n"
@@ -35,6 +37,18 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
   return volume::interval_volume(v, a.alpha, a.beta, o, &s);
 }
 
+volume::StreamStats stream(LayerSource& source, const VolumeArgs& a, const volume::VolumeOptions& o,
+                           const volume::StreamOptions& s, TetSink* tets, TriSink* tris) {
+  (void)tets;
+  (void)tris;
+  return volume::stream_interval_volume(source, a.alpha, a.beta, o, s, *tets);
+}
+
+bool needs_magnitude(const VolumeArgs& a) {
+  (void)a;
+  return a.alpha < a.beta && (std::isfinite(a.alpha) || std::isfinite(a.beta));
+}
+
 constexpr AcceptedOptions kOptions{.interval = true, .iso = false, .compress = true};
 const VolumeCommand kIntervol{"intervol",
                               kHelp,
@@ -42,7 +56,9 @@ const VolumeCommand kIntervol{"intervol",
                               MeshKind::tets,
                               /*show_interval=*/true,
                               complete,
-                              extract};
+                              extract,
+                              stream,
+                              needs_magnitude};
 
 int run(const std::vector<std::string>& args) {
   return run_volume_command(kIntervol, args);

@@ -11,7 +11,7 @@ namespace {
 
 const char* kHelp =
     "usage: tptd isosurface (INPUT | --synthetic NAME [--size N] [--seed S]) --iso W\n"
-    "                       [--scheme tptd|std|6fold|5fold] [--threads N] [-o OUT.ply|.obj]\n"
+    "                       [--scheme tptd|std|6fold|5fold] [--threads N] [-o OUT.ply|.obj|.pvtu]\n"
     "                       [--stats table|json|none]\n"
     "\n"
     "The isosurface F = W by marching tetrahedra over the cell decomposition (default tptd;\n"
@@ -34,6 +34,18 @@ VolumeMesh extract(const Volume& v, const VolumeArgs& a, const volume::VolumeOpt
   return volume::isosurface(v, a.iso, o, &s);
 }
 
+volume::StreamStats stream(LayerSource& source, const VolumeArgs& a, const volume::VolumeOptions& o,
+                           const volume::StreamOptions& s, TetSink* tets, TriSink* tris) {
+  (void)tets;
+  (void)tris;
+  return volume::stream_isosurface(source, a.iso, o, s, *tris);
+}
+
+bool needs_magnitude(const VolumeArgs& a) {
+  (void)a;
+  return true;
+}
+
 constexpr AcceptedOptions kOptions{.interval = false, .iso = true};
 const VolumeCommand kIsosurface{"isosurface",
                                 kHelp,
@@ -41,7 +53,9 @@ const VolumeCommand kIsosurface{"isosurface",
                                 MeshKind::triangles,
                                 /*show_interval=*/false,
                                 complete,
-                                extract};
+                                extract,
+                                stream,
+                                needs_magnitude};
 
 int run(const std::vector<std::string>& args) {
   return run_volume_command(kIsosurface, args);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "args.h"
+#include "memory_budget.h"
 #include "tptd/io/atomic_file.h"
 #include "tptd/io/read_volume.h"
 #include "tptd/io/write_mesh.h"
@@ -84,6 +85,11 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
       a.threads = static_cast<unsigned>(parse_size(value("--threads"), "--threads"));
     } else if (s == "-o" || s == "--output") {
       a.output = value("-o");
+    } else if (s == "--memory") {
+      a.memory = parse_memory_size(value("--memory"), "--memory");
+    } else if (s == "--slab-layers") {
+      a.slab_layers = parse_size(value("--slab-layers"), "--slab-layers");
+      if (a.slab_layers == 0) throw UsageError("--slab-layers must be >= 1");
     } else if (s == "--msh22") {
       a.msh22 = true;
     } else if (s == "--compress" && accepted.compress) {
@@ -144,31 +150,32 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
   return a;
 }
 
+io::RawOptions raw_options(const VolumeArgs& a) {
+  io::RawOptions o;
+  const auto d = split_commas(a.raw_dims);
+  if (d.size() != 3) throw UsageError("--dims: expected NX,NY,NZ");
+  for (int k = 0; k < 3; ++k) o.dims[k] = parse_size(d[k], "--dims");
+  if (!io::parse_sample_type(a.raw_type, o.type))
+    throw UsageError("--type: unknown sample type '" + a.raw_type + "'");
+  o.big_endian = a.big_endian;
+  o.header_bytes = a.header_bytes;
+  if (!a.raw_spacing.empty()) {
+    const auto sp = split_commas(a.raw_spacing);
+    if (sp.size() != 3) throw UsageError("--spacing: expected SX,SY,SZ");
+    for (int k = 0; k < 3; ++k) o.spacing[k] = parse_finite_double(sp[k], "--spacing");
+  }
+  return o;
+}
+
 Volume load_volume(const VolumeArgs& a, double& seconds) {
   const double t0 = seconds_now();
   Volume v;
-  if (!a.synthetic.empty()) {
+  if (!a.synthetic.empty())
     v = volume::make_synthetic(a.synthetic, a.size, a.seed);
-  } else {
-    if (a.raw) {
-      io::RawOptions o;
-      const auto d = split_commas(a.raw_dims);
-      if (d.size() != 3) throw UsageError("--dims: expected NX,NY,NZ");
-      for (int k = 0; k < 3; ++k) o.dims[k] = parse_size(d[k], "--dims");
-      if (!io::parse_sample_type(a.raw_type, o.type))
-        throw UsageError("--type: unknown sample type '" + a.raw_type + "'");
-      o.big_endian = a.big_endian;
-      o.header_bytes = a.header_bytes;
-      if (!a.raw_spacing.empty()) {
-        const auto sp = split_commas(a.raw_spacing);
-        if (sp.size() != 3) throw UsageError("--spacing: expected SX,SY,SZ");
-        for (int k = 0; k < 3; ++k) o.spacing[k] = parse_finite_double(sp[k], "--spacing");
-      }
-      v = io::read_raw(a.input, o);
-    } else {
-      v = io::read_volume(a.input);
-    }
-  }
+  else if (a.raw)
+    v = io::read_raw(a.input, raw_options(a));
+  else
+    v = io::read_volume(a.input);
   try {
     volume::check_volume(v);
   } catch (const std::invalid_argument& e) {
@@ -178,9 +185,20 @@ Volume load_volume(const VolumeArgs& a, double& seconds) {
   return v;
 }
 
+bool pvtu_output(const VolumeArgs& a) {
+  const std::string& o = a.output;
+  if (o.size() < 5) return false;
+  std::string ext = o.substr(o.size() - 5);
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+  return ext == ".pvtu";
+}
+
 void check_output(const VolumeArgs& a, MeshKind kind) {
   if (a.output.empty()) return;
-  if (kind == MeshKind::triangles) {
+  if (pvtu_output(a)) {
+    // pieces of .vtu: --compress applies to them
+  } else if (kind == MeshKind::triangles) {
     (void)io::surface_format_for(a.output);
   } else if (io::tet_format_for(a.output, a.msh22) != io::TetFormat::vtu && a.compress) {
     throw UsageError("--compress needs a .vtu output");

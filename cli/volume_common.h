@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tptd/decomposition.h"
+#include "tptd/io/read_volume.h"
 #include "tptd/mesh.h"
 #include "tptd/volume.h"
 
@@ -48,6 +49,8 @@ struct VolumeArgs {
   bool have_alpha = false, have_beta = false;
   double iso = 0;
   bool have_iso = false;
+  std::size_t memory = 0;       // --memory (bytes; 0: default_memory_limit())
+  std::size_t slab_layers = 0;  // --slab-layers (0: from the memory limit)
 };
 
 // Parses the common flags and those of `accepted`; `command` names the command in the message
@@ -57,6 +60,12 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
 
 // -inf, inf, +inf or a finite number.
 double parse_bound(const std::string& text, const char* what);
+
+// The raw layout of --dims, --type, --big-endian, --header-bytes, --spacing. Throws UsageError.
+io::RawOptions raw_options(const VolumeArgs& a);
+
+// -o ends in .pvtu (case-insensitive): a partitioned VTK output, always streamed.
+bool pvtu_output(const VolumeArgs& a);
 
 // Reads or synthesizes the volume and checks it (throws on a bad file or sample); `seconds` gets
 // the time taken.

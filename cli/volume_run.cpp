@@ -5,10 +5,36 @@
 #include <cstdio>
 
 #include "args.h"
+#include "memory_budget.h"
+#include "mpi_context.h"
 #include "volume_stats.h"
+#include "volume_stream.h"
 
 namespace tptd::cli {
 namespace {
+
+// The options every volume command shares for volumes larger than memory (docs/volumes.md,
+// "Streaming and memory").
+#define TPTD_STREAMING_HELP(FORMATS)                                                             \
+  "\nLarge volumes: [--memory LIMIT] [--slab-layers N], -o OUT.pvtu\n"                           \
+  "--memory LIMIT: memory to use, e.g. 4G or 512M (default: half the available memory). A run\n" \
+  "  that would not fit is streamed by slabs of z layers when its output can be (" FORMATS       \
+  " or none:\n"                                                                                  \
+  "  the same file, byte for byte), else refused at once.\n"                                     \
+  "--slab-layers N: stream in slabs of N cell layers, whatever the memory.\n"                    \
+  "-o OUT.pvtu: always streamed, one .vtu piece per slab in OUT/ (read by ParaView and VTK).\n"  \
+  "Under mpirun (a TPTD_MPI build) each rank sweeps its share of the slabs into OUT.pvtu.\n"
+const char* const kStreamingHelpTets = TPTD_STREAMING_HELP(".pvtu .msh .mesh");
+const char* const kStreamingHelpTriangles = TPTD_STREAMING_HELP(".pvtu .ply .obj");
+#undef TPTD_STREAMING_HELP
+
+bool ends_with_vti(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+  return ext == ".vti";
+}
 
 // A progress bar on stderr when it is a terminal and the run lasts over a second.
 class Progress {
@@ -39,6 +65,22 @@ class Progress {
   bool tty_, shown_ = false;
 };
 
+// In memory or streamed (memory_budget.h): from the input's header (or the synthetic volume's
+// size) before any sample is read. A .vti is read whole anyway: in memory unless told otherwise.
+RunPlan plan_volume_run(const VolumeCommand& command, const VolumeArgs& a,
+                        const ProcessGroup& group) {
+  const bool must_stream = pvtu_output(a) || a.slab_layers != 0 || group.distributed();
+  if (!command.stream) {  // a command without a streamed path (the tests' toy commands)
+    if (must_stream) throw UsageError("tptd " + std::string(command.name) + " does not stream");
+    return RunPlan{};
+  }
+  if (!must_stream && a.synthetic.empty() && !a.raw && ends_with_vti(a.input)) return RunPlan{};
+  const std::unique_ptr<LayerSource> source = open_layers(a);
+  const std::size_t limit = a.memory ? a.memory : default_memory_limit();
+  return plan_run(a, command.name, source->grid(), source->stored_sample_bytes(), limit,
+                  must_stream);
+}
+
 }  // namespace
 
 std::string fallback_warning(std::string_view command, const volume::VolumeStats& stats) {
@@ -51,25 +93,33 @@ int run_volume_command(const VolumeCommand& command, const std::vector<std::stri
   for (const auto& arg : args)
     if (is_help(arg)) {
       std::fputs(command.help, stdout);
+      std::fputs(command.output == MeshKind::tets ? kStreamingHelpTets : kStreamingHelpTriangles,
+                 stdout);
       return 0;
     }
   VolumeArgs a = parse_volume_args(args, command.name, command.options);
   if (command.complete) command.complete(a);
+  const ProcessGroup& group = ProcessGroup::world();
+  if (group.distributed() && !a.output.empty() && !pvtu_output(a))
+    throw UsageError("under mpirun (" + std::to_string(group.size()) +
+                     " ranks) the output must be a .pvtu (one piece per slab) or none");
   check_output(a, command.output);
-  double seconds_read = 0;
-  const Volume v = load_volume(a, seconds_read);
+  const RunPlan plan = plan_volume_run(command, a, group);
   volume::VolumeOptions options;
   options.scheme = a.scheme;
   options.threads = a.threads;
   Progress bar(command.name);
-  options.progress = [&](double f) { bar(f); };
+  if (group.rank() == 0) options.progress = [&](double f) { bar(f); };
+  if (plan.stream) return run_streamed(command, a, plan, group, options);
+  double seconds_read = 0;
+  const Volume v = load_volume(a, seconds_read);
   volume::VolumeStats stats;
   const VolumeMesh mesh = command.extract(v, a, options, stats);
   bar.finish();
   const double seconds_write = std::visit([&](const auto& m) { return write_mesh(a, m); }, mesh);
   std::fputs(fallback_warning(command.name, stats).c_str(), stderr);
-  const StatsReport report{command.name, command.show_interval, &a,           &v,
-                           &stats,       seconds_read,          seconds_write};
+  const StatsReport report{command.name, command.show_interval, &a, v.dims, &stats,
+                           seconds_read, seconds_write,         {}};
   std::fputs(format_stats(report).c_str(), stdout);
   return 0;
 }

@@ -8,8 +8,11 @@
 #include <variant>
 #include <vector>
 
+#include "tptd/layer_source.h"
 #include "tptd/mesh.h"
+#include "tptd/mesh_sink.h"
 #include "tptd/volume.h"
+#include "tptd/volume/stream_mesh.h"
 #include "tptd/volume/volume_mesh.h"
 #include "volume_common.h"
 
@@ -28,6 +31,12 @@ struct VolumeCommand {
   // The library call: the mesh, with `stats` filled in.
   VolumeMesh (*extract)(const Volume& v, const VolumeArgs& a, const volume::VolumeOptions& options,
                         volume::VolumeStats& stats);
+  // The same, streamed (stream_mesh.h) into `tets` or `tris` (the one of this command's kind).
+  volume::StreamStats (*stream)(LayerSource& source, const VolumeArgs& a,
+                                const volume::VolumeOptions& options,
+                                const volume::StreamOptions& stream, TetSink* tets, TriSink* tris);
+  // Whether the run depends on the samples' magnitude (the lift off finite levels).
+  bool (*needs_magnitude)(const VolumeArgs& a);
 };
 
 // Runs `command` on the arguments after its name; returns the exit status (0). Throws UsageError

@@ -43,7 +43,7 @@ std::string stats_json(const StatsReport& r) {
   j.begin_object();
   j.key("command").value(r.command).key("input").value(source_of(a));
   j.key("dims").begin_array();
-  for (std::size_t d : r.volume->dims) j.value(count(d));
+  for (std::size_t d : r.dims) j.value(count(d));
   j.end_array();
   j.key("scheme").value(to_string(a.scheme));
   if (r.show_interval) j.key("alpha").value(a.alpha).key("beta").value(a.beta);
@@ -64,6 +64,11 @@ std::string stats_json(const StatsReport& r) {
   j.key("seconds").begin_object().key("read").value(r.seconds_read);
   j.key("extract").value(s.seconds_extract).key("merge").value(s.seconds_merge);
   j.key("write").value(r.seconds_write).end_object();
+  if (r.stream.streamed) {
+    j.key("stream").begin_object().key("slabs").value(count(r.stream.slabs));
+    j.key("slab_layers").value(count(r.stream.slab_layers));
+    j.key("ranks").value(count(r.stream.ranks)).end_object();
+  }
   if (!a.output.empty()) j.key("output").value(a.output);
   j.end_object();
   return j.str() + "\n";
@@ -72,7 +77,7 @@ std::string stats_json(const StatsReport& r) {
 std::string stats_table(const StatsReport& r) {
   const VolumeArgs& a = *r.args;
   const volume::VolumeStats& s = *r.stats;
-  const auto& dims = r.volume->dims;
+  const auto& dims = r.dims;
   std::string o;
   appendf(o, "tptd %.*s: %s, %zux%zux%zu samples, scheme %s", int(r.command.size()),
           r.command.data(), source_of(a).c_str(), dims[0], dims[1], dims[2],
@@ -108,6 +113,9 @@ std::string stats_table(const StatsReport& r) {
           r.seconds_read, s.seconds_extract, s.threads, s.seconds_merge, r.seconds_write);
   const double t = s.seconds_extract + s.seconds_merge;
   if (t > 0 && s.tets) appendf(o, "  %.2f million tets/s\n", double(s.tets) / t / 1e6);
+  if (r.stream.streamed)
+    appendf(o, "  streamed: %llu slabs of %zu cell layers, %u rank%s\n", ull(r.stream.slabs),
+            r.stream.slab_layers, r.stream.ranks, r.stream.ranks == 1 ? "" : "s");
   if (!a.output.empty()) appendf(o, "  wrote %s\n", a.output.c_str());
   return o;
 }

@@ -44,8 +44,8 @@ Captured run_captured(const VolumeCommand& c, const std::vector<std::string>& ar
 const std::vector<std::string> kSmallSphere = {"--synthetic", "sphere", "--size", "4"};
 
 TEST(VolumeRun, WarnsOnStderrWhenTheLibraryCountsTptdFallbacks) {
-  const VolumeCommand c{"anycommand", "help\n",       {}, MeshKind::tets, false,
-                        nullptr,      three_fallbacks};
+  const VolumeCommand c{"anycommand", "help\n",        {},      MeshKind::tets, false,
+                        nullptr,      three_fallbacks, nullptr, nullptr};
   std::vector<std::string> args = kSmallSphere;
   args.insert(args.end(), {"--stats", "none"});
   const Captured r = run_captured(c, args);
@@ -55,8 +55,8 @@ TEST(VolumeRun, WarnsOnStderrWhenTheLibraryCountsTptdFallbacks) {
 }
 
 TEST(VolumeRun, TheStatsTableRepeatsTheWarning) {
-  const VolumeCommand c{"anycommand", "help\n",       {}, MeshKind::tets, false,
-                        nullptr,      three_fallbacks};
+  const VolumeCommand c{"anycommand", "help\n",        {},      MeshKind::tets, false,
+                        nullptr,      three_fallbacks, nullptr, nullptr};
   const Captured r = run_captured(c, kSmallSphere);
   EXPECT_NE(r.out.find("\n  WARNING: 3 cells where TPTD failed, decomposed by the centre "
                        "fallback\n"),
@@ -65,8 +65,8 @@ TEST(VolumeRun, TheStatsTableRepeatsTheWarning) {
 }
 
 TEST(VolumeRun, NoWarningWithoutFallbacks) {
-  const VolumeCommand c{"anycommand", "help\n", {},         MeshKind::triangles,
-                        false,        nullptr,  no_fallback};
+  const VolumeCommand c{"anycommand", "help\n", {},     MeshKind::triangles, false, nullptr,
+                        no_fallback,  nullptr,  nullptr};
   const Captured r = run_captured(c, kSmallSphere);
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.err, "");
@@ -74,18 +74,21 @@ TEST(VolumeRun, NoWarningWithoutFallbacks) {
 }
 
 TEST(VolumeRun, HelpIsPrintedBeforeAnyArgumentIsChecked) {
-  const VolumeCommand c{"anycommand", "the help\n",   {}, MeshKind::tets, false,
-                        nullptr,      three_fallbacks};
+  const VolumeCommand c{"anycommand", "the help\n",    {},      MeshKind::tets, false,
+                        nullptr,      three_fallbacks, nullptr, nullptr};
   const Captured r = run_captured(c, {"--no-such-option", "--help"});
   EXPECT_EQ(r.status, 0);
-  EXPECT_EQ(r.out, "the help\n");
+  // The command's help, then the streaming options every volume command shares.
+  EXPECT_EQ(r.out.rfind("the help\n\nLarge volumes: [--memory LIMIT] [--slab-layers N]", 0), 0u)
+      << r.out;
+  EXPECT_NE(r.out.find("-o OUT.pvtu: always streamed"), std::string::npos) << r.out;
   EXPECT_EQ(r.err, "");
 }
 
 TEST(VolumeRun, AnOptionTheCommandDoesNotAcceptIsUnknown) {
-  const VolumeCommand c{"anycommand",   "help\n", {.interval = false, .iso = true},
-                        MeshKind::tets, false,    nullptr,
-                        three_fallbacks};
+  const VolumeCommand c{"anycommand",    "help\n", {.interval = false, .iso = true},
+                        MeshKind::tets,  false,    nullptr,
+                        three_fallbacks, nullptr,  nullptr};
   std::vector<std::string> args = kSmallSphere;
   args.insert(args.end(), {"--alpha", "0"});
   try {
@@ -104,8 +107,6 @@ TEST(VolumeStatsJson, KeepsItsSpacedOneLineLayout) {
   a.alpha = -INFINITY;
   a.beta = 0.25;
   a.stats = StatsFormat::json;
-  Volume v;
-  v.dims = {3, 4, 5};
   volume::VolumeStats s;
   s.threads = 2;
   s.cells = 24;
@@ -116,7 +117,7 @@ TEST(VolumeStatsJson, KeepsItsSpacedOneLineLayout) {
   s.vertices = 17;
   s.seconds_extract = 0.5;
   s.seconds_merge = 0.125;
-  const StatsReport r{"intervol", true, &a, &v, &s, 0.25, 1e-05};
+  const StatsReport r{"intervol", true, &a, {3, 4, 5}, &s, 0.25, 1e-05, {}};
   EXPECT_EQ(format_stats(r),
             "{\"command\": \"intervol\", \"input\": \"synthetic:sphere\", \"dims\": [3, 4, 5], "
             "\"scheme\": \"tptd\", \"alpha\": \"-inf\", \"beta\": 0.25, \"threads\": 2, "
@@ -127,16 +128,31 @@ TEST(VolumeStatsJson, KeepsItsSpacedOneLineLayout) {
             "\"extract\": 0.5, \"merge\": 0.125, \"write\": 1e-05}, \"output\": \"out/m.vtu\"}\n");
 }
 
+// A streamed run adds "stream": {slabs, slab_layers, ranks} after the seconds.
+TEST(VolumeStatsJson, AStreamedRunSaysHowItWasStreamed) {
+  VolumeArgs a;
+  a.synthetic = "sphere";
+  a.stats = StatsFormat::json;
+  volume::VolumeStats s;
+  const StatsReport r{"intervol", false, &a, {2, 2, 9}, &s, 0, 0, {true, 3, 3, 2}};
+  const std::string j = format_stats(r);
+  EXPECT_NE(j.find("\"write\": 0}, \"stream\": {\"slabs\": 3, \"slab_layers\": 3, "
+                   "\"ranks\": 2}}\n"),
+            std::string::npos)
+      << j;
+  a.stats = StatsFormat::table;
+  EXPECT_NE(format_stats(r).find("  streamed: 3 slabs of 3 cell layers, 2 ranks\n"),
+            std::string::npos);
+}
+
 TEST(VolumeStatsJson, NamesTheIsovalueAndNoIntervalWhenTheCommandHasNone) {
   VolumeArgs a;
   a.input = "dir/a \"b\".nii";
   a.iso = 0.5;
   a.have_iso = true;
   a.stats = StatsFormat::json;
-  Volume v;
-  v.dims = {2, 2, 2};
   volume::VolumeStats s;
-  const StatsReport r{"isosurface", false, &a, &v, &s, 0, 0};
+  const StatsReport r{"isosurface", false, &a, {2, 2, 2}, &s, 0, 0, {}};
   const std::string json = format_stats(r);
   EXPECT_EQ(json.rfind("{\"command\": \"isosurface\", \"input\": \"dir/a \\\"b\\\".nii\", "
                        "\"dims\": [2, 2, 2], \"scheme\": \"tptd\", \"iso\": 0.5, \"threads\": 1, ",
@@ -153,7 +169,7 @@ TEST(VolumeStats, NoneIsEmpty) {
   a.stats = StatsFormat::none;
   Volume v;
   volume::VolumeStats s;
-  EXPECT_EQ(format_stats({"decompose", false, &a, &v, &s, 0, 0}), "");
+  EXPECT_EQ(format_stats({"decompose", false, &a, v.dims, &s, 0, 0, {}}), "");
 }
 
 }  // namespace
