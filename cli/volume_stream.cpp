@@ -107,15 +107,17 @@ int run_streamed(const VolumeCommand& command, const VolumeArgs& a, const RunPla
   so.end_slab = slabs * (r + 1) / P;
   Output out;
   volume::StreamStats st;
-  double seconds_read = 0, seconds_write = 0;
+  double seconds_read = 0, seconds_write = 0, seconds_first_pass = 0;
   std::string error;
   try {
     if (command.needs_magnitude(a)) {
+      const double t_pass = seconds_now();
       // A first pass over this rank's layers (a fresh source: the sweep reads from the start).
       const std::size_t k0 = so.first_slab * so.slab_layers;
       const std::size_t k1 = std::min(so.end_slab * so.slab_layers + 1, grid.dims[2]);
       std::vector<double> m = {volume::max_abs_sample(*open_layers(a), k0, k1,
                                                       std::max<std::size_t>(so.slab_layers, 1))};
+      seconds_first_pass = seconds_now() - t_pass;
       group.max(m);
       so.magnitude = m[0];
     }
@@ -136,7 +138,7 @@ int run_streamed(const VolumeCommand& command, const VolumeArgs& a, const RunPla
         a.output, slabs,
         command.output == MeshKind::tets ? io::PvtuCells::tets : io::PvtuCells::triangles,
         {a.threads, a.compress});
-  seconds_read = st.seconds_read;
+  seconds_read = seconds_first_pass + st.seconds_read;  // both passes over the samples
   seconds_write = st.seconds_sink + (seconds_now() - t1);
   reduce(group, st, seconds_read, seconds_write);
   if (group.rank() != 0) return 0;

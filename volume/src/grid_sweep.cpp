@@ -63,7 +63,7 @@ void sweep_chunks(const Volume& volume, LayerRange range,
 
   const std::uint64_t cells = std::uint64_t(volume.dims[0] - 1) * (volume.dims[1] - 1) * layers;
   s.cells += cells;
-  s.threads = threads;
+  s.threads = std::max(s.threads, threads);  // over the slabs of a streamed run: the most used
   merger.begin_sweep(chunks);
   const double total = double(cells);
   auto t1 = t0;
