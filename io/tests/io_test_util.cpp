@@ -100,6 +100,30 @@ std::string base64_encode(const std::string& data) {
   return out;
 }
 
+std::string garbled(const std::string& bytes, std::mt19937& rng) {
+  std::string g = bytes;
+  const int edits = 1 + static_cast<int>(rng() % 4);
+  for (int e = 0; e < edits; ++e) {
+    const std::size_t at = rng() % g.size();
+    switch (rng() % 4) {
+      case 0:
+        g[at] = static_cast<char>(rng());
+        break;
+      case 1:
+        g[at] = "0123456789 \n-:=()<>\"e."[rng() % 22];
+        break;
+      case 2:
+        g.erase(at, 1 + rng() % 8);
+        break;
+      default:
+        g.insert(g.begin() + static_cast<std::ptrdiff_t>(at), 1 + rng() % 4, "9\n \0"[rng() % 4]);
+        break;
+    }
+    if (g.empty()) g.push_back('x');
+  }
+  return g;
+}
+
 std::string type_label(SampleType t) {
   return std::string(sample_type_name(t));
 }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ inline constexpr std::array<SampleType, 8> kAllTypes{
     SampleType::uint8, SampleType::int8,   SampleType::int16,   SampleType::uint16,
     SampleType::int32, SampleType::uint32, SampleType::float32, SampleType::float64};
 std::string type_label(SampleType t);
+
+// A copy of `bytes` with 1 to 4 random edits (a byte replaced by a random or a syntax character,
+// up to 8 erased, up to 4 inserted); never empty.
+std::string garbled(const std::string& bytes, std::mt19937& rng);
 
 // A small volume whose values are exactly representable in `type` and differ from sample to
 // sample; spacing and origin exactly representable as float.

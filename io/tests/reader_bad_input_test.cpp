@@ -428,28 +428,7 @@ TEST(BadInput, FuzzedTruncationsAndGarblingNeverCrash) {
     const char* env = std::getenv("TPTD_FUZZ_TRIALS");  // more for a long local run
     const int trials = env ? std::atoi(env) : 300;
     for (int trial = 0; trial < trials; ++trial) {
-      std::string g = bytes;
-      const int edits = 1 + static_cast<int>(rng() % 4);
-      for (int e = 0; e < edits; ++e) {
-        const std::size_t at = rng() % g.size();
-        switch (rng() % 4) {
-          case 0:
-            g[at] = static_cast<char>(rng());
-            break;
-          case 1:
-            g[at] = "0123456789 \n-:=()<>\"e."[rng() % 22];
-            break;
-          case 2:
-            g.erase(at, 1 + rng() % 8);
-            break;
-          default:
-            g.insert(g.begin() + static_cast<std::ptrdiff_t>(at), 1 + rng() % 4,
-                     "9\n \0"[rng() % 4]);
-            break;
-        }
-        if (g.empty()) g.push_back('x');
-      }
-      attempt(name, g);
+      attempt(name, garbled(bytes, rng));
     }
   }
   EXPECT_GT(errors, reads / 4);

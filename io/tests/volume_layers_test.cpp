@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 #include "io_test_util.h"
@@ -431,6 +432,64 @@ TEST(VolumeLayers, HeaderChecksOfTheReadersApplyAtOpen) {
   write_bytes(dir.file("v.dcm"), "x");
   expect_open_error(dir.file("v.dcm"), "unknown volume format");
   expect_open_error(dir.file("none.nii.gz"), "cannot open: No such file or directory");
+}
+
+// Every prefix and many garbled copies of files of every format (int16 samples, so that no sample
+// value can fail): swept in slabs, a layer source gives exactly read_volume's samples, or the
+// InputError read_volume throws, word for word (from open or from read_layers).
+TEST(VolumeLayers, DamagedFilesGiveReadVolumesSamplesOrItsError) {
+  TempDir dir;
+  const Volume v = sample_volume(SampleType::int16, {3, 3, 5});
+  const SampleType t = SampleType::int16;
+  std::vector<std::pair<std::string, std::string>> files;
+  files.push_back({"d.nii", make_nifti(v, NiftiOptions{t})});
+  files.push_back({"d.nii.gz", make_nifti(v, NiftiOptions{t, false, true})});
+  for (const char* enc : {"raw", "gzip", "ascii"}) {
+    NrrdOptions o;
+    o.type = t;
+    o.encoding = enc;
+    files.push_back({"d.nrrd", make_nrrd(v, o)});
+  }
+  for (bool c : {false, true}) {
+    MetaOptions o;
+    o.type = t;
+    o.compressed = c;
+    files.push_back({"d.mha", make_metaimage_header(v, o) + metaimage_data(v, o)});
+  }
+  VtiOptions vti;
+  vti.type = t;
+  files.push_back({"d.vti", make_vti(v, vti)});
+  std::mt19937 rng(99);
+  std::size_t attempts = 0, errors = 0;
+  auto attempt = [&](const std::string& name, const std::string& bytes) {
+    const std::string path = dir.file(name);
+    write_bytes(path, bytes);
+    ++attempts;
+    Volume whole;
+    std::string whole_error, layers_error;
+    try {
+      whole = read_volume(path);
+    } catch (const InputError& e) {
+      whole_error = e.what();
+      ++errors;
+    }
+    try {
+      const auto s = open_volume_layers(path);
+      const std::vector<double> got = sweep(*s, 2);
+      EXPECT_EQ(s->grid().dims, whole.dims) << path;
+      EXPECT_EQ(got, whole.values) << path;
+    } catch (const InputError& e) {
+      layers_error = e.what();
+    }
+    EXPECT_EQ(layers_error, whole_error) << "file " << name << ", " << bytes.size() << " bytes";
+  };
+  for (const auto& [name, bytes] : files) {
+    for (std::size_t len = 0; len < bytes.size(); len += 1 + len / 64)
+      attempt(name, bytes.substr(0, len));
+    for (int trial = 0; trial < 150; ++trial) attempt(name, garbled(bytes, rng));
+  }
+  EXPECT_GT(errors, attempts / 4);
+  EXPECT_LT(errors, attempts);
 }
 
 TEST(VolumeLayers, LayersPastTheEndAreOutOfRange) {
