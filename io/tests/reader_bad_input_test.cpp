@@ -13,21 +13,6 @@
 namespace tptd::io::test {
 namespace {
 
-// Expects read() to throw InputError "<path>: ...<needle>..." on one line.
-void expect_input_error(const std::function<void()>& read, const std::string& path,
-                        const std::string& needle) {
-  try {
-    read();
-    ADD_FAILURE() << "no InputError for " << path << " (expected '" << needle << "')";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find(needle), std::string::npos)
-        << "message: " << msg << "\nexpected to contain: " << needle;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  }
-}
-
 void expect_volume_error(const std::string& path, const std::string& needle) {
   expect_input_error([&] { read_volume(path); }, path, needle);
 }
@@ -443,28 +428,7 @@ TEST(BadInput, FuzzedTruncationsAndGarblingNeverCrash) {
     const char* env = std::getenv("TPTD_FUZZ_TRIALS");  // more for a long local run
     const int trials = env ? std::atoi(env) : 300;
     for (int trial = 0; trial < trials; ++trial) {
-      std::string g = bytes;
-      const int edits = 1 + static_cast<int>(rng() % 4);
-      for (int e = 0; e < edits; ++e) {
-        const std::size_t at = rng() % g.size();
-        switch (rng() % 4) {
-          case 0:
-            g[at] = static_cast<char>(rng());
-            break;
-          case 1:
-            g[at] = "0123456789 \n-:=()<>\"e."[rng() % 22];
-            break;
-          case 2:
-            g.erase(at, 1 + rng() % 8);
-            break;
-          default:
-            g.insert(g.begin() + static_cast<std::ptrdiff_t>(at), 1 + rng() % 4,
-                     "9\n \0"[rng() % 4]);
-            break;
-        }
-        if (g.empty()) g.push_back('x');
-      }
-      attempt(name, g);
+      attempt(name, garbled(bytes, rng));
     }
   }
   EXPECT_GT(errors, reads / 4);
