@@ -85,7 +85,6 @@ void ProcessGroup::barrier() const {
 #endif
 }
 
-
 std::vector<std::string> ProcessGroup::gather(const std::string& mine) const {
 #ifdef TPTD_HAVE_MPI
   if (mpi_) {
@@ -101,8 +100,8 @@ std::vector<std::string> ProcessGroup::gather(const std::string& mine) const {
       }
       all.resize(size_t(total));
     }
-    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(),
-                MPI_CHAR, 0, MPI_COMM_WORLD);
+    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
+                0, MPI_COMM_WORLD);
     std::vector<std::string> out;
     for (size_t r = 0; r < lengths.size(); ++r)
       out.emplace_back(all.data() + offsets[r], size_t(lengths[r]));

@@ -144,10 +144,9 @@ TEST(Prove, MergedShardsAreTheUnshardedRun) {
     EXPECT_EQ(m.items, whole.items);
     auto same = [](const SchemeStats& a, const SchemeStats& b) {
       return a.cells == b.cells && a.intervals == b.intervals && a.failed_cells == b.failed_cells &&
-             a.failing_intervals == b.failing_intervals &&
-             a.undecided_cells == b.undecided_cells &&
-             a.undecided_intervals == b.undecided_intervals &&
-             a.invalid_cells == b.invalid_cells && a.degenerate_cells == b.degenerate_cells;
+             a.failing_intervals == b.failing_intervals && a.undecided_cells == b.undecided_cells &&
+             a.undecided_intervals == b.undecided_intervals && a.invalid_cells == b.invalid_cells &&
+             a.degenerate_cells == b.degenerate_cells;
     };
     ASSERT_EQ(m.schemes.size(), whole.schemes.size());
     for (size_t s = 0; s < m.schemes.size(); ++s) EXPECT_TRUE(same(m.schemes[s], whole.schemes[s]));
