@@ -35,15 +35,20 @@ def main():
     p.add_argument("--beta", default="inf")
     p.add_argument("--synthetic")
     p.add_argument("--size", default="128")
-    p.add_argument("--ext", default="msh", help="msh, mesh, or pvtu (pieces: not compared)")
+    p.add_argument("--ext", default="msh", help="the output: msh, mesh, vtu (in memory only), "
+                   "none (no -o)")
+    p.add_argument("--stream-ext", help="the streamed run's output when it differs (pvtu: "
+                   "against an in-memory vtu; not compared)")
     a = p.parse_args()
     src = ["--synthetic", a.synthetic, "--size", a.size] if a.synthetic else [a.volume]
     base = [a.tptd, "intervol"] + src + ["--alpha", a.alpha, "--beta", a.beta,
                                          "--threads", str(a.threads), "--stats", "none"]
     with tempfile.TemporaryDirectory(dir=".") as d:
-        mem_out, str_out = os.path.join(d, "mem." + a.ext), os.path.join(d, "str." + a.ext)
-        mem = base + ["-o", mem_out]
-        streamed = base + ["--slab-layers", str(a.slab_layers), "-o", str_out]
+        sext = a.stream_ext or a.ext
+        mem_out, str_out = os.path.join(d, "mem." + a.ext), os.path.join(d, "str." + sext)
+        mem = base + ([] if a.ext == "none" else ["-o", mem_out])
+        streamed = base + ["--slab-layers", str(a.slab_layers)] + (
+            [] if sext == "none" else ["-o", str_out])
         ratios, rows = [], []
         for i in range(a.pairs):
             order = [("memory", mem), ("stream", streamed)]
@@ -57,7 +62,7 @@ def main():
             print(f"pair {i}: in memory {t['memory'][0]:.2f} s {t['memory'][1]:.0f} MiB, "
                   f"streamed {t['stream'][0]:.2f} s {t['stream'][1]:.0f} MiB, "
                   f"ratio {ratios[-1]:.3f}", flush=True)
-        if a.ext != "pvtu":
+        if sext == a.ext and a.ext != "none":
             same = filecmp.cmp(mem_out, str_out, shallow=False)
             print("outputs byte-identical:", same)
             if not same:

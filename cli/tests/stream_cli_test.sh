@@ -79,6 +79,16 @@ if [ -n "$mpirun" ]; then
   grep -q "2 ranks" "$dir/out.txt" && note "ok: rank 0 reports 2 ranks" || bad "ranks in stats"
   [ "$(grep -c 'tptd intervol:' "$dir/out.txt")" = 1 ] && note "ok: one report" \
     || bad "stats printed by more than rank 0"
+  # 3 ranks for 4 slabs (shares of 1, 1 and 2 slabs), every scheme: the 1-process pieces.
+  for scheme in tptd ctd std 6fold 5fold; do
+    rm -rf "$dir/q1" "$dir/q3"; mkdir -p "$dir/q1" "$dir/q3"
+    "$tptd" intervol "${vol[@]}" --scheme $scheme --slab-layers 4 -o "$dir/q1/v.pvtu" \
+      --stats none 2>"$dir/err.txt" || bad "$scheme: 1 process failed"
+    $mpirun -n 3 "$tptd" intervol "${vol[@]}" --scheme $scheme --slab-layers 4 \
+      -o "$dir/q3/v.pvtu" --stats none 2>"$dir/err.txt" || bad "$scheme: 3 ranks failed"
+    if diff -r "$dir/q1" "$dir/q3" >/dev/null; then note "ok: 3 ranks = 1 process ($scheme)"
+    else bad "3-rank pvtu differs ($scheme)"; fi
+  done
   # Every rank refuses (mpirun adds its own report): a non-zero exit, the message, no file.
   rm -rf "$dir/o"; mkdir -p "$dir/o"
   if $mpirun -n 2 "$tptd" intervol "${vol[@]}" -o "$dir/o/x.vtu" >"$dir/out.txt" 2>"$dir/err.txt"
