@@ -1,5 +1,6 @@
 #include "args.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -36,6 +37,17 @@ const std::string& option_value(const std::vector<std::string>& args, std::size_
                                 std::string_view what) {
   if (i + 1 >= args.size()) throw UsageError(std::string(what) + " needs a value");
   return args[++i];
+}
+
+std::vector<std::string> split_commas_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t p = 0;
+  while (p <= text.size()) {
+    const std::size_t q = std::min(text.find(',', p), text.size());
+    out.push_back(text.substr(p, q - p));
+    p = q + 1;
+  }
+  return out;
 }
 
 }  // namespace tptd::cli

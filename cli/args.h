@@ -29,6 +29,9 @@ const std::string& option_value(const std::vector<std::string>& args, std::size_
 // True when `arg` is "-h" or "--help".
 bool is_help(std::string_view arg);
 
+// "a,b,,c" -> {"a", "b", "", "c"}; "" -> {""}.
+std::vector<std::string> split_commas_list(const std::string& text);
+
 using text::format_double;
 
 }  // namespace tptd::cli

@@ -66,17 +66,6 @@ constexpr const char* kHelp =
     "prints; every rank exits with the campaign's status (--replay, --volumes: not split)\n"
     "exit status: 0 no failure (replay: every entry as recorded), 1 otherwise, 2 bad arguments\n";
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  size_t p = 0;
-  while (p <= s.size()) {
-    const size_t q = std::min(s.find(',', p), s.size());
-    out.push_back(s.substr(p, q - p));
-    p = q + 1;
-  }
-  return out;
-}
-
 int run_replay(const std::string& path) {
   std::vector<std::string> files;
   try {
@@ -203,7 +192,7 @@ int run_fuzz(const std::vector<std::string>& args) {
       if (v == "all") {
         o.dists = fuzz::all_distributions();
       } else {
-        for (const auto& n : split_list(v)) {
+        for (const auto& n : split_commas_list(v)) {
           fuzz::Dist d;
           if (!fuzz::parse_distribution(n, d))
             throw UsageError("--dist: unknown distribution '" + n +
@@ -215,7 +204,7 @@ int run_fuzz(const std::vector<std::string>& args) {
       }
     } else if (a == "--schemes") {
       o.schemes.clear();
-      for (const auto& n : split_list(next("--schemes"))) {
+      for (const auto& n : split_commas_list(next("--schemes"))) {
         Scheme s;
         if (!parse_scheme(n, s) ||
             !(s == Scheme::tptd || s == Scheme::std_single || s == Scheme::ctd))

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "args.h"
 #include "shard_merge.h"
 #include "tptd/text/json_reader.h"
 
@@ -18,17 +19,6 @@ long count(const JsonValue& v, const char* key) {
 double seconds_or_zero(const JsonValue& v, const char* key) {
   const JsonValue* x = v.find(key);
   return x ? x->as_double() : 0.0;
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  size_t p = 0;
-  while (p <= s.size()) {
-    const size_t q = std::min(s.find(',', p), s.size());
-    out.push_back(s.substr(p, q - p));
-    p = q + 1;
-  }
-  return out;
 }
 
 Scheme scheme_of(const std::string& name) {
@@ -71,7 +61,8 @@ fuzz::RunSummary read(const JsonValue& j) {
   fuzz::RunOptions& o = s.options;
   o.seed = std::uint64_t(j.at("seed").as_int());
   o.schemes.clear();
-  for (const auto& n : split(j.at("schemes").as_string())) o.schemes.push_back(scheme_of(n));
+  for (const auto& n : split_commas_list(j.at("schemes").as_string()))
+    o.schemes.push_back(scheme_of(n));
   const std::string& shard = j.at("shard").as_string();
   const auto slash = shard.find('/');
   if (slash == std::string::npos) throw std::runtime_error("\"shard\": " + shard);
@@ -80,7 +71,7 @@ fuzz::RunSummary read(const JsonValue& j) {
   if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
     throw std::runtime_error("\"shard\": " + shard);
   o.dists.clear();
-  for (const auto& n : split(j.at("dists").as_string())) o.dists.push_back(dist_of(n));
+  for (const auto& n : split_commas_list(j.at("dists").as_string())) o.dists.push_back(dist_of(n));
   o.cells = count(j, "cells_limit");
   o.seconds = j.at("seconds_limit").as_double();
   o.max_shrink = int(count(j, "max_shrink"));
