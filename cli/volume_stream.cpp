@@ -108,32 +108,41 @@ int run_streamed(const VolumeCommand& command, const VolumeArgs& a, const RunPla
   Output out;
   volume::StreamStats st;
   double seconds_read = 0, seconds_write = 0, seconds_first_pass = 0;
-  std::string error;
-  try {
-    if (command.needs_magnitude(a)) {
+  // Every rank runs each step, then all agree on whether every rank succeeded before the next
+  // collective call: a rank that failed must not leave the others waiting in a reduction.
+  const auto on_every_rank = [&](const auto& step) {
+    std::string error;
+    try {
+      step();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (!group.all(error.empty())) {
+      if (!error.empty()) throw std::runtime_error(error);
+      throw std::runtime_error("another rank failed (its message is above)");
+    }
+  };
+  if (command.needs_magnitude(a)) {
+    std::vector<double> m = {0};
+    on_every_rank([&] {
       const double t_pass = seconds_now();
       // A first pass over this rank's layers (a fresh source: the sweep reads from the start).
       const std::size_t k0 = so.first_slab * so.slab_layers;
       const std::size_t k1 = std::min(so.end_slab * so.slab_layers + 1, grid.dims[2]);
-      std::vector<double> m = {volume::max_abs_sample(*open_layers(a), k0, k1,
-                                                      std::max<std::size_t>(so.slab_layers, 1))};
+      m[0] =
+          volume::max_abs_sample(*open_layers(a), k0, k1, std::max<std::size_t>(so.slab_layers, 1));
       seconds_first_pass = seconds_now() - t_pass;
-      group.max(m);
-      so.magnitude = m[0];
-    }
+    });
+    group.max(m);
+    so.magnitude = m[0];
+  }
+  on_every_rank([&] {
     open_output(out, a, command.output, so.first_slab);
     st = command.stream(*source, a, options, so, out.tets(), out.tris());
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  if (!group.all(error.empty())) {
-    if (!error.empty()) throw std::runtime_error(error);
-    throw std::runtime_error("another rank failed (its message is above)");
-  }
+  });
   const double t1 = seconds_now();
-  out.commit();
-  group.barrier();
-  if (group.rank() == 0 && pvtu_output(a))
+  on_every_rank([&] { out.commit(); });
+  if (group.rank() == 0 && pvtu_output(a))  // after every rank's pieces are in place
     io::write_pvtu_index(
         a.output, slabs,
         command.output == MeshKind::tets ? io::PvtuCells::tets : io::PvtuCells::triangles,
