@@ -35,7 +35,7 @@ class ProcessGroup {
  private:
   ProcessGroup();
   int rank_ = 0, size_ = 1;
-  bool mpi_ = false;
+  [[maybe_unused]] bool mpi_ = false;  // MPI is in use (only read in TPTD_MPI builds)
 };
 
 // Whether this tptd was built with MPI (TPTD_MPI).
