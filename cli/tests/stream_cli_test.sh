@@ -70,6 +70,12 @@ if diff -r "$dir/p1" "$dir/p2" >/dev/null; then note "ok: pvtu identical for 1 a
 else bad "pvtu differs between thread counts"; fi
 grep -c '<Piece Source="v/v_0000[0-3].vtu"/>' "$dir/p1/v.pvtu" | grep -q '^4$' \
   && note "ok: the index names the 4 pieces" || bad "pvtu index"
+# A shorter run under the same name leaves only its own pieces (the older ones are removed).
+mkdir -p "$dir/p4"
+run "pvtu, 4 layers per slab" "$tptd" intervol "${vol[@]}" --slab-layers 4 -o "$dir/p4/v.pvtu"
+run "pvtu again, 7 layers per slab" "$tptd" intervol "${vol[@]}" --slab-layers 7 -o "$dir/p4/v.pvtu"
+n=$(ls "$dir/p4/v" | grep -c '\.vtu$')
+[ "$n" = 2 ] && note "ok: 2 pieces after the shorter run" || bad "pvtu rerun: $n pieces, want 2"
 run "pvtu isosurface" "$tptd" isosurface "${vol[@]}" --iso 0.5 --slab-layers 6 -o "$dir/p3/s.pvtu"
 if [ -n "$mpirun" ]; then
   run "mpirun -n 2 pvtu" $mpirun -n 2 "$tptd" intervol "${vol[@]}" --slab-layers 4 --threads 1 \

@@ -179,6 +179,10 @@ void write_pvtu_index(const std::string& path, std::uint64_t piece_count, PvtuCe
     s += "    <Piece Source=\"" + stem + "/" + piece_name(stem, p) + "\"/>\n";
   s += "  </PUnstructuredGrid>\n</VTKFile>\n";
   write_file_atomically(path, s);
+  // Pieces numbered from piece_count on are an older, longer run's under the same name: the new
+  // index does not name them; remove them so the directory holds this mesh only.
+  for (std::uint64_t p = piece_count;; ++p)
+    if (std::remove(pvtu_piece_path(path, p).c_str()) != 0) break;
 }
 
 }  // namespace tptd::io

@@ -113,6 +113,8 @@ std::string pvtu_piece_path(const std::string& pvtu_path, std::uint64_t piece);
 // PPointData "value" (Float64), for tets PCellData "case" (UInt8), PPoints (Float64 x 3), and a
 // <Piece Source="stem/stem_NNNNN.vtu"/> per piece (relative to the index's directory).
 // @param[in] options  compress marks the VTKFile element as the pieces' is
+// Then removes the pieces numbered piece_count, piece_count + 1, ... that exist (left by an
+// older run with more pieces under the same name).
 // @throws OutputError  as AtomicFile, or for a path not ending in .pvtu
 void write_pvtu_index(const std::string& path, std::uint64_t piece_count, PvtuCells cells,
                       const WriteOptions& options = {});
