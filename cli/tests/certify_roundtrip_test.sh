@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `tptd certify --mesh` on meshes written by `tptd isosurface` and `tptd intervol` in every format
-# our writers produce (.ply, .obj; .vtu, .msh 4.1, .msh 2.2, .mesh): each read back must certify
+# our writers produce (.ply, .obj; .vtu, .msh 4.1, .msh 2.2, .mesh; and .pvtu, streamed in slabs of
+# 2 layers, whose pieces repeat the vertices of the planes between them): each read back must certify
 # (exit 0) with the same verdict and Betti numbers as the mesh certified in process; a 6-fold mesh
 # written and read back must fail (exit 1) like the in-process one.
 set -u
@@ -20,14 +21,16 @@ run() {  # want description certify-args...
 for scheme in tptd 6fold; do
   want=0; [ $scheme = 6fold ] && want=1
   ref=$(run $want "isosurface $scheme in process" --iso 0.5 --scheme $scheme)
-  for ext in ply obj; do
-    "$tptd" isosurface "${vol[@]}" --iso 0.5 --scheme $scheme -o "$dir/s.$ext" --stats none || fail=1
+  for ext in ply obj pvtu; do
+    extra=(); [ $ext = pvtu ] && extra=(--slab-layers 2)
+    "$tptd" isosurface "${vol[@]}" --iso 0.5 --scheme $scheme "${extra[@]}" -o "$dir/s.$ext" \
+      --stats none || fail=1
     got=$(run $want "isosurface $scheme .$ext" --iso 0.5 --mesh "$dir/s.$ext")
     [ "$got" = "$ref" ] && echo "ok: isosurface $scheme .$ext: $got" || { echo "FAIL: isosurface $scheme .$ext: '$got', in process '$ref'"; fail=1; }
   done
   ref=$(run $want "interval volume $scheme in process" --alpha 0.3 --beta 0.55 --scheme $scheme)
-  for out in t.vtu t.msh t22.msh t.mesh; do
-    extra=(); [ $out = t22.msh ] && extra=(--msh22)
+  for out in t.vtu t.msh t22.msh t.mesh t.pvtu; do
+    extra=(); [ $out = t22.msh ] && extra=(--msh22); [ $out = t.pvtu ] && extra=(--slab-layers 2)
     "$tptd" intervol "${vol[@]}" --alpha 0.3 --beta 0.55 --scheme $scheme -o "$dir/$out" "${extra[@]}" --stats none || fail=1
     got=$(run $want "interval volume $scheme $out" --alpha 0.3 --beta 0.55 --mesh "$dir/$out")
     [ "$got" = "$ref" ] && echo "ok: interval volume $scheme $out: $got" || { echo "FAIL: interval volume $scheme $out: '$got', in process '$ref'"; fail=1; }
