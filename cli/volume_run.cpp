@@ -15,15 +15,17 @@ namespace {
 
 // The options every volume command shares for volumes larger than memory (docs/volumes.md,
 // "Streaming and memory").
-#define TPTD_STREAMING_HELP(FORMATS)                                                             \
-  "\nLarge volumes: [--memory LIMIT] [--slab-layers N], -o OUT.pvtu\n"                           \
-  "--memory LIMIT: memory to use, e.g. 4G or 512M (default: half the available memory). A run\n" \
-  "  that would not fit is streamed by slabs of z layers when its output can be (" FORMATS       \
-  " or none:\n"                                                                                  \
-  "  the same file, byte for byte), else refused at once.\n"                                     \
-  "--slab-layers N: stream in slabs of N cell layers, whatever the memory.\n"                    \
-  "-o OUT.pvtu: always streamed, one .vtu piece per slab in OUT/ (read by ParaView and VTK).\n"  \
-  "Under mpirun (a TPTD_MPI build) each rank sweeps its share of the slabs into OUT.pvtu.\n"
+#define TPTD_STREAMING_HELP(FORMATS)                                                  \
+  "\nLarge volumes: [--memory LIMIT] [--slab-layers N], -o OUT.pvtu\n"                \
+  "--memory LIMIT: memory to use, e.g. 4G or 512M (default: half the available\n"     \
+  "  memory). A run that would not fit is streamed by slabs of z layers when its\n"   \
+  "  output can be (" FORMATS                                                         \
+  " or none: the same file, byte for byte), else\n"                                   \
+  "  refused at once.\n"                                                              \
+  "--slab-layers N: stream in slabs of N cell layers, whatever the memory.\n"         \
+  "-o OUT.pvtu: always streamed, one .vtu piece per slab in OUT/ (read by ParaView\n" \
+  "  and VTK). Under mpirun (a TPTD_MPI build) each rank sweeps its share of the\n"   \
+  "  slabs into OUT.pvtu.\n"
 const char* const kStreamingHelpTets = TPTD_STREAMING_HELP(".pvtu .msh .mesh");
 const char* const kStreamingHelpTriangles = TPTD_STREAMING_HELP(".pvtu .ply .obj");
 #undef TPTD_STREAMING_HELP
