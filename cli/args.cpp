@@ -39,6 +39,17 @@ const std::string& option_value(const std::vector<std::string>& args, std::size_
   return args[++i];
 }
 
+bool has_extension(std::string_view path, std::string_view ext) {
+  if (path.size() < ext.size()) return false;
+  const std::string_view tail = path.substr(path.size() - ext.size());
+  for (std::size_t i = 0; i < ext.size(); ++i) {
+    char c = tail[i];
+    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+    if (c != ext[i]) return false;
+  }
+  return true;
+}
+
 std::vector<std::string> split_commas_list(const std::string& text) {
   std::vector<std::string> out;
   std::size_t p = 0;

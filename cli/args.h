@@ -29,6 +29,9 @@ const std::string& option_value(const std::vector<std::string>& args, std::size_
 // True when `arg` is "-h" or "--help".
 bool is_help(std::string_view arg);
 
+// Whether `path` ends in `ext` (".pvtu"), ASCII case-insensitively.
+bool has_extension(std::string_view path, std::string_view ext);
+
 // "a,b,,c" -> {"a", "b", "", "c"}; "" -> {""}.
 std::vector<std::string> split_commas_list(const std::string& text);
 

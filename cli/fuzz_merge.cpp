@@ -40,15 +40,6 @@ cases::CheckKind kind_of(const std::string& name) {
   return k;
 }
 
-Cell cell_of(const JsonValue& values) {
-  const auto& xs = values.items();
-  if (xs.size() != 8)
-    throw std::runtime_error("a cell of " + std::to_string(xs.size()) + " values");
-  Cell c;
-  for (size_t k = 0; k < 8; ++k) c.values[k] = xs[k].as_double();
-  return c;
-}
-
 void read_outcome(const JsonValue& f, const char* intervals, const char* isovalues,
                   const char* detail, fuzz::Outcome& out) {
   for (const auto& k : f.at(intervals).items()) out.intervals.push_back(int(k.as_int()));
@@ -118,8 +109,8 @@ fuzz::RunSummary read(const JsonValue& j) {
     f.dist = dist_of(fj.at("dist").as_string());
     f.index = std::uint64_t(fj.at("index").as_int());
     f.variant = fj.at("variant").as_string();
-    f.cell = cell_of(fj.at("values"));
-    f.shrunk_cell = cell_of(fj.at("shrunk"));
+    f.cell = cell_from_json(fj.at("values"));
+    f.shrunk_cell = cell_from_json(fj.at("shrunk"));
     f.shrunk_outcome.kind = kind_of(fj.at("shrunk_kind").as_string());
     read_outcome(fj, "intervals", "isovalues", "detail", f.shrunk_outcome);
     read_outcome(fj, "found_intervals", "found_isovalues", "found_detail", f.outcome);

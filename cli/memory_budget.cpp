@@ -19,21 +19,10 @@ std::string gib(double bytes) {
   return buf;
 }
 
-bool ends_with(const std::string& s, const char* suffix) {
-  const std::string x(suffix);
-  if (s.size() < x.size()) return false;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    char c = s[s.size() - x.size() + i];
-    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-    if (c != x[i]) return false;
-  }
-  return true;
-}
-
 bool streamable_output(const std::string& output) {
   if (output.empty()) return true;
   for (const char* ext : {".pvtu", ".msh", ".mesh", ".ply", ".obj"})
-    if (ends_with(output, ext)) return true;
+    if (has_extension(output, ext)) return true;
   return false;
 }
 

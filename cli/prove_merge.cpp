@@ -16,15 +16,6 @@ long count(const JsonValue& v, const char* key) {
   return long(v.at(key).as_int());
 }
 
-Cell cell_of(const JsonValue& values) {
-  const auto& xs = values.items();
-  if (xs.size() != 8)
-    throw std::runtime_error("a cell of " + std::to_string(xs.size()) + " values");
-  Cell c;
-  for (size_t k = 0; k < 8; ++k) c.values[k] = xs[k].as_double();
-  return c;
-}
-
 void read_stats(const JsonValue& v, cases::SchemeStats& st) {
   st.cells = count(v, "cells");
   st.intervals = count(v, "intervals");
@@ -93,8 +84,8 @@ ProveShard read(const JsonValue& j) {
     pf.scheme = f.at("scheme").as_string();
     pf.variant = f.at("variant").as_string();
     pf.known_gap = f.at("known_gap").as_bool();
-    pf.cell = cell_of(f.at("values"));
-    pf.shrunk = cell_of(f.at("shrunk"));
+    pf.cell = cell_from_json(f.at("values"));
+    pf.shrunk = cell_from_json(f.at("shrunk"));
     std::vector<std::string> lines;
     for (const auto& l : f.at("intervals").items()) lines.push_back(l.as_string());
     r.failures.push_back(std::move(pf));
@@ -103,7 +94,7 @@ ProveShard read(const JsonValue& j) {
   r.mc_disagreements = count(j, "mc_disagreements");
   for (const auto& c : j.at("mc_disagreement_cells").items())
     r.mc_disagreement_cells.push_back(
-        {c.at("source").as_string(), cell_of(c.at("values")), count(c, "item")});
+        {c.at("source").as_string(), cell_from_json(c.at("values")), count(c, "item")});
   if (j.at("exit_status").as_int() != r.exit_status())
     throw std::runtime_error("\"exit_status\" does not match the counts");
   return sh;

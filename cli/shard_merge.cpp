@@ -44,4 +44,13 @@ std::vector<std::string> read_shard_files(const std::vector<std::string>& paths)
   return texts;
 }
 
+Cell cell_from_json(const text::JsonValue& values) {
+  const auto& xs = values.items();
+  if (xs.size() != 8)
+    throw std::runtime_error("a cell of " + std::to_string(xs.size()) + " values");
+  Cell c;
+  for (std::size_t k = 0; k < 8; ++k) c.values[k] = xs[k].as_double();
+  return c;
+}
+
 }  // namespace tptd::cli

@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "tptd/cell.h"
+#include "tptd/text/json_reader.h"
+
 namespace tptd::cli {
 
 // That the runs, shard index[k] of count[k] each (names[k] where they came from), are exactly the
@@ -15,5 +18,9 @@ void check_shard_set(const std::vector<int>& index, const std::vector<int>& coun
 // The whole text of each file; throws std::runtime_error ("PATH: cannot read") when one cannot
 // be read.
 std::vector<std::string> read_shard_files(const std::vector<std::string>& paths);
+
+// The 8 corner values of a cell as a shard's JSON lists them; throws std::runtime_error for
+// another count.
+Cell cell_from_json(const text::JsonValue& values);
 
 }  // namespace tptd::cli

@@ -186,12 +186,7 @@ Volume load_volume(const VolumeArgs& a, double& seconds) {
 }
 
 bool pvtu_output(const VolumeArgs& a) {
-  const std::string& o = a.output;
-  if (o.size() < 5) return false;
-  std::string ext = o.substr(o.size() - 5);
-  for (char& c : ext)
-    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-  return ext == ".pvtu";
+  return has_extension(a.output, ".pvtu");
 }
 
 void check_output(const VolumeArgs& a, MeshKind kind) {

@@ -30,14 +30,6 @@ const char* const kStreamingHelpTets = TPTD_STREAMING_HELP(".pvtu .msh .mesh");
 const char* const kStreamingHelpTriangles = TPTD_STREAMING_HELP(".pvtu .ply .obj");
 #undef TPTD_STREAMING_HELP
 
-bool ends_with_vti(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
-  for (char& c : ext)
-    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-  return ext == ".vti";
-}
-
 // A progress bar on stderr when it is a terminal and the run lasts over a second.
 class Progress {
  public:
@@ -76,7 +68,8 @@ RunPlan plan_volume_run(const VolumeCommand& command, const VolumeArgs& a,
     if (must_stream) throw UsageError("tptd " + std::string(command.name) + " does not stream");
     return RunPlan{};
   }
-  if (!must_stream && a.synthetic.empty() && !a.raw && ends_with_vti(a.input)) return RunPlan{};
+  if (!must_stream && a.synthetic.empty() && !a.raw && has_extension(a.input, ".vti"))
+    return RunPlan{};
   const std::unique_ptr<LayerSource> source = open_layers(a);
   const std::size_t limit = a.memory ? a.memory : default_memory_limit();
   return plan_run(a, command.name, source->grid(), source->stored_sample_bytes(), limit,
