@@ -38,7 +38,8 @@ TEST(FuzzVolumes, ShrinkFindsTheFailingCell) {
   Volume v;
   v.dims = {4, 4, 3};
   v.values.assign(48, 0.0);
-  for (int c = 0; c < 8; ++c) v.values[v.index(c & 1, 2 + ((c >> 1) & 1), (c >> 2) & 1)] = cell[c];
+  for (int c = 0; c < 8; ++c)
+    v.values.doubles()[v.index(c & 1, 2 + ((c >> 1) & 1), (c >> 2) & 1)] = cell[c];
   const VolumeCheck check{false, Scheme::tptd, w, 0};
   ASSERT_EQ(check_volume(v, check).kind, VolumeOutcome::failed);
   std::array<std::size_t, 3> offset{};

@@ -139,28 +139,28 @@ Volume sample_volume(SampleType type, std::array<std::size_t, 3> dims) {
     const auto s = static_cast<long long>(i);
     switch (type) {
       case SampleType::uint8:
-        v.values[i] = static_cast<double>((s * 37 + 11) % 256);
+        v.values.doubles()[i] = static_cast<double>((s * 37 + 11) % 256);
         break;
       case SampleType::int8:
-        v.values[i] = static_cast<double>((s * 37) % 256 - 128);
+        v.values.doubles()[i] = static_cast<double>((s * 37) % 256 - 128);
         break;
       case SampleType::int16:
-        v.values[i] = static_cast<double>((s * 1237) % 65536 - 32768);
+        v.values.doubles()[i] = static_cast<double>((s * 1237) % 65536 - 32768);
         break;
       case SampleType::uint16:
-        v.values[i] = static_cast<double>((s * 1237 + 5) % 65536);
+        v.values.doubles()[i] = static_cast<double>((s * 1237 + 5) % 65536);
         break;
       case SampleType::int32:
-        v.values[i] = static_cast<double>(s * 123457 - (1LL << 30));
+        v.values.doubles()[i] = static_cast<double>(s * 123457 - (1LL << 30));
         break;
       case SampleType::uint32:
-        v.values[i] = static_cast<double>((s * 2654435761LL) % (1LL << 32));
+        v.values.doubles()[i] = static_cast<double>((s * 2654435761LL) % (1LL << 32));
         break;
       case SampleType::float32:
-        v.values[i] = static_cast<double>(static_cast<float>(s * 0.37 - 5.1));
+        v.values.doubles()[i] = static_cast<double>(static_cast<float>(s * 0.37 - 5.1));
         break;
       case SampleType::float64:
-        v.values[i] = s * 0.1 - 3.3 + 1e-7 * s * s;
+        v.values.doubles()[i] = s * 0.1 - 3.3 + 1e-7 * s * s;
         break;
     }
   }

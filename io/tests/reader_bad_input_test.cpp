@@ -262,11 +262,11 @@ TEST(BadInput, UnsupportedEncodingsAndLayouts) {
 TEST(BadInput, NanAndInfSamples) {
   TempDir dir;
   Volume v = sample_volume(SampleType::float32);
-  v.values[7] = std::numeric_limits<double>::quiet_NaN();
+  v.values.doubles()[7] = std::numeric_limits<double>::quiet_NaN();
   write_bytes(dir.file("nan.nii"), make_nifti(v, NiftiOptions{}));
   expect_volume_error(dir.file("nan.nii"), "sample 7 is NaN");
-  v.values[7] = 0;
-  v.values[11] = -std::numeric_limits<double>::infinity();
+  v.values.doubles()[7] = 0;
+  v.values.doubles()[11] = -std::numeric_limits<double>::infinity();
   NrrdOptions d;
   d.type = SampleType::float64;
   write_bytes(dir.file("inf.nrrd"), make_nrrd(v, d));

@@ -339,7 +339,7 @@ TEST(VolumeLayers, NanAndInfSamplesNamedByTheirIndexInTheVolume) {
   Volume v = sample_volume(SampleType::float32, kDims);
   const std::size_t plane = kDims[0] * kDims[1];
   const std::size_t bad = 4 * plane + 5;  // in layer 4
-  v.values[bad] = std::numeric_limits<double>::quiet_NaN();
+  v.values.doubles()[bad] = std::numeric_limits<double>::quiet_NaN();
   const std::string nan = "sample " + std::to_string(bad) + " is NaN";
   const auto files = every_kind_of_file(dir, v);
   for (const std::string& path : files) {
@@ -353,7 +353,7 @@ TEST(VolumeLayers, NanAndInfSamplesNamedByTheirIndexInTheVolume) {
     std::vector<double> out(plane);
     expect_input_error([&] { s->read_layers(4, 1, out.data()); }, path, nan);
   }
-  v.values[bad] = std::numeric_limits<double>::infinity();
+  v.values.doubles()[bad] = std::numeric_limits<double>::infinity();
   write_bytes(dir.file("inf.raw"), encode_samples(v, SampleType::float32, true));
   const RawOptions o = raw_options(v, SampleType::float32, true, 0);
   const auto s = open_raw_layers(dir.file("inf.raw"), o);
@@ -364,7 +364,7 @@ TEST(VolumeLayers, NanAndInfSamplesNamedByTheirIndexInTheVolume) {
   // NIfTI scaling that overflows, also named globally
   Volume big = sample_volume(SampleType::float64, kDims);
   for (double& x : big.values) x = 1;
-  big.values[bad] = 1e300;
+  big.values.doubles()[bad] = 1e300;
   write_bytes(dir.file("scaled.nii"), [&] {
     NiftiOptions plain{SampleType::float64};
     std::string f = make_nifti(big, plain);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace tptd::python {
 
@@ -34,14 +35,16 @@ Volume volume_from_array(py::handle obj, const std::array<double, 3>& spacing,
   const double* data = c.data();
   py::gil_scoped_release unlocked;
   // C order of a[z, y, x] is x fastest: index i + nx*(j + ny*k), the Volume's own order.
-  v.values.resize(n);
-  if (n) std::memcpy(v.values.data(), data, n * sizeof(double));
+  std::vector<double> values(n);
+  if (n) std::memcpy(values.data(), data, n * sizeof(double));
+  v.values = std::move(values);
   return v;
 }
 
 py::array_t<double> array_from_volume(Volume&& volume) {
   const auto [nx, ny, nz] = volume.dims;
-  return array_owning<double>(std::move(volume.values),
+  // float64 samples move into the array; samples of any other type are converted.
+  return array_owning<double>(std::move(volume.values).to_doubles(),
                               {py::ssize_t(nz), py::ssize_t(ny), py::ssize_t(nx)});
 }
 

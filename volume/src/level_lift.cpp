@@ -6,9 +6,11 @@
 namespace tptd::volume {
 
 double max_abs_sample(const Volume& volume) {
-  double scale = 0;
-  for (double v : volume.values) scale = std::max(scale, std::abs(v));
-  return scale;
+  return volume.values.visit([](auto samples) {
+    double scale = 0;
+    for (const auto v : samples) scale = std::max(scale, std::abs(double(v)));
+    return scale;
+  });
 }
 
 LevelLift::LevelLift(double magnitude, double alpha, double beta) {

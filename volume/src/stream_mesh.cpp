@@ -57,7 +57,7 @@ class SlabSamples {
     seconds += seconds_since(t0);
     begin_ = w0;
     end_ = w1;
-    return SampleWindow{buffer_.data(), w0 * plane_};
+    return SampleWindow{buffer_.data(), SampleType::float64, w0 * plane_};
   }
   std::size_t bytes() const { return buffer_.size() * sizeof(double); }
 

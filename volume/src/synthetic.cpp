@@ -129,8 +129,9 @@ Volume make_synthetic(std::string_view name, std::size_t n, std::uint64_t seed) 
   v.dims = g.dims;
   v.spacing = g.spacing;
   v.origin = g.origin;
-  v.values.resize(n * n * n);
-  fill_layers(name, g, seed, 0, n, v.values.data());
+  std::vector<double> values(n * n * n);
+  fill_layers(name, g, seed, 0, n, values.data());
+  v.values = std::move(values);
   return v;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "decompose_cells.h"
 #include "grid_sweep.h"
@@ -24,9 +25,14 @@ void check_volume(const Volume& v) {
   check_grid(v);
   const std::size_t n = v.dims[0] * v.dims[1] * v.dims[2];
   if (v.values.size() != n) throw std::invalid_argument("volume: values.size() != nx*ny*nz");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(v.values[i]))
-      throw std::invalid_argument("volume: sample " + std::to_string(i) + " is NaN or Inf");
+  v.values.visit([](auto samples) {
+    using T = typename decltype(samples)::value_type;
+    if constexpr (std::is_floating_point_v<T>) {  // integer samples are finite
+      for (std::size_t i = 0; i < samples.size(); ++i)
+        if (!std::isfinite(samples[i]))
+          throw std::invalid_argument("volume: sample " + std::to_string(i) + " is NaN or Inf");
+    }
+  });
 }
 
 void check_grid(const Volume& v) {

@@ -37,7 +37,7 @@ Volume integer_volume(std::uint64_t seed) {
       for (std::size_t i = 0; i < v.dims[0]; ++i) {
         x = x * 6364136223846793005ull + 1442695040888963407ull;
         const double smooth = 150 + 2 * std::sin(0.6 * double(i)) + 1.5 * std::cos(0.5 * double(j));
-        v.values[v.index(i, j, k)] = std::round(smooth) + double((x >> 33) % 3) - 1;
+        v.values.doubles()[v.index(i, j, k)] = std::round(smooth) + double((x >> 33) % 3) - 1;
       }
   return v;
 }

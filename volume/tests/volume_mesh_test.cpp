@@ -179,7 +179,7 @@ TEST(VolumeMesh, BadArguments) {
   EXPECT_THROW(interval_volume(v, NAN, 0, o), std::invalid_argument);
   EXPECT_EQ(interval_volume(v, 0.5, 0.5, o).tets.size(), 0u);
   Volume bad = v;
-  bad.values[5] = NAN;
+  bad.values.doubles()[5] = NAN;
   EXPECT_THROW(interval_volume(bad, 0, 1, o), std::invalid_argument);
   Volume flat = v;
   flat.dims = {4, 16, 1};

@@ -51,10 +51,12 @@ class VolumeLayers final : public LayerSource {
   void read_layers(std::size_t k0, std::size_t count, double* out) override {
     const std::size_t plane = grid_.dims[0] * grid_.dims[1];
     if (k0 + count > grid_.dims[2]) throw std::out_of_range("read_layers: past the last layer");
-    const double* from = volume_.values.data() + k0 * plane;
-    for (std::size_t s = 0; s < count * plane; ++s) out[s] = from[s];
+    volume_.values.visit([&](auto samples) {
+      const auto* from = samples.data() + k0 * plane;
+      for (std::size_t s = 0; s < count * plane; ++s) out[s] = double(from[s]);
+    });
   }
-  std::size_t stored_sample_bytes() const override { return sizeof(double); }
+  std::size_t stored_sample_bytes() const override { return sample_bytes(volume_.values.type()); }
 
  private:
   const Volume& volume_;

@@ -20,9 +20,9 @@
 
 namespace tptd::io {
 
-// Sample types of input files. The first five are the ones the CLI documents; int8, int32 and
-// uint32 are accepted too (they also convert exactly to double).
-enum class SampleType { uint8, int16, uint16, float32, float64, int8, int32, uint32 };
+// Sample types of input files (core's, samples.h). The first five are the ones the CLI documents;
+// int8, int32 and uint32 are accepted too. The readers keep the samples in the file's type.
+using SampleType = ::tptd::SampleType;
 
 // "uint8", "int16", "uint16", "float32", "float64", "int8", "int32", "uint32". Returns false (and
 // leaves `out` alone) for anything else.
