@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "input_file.h"
 
@@ -320,6 +321,78 @@ std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big
   return values;
 }
 
+namespace {
+
+// decode_samples keeping the stored type T: the same checks and errors, no conversion.
+template <typename T>
+std::vector<T> decode_as(ByteSource& source, bool swap, std::size_t n, const std::string& path) {
+  constexpr std::size_t size = sizeof(T);
+  const std::size_t total = n * size;
+  std::vector<T> values;
+  const std::size_t per_chunk = (std::size_t{1} << 20) / size;
+  try {  // as decode_samples: address space first, else grow with compressed data
+    values.reserve(n);
+  } catch (const std::bad_alloc&) {
+    if (source.exact()) fail(path, "out of memory for " + std::to_string(n) + " samples");
+    try {
+      values.reserve(std::min(n, std::size_t{1} << 24));
+    } catch (const std::bad_alloc&) {
+      fail(path, "out of memory for " + std::to_string(n) + " samples");
+    }
+  }
+  std::vector<char> buffer(per_chunk * size);
+  std::size_t done = 0;
+  while (done < n) {
+    const std::size_t count = std::min(per_chunk, n - done);
+    const std::size_t got = source.read(buffer.data(), count * size);
+    if (got != count * size) fail_short_samples(path, total, done * size + got);
+    if (swap && size > 1)
+      for (std::size_t i = 0; i < count; ++i)
+        std::reverse(buffer.data() + i * size, buffer.data() + (i + 1) * size);
+    try {
+      values.resize(done + count);
+    } catch (const std::bad_alloc&) {
+      fail(path, "out of memory for " + std::to_string(n) + " samples");
+    }
+    std::memcpy(values.data() + done, buffer.data(), count * size);
+    if constexpr (std::is_floating_point_v<T>) {
+      for (std::size_t i = done; i < done + count; ++i)
+        if (!std::isfinite(values[i]))
+          fail(path, std::string("sample ") + std::to_string(i) + " is " +
+                         (std::isnan(values[i]) ? "NaN" : "infinite"));
+    }
+    done += count;
+  }
+  return values;
+}
+
+}  // namespace
+
+Samples decode_stored_samples(ByteSource& source, SampleType type, bool big_endian, std::size_t n,
+                              const std::string& path) {
+  check_samples_fit(n, type, source.max_remaining(), path);
+  const bool swap = big_endian != (std::endian::native == std::endian::big);
+  switch (type) {
+    case SampleType::uint8:
+      return Samples(decode_as<std::uint8_t>(source, swap, n, path));
+    case SampleType::int8:
+      return Samples(decode_as<std::int8_t>(source, swap, n, path));
+    case SampleType::int16:
+      return Samples(decode_as<std::int16_t>(source, swap, n, path));
+    case SampleType::uint16:
+      return Samples(decode_as<std::uint16_t>(source, swap, n, path));
+    case SampleType::int32:
+      return Samples(decode_as<std::int32_t>(source, swap, n, path));
+    case SampleType::uint32:
+      return Samples(decode_as<std::uint32_t>(source, swap, n, path));
+    case SampleType::float32:
+      return Samples(decode_as<float>(source, swap, n, path));
+    case SampleType::float64:
+      return Samples(decode_as<double>(source, swap, n, path));
+  }
+  fail(path, "internal error: unknown sample type");
+}
+
 std::vector<double> decode_ascii_samples(std::string_view text, std::size_t n,
                                          const std::string& path) {
   std::vector<double> values;
@@ -359,8 +432,7 @@ void check_geometry(const std::array<double, 3>& spacing, const std::array<doubl
 }
 
 Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing,
-                   const std::array<double, 3>& origin, std::vector<double> values,
-                   const std::string& path) {
+                   const std::array<double, 3>& origin, Samples values, const std::string& path) {
   const std::size_t n = checked_sample_count(dims, path);
   check_geometry(spacing, origin, path);
   if (values.size() != n) fail(path, "internal error: sample count mismatch");

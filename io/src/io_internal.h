@@ -110,6 +110,9 @@ void convert_samples(const char* in, std::size_t count, SampleType type, bool bi
 // ends early ("truncated") or a sample is NaN/Inf.
 std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big_endian,
                                    std::size_t n, const std::string& path);
+// decode_samples keeping the samples in `type` (only the byte order is fixed); the same errors.
+Samples decode_stored_samples(ByteSource& source, SampleType type, bool big_endian, std::size_t n,
+                              const std::string& path);
 // n whitespace-separated numbers from text (NRRD/VTK ascii).
 std::vector<double> decode_ascii_samples(std::string_view text, std::size_t n,
                                          const std::string& path);
@@ -119,8 +122,7 @@ void check_geometry(const std::array<double, 3>& spacing, const std::array<doubl
                     const std::string& path);
 // Checks spacing (finite, > 0), origin (finite) and sizes, and assembles the Volume.
 Volume make_volume(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing,
-                   const std::array<double, 3>& origin, std::vector<double> values,
-                   const std::string& path);
+                   const std::array<double, 3>& origin, Samples values, const std::string& path);
 
 // Reduces an N-D size list to 3-D: N in 1..max, axes past the third must be 1.
 std::array<std::size_t, 3> to_3d_dims(const std::vector<std::size_t>& sizes,

@@ -51,7 +51,10 @@ class StoredLayers : public LayerSource {
     detail::scale_samples(layout_, out, count * plane, k0 * plane);
   }
 
-  std::size_t stored_sample_bytes() const final { return sample_type_size(layout_.type); }
+  // What read_volume keeps: the stored type, doubles after NIfTI scaling.
+  std::size_t stored_sample_bytes() const final {
+    return layout_.scaled ? sizeof(double) : sample_type_size(layout_.type);
+  }
 
  protected:
   // Layers [k0, k0 + count) as stored into `stored` (count * layer_bytes_ bytes).
@@ -128,23 +131,19 @@ class InflateLayers final : public StoredLayers {
 // A volume read whole by its format's reader, served from memory.
 class WholeLayers final : public LayerSource {
  public:
-  WholeLayers(Volume volume, std::size_t stored_bytes, std::string path)
-      : volume_(std::move(volume)),
-        layers_(volume_),
-        stored_bytes_(stored_bytes),
-        path_(std::move(path)) {
+  WholeLayers(Volume volume, std::string path)
+      : volume_(std::move(volume)), layers_(volume_), path_(std::move(path)) {
     grid_ = layers_.grid();
   }
   void read_layers(std::size_t k0, std::size_t count, double* out) override {
     check_range(grid_, k0, count, path_);
     layers_.read_layers(k0, count, out);
   }
-  std::size_t stored_sample_bytes() const override { return stored_bytes_; }
+  std::size_t stored_sample_bytes() const override { return layers_.stored_sample_bytes(); }
 
  private:
   const Volume volume_;
   VolumeLayers layers_;  // on volume_
-  const std::size_t stored_bytes_;
   const std::string path_;
 };
 
@@ -157,8 +156,7 @@ std::unique_ptr<LayerSource> layers_of(VolumeLayout layout) {
     case detail::SampleEncoding::ascii:
       break;
   }
-  const std::size_t stored_bytes = sample_type_size(layout.type);
-  return std::make_unique<WholeLayers>(detail::read_layout(layout), stored_bytes, layout.path);
+  return std::make_unique<WholeLayers>(detail::read_layout(layout), layout.path);
 }
 
 }  // namespace
@@ -174,9 +172,7 @@ std::unique_ptr<LayerSource> open_volume_layers(const std::string& path) {
     case detail::VolumeFormat::vti:
       break;
   }
-  std::size_t stored_bytes = 0;
-  Volume volume = detail::read_vti_whole(path, stored_bytes);
-  return std::make_unique<WholeLayers>(std::move(volume), stored_bytes, path);
+  return std::make_unique<WholeLayers>(read_vti(path), path);
 }
 
 std::unique_ptr<LayerSource> open_raw_layers(const std::string& path, const RawOptions& options) {

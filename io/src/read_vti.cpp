@@ -10,9 +10,7 @@ namespace tptd::io {
 using detail::fail;
 using detail::quote;
 
-namespace detail {
-
-Volume read_vti_whole(const std::string& path, std::size_t& stored_sample_bytes) {
+Volume read_vti(const std::string& path) {
   const detail::VtkXml x = detail::scan_vtk_xml(path, "ImageData");
   if (x.pieces.size() > 1)
     fail(path,
@@ -57,17 +55,8 @@ Volume read_vti_whole(const std::string& path, std::size_t& stored_sample_bytes)
   if (const std::string* t = chosen->tag.attr("type"); t && (*t == "Int64" || *t == "UInt64"))
     fail(path, "unsupported VTK DataArray type " + quote(*t) +
                    " (64-bit integers do not convert exactly)");
-  auto values = detail::decode_vtk_array(x, *chosen, n, 1, "point data");
-  const std::string* type = chosen->tag.attr("type");
-  stored_sample_bytes = vtk_type_size(type ? *type : "");
+  Samples values = detail::decode_vtk_samples(x, *chosen, n, 1, "point data");
   return detail::make_volume(dims, spacing, origin, std::move(values), path);
-}
-
-}  // namespace detail
-
-Volume read_vti(const std::string& path) {
-  std::size_t stored_sample_bytes;
-  return detail::read_vti_whole(path, stored_sample_bytes);
 }
 
 }  // namespace tptd::io

@@ -40,17 +40,24 @@ void scale_samples(const VolumeLayout& layout, double* values, std::size_t count
 }
 
 Volume read_layout(const VolumeLayout& layout) {
-  std::vector<double> values;
+  Samples samples;
   if (layout.encoding == SampleEncoding::ascii) {
     const std::string text = layout.data->read_string(layout.data_offset, layout.data_size);
-    values = decode_ascii_samples(text, layout.samples, layout.data_label);
-  } else {
+    std::vector<double> values = decode_ascii_samples(text, layout.samples, layout.data_label);
+    scale_samples(layout, values.data(), values.size(), 0);
+    samples = std::move(values);
+  } else if (!layout.scaled) {  // kept in the stored type
     const auto source = open_samples(layout);
-    values =
+    samples = decode_stored_samples(*source, layout.type, layout.big_endian, layout.samples,
+                                    layout.data_label);
+  } else {  // NIfTI scaling makes doubles
+    const auto source = open_samples(layout);
+    std::vector<double> values =
         decode_samples(*source, layout.type, layout.big_endian, layout.samples, layout.data_label);
+    scale_samples(layout, values.data(), values.size(), 0);
+    samples = std::move(values);
   }
-  scale_samples(layout, values.data(), values.size(), 0);
-  return make_volume(layout.dims, layout.spacing, layout.origin, std::move(values), layout.path);
+  return make_volume(layout.dims, layout.spacing, layout.origin, std::move(samples), layout.path);
 }
 
 }  // namespace tptd::io::detail

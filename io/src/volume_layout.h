@@ -70,10 +70,6 @@ void scale_samples(const VolumeLayout& layout, double* values, std::size_t count
 // The whole volume (what read_nifti, read_nrrd, read_metaimage and read_raw return).
 Volume read_layout(const VolumeLayout& layout);
 
-// VTK ImageData has no layout (XML, base64, blocks): read whole, with the bytes per sample of
-// the array's stored type.
-Volume read_vti_whole(const std::string& path, std::size_t& stored_sample_bytes);
-
 // The format read_volume picks by extension; InputError "unknown volume format" otherwise.
 enum class VolumeFormat { nifti, nrrd, metaimage, vti };
 VolumeFormat volume_format(const std::string& path);

@@ -225,8 +225,8 @@ VtkXml scan_vtk_xml(const std::string& path, const char* expected_type) {
   return x;
 }
 
-std::vector<double> decode_vtk_array(const VtkXml& x, const VtkArray& array, std::size_t count,
-                                     std::size_t components, const std::string& what) {
+Samples decode_vtk_samples(const VtkXml& x, const VtkArray& array, std::size_t count,
+                           std::size_t components, const std::string& what) {
   const std::string& path = x.path;
   const std::string& file = x.file;
   const Tag& da = array.tag;
@@ -281,7 +281,7 @@ std::vector<double> decode_vtk_array(const VtkXml& x, const VtkArray& array, std
       Block{path, block, x.header_size, x.big_endian, x.zlib}.payload(needed);
   if (type.int64 == 0) {
     MemorySource source(payload.data(), payload.size());
-    return decode_samples(source, type.sample, x.big_endian, count, path);
+    return decode_stored_samples(source, type.sample, x.big_endian, count, path);
   }
   std::vector<double> out(count);
   const bool swap = x.big_endian != (std::endian::native == std::endian::big);
@@ -303,6 +303,11 @@ std::vector<double> decode_vtk_array(const VtkXml& x, const VtkArray& array, std
     }
   }
   return out;
+}
+
+std::vector<double> decode_vtk_array(const VtkXml& x, const VtkArray& array, std::size_t count,
+                                     std::size_t components, const std::string& what) {
+  return decode_vtk_samples(x, array, count, components, what).to_doubles();
 }
 
 }  // namespace tptd::io::detail

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tptd/samples.h"
 #include "xml_scan.h"
 
 namespace tptd::io::detail {
@@ -43,6 +44,9 @@ VtkXml scan_vtk_xml(const std::string& path, const char* expected_type);
 // magnitude). NaN/Inf are errors. `what` names the array in messages.
 std::vector<double> decode_vtk_array(const VtkXml& xml, const VtkArray& array, std::size_t count,
                                      std::size_t components, const std::string& what);
+// decode_vtk_array keeping a binary array's stored type (ascii and 64-bit integers: float64).
+Samples decode_vtk_samples(const VtkXml& xml, const VtkArray& array, std::size_t count,
+                           std::size_t components, const std::string& what);
 
 // Bytes per value of a DataArray type ("Float32": 4, ...); 0 for an unknown type.
 std::size_t vtk_type_size(const std::string& type);

@@ -46,17 +46,22 @@ std::vector<double> sweep(LayerSource& source, std::size_t h) {
 }
 
 // Every slab height on a fresh source each: the samples equal `expected` (the values the test
-// writer stored) and read_volume's, the grid equals read_volume's.
+// writer stored) and read_volume's, the grid equals read_volume's. read_volume keeps the samples
+// as `kept` (the file's type, or float64 where the reader makes doubles), in exactly
+// nx * ny * nz * sizeof(kept) bytes, and the source's memory estimate says so.
 void expect_sweeps_equal(const std::function<std::unique_ptr<LayerSource>()>& open,
-                         const Volume& expected, const Volume& whole, std::size_t stored_bytes) {
-  ASSERT_EQ(expected.values, whole.values);
+                         const Volume& expected, const Volume& whole, SampleType kept) {
+  EXPECT_EQ(whole.values.type(), kept);
+  EXPECT_EQ(whole.values.bytes(),
+            whole.dims[0] * whole.dims[1] * whole.dims[2] * sample_type_size(kept));
+  ASSERT_EQ(expected.values.to_doubles(), whole.values.to_doubles());
   for (std::size_t h : {std::size_t{1}, std::size_t{2}, std::size_t{3}, kDims[2] - 1}) {
     SCOPED_TRACE("h = " + std::to_string(h));
     const auto source = open();
     EXPECT_EQ(source->grid().dims, whole.dims);
     EXPECT_EQ(source->grid().spacing, whole.spacing);
     EXPECT_EQ(source->grid().origin, whole.origin);
-    EXPECT_EQ(source->stored_sample_bytes(), stored_bytes);
+    EXPECT_EQ(source->stored_sample_bytes(), sample_type_size(kept));
     const std::vector<double> got = sweep(*source, h);
     ASSERT_EQ(got.size(), expected.values.size());
     for (std::size_t i = 0; i < got.size(); ++i)
@@ -64,9 +69,8 @@ void expect_sweeps_equal(const std::function<std::unique_ptr<LayerSource>()>& op
   }
 }
 
-void expect_file_sweeps_equal(const std::string& path, const Volume& expected, SampleType stored) {
-  expect_sweeps_equal([&] { return open_volume_layers(path); }, expected, read_volume(path),
-                      sample_type_size(stored));
+void expect_file_sweeps_equal(const std::string& path, const Volume& expected, SampleType kept) {
+  expect_sweeps_equal([&] { return open_volume_layers(path); }, expected, read_volume(path), kept);
 }
 
 TEST(VolumeLayers, RawEveryTypeBothByteOrdersSweepsExactly) {
@@ -78,8 +82,7 @@ TEST(VolumeLayers, RawEveryTypeBothByteOrdersSweepsExactly) {
       const std::string path = dir.file("v.raw");
       write_bytes(path, std::string(17, 'h') + encode_samples(v, t, big));
       const RawOptions o = raw_options(v, t, big, 17);
-      expect_sweeps_equal([&] { return open_raw_layers(path, o); }, v, read_raw(path, o),
-                          sample_type_size(t));
+      expect_sweeps_equal([&] { return open_raw_layers(path, o); }, v, read_raw(path, o), t);
     }
 }
 
@@ -112,7 +115,7 @@ TEST(VolumeLayers, NiftiScalingAppliedPerLayer) {
     o.inter = -3.0f;
     o.gzip = gz;
     write_bytes(dir.file("s.nii"), make_nifti(v, o));
-    expect_file_sweeps_equal(dir.file("s.nii"), v, SampleType::int16);
+    expect_file_sweeps_equal(dir.file("s.nii"), v, SampleType::float64);  // scaled: doubles
   }
 }
 
@@ -128,7 +131,8 @@ TEST(VolumeLayers, NrrdEveryTypeAndEncodingAttachedSweepsExactly) {
         o.encoding = enc;
         o.big_endian = big;
         write_bytes(dir.file("v.nrrd"), make_nrrd(v, o));
-        expect_file_sweeps_equal(dir.file("v.nrrd"), v, t);
+        const bool text = std::string(enc) == "ascii";  // ascii: doubles
+        expect_file_sweeps_equal(dir.file("v.nrrd"), v, text ? SampleType::float64 : t);
       }
 }
 
@@ -143,7 +147,9 @@ TEST(VolumeLayers, NrrdDetachedDataFileWithSkipsSweepsExactly) {
     o.data_file = std::string("v.") + enc;
     write_bytes(dir.file("v.nhdr"), make_nrrd(v, o) + "line skip: 2\n");
     write_bytes(dir.file(o.data_file), "junk\nmore junk\n" + nrrd_data(v, o));
-    expect_file_sweeps_equal(dir.file("v.nhdr"), v, SampleType::uint16);
+    const bool text = std::string(enc) == "ascii";  // ascii: doubles
+    expect_file_sweeps_equal(dir.file("v.nhdr"), v,
+                             text ? SampleType::float64 : SampleType::uint16);
   }
   const Volume v = sample_volume(SampleType::float64, kDims);
   NrrdOptions o;
@@ -197,7 +203,8 @@ TEST(VolumeLayers, VtiEveryTypeSweepsExactly) {
       o.format = format;
       o.zlib = std::string(format) == "binary";
       write_bytes(dir.file("v.vti"), make_vti(v, o));
-      expect_file_sweeps_equal(dir.file("v.vti"), v, t);
+      const bool text = std::string(format) == "ascii";  // ascii: doubles
+      expect_file_sweeps_equal(dir.file("v.vti"), v, text ? SampleType::float64 : t);
     }
 }
 
@@ -477,7 +484,7 @@ TEST(VolumeLayers, DamagedFilesGiveReadVolumesSamplesOrItsError) {
       const auto s = open_volume_layers(path);
       const std::vector<double> got = sweep(*s, 2);
       EXPECT_EQ(s->grid().dims, whole.dims) << path;
-      EXPECT_EQ(got, whole.values) << path;
+      EXPECT_EQ(got, whole.values.to_doubles()) << path;
     } catch (const InputError& e) {
       layers_error = e.what();
     }

@@ -35,7 +35,8 @@ class LayerSource {
   // @param[out] out    count * dims[0] * dims[1] doubles
   virtual void read_layers(std::size_t k0, std::size_t count, double* out) = 0;
 
-  // Bytes per sample as stored (1 for uint8 ... 8 for float64); for memory estimates only.
+  // Bytes per sample of the volume held whole in memory (io::read_volume's Samples: 1 for uint8
+  // ... 8 for float64 and for anything a reader makes doubles of); for memory estimates only.
   virtual std::size_t stored_sample_bytes() const = 0;
 
  protected:

@@ -31,7 +31,8 @@ namespace tptd::io {
 // By extension exactly as read_volume: .nii .nii.gz .nrrd .nhdr .mha .mhd .vti.
 // @param[in] path  the file; a header (.nhdr, .mhd) may name a data file beside it
 // @return  the source: grid() with the file's dims, spacing and origin; stored_sample_bytes() the
-//          bytes per sample of the file's type
+//          bytes per sample read_volume keeps (the file's type; 8 after NIfTI scaling and for
+//          ascii or 64-bit integer data)
 // @throws InputError  for an unknown extension, anything read_volume refuses in the header, a
 //                     missing data file or data shorter than the samples (uncompressed)
 std::unique_ptr<LayerSource> open_volume_layers(const std::string& path);
