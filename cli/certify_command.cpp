@@ -329,7 +329,8 @@ int run_certify(const std::vector<std::string>& args) {
   r.mesh_file = c.mesh;
 
   stage("reading the volume");
-  const Volume v = load_volume(va, r.t_read);
+  Volume v = load_volume(va, r.t_read);
+  v.values = std::move(v.values).to_doubles();  // verify's Grid reads one sample at a time
   r.dims = v.dims;
   const auto [lo_it, hi_it] = std::minmax_element(v.values.begin(), v.values.end());
   const double lo = *lo_it, hi = *hi_it;

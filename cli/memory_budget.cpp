@@ -82,7 +82,8 @@ RunPlan plan_run(const VolumeArgs& a, std::string_view command, const VolumeGrid
       double(grid.dims[0] - 1) * double(grid.dims[1] - 1) * double(grid.dims[2] - 1);
   const OutputEstimate est = output_estimate(command);
   RunPlan plan;
-  const double in_memory = samples * double(sizeof(double) + stored_bytes) + cells * est.in_memory;
+  // The samples as read_volume keeps them (their stored type), then the output.
+  const double in_memory = samples * double(stored_bytes) + cells * est.in_memory;
   plan.in_memory_bytes = static_cast<std::size_t>(std::min(in_memory, 1e19));
   const std::string source = a.synthetic.empty() ? a.input : "synthetic:" + a.synthetic;
   if (!must_stream && in_memory <= double(limit)) return plan;

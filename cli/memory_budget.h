@@ -33,7 +33,9 @@ struct RunPlan {
   std::size_t in_memory_bytes = 0;  // the estimate for the whole-volume path
 };
 
-// Decides, for a volume of `grid` stored with `stored_bytes` per sample: in memory when it fits in
+// Decides, for a volume of `grid` held with `stored_bytes` per sample (LayerSource's
+// stored_sample_bytes: read_volume keeps the file's type), and an output estimated at
+// output_estimate(command).in_memory bytes per cell: in memory when it fits in
 // `limit` and nothing asks for streaming (a .pvtu output, --slab-layers, several ranks); else
 // streamed when the output can be (.pvtu .msh .mesh .ply .obj or none), with a slab height that
 // fits; else throws std::runtime_error with the one-line reason and the options that make it fit.
