@@ -1,9 +1,9 @@
 #pragma once
-// Reading scalar volumes. Every reader returns a tptd::Volume with values converted exactly to
-// double, x fastest, and throws InputError("<path>: <problem>") on any bad input. See
-// docs/file-formats.md for what each format supports.
-// Every reader refuses a size 0 axis, more than kMaxSamples samples, a spacing not finite and > 0,
-// a non-finite origin and NaN/Inf samples.
+// Reading scalar volumes. Every reader returns a tptd::Volume with its samples in the file's type
+// (core's Samples; doubles after NIfTI scaling and for ascii data), x fastest, and throws
+// InputError("<path>: <problem>") on any bad input. See docs/file-formats.md for what each format
+// supports. Every reader refuses a size 0 axis, more than kMaxSamples samples, a spacing not finite
+// and > 0, a non-finite origin and NaN/Inf samples.
 //
 // Start here for tptd_io (namespace tptd::io), the file formats: read_volume (here) and read_raw
 // read volumes (read_volume_layers.h reads them z layer by layer); write_mesh.h writes TetMesh /
@@ -32,7 +32,7 @@ bool parse_sample_type(std::string_view name, SampleType& out);
 std::string_view sample_type_name(SampleType type);  // the inverse of parse_sample_type
 std::size_t sample_type_size(SampleType type);       // bytes per sample: 1, 2, 4 or 8
 
-// The largest volume any reader accepts: 2^34 samples (128 GiB of doubles).
+// The largest volume any reader accepts: 2^34 samples (16 GiB of uint8, 128 GiB of doubles).
 inline constexpr std::size_t kMaxSamples = std::size_t{1} << 34;
 
 struct RawOptions {

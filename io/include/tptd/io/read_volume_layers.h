@@ -14,7 +14,8 @@
 //   buffers): NIfTI .nii.gz, NRRD gzip encoding, MetaImage CompressedData. Skipped layers are
 //   inflated and discarded; asking again for the last layer served is free; asking for an
 //   earlier one starts the stream over;
-// - whole, by the format's reader, then served from memory (the whole volume as doubles): VTK
+// - whole, by the format's reader, then served from memory (the whole volume as read_volume keeps
+// it): VTK
 //   ImageData (.vti: XML, base64, appended and compressed blocks), NRRD ascii encoding and
 //   MetaImage ascii data (BinaryData = False).
 // Errors are InputError("<path>: <problem>") as read_volume's; a short or corrupt compressed

@@ -35,7 +35,7 @@ tptd::Volume VolumeFromImage(vtkImageData* image, vtkDataArray* scalars) {
   if (std::size_t(count) != v.dims[0] * v.dims[1] * v.dims[2])
     throw std::invalid_argument("the scalars are not point data of the whole image");
   // VTK's point order is x fastest, as tptd's.
-  std::vector<double> values(std::size_t(count));
+  std::vector<double> values(static_cast<std::size_t>(count));
   for (vtkIdType i = 0; i < count; ++i) values[std::size_t(i)] = scalars->GetComponent(i, 0);
   v.values = std::move(values);
   tptd::volume::check_volume(v);
