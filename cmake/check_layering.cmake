@@ -25,8 +25,8 @@ set(allowed_cli cli cases verify volume io core text fuzz)
 # io sees core's plain types and nothing else of it, and the two streaming interfaces it
 # implements, which hold nothing but plain types (LayerSource: read_volume_layers.h; the mesh
 # sinks: write_mesh_stream.h).
-set(core_types_headers tptd/mesh.h tptd/volume.h tptd/geometry.h tptd/layer_source.h
-    tptd/mesh_sink.h)
+set(core_types_headers tptd/mesh.h tptd/volume.h tptd/samples.h tptd/geometry.h
+    tptd/layer_source.h tptd/mesh_sink.h)
 set(libraries core text io volume verify cases fuzz cli)
 
 set(violations "")

@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
                       for (std::size_t k = 0; k < 64; ++k)
                         for (std::size_t j = 0; j < 64; ++j)
                           for (std::size_t i = 0; i < 64; ++i)
-                            v.values[i + 64 * (j + 64 * k)] = full.at(o[0] + i, o[1] + j, o[2] + k);
+                            v.values.doubles()[i + 64 * (j + 64 * k)] =
+                                full.at(o[0] + i, o[1] + j, o[2] + k);
                       return v;
                     },
                     80.1, INFINITY});
