@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "chunk_vertices.h"
+#include "edge_cut.h"
 #include "grid_cell.h"
 #include "tptd/decomposition.h"
 #include "tptd/geometry.h"
@@ -75,7 +76,7 @@ class CellVertices {
   std::uint32_t cut_id(const Base& a, const Base& b, int level, double value) {
     const VertexKey key{a.key, (b.key << 1) | std::uint64_t(level)};
     return out_->shared(key, a.flags & b.flags, value, [&] {
-      const double t = (value - a.value) / (b.value - a.value);
+      const double t = edge_cut_parameter(a.value, b.value, value);
       return Point3{a.pos[0] + t * (b.pos[0] - a.pos[0]), a.pos[1] + t * (b.pos[1] - a.pos[1]),
                     a.pos[2] + t * (b.pos[2] - a.pos[2])};
     });
