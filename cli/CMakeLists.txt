@@ -65,7 +65,7 @@ if(TPTD_BUILD_TESTS AND TARGET tptd_verify)
   # read back with --mesh.
   add_test(NAME cli.certify_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_cli_test.sh $<TARGET_FILE:tptd>)
   add_test(NAME cli.certify_reads_our_meshes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_roundtrip_test.sh $<TARGET_FILE:tptd>)
-  add_test(NAME cli.certify_open_findings_c1_c2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_findings_test.sh $<TARGET_FILE:tptd>)
+  add_test(NAME cli.certify_findings_c1_c2_c3 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_findings_test.sh $<TARGET_FILE:tptd>)
   # Singular isovalues: clean meshes of the side below at saddle and sample values, certified
   add_test(NAME cli.certify_singular_isovalues COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_singular_test.sh $<TARGET_FILE:tptd>)
   if(TARGET tptd_fuzz)

@@ -6,7 +6,8 @@
 # nearest to 80.3 (5650610157466419/70368744177664) is regular but 1.4e-15 below it; the face
 # saddle's double value is that double itself. Fixed by the lift off the levels
 # (volume/src/level_lift.h): this cell now certifies, clean (and so does all of ch2 at that
-# double, docs/audit.md). C2 (open): extreme magnitudes, recorded exactly as found. C3 (fixed): below.
+# double, docs/audit.md). C2 (fixed): extreme magnitudes made the cut points NaN; below. C3 (fixed):
+# below.
 set -u
 tptd=$1
 dir=$(mktemp -d)
@@ -36,18 +37,21 @@ done
 "$tptd" certify "${cell[@]}" --iso $w --scheme 5fold >/dev/null; s=$?
 [ $s = 0 ] && echo "ok: 5fold (no face saddle vertex) is clean there" || { echo "FAIL: 5fold: exit $s, want 0"; fail=1; }
 
-# Open finding C2: extreme magnitudes overflow the vertex arithmetic: a NaN vertex in the mesh.
+# Finding C2 (fixed): values near +-DBL_MAX made the cut-point differences overflow, and the mesh
+# had a NaN vertex (volume/src/edge_cut.h). The smallest reproducer now certifies, clean.
 python3 -c 'import struct, sys; sys.stdout.buffer.write(struct.pack("<8d", 1.7976931348623157e+308, -2, -1,
     -1.7976931348623157e+308, -5e-324, -4.97342764e-316, 0, -6.63123685e-316))' >"$dir/extreme.raw"
 for scheme in tptd std; do
   "$tptd" certify "$dir/extreme.raw" --dims 2,2,2 --type float64 --iso -7.11008579585075e+299 \
     --scheme $scheme --json >"$dir/out.json"; s=$?
-  python3 - "$dir/out.json" "$s" <<'PY' && echo "ok: $scheme: C2 reproduced" || { echo "FAIL: $scheme: C2 not as recorded"; fail=1; }
+  python3 - "$dir/out.json" "$s" <<'PY' && echo "ok: $scheme: C2 cell finite, certified" || { echo "FAIL: $scheme: C2 cell"; fail=1; }
 import json, sys
 d = json.load(open(sys.argv[1]))
-assert sys.argv[2] == "1", "exit " + sys.argv[2]
+assert sys.argv[2] == "0", "exit " + sys.argv[2]
 assert d["trilinear"]["betti"] == [1, 0, 0], d["trilinear"]
-assert d["differs"] == ["non_finite_coordinates"] and d["mesh"]["non_finite_points"] >= 1, d["mesh"]
+m = d["mesh"]
+assert m["non_finite_points"] == 0 and m["betti_claimed"] and m["betti"] == [1, 0, 0], m
+assert d["differs"] == [], d
 PY
 done
 # C3: TPTD at a regular isovalue 2^-20 above a value three corners share (ch2 cell (79, 94, 60),
