@@ -373,6 +373,7 @@ int run_certify(const std::vector<std::string>& args) {
   double t0 = now();
   verify::GlobalOptions go;
   go.nudge = c.nudge;
+  go.threads = va.threads;
   for (Threshold& t : r.thresholds) {
     // The requested value first (a critical one is reported or, with --nudge, moved) ...
     t.result = verify::global_topology(v, t.exact, go);

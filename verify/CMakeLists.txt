@@ -16,6 +16,7 @@ add_library(tptd_verify STATIC
   src/method_comparison.cpp
   src/global_exact.cpp
   src/global_topology.cpp
+  src/monotone_cell.cpp
   src/mesh_topology.cpp
   src/cell_pieces.cpp)
 target_include_directories(tptd_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -257,6 +257,24 @@ CellLocation locate_with(const IsoValue::Impl& wv, const Cell& cell, const Exact
   return out;
 }
 
+template <class N>
+CellCandidates candidates_with(const IsoValue::Impl& wv, const Cell& cell) {
+  CellNumbers<N> cn;
+  cn.compute(cell, nullptr);
+  const typename N::FT w = N::from_w(wv);
+  CellCandidates out;
+  for (const auto& it : cn.items) {
+    const int s = cn.compare(it.value, w);
+    if (s == 0) {
+      out.at_w = it.kind;
+      out.face = it.face;
+      return out;
+    }
+    if (it.face >= 0) out.face_saddle[it.face] = s;
+  }
+  return out;
+}
+
 // A dyadic rational with the fewest bits strictly inside (lo, hi) (doubles, lo < hi), or nullopt.
 std::optional<double> simplest_dyadic(double lo, double hi) {
   if (!(lo < hi)) return std::nullopt;
@@ -304,6 +322,20 @@ CellLocation locate_in_cell(const IsoValue& w, const Cell& cell, const ExactAnal
     }
   }
   CellLocation out = locate_with<ExactNumbers>(w.impl(), cell, analysis);
+  out.exact = true;
+  return out;
+}
+
+CellCandidates cell_candidates(const IsoValue& w, const Cell& cell, bool force_exact) {
+  const FenvGuard guard;
+  if (!force_exact) {
+    try {
+      CGAL::Protect_FPU_rounding<true> protect;
+      return candidates_with<IntervalNumbers>(w.impl(), cell);
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+    }
+  }
+  CellCandidates out = candidates_with<ExactNumbers>(w.impl(), cell);
   out.exact = true;
   return out;
 }

@@ -46,6 +46,18 @@ struct CellLocation {
 CellLocation locate_in_cell(const IsoValue& w, const Cell& cell, const ExactAnalysis& analysis,
                             bool force_exact);
 
+// The critical-value candidates of one cell exactly as locate_in_cell compares them with w (the
+// corner values, the face saddles strictly inside a face, the body and degenerate candidates, in
+// that order), computed without an analysis, for the fast path of monotone cells.
+struct CellCandidates {
+  const char* at_w = nullptr;        // the kind of the first candidate equal to w, or nullptr
+  int face = -1;                     // its face, when it is a face saddle
+  std::array<int, 6> face_saddle{};  // sign(saddle value - w) of a face whose saddle is strictly
+                                     // inside it (0 for the other faces); filled when !at_w
+  bool exact = false;                // GMP was needed
+};
+CellCandidates cell_candidates(const IsoValue& w, const Cell& cell, bool force_exact);
+
 // A face with corners g00, g10, g11, g01 (cyclic) whose corners alternate in sign at w (so the
 // bilinear saddle is strictly inside): sign(saddle value - w), exact. *exact set when GMP was
 // needed.

@@ -16,10 +16,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "global_exact.h"
+#include "monotone_cell.h"
 #include "tptd/verify/exact_analysis.h"
 #include "union_find.h"
 
@@ -46,9 +50,141 @@ struct Run {
   std::string message;
   CriticalWitness witness;
   Betti plus, minus, surface;
-  std::size_t cells = 0, crossing = 0, exact = 0, method_c = 0, alternating = 0;
+  std::size_t cells = 0, crossing = 0, exact = 0, method_c = 0, alternating = 0, monotone = 0;
   std::string regular_below, regular_above;
 };
+
+// The cell pass over the cell layers k0 <= k < k1: one thread's share, merged in layer order.
+struct Slab {
+  std::size_t k0 = 0, k1 = 0;
+  long long chi_plus = 0, chi_minus = 0;
+  std::size_t crossing = 0, exact = 0, method_c = 0, monotone = 0;
+  bool critical = false, undecided = false;  // critical: a cell here (or a sample) is critical
+  CriticalWitness witness;                   // the first critical cell here
+  std::string message;                       // the first undecided cell here
+  std::vector<Cell> touching;  // cells whose corner range contains w (for the regular neighbours)
+  std::unique_ptr<UnionFind> uf;  // the vertices of planes k0 .. k1, numbered from plane k0
+  std::exception_ptr error;
+};
+
+struct CellPass {
+  const Grid& g;
+  const detail::IsoValue& iso;
+  const GlobalOptions& opt;
+  const std::vector<std::int8_t>& side;
+  bool sample_critical;
+
+  void run(Slab& s) const {
+    try {
+      cells(s);
+    } catch (...) {
+      s.error = std::current_exception();
+    }
+  }
+
+  void cells(Slab& s) const {
+    const std::size_t nx = g.dims[0], ny = g.dims[1];
+    auto id = [&](std::size_t i, std::size_t j, std::size_t k) { return i + nx * (j + ny * k); };
+    const std::size_t base = id(0, 0, s.k0);
+    s.uf = std::make_unique<UnionFind>(nx * ny * (s.k1 + 1 - s.k0));
+    UnionFind& uf = *s.uf;
+    bool critical = sample_critical;
+    auto cell_name = [](std::size_t i, std::size_t j, std::size_t k) {
+      return "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
+             "): ";
+    };
+    for (std::size_t k = s.k0; k < s.k1; ++k)
+      for (std::size_t j = 0; j + 1 < ny; ++j)
+        for (std::size_t i = 0; i + 1 < nx; ++i) {
+          std::array<std::size_t, 8> corner;
+          int pos = 0, neg = 0;
+          for (int c = 0; c < 8; ++c) {
+            corner[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+            pos += side[corner[c]] > 0;
+            neg += side[corner[c]] < 0;
+          }
+          if (pos == 8) {
+            s.chi_plus += 1;  // U+ n C = C, U- n C empty
+            continue;
+          }
+          if (neg == 8) {
+            s.chi_minus += 1;
+            continue;
+          }
+          Cell cell;
+          for (int c = 0; c < 8; ++c) cell.values[c] = g.values[corner[c]];
+          s.touching.push_back(cell);
+          if (pos + neg < 8) continue;  // a corner equals w: critical (reported by the caller)
+          ++s.crossing;
+          auto add = [&](const Topology& t) {
+            s.chi_plus += t.plus.betti.b0 - t.plus.betti.b1 + t.plus.betti.b2;
+            s.chi_minus += t.minus.betti.b0 - t.minus.betti.b1 + t.minus.betti.b2;
+            for (int c = 0; c < 8; ++c) {
+              if (t.plus.corners[c] >= 0)
+                uf.unite(corner[c] - base, corner[t.plus.corners[c]] - base);
+              if (t.minus.corners[c] >= 0)
+                uf.unite(corner[c] - base, corner[t.minus.corners[c]] - base);
+            }
+          };
+          // The fast path (fact 8): F monotone along an axis of the cell and w none of the
+          // cell's critical-value candidates (else the exact analysis below reports it).
+          if (opt.fast_cells) {
+            const detail::MonotoneAxis m = detail::monotone_axis(cell.values);
+            if (m.axis >= 0) {
+              const detail::CellCandidates cc = detail::cell_candidates(iso, cell, opt.force_exact);
+              if (!cc.at_w) {
+                ++s.monotone;
+                if (cc.exact) ++s.exact;
+                if (critical) continue;
+                std::array<int, 8> sides;
+                for (int c = 0; c < 8; ++c) sides[c] = side[corner[c]];
+                add(detail::monotone_cell_topology(m, sides, cc.face_saddle));
+                continue;
+              }
+            }
+          }
+          AnalysisOptions ao;
+          ao.force_exact = opt.force_exact;
+          ao.validity = false;
+          const ExactAnalysis a = analyze_exact(cell, nullptr, ao);
+          const detail::CellLocation loc = detail::locate_in_cell(iso, cell, a, opt.force_exact);
+          if (loc.exact || !a.filtered) ++s.exact;
+          if (loc.kind == detail::CellLocation::critical) {
+            if (!critical) {
+              critical = s.critical = true;
+              s.witness.kind = loc.what;
+              s.witness.where = {i, j, k};
+              s.witness.face = loc.face;
+            }
+            continue;
+          }
+          if (loc.kind == detail::CellLocation::unlocated) {
+            if (!s.undecided) s.message = cell_name(i, j, k) + loc.what;
+            s.undecided = true;
+            continue;
+          }
+          if (critical) continue;
+          Topology t = morse_topology(a)[loc.interval];
+          if (!t.decided()) {
+            t = mc33_topology(a)[loc.interval];
+            ++s.method_c;
+            if (!t.decided()) {
+              if (!s.undecided)
+                s.message =
+                    cell_name(i, j, k) + "neither method M nor method C decides: " + t.reason;
+              s.undecided = true;
+              continue;
+            }
+          }
+          add(t);
+        }
+  }
+};
+
+unsigned thread_count(unsigned requested, std::size_t layers) {
+  unsigned t = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
+  return unsigned(std::min<std::size_t>(t, layers));
+}
 
 Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
   Run run;
@@ -66,79 +202,62 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
       run.witness.where = {v % nx, (v / nx) % ny, v / (nx * ny)};
     }
   }
-  UnionFind uf(n);
+  run.cells = (nx - 1) * (ny - 1) * (nz - 1);
+  // The cell layers split into contiguous slabs, one per thread; every slab result is merged in
+  // layer order, so the result does not depend on the thread count.
+  const unsigned threads = thread_count(opt.threads, nz - 1);
+  std::vector<Slab> slabs(threads);
+  for (unsigned t = 0; t < threads; ++t) {
+    slabs[t].k0 = (nz - 1) * t / threads;
+    slabs[t].k1 = (nz - 1) * (t + 1) / threads;
+  }
+  const CellPass pass{g, iso, opt, side, sample_critical};
+  if (threads == 1) {
+    pass.run(slabs[0]);
+  } else {
+    std::vector<std::thread> workers;
+    for (unsigned t = 0; t < threads; ++t)
+      workers.emplace_back([&pass, &slabs, t]() { pass.run(slabs[t]); });
+    for (std::thread& th : workers) th.join();
+  }
+  for (const Slab& s : slabs)
+    if (s.error) std::rethrow_exception(s.error);
   long long chi_cells_plus = 0, chi_cells_minus = 0;
   bool critical = sample_critical, undecided = false;
-  std::vector<Cell> touching;  // cells whose corner range contains w (for the regular neighbours)
-  run.cells = (nx - 1) * (ny - 1) * (nz - 1);
-  for (std::size_t k = 0; k + 1 < nz; ++k)
-    for (std::size_t j = 0; j + 1 < ny; ++j)
-      for (std::size_t i = 0; i + 1 < nx; ++i) {
-        std::array<std::size_t, 8> corner;
-        int pos = 0, neg = 0;
-        for (int c = 0; c < 8; ++c) {
-          corner[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-          pos += side[corner[c]] > 0;
-          neg += side[corner[c]] < 0;
-        }
-        if (pos == 8) {
-          chi_cells_plus += 1;  // U+ n C = C, U- n C empty
-          continue;
-        }
-        if (neg == 8) {
-          chi_cells_minus += 1;
-          continue;
-        }
-        Cell cell;
-        for (int c = 0; c < 8; ++c) cell.values[c] = g.values[corner[c]];
-        touching.push_back(cell);
-        if (pos + neg < 8) continue;  // a corner equals w: critical (reported above)
-        ++run.crossing;
-        AnalysisOptions ao;
-        ao.force_exact = opt.force_exact;
-        ao.validity = false;
-        const ExactAnalysis a = analyze_exact(cell, nullptr, ao);
-        const detail::CellLocation loc = detail::locate_in_cell(iso, cell, a, opt.force_exact);
-        if (loc.exact || !a.filtered) ++run.exact;
-        if (loc.kind == detail::CellLocation::critical) {
-          if (!critical) {
-            critical = true;
-            run.witness.kind = loc.what;
-            run.witness.where = {i, j, k};
-            run.witness.face = loc.face;
-          }
-          continue;
-        }
-        if (loc.kind == detail::CellLocation::unlocated) {
-          if (!undecided)
-            run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-                          std::to_string(k) + "): " + loc.what;
-          undecided = true;
-          continue;
-        }
-        if (critical) continue;
-        Topology t = morse_topology(a)[loc.interval];
-        if (!t.decided()) {
-          t = mc33_topology(a)[loc.interval];
-          ++run.method_c;
-          if (!t.decided()) {
-            if (!undecided)
-              run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-                            std::to_string(k) +
-                            "): neither method M nor method C decides: " + t.reason;
-            undecided = true;
-            continue;
-          }
-        }
-        chi_cells_plus += t.plus.betti.b0 - t.plus.betti.b1 + t.plus.betti.b2;
-        chi_cells_minus += t.minus.betti.b0 - t.minus.betti.b1 + t.minus.betti.b2;
-        for (int c = 0; c < 8; ++c) {
-          if (t.plus.corners[c] >= 0)
-            uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.plus.corners[c]]));
-          if (t.minus.corners[c] >= 0)
-            uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.minus.corners[c]]));
-        }
+  std::vector<Cell> touching;
+  for (Slab& s : slabs) {
+    chi_cells_plus += s.chi_plus;
+    chi_cells_minus += s.chi_minus;
+    run.crossing += s.crossing;
+    run.exact += s.exact;
+    run.monotone += s.monotone;
+    // The serial pass skips method M and C after the first critical cell: so do the counts.
+    if (!critical) run.method_c += s.method_c;
+    if (s.critical && !critical) {
+      critical = true;
+      run.witness = s.witness;
+    }
+    if (s.undecided && !undecided) run.message = s.message;
+    undecided = undecided || s.undecided;
+    touching.insert(touching.end(), s.touching.begin(), s.touching.end());
+    s.touching = {};
+  }
+  // The vertex classes: the slabs' unions (one slab: its union-find is the grid's).
+  std::unique_ptr<UnionFind> grid_uf;
+  if (threads == 1) {
+    grid_uf = std::move(slabs[0].uf);
+  } else {
+    grid_uf = std::make_unique<UnionFind>(n);
+    for (Slab& s : slabs) {
+      const std::size_t base = id(0, 0, s.k0), count = s.uf->size();
+      for (std::size_t v = 0; v < count; ++v) {
+        const std::size_t r = s.uf->find(v);
+        if (r != v) grid_uf->unite(v + base, r + base);
       }
+      s.uf.reset();
+    }
+  }
+  UnionFind& uf = *grid_uf;
   if (critical) {
     run.status = GlobalStatus::critical;
     run.message = "the isovalue is a critical value (" + run.witness.kind + ")";
@@ -265,6 +384,7 @@ void fill(GlobalTopology& out, const Run& run) {
   out.exact_cells = run.exact;
   out.method_c_cells = run.method_c;
   out.alternating_faces = run.alternating;
+  out.monotone_cells = run.monotone;
   out.regular_below = run.regular_below;
   out.regular_above = run.regular_above;
 }

@@ -61,6 +61,11 @@ enum class Nudge : unsigned char {
 struct GlobalOptions {
   Nudge nudge = Nudge::none;
   bool force_exact = false;  // skip the interval filters (tests of the filter)
+  // Decide a crossing cell along one of whose axes F is monotone from one face (docs, fact 8)
+  // instead of the full exact analysis; off only to compare the two in tests.
+  bool fast_cells = true;
+  unsigned threads =
+      1;  // threads of the cell pass (0: all cores); the result does not depend on it
 };
 
 enum class GlobalStatus : unsigned char {
@@ -99,6 +104,7 @@ struct GlobalTopology {
   std::size_t exact_cells = 0;     // cells where some sign needed GMP (the interval filter failed)
   std::size_t method_c_cells = 0;  // cells decided by method C because method M was undecided
   std::size_t alternating_faces = 0;
+  std::size_t monotone_cells = 0;  // crossing cells decided by the monotone fast path
 };
 
 // Bad input is reported in the result (status bad_input and message), not thrown.
