@@ -93,6 +93,7 @@ struct CellNumbers {
   void compute(const Cell& cell, const ExactAnalysis* a) {
     std::array<FT, 8> v;
     for (int i = 0; i < 8; ++i) v[i] = N::ft(cell.values[i]);
+    items.reserve(16);  // 8 corners, at most 6 face saddles and 2 body values
     for (int i = 0; i < 8; ++i)
       items.push_back({{v[i], FT(0), false}, a ? a->corner_level[i] : -1, "sample", -1});
     // Face saddles strictly inside their faces.

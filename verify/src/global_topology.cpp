@@ -58,11 +58,12 @@ struct Run {
 struct Slab {
   std::size_t k0 = 0, k1 = 0;
   long long chi_plus = 0, chi_minus = 0;
-  std::size_t crossing = 0, exact = 0, method_c = 0, monotone = 0;
+  std::size_t crossing = 0, exact = 0, method_c = 0, monotone = 0, alternating = 0;
+  bool face_at_w = false;  // an alternating face whose saddle value is w (a contradiction unless
+                           // some cell is critical)
   bool critical = false, undecided = false;  // critical: a cell here (or a sample) is critical
   CriticalWitness witness;                   // the first critical cell here
   std::string message;                       // the first undecided cell here
-  std::vector<Cell> touching;  // cells whose corner range contains w (for the regular neighbours)
   std::unique_ptr<UnionFind> uf;  // the vertices of planes k0 .. k1, numbered from plane k0
   std::exception_ptr error;
 };
@@ -77,6 +78,7 @@ struct CellPass {
   void run(Slab& s) const {
     try {
       cells(s);
+      if (!s.critical && !s.undecided && !sample_critical) strata(s);
     } catch (...) {
       s.error = std::current_exception();
     }
@@ -111,11 +113,10 @@ struct CellPass {
             s.chi_minus += 1;
             continue;
           }
-          Cell cell;
-          for (int c = 0; c < 8; ++c) cell.values[c] = g.values[corner[c]];
-          s.touching.push_back(cell);
           if (pos + neg < 8) continue;  // a corner equals w: critical (reported by the caller)
           ++s.crossing;
+          Cell cell;
+          for (int c = 0; c < 8; ++c) cell.values[c] = g.values[corner[c]];
           auto add = [&](const Topology& t) {
             s.chi_plus += t.plus.betti.b0 - t.plus.betti.b1 + t.plus.betti.b2;
             s.chi_minus += t.minus.betti.b0 - t.minus.betti.b1 + t.minus.betti.b2;
@@ -179,7 +180,83 @@ struct CellPass {
           add(t);
         }
   }
+  // The lower strata of this slab's share (docs, fact 3), into its Euler sums: the vertex planes
+  // k0 <= k < k1 (and the last plane for the last slab) with their x- and y-edges and z-normal
+  // faces, and the z-edges and x-, y-normal faces of the cell layers k0 <= k < k1. Each edge
+  // whose ends are on one side unites them. Multiplicity of a stratum: 2 per axis along which it
+  // is interior (for the axes it does not span); boundary faces contribute nothing.
+  void strata(Slab& s) const {
+    const std::size_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2], plane = nx * ny;
+    const std::size_t base = plane * s.k0;
+    const std::size_t kend = s.k1 + 1 == nz ? nz : s.k1;
+    UnionFind& uf = *s.uf;
+    auto mult = [](std::size_t x, std::size_t n) { return x > 0 && x + 1 < n ? 2 : 1; };
+    auto chi = [&](int sd) -> long long& { return sd > 0 ? s.chi_plus : s.chi_minus; };
+    // An open face with corners a, b, c, d (cyclic): +1 in the set of its corners' sign (times
+    // 1 - 2) when all agree; when they alternate, -1 in the set whose diagonal the saddle joins.
+    auto face = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+      const int sa = side[a], sb = side[b], sc = side[c], sd = side[d];
+      if (sa == sb && sb == sc && sc == sd) {
+        chi(sa) += -1;  // (1 - 2) * (+1)
+        return;
+      }
+      if (!(sa == sc && sb == sd && sa != sb)) return;
+      ++s.alternating;
+      bool exact = false;
+      const int t = detail::face_saddle_vs(iso, g.values[a], g.values[b], g.values[c], g.values[d],
+                                           opt.force_exact, &exact);
+      if (t == 0) {
+        s.face_at_w = true;
+        return;
+      }
+      chi(t) += 1;  // (1 - 2) * (-1)
+    };
+    for (std::size_t k = s.k0; k < kend; ++k) {
+      const int mk = mult(k, nz);
+      const bool layer = k < s.k1;  // the cell layer k .. k+1 is this slab's
+      for (std::size_t j = 0; j < ny; ++j) {
+        const int mj = mult(j, ny);
+        for (std::size_t i = 0; i < nx; ++i) {
+          const int mi = mult(i, nx);
+          const std::size_t v = i + nx * (j + ny * k);
+          const int sd = side[v];
+          chi(sd) += 1 - mi * mj * mk;  // the vertex
+          auto edge = [&](std::size_t u, int m) {
+            if (side[u] != sd) return;
+            uf.unite(v - base, u - base);
+            chi(sd) += -(1 - m);
+          };
+          if (i + 1 < nx) edge(v + 1, mj * mk);
+          if (j + 1 < ny) edge(v + nx, mi * mk);
+          if (layer) edge(v + plane, mi * mj);
+          if (mk == 2 && i + 1 < nx && j + 1 < ny) face(v, v + 1, v + 1 + nx, v + nx);
+          if (layer && mi == 2 && j + 1 < ny) face(v, v + nx, v + nx + plane, v + plane);
+          if (layer && mj == 2 && i + 1 < nx) face(v, v + 1, v + 1 + plane, v + plane);
+        }
+      }
+    }
+  }
 };
+
+// The cells whose corner range contains w (some corner on each side, or at w), in cell order.
+std::vector<Cell> touching_cells(const Grid& g, const std::vector<std::int8_t>& side) {
+  const std::size_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+  std::vector<Cell> out;
+  for (std::size_t k = 0; k + 1 < nz; ++k)
+    for (std::size_t j = 0; j + 1 < ny; ++j)
+      for (std::size_t i = 0; i + 1 < nx; ++i) {
+        Cell cell;
+        int pos = 0, neg = 0;
+        for (int c = 0; c < 8; ++c) {
+          const std::size_t v = (i + (c & 1)) + nx * ((j + ((c >> 1) & 1)) + ny * (k + (c >> 2)));
+          cell.values[c] = g.values[v];
+          pos += side[v] > 0;
+          neg += side[v] < 0;
+        }
+        if (pos < 8 && neg < 8) out.push_back(cell);
+      }
+  return out;
+}
 
 unsigned thread_count(unsigned requested, std::size_t layers) {
   unsigned t = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
@@ -222,12 +299,11 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
   }
   for (const Slab& s : slabs)
     if (s.error) std::rethrow_exception(s.error);
-  long long chi_cells_plus = 0, chi_cells_minus = 0;
-  bool critical = sample_critical, undecided = false;
-  std::vector<Cell> touching;
+  long long chi_plus = 0, chi_minus = 0;
+  bool critical = sample_critical, undecided = false, face_at_w = false;
   for (Slab& s : slabs) {
-    chi_cells_plus += s.chi_plus;
-    chi_cells_minus += s.chi_minus;
+    chi_plus += s.chi_plus;
+    chi_minus += s.chi_minus;
     run.crossing += s.crossing;
     run.exact += s.exact;
     run.monotone += s.monotone;
@@ -239,9 +315,31 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
     }
     if (s.undecided && !undecided) run.message = s.message;
     undecided = undecided || s.undecided;
-    touching.insert(touching.end(), s.touching.begin(), s.touching.end());
-    s.touching = {};
+    run.alternating += s.alternating;
+    face_at_w = face_at_w || s.face_at_w;
   }
+  if (critical) {
+    run.status = GlobalStatus::critical;
+    run.alternating = 0;  // the serial pass stopped before the faces
+    run.message = "the isovalue is a critical value (" + run.witness.kind + ")";
+    double above = std::numeric_limits<double>::infinity(), below = -above;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (side[v] > 0) above = std::min(above, g.values[v]);
+      if (side[v] < 0) below = std::max(below, g.values[v]);
+    }
+    const std::vector<Cell> touching = touching_cells(g, side);
+    run.regular_above =
+        detail::regular_neighbour(iso, +1, touching, std::isfinite(above) ? &above : nullptr);
+    run.regular_below =
+        detail::regular_neighbour(iso, -1, touching, std::isfinite(below) ? &below : nullptr);
+    return run;
+  }
+  if (undecided) {
+    run.status = GlobalStatus::undecided;
+    run.alternating = 0;  // the serial pass stopped before the faces
+    return run;
+  }
+  if (face_at_w) throw std::logic_error("face saddle at w in a cell located as regular");
   // The vertex classes: the slabs' unions (one slab: its union-find is the grid's).
   std::unique_ptr<UnionFind> grid_uf;
   if (threads == 1) {
@@ -258,96 +356,16 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
     }
   }
   UnionFind& uf = *grid_uf;
-  if (critical) {
-    run.status = GlobalStatus::critical;
-    run.message = "the isovalue is a critical value (" + run.witness.kind + ")";
-    double above = std::numeric_limits<double>::infinity(), below = -above;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (side[v] > 0) above = std::min(above, g.values[v]);
-      if (side[v] < 0) below = std::max(below, g.values[v]);
-    }
-    run.regular_above =
-        detail::regular_neighbour(iso, +1, touching, std::isfinite(above) ? &above : nullptr);
-    run.regular_below =
-        detail::regular_neighbour(iso, -1, touching, std::isfinite(below) ? &below : nullptr);
-    return run;
-  }
-  if (undecided) {
-    run.status = GlobalStatus::undecided;
-    return run;
-  }
-  // Lower strata. Multiplicity of a stratum: 2 per axis along which it is interior (for the axes
-  // it does not span).
-  auto interior = [&](std::size_t x, std::size_t nmax) { return x > 0 && x + 1 < nmax; };
-  long long chi_plus = chi_cells_plus, chi_minus = chi_cells_minus;
-  // vertices
+  // components: 1 marks a root of a class, 2 a class that reaches the boundary
+  std::vector<std::uint8_t> root_flags(n, 0);
   for (std::size_t k = 0; k < nz; ++k)
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i < nx; ++i) {
-        const int mult =
-            (interior(i, nx) ? 2 : 1) * (interior(j, ny) ? 2 : 1) * (interior(k, nz) ? 2 : 1);
-        const std::size_t v = id(i, j, k);
-        (side[v] > 0 ? chi_plus : chi_minus) += 1 - mult;
+        const std::size_t v = id(i, j, k), r = uf.find(v);
+        root_flags[r] |= 1;
+        if (i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny || k + 1 == nz)
+          root_flags[r] |= 2;
       }
-  // edges (chi_c of an open edge inside the set: -1), with the union of their ends
-  const std::array<std::array<std::size_t, 3>, 3> step{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  for (int axis = 0; axis < 3; ++axis)
-    for (std::size_t k = 0; k + step[axis][2] < nz; ++k)
-      for (std::size_t j = 0; j + step[axis][1] < ny; ++j)
-        for (std::size_t i = 0; i + step[axis][0] < nx; ++i) {
-          const std::size_t a = id(i, j, k),
-                            b = id(i + step[axis][0], j + step[axis][1], k + step[axis][2]);
-          if (side[a] != side[b]) continue;
-          uf.unite(std::uint32_t(a), std::uint32_t(b));
-          int mult = 1;
-          const std::array<std::size_t, 3> p{i, j, k};
-          for (int o = 0; o < 3; ++o)
-            if (o != axis && interior(p[o], g.dims[o])) mult *= 2;
-          (side[a] > 0 ? chi_plus : chi_minus) += -(1 - mult);
-        }
-  // faces normal to `axis`: chi_c of the open face in the set: +1 when all four corners are, -1
-  // when the corners alternate and the diagonal of that sign is joined (face test), else 0.
-  // Boundary faces have multiplicity 1 and contribute nothing.
-  for (int axis = 0; axis < 3; ++axis) {
-    const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
-    for (std::size_t k = 0; k + (axis != 2) < nz; ++k)
-      for (std::size_t j = 0; j + (axis != 1) < ny; ++j)
-        for (std::size_t i = 0; i + (axis != 0) < nx; ++i) {
-          const std::array<std::size_t, 3> p{i, j, k};
-          if (!interior(p[axis], g.dims[axis])) continue;
-          auto at = [&](int du, int dv) {
-            std::array<std::size_t, 3> q = p;
-            q[ua] += du;
-            q[va] += dv;
-            return id(q[0], q[1], q[2]);
-          };
-          const std::size_t c00 = at(0, 0), c10 = at(1, 0), c11 = at(1, 1), c01 = at(0, 1);
-          const int s00 = side[c00], s10 = side[c10], s11 = side[c11], s01 = side[c01];
-          if (s00 == s10 && s10 == s11 && s11 == s01) {
-            (s00 > 0 ? chi_plus : chi_minus) += -1;  // (1 - 2) * (+1)
-            continue;
-          }
-          if (!(s00 == s11 && s10 == s01 && s00 != s10)) continue;
-          ++run.alternating;
-          bool exact = false;
-          const int s = detail::face_saddle_vs(iso, g.values[c00], g.values[c10], g.values[c11],
-                                               g.values[c01], opt.force_exact, &exact);
-          if (s == 0) throw std::logic_error("face saddle at w in a cell located as regular");
-          (s > 0 ? chi_plus : chi_minus) += 1;  // (1 - 2) * (-1)
-        }
-  }
-  // components
-  std::vector<std::uint8_t> root_flags(
-      n, 0);  // 1: a root of a class; 2: the class reaches the boundary
-  auto on_boundary = [&](std::size_t v) {
-    const std::size_t i = v % nx, j = (v / nx) % ny, k = v / (nx * ny);
-    return i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny || k + 1 == nz;
-  };
-  for (std::size_t v = 0; v < n; ++v) {
-    const std::uint32_t r = uf.find(std::uint32_t(v));
-    root_flags[r] |= 1;
-    if (on_boundary(v)) root_flags[r] |= 2;
-  }
   long long b0p = 0, b0m = 0, inner_p = 0, inner_m = 0;
   for (std::size_t v = 0; v < n; ++v) {
     if (!(root_flags[v] & 1)) continue;
