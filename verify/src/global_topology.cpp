@@ -223,7 +223,7 @@ struct CellPass {
           chi(sd) += 1 - mi * mj * mk;  // the vertex
           auto edge = [&](std::size_t u, int m) {
             if (side[u] != sd) return;
-            uf.unite(v - base, u - base);
+            uf.unite(u - base, v - base);  // the later vertex joins: shallow trees
             chi(sd) += -(1 - m);
           };
           if (i + 1 < nx) edge(v + 1, mj * mk);

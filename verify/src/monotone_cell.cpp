@@ -6,10 +6,10 @@
 // when the corners alternate); a corner off that face is joined to its neighbour along x.
 #include "monotone_cell.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "cube_faces.h"
-#include "union_find.h"
 
 namespace tptd::verify::detail {
 
@@ -37,33 +37,37 @@ SetTopology one_side(MonotoneAxis m, int sign, const std::array<int, 8>& side,
   // The set moves towards larger F for U+, smaller for U-: the face it retracts onto.
   const int face = 2 * m.axis + (sign * m.direction > 0 ? 1 : 0);
   const std::array<int, 4> q = face_cycle(face);
-  UnionFind uf(8);
+  // Eight corners, each class rooted at its smallest corner (the larger root joins the smaller).
+  std::array<int, 8> parent{0, 1, 2, 3, 4, 5, 6, 7};
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x];
+    return x;
+  };
+  auto join = [&](int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
   for (int i = 0; i < 4; ++i)
-    if (side[q[i]] == sign && side[q[(i + 1) % 4]] == sign) uf.unite(q[i], q[(i + 1) % 4]);
+    if (side[q[i]] == sign && side[q[(i + 1) % 4]] == sign) join(q[i], q[(i + 1) % 4]);
   const bool alternating =
       side[q[0]] == side[q[2]] && side[q[1]] == side[q[3]] && side[q[0]] != side[q[1]];
   if (alternating && face_saddle[face] == sign) {
     // the saddle is on this side of w: the diagonal of this sign is joined through it
     const int d = side[q[0]] == sign ? 0 : 1;
-    uf.unite(q[d], q[d + 2]);
+    join(q[d], q[d + 2]);
   }
   SetTopology t;
   for (int i = 0; i < 4; ++i)
-    if (side[q[i]] == sign && int(uf.find(q[i])) == q[i]) ++t.betti.b0;
+    if (side[q[i]] == sign && find(q[i]) == q[i]) ++t.betti.b0;
   // A corner of the set off that face: its edge along the axis stays in the set (F monotone).
   for (int c = 0; c < 8; ++c)
     if (side[c] == sign && ((c & bit) != 0) != ((face & 1) != 0)) {
       if (side[c ^ bit] != sign) throw std::logic_error("monotone_cell_topology: not monotone");
-      uf.unite(c, c ^ bit);
+      join(c, c ^ bit);
     }
-  for (int c = 0; c < 8; ++c) {
-    if (side[c] != sign) continue;
-    for (int r = 0; r <= c; ++r)
-      if (side[r] == sign && uf.find(r) == uf.find(c)) {
-        t.corners[c] = std::int8_t(r);
-        break;
-      }
-  }
+  for (int c = 0; c < 8; ++c)
+    if (side[c] == sign) t.corners[c] = std::int8_t(find(c));
   return t;
 }
 
