@@ -9,8 +9,11 @@
 //   b1      b0 + b2 - chi.
 //   S       Mayer-Vietoris on B = U+ u U-, U+ n U- = S.
 // Cells whose corners are all on one side of w are decided by signs (F > w on the whole cell, by
-// the maximum principle); every other cell gets verify's exact analysis, w is located among its
-// levels exactly, and its topology is method M's (method C's where M is undecided).
+// the maximum principle); a crossing cell along one of whose axes F is monotone by one face of it
+// (monotone_cell.h, docs fact 8) unless w is one of its critical-value candidates; every other cell
+// gets verify's exact analysis, w is located among its levels exactly, and its topology is method
+// M's (method C's where M is undecided). The cell pass and the lower strata run in z slabs, one per
+// thread (GlobalOptions::threads), merged in slab order.
 #include "tptd/verify/global_topology.h"
 
 #include <algorithm>
