@@ -28,15 +28,16 @@ TEST(FuzzVolumes, VolumeDependsOnlyOnDistSeedAndIndex) {
 // (0, 2, 0) of a 4x4x3 volume, that face on the volume's boundary, the other samples 0: shrinking
 // finds exactly that cell (its neighbours meet w only through faces without a saddle near w).
 TEST(FuzzVolumes, ShrinkFindsTheFailingCell) {
-  // Finding C2's cell (extreme magnitudes: non-finite coordinates; docs/audit.md) inside a larger
-  // volume of zeros. (This used C1's ch2 cell at 80.3, which the extractors' lift off the levels
-  // fixed: volume/src/level_lift.h.)
-  const double cell[8] = {
-      1.7976931348623157e+308, -2, -1, -1.7976931348623157e+308, -5e-324, -4.97342764e-316, 0,
-      -6.63123685e-316};
-  const double w = -7.11008579585075e+299;
+  // The open C1 corpus entry volume-tptd-2488b70d (corner values within ulps of each other: two
+  // cut points round to the same doubles; docs/audit.md) inside a larger volume of zeros, placed so
+  // that the cell's world origin is the entry's (1, 3, 2): where it rounds depends on it. (This
+  // used C1's ch2 cell at 80.3, then C2's extreme cell, both fixed since.)
+  const double cell[8] = {-1.0000000000000004, 0.9999999999999999, -0.9999999999999999, -1, -1,
+                          -0.9999999999496196, 3.000000000000001,  8.000000000000004};
+  const double w = 5.5;
   Volume v;
   v.dims = {4, 4, 3};
+  v.origin = {1, 1, 2};
   v.values.assign(48, 0.0);
   for (int c = 0; c < 8; ++c) v.values[v.index(c & 1, 2 + ((c >> 1) & 1), (c >> 2) & 1)] = cell[c];
   const VolumeCheck check{false, Scheme::tptd, w, 0};
