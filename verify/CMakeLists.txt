@@ -17,6 +17,7 @@ add_library(tptd_verify STATIC
   src/global_exact.cpp
   src/global_topology.cpp
   src/mesh_topology.cpp
+  src/exact_point_merge.cpp
   src/cell_pieces.cpp)
 target_include_directories(tptd_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tptd_verify PUBLIC tptd_core tptd_text)
@@ -26,7 +27,9 @@ target_link_libraries(tptd_verify PRIVATE CGAL::CGAL)
 if(TPTD_BUILD_TESTS)
   file(GLOB TPTD_VERIFY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(tptd_verify_tests ${TPTD_VERIFY_TESTS})
-  target_link_libraries(tptd_verify_tests PRIVATE tptd_verify tptd_core GTest::gtest GTest::gtest_main)
+  # tptd_volume: mesh_topology's agreement test runs on our interval volumes and isosurfaces.
+  target_link_libraries(tptd_verify_tests PRIVATE tptd_verify tptd_volume tptd_core GTest::gtest
+                        GTest::gtest_main)
   gtest_discover_tests(tptd_verify_tests DISCOVERY_TIMEOUT 60)
   # The whole-grid topology against the brute-force reference (tests/reference/, no code shared
   # with the method); uses the fuzzer's distributions and the case catalogue (defined later).

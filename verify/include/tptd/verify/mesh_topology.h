@@ -44,12 +44,16 @@ struct MeshTopology {
 };
 
 // Degenerate and duplicate elements are counted and left out; bad input is reported in the
-// result, not thrown.
-// @param[in] mesh  points (any values; a non-finite one stops the analysis) and elements indexing
-//                  them (an index out of range stops it too); point_values and tet_case unused
+// result, not thrown. Memory beyond the mesh: about 13 bytes per triangle or 17 per tet, 30 per
+// point, and 12 per triangle or 16 per tet more when points are merged (some are equal).
+// @param[in] mesh     points (any values; a non-finite one stops the analysis) and elements
+//                     indexing them (an index out of range stops it too); point_values and
+//                     tet_case unused
+// @param[in] threads  worker threads (0: std::thread::hardware_concurrency()); the result does not
+//                     depend on it
 // @return  the counts, and the Betti numbers when betti_claimed
-MeshTopology mesh_topology(const TriMesh& mesh);
+MeshTopology mesh_topology(const TriMesh& mesh, unsigned threads = 1);
 // The same for tets; also counts inverted and flat tets by exact orientation.
-MeshTopology mesh_topology(const TetMesh& mesh);
+MeshTopology mesh_topology(const TetMesh& mesh, unsigned threads = 1);
 
 }  // namespace tptd::verify
