@@ -32,7 +32,7 @@ namespace {
 const char* kHelp =
     "usage: tptd certify (INPUT | --synthetic NAME [--size N] [--seed S])\n"
     "                    (--iso W | --alpha A --beta B)\n"
-    "                    [--mesh FILE [--mesh-frame world|index] | --scheme LIST]\n"
+    "                    [--mesh FILES [--mesh-frame world|index] | --scheme LIST]\n"
     "                    [--nudge up|down] [--cells] [--max-cells N] [--json] [--threads N]\n"
     "\n"
     "Certifies the topology of a mesh exactly: the Betti numbers (b0, b1, b2) of the trilinear\n"
@@ -44,7 +44,8 @@ const char* kHelp =
     "double is what is certified; one report, or one JSON line, per scheme).\n"
     "--mesh FILE reads a triangle mesh (--iso) or a tet mesh (--alpha/--beta), format by\n"
     "extension, points in world coordinates (origin + spacing * index, as tptd writes them) or,\n"
-    "with --mesh-frame index, in grid index coordinates.\n"
+    "with --mesh-frame index, in grid index coordinates. Several meshes (--mesh A,B or --mesh A\n"
+    "--mesh B) are certified against one exact computation, one report each, in order.\n"
     "On a mismatch (or always with --cells) every cell is compared: the Z/2 Betti numbers of the\n"
     "mesh's elements inside the cell against the trilinear piece; the first --max-cells (10)\n"
     "wrong cells are listed with their MC33 configuration. Elements that fit no single cell skip\n"
@@ -58,7 +59,7 @@ const char* kHelp =
     "exit status: 0 the topology matches, 1 it does not, 2 bad input, 3 a value is critical\n"
     "and the mesh is read from a file, or the value is no double (not regular: nothing\n"
     "certified; the nearest regular rationals are named), 4 the exact\n"
-    "oracle could not decide some cell. With several schemes, the largest.\n";
+    "oracle could not decide some cell. With several schemes or meshes, the largest.\n";
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -66,8 +67,9 @@ double now() {
 
 struct CertifyArgs {
   std::vector<std::string> rest;  // for parse_volume_args
-  std::string iso, alpha, beta, mesh;
-  std::vector<Scheme> schemes;  // --scheme, a comma-separated list (default tptd)
+  std::string iso, alpha, beta;
+  std::vector<std::string> meshes;  // --mesh, comma-separated and/or repeated
+  std::vector<Scheme> schemes;      // --scheme, a comma-separated list (default tptd)
   bool json = false, all_cells = false;
   verify::MeshFrame frame = verify::MeshFrame::world;
   verify::Nudge nudge = verify::Nudge::none;
@@ -85,7 +87,10 @@ CertifyArgs parse_certify_args(const std::vector<std::string>& args) {
     else if (s == "--beta")
       c.beta = option_value(args, i, s);
     else if (s == "--mesh")
-      c.mesh = option_value(args, i, s);
+      for (const std::string& m : split_commas_list(option_value(args, i, s))) {
+        if (m.empty()) throw UsageError("--mesh: an empty file name");
+        c.meshes.push_back(m);
+      }
     else if (s == "--json")
       c.json = true;
     else if (s == "--cells")
@@ -133,7 +138,7 @@ CertifyArgs parse_certify_args(const std::vector<std::string>& args) {
   if (c.iso.empty() == !interval) throw UsageError("give either --iso W or --alpha A --beta B");
   if (interval && (c.alpha.empty() || c.beta.empty()))
     throw UsageError("an interval volume needs both --alpha A and --beta B (-inf / inf allowed)");
-  if (!c.mesh.empty() && !c.schemes.empty())
+  if (!c.meshes.empty() && !c.schemes.empty())
     throw UsageError("give either --mesh FILE or --scheme, not both");
   if (c.schemes.empty()) c.schemes.push_back(Scheme::tptd);
   return c;
@@ -257,20 +262,22 @@ void check_mesh(const Mesh& m, const std::vector<std::array<std::uint32_t, N>>& 
 
 // The mesh's topology against the trilinear one (in r), the cells where they differ, the report.
 void certify_mesh(Result& r, const Volume& v, const TriMesh& tris, const TetMesh& tets,
-                  const CertifyArgs& c) {
-  // Memory beyond the mesh itself: mesh_topology's sorted arrays (about 40 bytes per triangle,
-  // 80 per tet, 8 per point) and, on a mismatch, the cell pass (8 bytes per element, 1 per
-  // sample). Stated up front on a terminal, and in the message if an allocation fails.
+                  const CertifyArgs& c, unsigned threads) {
+  // Memory beyond the mesh itself: mesh_topology's incidences (about 13 bytes per triangle, 17 per
+  // tet, 17 per point; 12 / 16 more per element when points are merged) and, on a mismatch, the
+  // cell pass (8 bytes per element, 1 per sample). Stated up front on a terminal, and in the
+  // message if an allocation fails.
   const double elements = double(r.kind == "isosurface" ? tris.triangles.size() : tets.tets.size());
   const double points = double(r.kind == "isosurface" ? tris.points.size() : tets.points.size());
-  const double mb = ((r.kind == "isosurface" ? 40 : 80) * elements + 8 * points) / 1e6;
+  const double mb = ((r.kind == "isosurface" ? 13 : 17) * elements + 17 * points) / 1e6;
   const std::string what = "mesh topology (" + format_double(elements) +
                            (r.kind == "isosurface" ? " triangles" : " tets") + ", about " +
                            std::to_string(long(mb + 0.5)) + " MB)";
   stage(what.c_str());
   double t0 = now();
   try {
-    r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris) : verify::mesh_topology(tets);
+    r.mesh = r.kind == "isosurface" ? verify::mesh_topology(tris, threads)
+                                    : verify::mesh_topology(tets, threads);
   } catch (const std::bad_alloc&) {
     throw std::runtime_error("out of memory in the " + what);
   }
@@ -293,7 +300,7 @@ void certify_mesh(Result& r, const Volume& v, const TriMesh& tris, const TetMesh
   // A mesh built here with non-finite points cannot be placed in cells (files are refused earlier).
   if (!broken && (!r.differs.empty() || c.all_cells)) {
     verify::CellPiecesOptions co;
-    co.frame = c.mesh.empty() ? verify::MeshFrame::world : c.frame;
+    co.frame = c.meshes.empty() ? verify::MeshFrame::world : c.frame;
     co.max_report = c.max_cells;
     Progress bar("certify: comparing cells");
     co.progress = [&](double f) { bar(f); };
@@ -319,14 +326,13 @@ int run_certify(const std::vector<std::string>& args) {
     }
   const CertifyArgs c = parse_certify_args(args);
   const VolumeArgs va = parse_volume_args(c.rest, "certify", AcceptedOptions{});
-  const bool build = c.mesh.empty();
+  const bool build = c.meshes.empty();
   Result r;
   r.source = va.synthetic.empty() ? va.input : "synthetic:" + va.synthetic;
   r.kind = c.iso.empty() ? "interval_volume" : "isosurface";
   r.mesh_source = build ? "scheme" : "file";
   for (std::size_t i = 0; build && i < c.schemes.size(); ++i)
     r.scheme += (i ? "," : "") + std::string(to_string(c.schemes[i]));
-  r.mesh_file = c.mesh;
 
   stage("reading the volume");
   const Volume v = load_volume(va, r.t_read);
@@ -351,21 +357,29 @@ int run_certify(const std::vector<std::string>& args) {
                        range);
   }
 
-  // A mesh file is read and checked before any exact work (bad input fails fast).
+  // Every mesh file is read and checked before any exact work (bad input fails fast). One mesh
+  // is kept; several are read again in turn (one mesh in memory at a time).
   TriMesh file_tris;
   TetMesh file_tets;
-  if (!build) {
-    stage("reading the mesh");
+  auto read_mesh = [&](const std::string& path) {
+    stage(("reading the mesh " + path).c_str());
     const double t_mesh0 = now();
     if (r.kind == "isosurface") {
-      file_tris = io::read_tri_mesh(c.mesh);
-      check_mesh(file_tris, file_tris.triangles, v, c.frame, c.mesh);
+      file_tris = io::read_tri_mesh(path);
+      check_mesh(file_tris, file_tris.triangles, v, c.frame, path);
     } else {
-      file_tets = io::read_tet_mesh(c.mesh);
-      check_mesh(file_tets, file_tets.tets, v, c.frame, c.mesh);
+      file_tets = io::read_tet_mesh(path);
+      check_mesh(file_tets, file_tets.tets, v, c.frame, path);
     }
-    r.t_mesh = now() - t_mesh0;
     stage_done();
+    return now() - t_mesh0;
+  };
+  for (const std::string& path : c.meshes) {
+    r.t_mesh = read_mesh(path);
+    if (c.meshes.size() > 1) {
+      file_tris = {};
+      file_tets = {};
+    }
   }
 
   // The exact trilinear topology at each threshold (a nudge moves a critical one).
@@ -439,8 +453,11 @@ int run_certify(const std::vector<std::string>& args) {
         r.exit = 4;
         r.message = std::string(t.name) + ": " + t.result.message;
       }
-  if (!r.status.empty()) {
-    c.json ? write_certify_json(r) : print_certify_text(r);
+  if (!r.status.empty()) {  // one report (one per mesh file)
+    for (std::size_t i = 0; i < std::max<std::size_t>(1, c.meshes.size()); ++i) {
+      if (!build) r.mesh_file = c.meshes[i];
+      c.json ? write_certify_json(r) : print_certify_text(r);
+    }
     return r.exit;
   }
   if (r.kind == "isosurface") {
@@ -452,8 +469,17 @@ int run_certify(const std::vector<std::string>& args) {
   }
 
   if (!build) {
-    certify_mesh(r, v, file_tris, file_tets, c);
-    return r.exit;
+    int exit = 0;
+    for (const std::string& path : c.meshes) {
+      Result rm = r;
+      rm.mesh_file = path;
+      if (c.meshes.size() > 1) rm.t_mesh = read_mesh(path);
+      certify_mesh(rm, v, file_tris, file_tets, c, va.threads);
+      exit = std::max(exit, rm.exit);
+      file_tris = {};
+      file_tets = {};
+    }
+    return exit;
   }
   int exit = 0;
   for (Scheme scheme : c.schemes) {
@@ -475,7 +501,7 @@ int run_certify(const std::vector<std::string>& args) {
     bar.finish();
     rs.tptd_fallbacks = s.tptd_fallbacks;
     rs.t_mesh = now() - t_mesh0;
-    certify_mesh(rs, v, tris, tets, c);
+    certify_mesh(rs, v, tris, tets, c, va.threads);
     exit = std::max(exit, rs.exit);
   }
   return exit;

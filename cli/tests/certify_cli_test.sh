@@ -39,6 +39,23 @@ expect 1 "6fold isosurface mismatch" "$tptd" certify --synthetic random --size 1
 contains "6fold: wrong cells listed" "cell \([0-9]+, [0-9]+, [0-9]+\): trilinear \([0-9, ]+\), mesh"
 expect 1 "5fold interval volume mismatch" "$tptd" certify --synthetic random --size 10 --alpha 0.4 --beta 0.45 --scheme 5fold
 contains "5fold: verdict" "verdict: MISMATCH \((b[012](, )?)+\)"
+# Several mesh files against one exact computation: one report each, in order, the worst exit.
+"$tptd" isosurface --synthetic random --size 10 --iso 0.5 -o "$dir/r.ply" --stats none
+"$tptd" isosurface --synthetic random --size 10 --iso 0.5 --scheme 6fold -o "$dir/r6.ply" --stats none
+expect 1 "two meshes, one wrong" "$tptd" certify --synthetic random --size 10 --iso 0.5 --mesh "$dir/r.ply,$dir/r6.ply" --json
+if [ "$(wc -l <"$dir/out.txt")" = 2 ]; then echo "ok: two reports"; else
+  echo "FAIL: two reports: got $(wc -l <"$dir/out.txt") lines"; fail=1; fi
+first=$(head -n 1 "$dir/out.txt")
+if [[ "$first" =~ \"mesh_file\":\"[^\"]*/r\.ply\",\"status\":\"match\" ]]; then
+  echo "ok: first report: the tptd mesh matches"; else
+  echo "FAIL: first report: $first"; fail=1; fi
+second=$(sed -n 2p "$dir/out.txt")
+if [[ "$second" =~ \"mesh_file\":\"[^\"]*/r6\.ply\",\"status\":\"mismatch\",\"exit\":1 ]]; then
+  echo "ok: second report: the 6fold mesh does not match"; else
+  echo "FAIL: second report: $second"; fail=1; fi
+expect 0 "--mesh repeated" "$tptd" certify --synthetic random --size 10 --iso 0.5 --mesh "$dir/r.ply" --mesh "$dir/r.ply"
+if [ "$(grep -c "verdict: match" "$dir/out.txt")" = 2 ]; then echo "ok: two text reports"; else
+  echo "FAIL: two text reports:"; cat "$dir/out.txt"; fail=1; fi
 
 # 2: bad input, one line, exit 2.
 expect 2 "neither --iso nor an interval" "$tptd" certify --synthetic sphere
@@ -48,6 +65,7 @@ expect 2 "isovalue outside the data range" "$tptd" certify --synthetic sphere --
 expect 2 "interval outside the data range" "$tptd" certify --synthetic sphere --size 8 --alpha 5 --beta 6
 expect 2 "alpha not below beta" "$tptd" certify --synthetic sphere --size 8 --alpha 0.2 --beta 0.1
 expect 2 "missing mesh file" "$tptd" certify --synthetic sphere --size 8 --iso 0 --mesh "$dir/none.ply"
+expect 2 "an empty name in --mesh A," "$tptd" certify --synthetic sphere --size 8 --iso 0 --mesh "$dir/none.ply,"
 printf 'v 0 0 0\nv 5 5 5\nv 0 1 0\nf 1 2 3\n' >"$dir/far.obj"
 expect 2 "mesh bounds do not fit the grid" "$tptd" certify --synthetic sphere --size 8 --iso 0 --mesh "$dir/far.obj"
 printf 'v 0 0 0\nv nan 0 0\nv 0 0.5 0\nf 1 2 3\n' >"$dir/nan.obj"

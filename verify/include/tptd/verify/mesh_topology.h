@@ -44,8 +44,8 @@ struct MeshTopology {
 };
 
 // Degenerate and duplicate elements are counted and left out; bad input is reported in the
-// result, not thrown. Memory beyond the mesh: about 13 bytes per triangle or 17 per tet, 30 per
-// point, and 12 per triangle or 16 per tet more when points are merged (some are equal).
+// result, not thrown. Memory beyond the mesh: about 17 bytes per tet or 13 per triangle and 17
+// per point, and 16 per tet or 12 per triangle more when some points are equal (merged).
 // @param[in] mesh     points (any values; a non-finite one stops the analysis) and elements
 //                     indexing them (an index out of range stops it too); point_values and
 //                     tet_case unused
