@@ -118,19 +118,45 @@ for name in $volumes; do
         ${methods:+--methods "$methods"}
     fi
     where="$dir/iso-$("$py" -c "print(repr(float('$iso')))")"  # as peer_meshes.py names it
-    # ---- certification: one `tptd certify` per mesh; its exit status (0 match, 1 mismatch,
-    # ---- 2 bad input, 3 non-regular isovalue) and --json report are kept next to the mesh.
+    # ---- certification: each mesh's exit status (0 match, 1 mismatch, 2 bad input, 3
+    # ---- non-regular isovalue) and --json report are kept next to it. One `tptd certify --mesh
+    # ---- A,B,...` per isovalue (one exact trilinear computation for all methods); a mesh it
+    # ---- gave no report for (bad input stops the run: exit 2) is certified alone.
     if [ "$certify_available" -eq 1 ]; then
       # The meshes were made at the double nearest to $iso: certify that double, as "p/q".
       exact=$("$py" -c "print('%d/%d' % float('$iso').as_integer_ratio())")
+      todo=()
       for mesh in "$where"/*.ply; do
+        [ -e "$mesh" ] || continue
         [ "$resume" -eq 1 ] && [ -e "${mesh%.ply}.certify.status" ] && continue
-        status=0
-        "$tptd" certify "${args[@]}" --iso "$exact" --threads 1 --mesh "$mesh" --cells --json \
-          >"${mesh%.ply}.certify.json" 2>"${mesh%.ply}.certify.log" || status=$?
-        echo "$status" >"${mesh%.ply}.certify.status"
-        [ "$keep" -eq 1 ] || rm -f "$mesh"
+        rm -f "${mesh%.ply}.certify.json" "${mesh%.ply}.certify.status"
+        todo+=("$mesh")
       done
+      if [ "${#todo[@]}" -gt 0 ]; then
+        list=$(IFS=,; echo "${todo[*]}")
+        "$tptd" certify "${args[@]}" --iso "$exact" --threads 1 --mesh "$list" --cells --json \
+          >"$where/certify.jsonl" 2>"$where/certify.log" || true
+        # Each report line to its mesh (by mesh_file), with its exit status.
+        "$py" -c '
+import json, sys
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    stem = r["mesh_file"][: -len(".ply")]
+    open(stem + ".certify.json", "w").write(line)
+    open(stem + ".certify.status", "w").write("%d\n" % r["exit"])
+' "$where/certify.jsonl"
+        for mesh in "${todo[@]}"; do
+          if [ ! -s "${mesh%.ply}.certify.json" ]; then
+            status=0
+            "$tptd" certify "${args[@]}" --iso "$exact" --threads 1 --mesh "$mesh" --cells --json \
+              >"${mesh%.ply}.certify.json" 2>"${mesh%.ply}.certify.log" || status=$?
+            echo "$status" >"${mesh%.ply}.certify.status"
+          else
+            cp "$where/certify.log" "${mesh%.ply}.certify.log"
+          fi
+          [ "$keep" -eq 1 ] || rm -f "$mesh"
+        done
+      fi
     fi
   done
 done
