@@ -179,3 +179,58 @@ TEST(MeshTopologyAgrees, OurIntervalVolumesAndIsosurfaces) {
 }
 
 }  // namespace
+
+namespace {
+
+// Meshes large enough that every pass is split among the threads (4096 vertices and 32768 tets
+// per chunk: at least two chunks each), thinned so that the links and counts are not all clean.
+TEST(MeshTopologyAgrees, MeshesSplitAmongThreads) {
+  std::mt19937 rng(14);
+  Seen seen;
+  const Volume v = volume::make_synthetic("random", 13, 5);
+  volume::VolumeOptions o;
+  TetMesh iv = volume::interval_volume(v, 0.3, 0.6, o);
+  ASSERT_GT(iv.points.size(), 2u * 4096);
+  ASSERT_GT(iv.tets.size(), 2u * 32768);
+  expect_agrees(iv, "random 13 interval volume", seen);
+  iv.tets = thinned(iv.tets, rng);
+  expect_agrees(iv, "random 13 interval volume, thinned", seen);
+  TriMesh iso = volume::isosurface(v, 0.5, o);
+  ASSERT_GT(iso.points.size(), 2u * 4096);
+  expect_agrees(iso, "random 13 isosurface", seen);
+  iso.triangles = thinned(iso.triangles, rng);
+  expect_agrees(iso, "random 13 isosurface, thinned", seen);
+  EXPECT_EQ(seen.claimed, 2);
+  EXPECT_EQ(seen.non_manifold, 2);
+}
+
+// One vertex in hundreds of elements (a cone over a fan): the per-vertex tables and the link's
+// union-find grow past their small sizes.
+TEST(MeshTopologyAgrees, HighDegreeVertices) {
+  Seen seen;
+  TetMesh cone;
+  TriMesh fan;
+  const int n = 700;
+  cone.points = {{0, 0, 1}, {0, 0, 0}};
+  fan.points = {{0, 0, 0}};
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    cone.points.push_back({std::cos(a), std::sin(a), 0});
+    fan.points.push_back({std::cos(a), std::sin(a), 0});
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t j = (i + 1) % n;
+    cone.tets.push_back({0, 1, 2 + i, 2 + j});
+    fan.triangles.push_back({0, 1 + i, 1 + j});
+  }
+  expect_agrees(cone, "cone over a 700-gon", seen);
+  expect_agrees(fan, "700-gon fan", seen);
+  cone.tets.push_back(cone.tets[5]);  // a duplicate and a pinch: still agree
+  fan.triangles.push_back({0, 3, 300});
+  expect_agrees(cone, "cone with a duplicate", seen);
+  expect_agrees(fan, "fan with a chord triangle", seen);
+  EXPECT_EQ(seen.claimed, 2);
+  EXPECT_EQ(seen.duplicates, 1);
+}
+
+}  // namespace
