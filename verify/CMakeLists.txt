@@ -16,6 +16,7 @@ add_library(tptd_verify STATIC
   src/method_comparison.cpp
   src/global_exact.cpp
   src/global_topology.cpp
+  src/monotone_cell.cpp
   src/mesh_topology.cpp
   src/exact_point_merge.cpp
   src/cell_pieces.cpp)
