@@ -9,17 +9,24 @@
 //   b1      b0 + b2 - chi.
 //   S       Mayer-Vietoris on B = U+ u U-, U+ n U- = S.
 // Cells whose corners are all on one side of w are decided by signs (F > w on the whole cell, by
-// the maximum principle); every other cell gets verify's exact analysis, w is located among its
-// levels exactly, and its topology is method M's (method C's where M is undecided).
+// the maximum principle); a crossing cell along one of whose axes F is monotone by one face of it
+// (monotone_cell.h, docs fact 8) unless w is one of its critical-value candidates; every other cell
+// gets verify's exact analysis, w is located among its levels exactly, and its topology is method
+// M's (method C's where M is undecided). The cell pass and the lower strata run in z slabs, one per
+// thread (GlobalOptions::threads), merged in slab order.
 #include "tptd/verify/global_topology.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "global_exact.h"
+#include "monotone_cell.h"
 #include "tptd/verify/exact_analysis.h"
 #include "union_find.h"
 
@@ -46,9 +53,218 @@ struct Run {
   std::string message;
   CriticalWitness witness;
   Betti plus, minus, surface;
-  std::size_t cells = 0, crossing = 0, exact = 0, method_c = 0, alternating = 0;
+  std::size_t cells = 0, crossing = 0, exact = 0, method_c = 0, alternating = 0, monotone = 0;
   std::string regular_below, regular_above;
 };
+
+// The cell pass over the cell layers k0 <= k < k1: one thread's share, merged in layer order.
+struct Slab {
+  std::size_t k0 = 0, k1 = 0;
+  long long chi_plus = 0, chi_minus = 0;
+  std::size_t crossing = 0, exact = 0, method_c = 0, monotone = 0, alternating = 0;
+  bool face_at_w = false;  // an alternating face whose saddle value is w (a contradiction unless
+                           // some cell is critical)
+  bool critical = false, undecided = false;  // critical: a cell here (or a sample) is critical
+  CriticalWitness witness;                   // the first critical cell here
+  std::string message;                       // the first undecided cell here
+  std::unique_ptr<UnionFind> uf;  // the vertices of planes k0 .. k1, numbered from plane k0
+  std::exception_ptr error;
+};
+
+struct CellPass {
+  const Grid& g;
+  const detail::IsoValue& iso;
+  const GlobalOptions& opt;
+  const std::vector<std::int8_t>& side;
+  bool sample_critical;
+
+  void run(Slab& s) const {
+    try {
+      cells(s);
+      if (!s.critical && !s.undecided && !sample_critical) strata(s);
+    } catch (...) {
+      s.error = std::current_exception();
+    }
+  }
+
+  void cells(Slab& s) const {
+    const std::size_t nx = g.dims[0], ny = g.dims[1];
+    auto id = [&](std::size_t i, std::size_t j, std::size_t k) { return i + nx * (j + ny * k); };
+    const std::size_t base = id(0, 0, s.k0);
+    s.uf = std::make_unique<UnionFind>(nx * ny * (s.k1 + 1 - s.k0));
+    UnionFind& uf = *s.uf;
+    bool critical = sample_critical;
+    auto cell_name = [](std::size_t i, std::size_t j, std::size_t k) {
+      return "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
+             "): ";
+    };
+    for (std::size_t k = s.k0; k < s.k1; ++k)
+      for (std::size_t j = 0; j + 1 < ny; ++j)
+        for (std::size_t i = 0; i + 1 < nx; ++i) {
+          std::array<std::size_t, 8> corner;
+          int pos = 0, neg = 0;
+          for (int c = 0; c < 8; ++c) {
+            corner[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+            pos += side[corner[c]] > 0;
+            neg += side[corner[c]] < 0;
+          }
+          if (pos == 8) {
+            s.chi_plus += 1;  // U+ n C = C, U- n C empty
+            continue;
+          }
+          if (neg == 8) {
+            s.chi_minus += 1;
+            continue;
+          }
+          if (pos + neg < 8) continue;  // a corner equals w: critical (reported by the caller)
+          ++s.crossing;
+          Cell cell;
+          for (int c = 0; c < 8; ++c) cell.values[c] = g.values[corner[c]];
+          auto add = [&](const Topology& t) {
+            s.chi_plus += t.plus.betti.b0 - t.plus.betti.b1 + t.plus.betti.b2;
+            s.chi_minus += t.minus.betti.b0 - t.minus.betti.b1 + t.minus.betti.b2;
+            for (int c = 0; c < 8; ++c) {
+              if (t.plus.corners[c] >= 0)
+                uf.unite(corner[c] - base, corner[t.plus.corners[c]] - base);
+              if (t.minus.corners[c] >= 0)
+                uf.unite(corner[c] - base, corner[t.minus.corners[c]] - base);
+            }
+          };
+          // The fast path (fact 8): F monotone along an axis of the cell and w none of the
+          // cell's critical-value candidates (else the exact analysis below reports it).
+          if (opt.fast_cells) {
+            const detail::MonotoneAxis m = detail::monotone_axis(cell.values);
+            if (m.axis >= 0) {
+              const detail::CellCandidates cc = detail::cell_candidates(iso, cell, opt.force_exact);
+              if (!cc.at_w) {
+                ++s.monotone;
+                if (cc.exact) ++s.exact;
+                if (critical) continue;
+                std::array<int, 8> sides;
+                for (int c = 0; c < 8; ++c) sides[c] = side[corner[c]];
+                add(detail::monotone_cell_topology(m, sides, cc.face_saddle));
+                continue;
+              }
+            }
+          }
+          AnalysisOptions ao;
+          ao.force_exact = opt.force_exact;
+          ao.validity = false;
+          const ExactAnalysis a = analyze_exact(cell, nullptr, ao);
+          const detail::CellLocation loc = detail::locate_in_cell(iso, cell, a, opt.force_exact);
+          if (loc.exact || !a.filtered) ++s.exact;
+          if (loc.kind == detail::CellLocation::critical) {
+            if (!critical) {
+              critical = s.critical = true;
+              s.witness.kind = loc.what;
+              s.witness.where = {i, j, k};
+              s.witness.face = loc.face;
+            }
+            continue;
+          }
+          if (loc.kind == detail::CellLocation::unlocated) {
+            if (!s.undecided) s.message = cell_name(i, j, k) + loc.what;
+            s.undecided = true;
+            continue;
+          }
+          if (critical) continue;
+          Topology t = morse_topology(a)[loc.interval];
+          if (!t.decided()) {
+            t = mc33_topology(a)[loc.interval];
+            ++s.method_c;
+            if (!t.decided()) {
+              if (!s.undecided)
+                s.message =
+                    cell_name(i, j, k) + "neither method M nor method C decides: " + t.reason;
+              s.undecided = true;
+              continue;
+            }
+          }
+          add(t);
+        }
+  }
+  // The lower strata of this slab's share (docs, fact 3), into its Euler sums: the vertex planes
+  // k0 <= k < k1 (and the last plane for the last slab) with their x- and y-edges and z-normal
+  // faces, and the z-edges and x-, y-normal faces of the cell layers k0 <= k < k1. Each edge
+  // whose ends are on one side unites them. Multiplicity of a stratum: 2 per axis along which it
+  // is interior (for the axes it does not span); boundary faces contribute nothing.
+  void strata(Slab& s) const {
+    const std::size_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2], plane = nx * ny;
+    const std::size_t base = plane * s.k0;
+    const std::size_t kend = s.k1 + 1 == nz ? nz : s.k1;
+    UnionFind& uf = *s.uf;
+    auto mult = [](std::size_t x, std::size_t n) { return x > 0 && x + 1 < n ? 2 : 1; };
+    auto chi = [&](int sd) -> long long& { return sd > 0 ? s.chi_plus : s.chi_minus; };
+    // An open face with corners a, b, c, d (cyclic): +1 in the set of its corners' sign (times
+    // 1 - 2) when all agree; when they alternate, -1 in the set whose diagonal the saddle joins.
+    auto face = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+      const int sa = side[a], sb = side[b], sc = side[c], sd = side[d];
+      if (sa == sb && sb == sc && sc == sd) {
+        chi(sa) += -1;  // (1 - 2) * (+1)
+        return;
+      }
+      if (!(sa == sc && sb == sd && sa != sb)) return;
+      ++s.alternating;
+      bool exact = false;
+      const int t = detail::face_saddle_vs(iso, g.values[a], g.values[b], g.values[c], g.values[d],
+                                           opt.force_exact, &exact);
+      if (t == 0) {
+        s.face_at_w = true;
+        return;
+      }
+      chi(t) += 1;  // (1 - 2) * (-1)
+    };
+    for (std::size_t k = s.k0; k < kend; ++k) {
+      const int mk = mult(k, nz);
+      const bool layer = k < s.k1;  // the cell layer k .. k+1 is this slab's
+      for (std::size_t j = 0; j < ny; ++j) {
+        const int mj = mult(j, ny);
+        for (std::size_t i = 0; i < nx; ++i) {
+          const int mi = mult(i, nx);
+          const std::size_t v = i + nx * (j + ny * k);
+          const int sd = side[v];
+          chi(sd) += 1 - mi * mj * mk;  // the vertex
+          auto edge = [&](std::size_t u, int m) {
+            if (side[u] != sd) return;
+            uf.unite(u - base, v - base);  // the later vertex joins: shallow trees
+            chi(sd) += -(1 - m);
+          };
+          if (i + 1 < nx) edge(v + 1, mj * mk);
+          if (j + 1 < ny) edge(v + nx, mi * mk);
+          if (layer) edge(v + plane, mi * mj);
+          if (mk == 2 && i + 1 < nx && j + 1 < ny) face(v, v + 1, v + 1 + nx, v + nx);
+          if (layer && mi == 2 && j + 1 < ny) face(v, v + nx, v + nx + plane, v + plane);
+          if (layer && mj == 2 && i + 1 < nx) face(v, v + 1, v + 1 + plane, v + plane);
+        }
+      }
+    }
+  }
+};
+
+// The cells whose corner range contains w (some corner on each side, or at w), in cell order.
+std::vector<Cell> touching_cells(const Grid& g, const std::vector<std::int8_t>& side) {
+  const std::size_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+  std::vector<Cell> out;
+  for (std::size_t k = 0; k + 1 < nz; ++k)
+    for (std::size_t j = 0; j + 1 < ny; ++j)
+      for (std::size_t i = 0; i + 1 < nx; ++i) {
+        Cell cell;
+        int pos = 0, neg = 0;
+        for (int c = 0; c < 8; ++c) {
+          const std::size_t v = (i + (c & 1)) + nx * ((j + ((c >> 1) & 1)) + ny * (k + (c >> 2)));
+          cell.values[c] = g.values[v];
+          pos += side[v] > 0;
+          neg += side[v] < 0;
+        }
+        if (pos < 8 && neg < 8) out.push_back(cell);
+      }
+  return out;
+}
+
+unsigned thread_count(unsigned requested, std::size_t layers) {
+  unsigned t = requested ? requested : std::max(1u, std::thread::hardware_concurrency());
+  return unsigned(std::min<std::size_t>(t, layers));
+}
 
 Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
   Run run;
@@ -66,87 +282,55 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
       run.witness.where = {v % nx, (v / nx) % ny, v / (nx * ny)};
     }
   }
-  UnionFind uf(n);
-  long long chi_cells_plus = 0, chi_cells_minus = 0;
-  bool critical = sample_critical, undecided = false;
-  std::vector<Cell> touching;  // cells whose corner range contains w (for the regular neighbours)
   run.cells = (nx - 1) * (ny - 1) * (nz - 1);
-  for (std::size_t k = 0; k + 1 < nz; ++k)
-    for (std::size_t j = 0; j + 1 < ny; ++j)
-      for (std::size_t i = 0; i + 1 < nx; ++i) {
-        std::array<std::size_t, 8> corner;
-        int pos = 0, neg = 0;
-        for (int c = 0; c < 8; ++c) {
-          corner[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-          pos += side[corner[c]] > 0;
-          neg += side[corner[c]] < 0;
-        }
-        if (pos == 8) {
-          chi_cells_plus += 1;  // U+ n C = C, U- n C empty
-          continue;
-        }
-        if (neg == 8) {
-          chi_cells_minus += 1;
-          continue;
-        }
-        Cell cell;
-        for (int c = 0; c < 8; ++c) cell.values[c] = g.values[corner[c]];
-        touching.push_back(cell);
-        if (pos + neg < 8) continue;  // a corner equals w: critical (reported above)
-        ++run.crossing;
-        AnalysisOptions ao;
-        ao.force_exact = opt.force_exact;
-        ao.validity = false;
-        const ExactAnalysis a = analyze_exact(cell, nullptr, ao);
-        const detail::CellLocation loc = detail::locate_in_cell(iso, cell, a, opt.force_exact);
-        if (loc.exact || !a.filtered) ++run.exact;
-        if (loc.kind == detail::CellLocation::critical) {
-          if (!critical) {
-            critical = true;
-            run.witness.kind = loc.what;
-            run.witness.where = {i, j, k};
-            run.witness.face = loc.face;
-          }
-          continue;
-        }
-        if (loc.kind == detail::CellLocation::unlocated) {
-          if (!undecided)
-            run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-                          std::to_string(k) + "): " + loc.what;
-          undecided = true;
-          continue;
-        }
-        if (critical) continue;
-        Topology t = morse_topology(a)[loc.interval];
-        if (!t.decided()) {
-          t = mc33_topology(a)[loc.interval];
-          ++run.method_c;
-          if (!t.decided()) {
-            if (!undecided)
-              run.message = "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " +
-                            std::to_string(k) +
-                            "): neither method M nor method C decides: " + t.reason;
-            undecided = true;
-            continue;
-          }
-        }
-        chi_cells_plus += t.plus.betti.b0 - t.plus.betti.b1 + t.plus.betti.b2;
-        chi_cells_minus += t.minus.betti.b0 - t.minus.betti.b1 + t.minus.betti.b2;
-        for (int c = 0; c < 8; ++c) {
-          if (t.plus.corners[c] >= 0)
-            uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.plus.corners[c]]));
-          if (t.minus.corners[c] >= 0)
-            uf.unite(std::uint32_t(corner[c]), std::uint32_t(corner[t.minus.corners[c]]));
-        }
-      }
+  // The cell layers split into contiguous slabs, one per thread; every slab result is merged in
+  // layer order, so the result does not depend on the thread count.
+  const unsigned threads = thread_count(opt.threads, nz - 1);
+  std::vector<Slab> slabs(threads);
+  for (unsigned t = 0; t < threads; ++t) {
+    slabs[t].k0 = (nz - 1) * t / threads;
+    slabs[t].k1 = (nz - 1) * (t + 1) / threads;
+  }
+  const CellPass pass{g, iso, opt, side, sample_critical};
+  if (threads == 1) {
+    pass.run(slabs[0]);
+  } else {
+    std::vector<std::thread> workers;
+    for (unsigned t = 0; t < threads; ++t)
+      workers.emplace_back([&pass, &slabs, t]() { pass.run(slabs[t]); });
+    for (std::thread& th : workers) th.join();
+  }
+  for (const Slab& s : slabs)
+    if (s.error) std::rethrow_exception(s.error);
+  long long chi_plus = 0, chi_minus = 0;
+  bool critical = sample_critical, undecided = false, face_at_w = false;
+  for (Slab& s : slabs) {
+    chi_plus += s.chi_plus;
+    chi_minus += s.chi_minus;
+    run.crossing += s.crossing;
+    run.exact += s.exact;
+    run.monotone += s.monotone;
+    // The serial pass skips method M and C after the first critical cell: so do the counts.
+    if (!critical) run.method_c += s.method_c;
+    if (s.critical && !critical) {
+      critical = true;
+      run.witness = s.witness;
+    }
+    if (s.undecided && !undecided) run.message = s.message;
+    undecided = undecided || s.undecided;
+    run.alternating += s.alternating;
+    face_at_w = face_at_w || s.face_at_w;
+  }
   if (critical) {
     run.status = GlobalStatus::critical;
+    run.alternating = 0;  // the serial pass stopped before the faces
     run.message = "the isovalue is a critical value (" + run.witness.kind + ")";
     double above = std::numeric_limits<double>::infinity(), below = -above;
     for (std::size_t v = 0; v < n; ++v) {
       if (side[v] > 0) above = std::min(above, g.values[v]);
       if (side[v] < 0) below = std::max(below, g.values[v]);
     }
+    const std::vector<Cell> touching = touching_cells(g, side);
     run.regular_above =
         detail::regular_neighbour(iso, +1, touching, std::isfinite(above) ? &above : nullptr);
     run.regular_below =
@@ -155,80 +339,36 @@ Run compute(const Grid& g, const Rational& w, const GlobalOptions& opt) {
   }
   if (undecided) {
     run.status = GlobalStatus::undecided;
+    run.alternating = 0;  // the serial pass stopped before the faces
     return run;
   }
-  // Lower strata. Multiplicity of a stratum: 2 per axis along which it is interior (for the axes
-  // it does not span).
-  auto interior = [&](std::size_t x, std::size_t nmax) { return x > 0 && x + 1 < nmax; };
-  long long chi_plus = chi_cells_plus, chi_minus = chi_cells_minus;
-  // vertices
+  if (face_at_w) throw std::logic_error("face saddle at w in a cell located as regular");
+  // The vertex classes: the slabs' unions (one slab: its union-find is the grid's).
+  std::unique_ptr<UnionFind> grid_uf;
+  if (threads == 1) {
+    grid_uf = std::move(slabs[0].uf);
+  } else {
+    grid_uf = std::make_unique<UnionFind>(n);
+    for (Slab& s : slabs) {
+      const std::size_t base = id(0, 0, s.k0), count = s.uf->size();
+      for (std::size_t v = 0; v < count; ++v) {
+        const std::size_t r = s.uf->find(v);
+        if (r != v) grid_uf->unite(v + base, r + base);
+      }
+      s.uf.reset();
+    }
+  }
+  UnionFind& uf = *grid_uf;
+  // components: 1 marks a root of a class, 2 a class that reaches the boundary
+  std::vector<std::uint8_t> root_flags(n, 0);
   for (std::size_t k = 0; k < nz; ++k)
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i < nx; ++i) {
-        const int mult =
-            (interior(i, nx) ? 2 : 1) * (interior(j, ny) ? 2 : 1) * (interior(k, nz) ? 2 : 1);
-        const std::size_t v = id(i, j, k);
-        (side[v] > 0 ? chi_plus : chi_minus) += 1 - mult;
+        const std::size_t v = id(i, j, k), r = uf.find(v);
+        root_flags[r] |= 1;
+        if (i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny || k + 1 == nz)
+          root_flags[r] |= 2;
       }
-  // edges (chi_c of an open edge inside the set: -1), with the union of their ends
-  const std::array<std::array<std::size_t, 3>, 3> step{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  for (int axis = 0; axis < 3; ++axis)
-    for (std::size_t k = 0; k + step[axis][2] < nz; ++k)
-      for (std::size_t j = 0; j + step[axis][1] < ny; ++j)
-        for (std::size_t i = 0; i + step[axis][0] < nx; ++i) {
-          const std::size_t a = id(i, j, k),
-                            b = id(i + step[axis][0], j + step[axis][1], k + step[axis][2]);
-          if (side[a] != side[b]) continue;
-          uf.unite(std::uint32_t(a), std::uint32_t(b));
-          int mult = 1;
-          const std::array<std::size_t, 3> p{i, j, k};
-          for (int o = 0; o < 3; ++o)
-            if (o != axis && interior(p[o], g.dims[o])) mult *= 2;
-          (side[a] > 0 ? chi_plus : chi_minus) += -(1 - mult);
-        }
-  // faces normal to `axis`: chi_c of the open face in the set: +1 when all four corners are, -1
-  // when the corners alternate and the diagonal of that sign is joined (face test), else 0.
-  // Boundary faces have multiplicity 1 and contribute nothing.
-  for (int axis = 0; axis < 3; ++axis) {
-    const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
-    for (std::size_t k = 0; k + (axis != 2) < nz; ++k)
-      for (std::size_t j = 0; j + (axis != 1) < ny; ++j)
-        for (std::size_t i = 0; i + (axis != 0) < nx; ++i) {
-          const std::array<std::size_t, 3> p{i, j, k};
-          if (!interior(p[axis], g.dims[axis])) continue;
-          auto at = [&](int du, int dv) {
-            std::array<std::size_t, 3> q = p;
-            q[ua] += du;
-            q[va] += dv;
-            return id(q[0], q[1], q[2]);
-          };
-          const std::size_t c00 = at(0, 0), c10 = at(1, 0), c11 = at(1, 1), c01 = at(0, 1);
-          const int s00 = side[c00], s10 = side[c10], s11 = side[c11], s01 = side[c01];
-          if (s00 == s10 && s10 == s11 && s11 == s01) {
-            (s00 > 0 ? chi_plus : chi_minus) += -1;  // (1 - 2) * (+1)
-            continue;
-          }
-          if (!(s00 == s11 && s10 == s01 && s00 != s10)) continue;
-          ++run.alternating;
-          bool exact = false;
-          const int s = detail::face_saddle_vs(iso, g.values[c00], g.values[c10], g.values[c11],
-                                               g.values[c01], opt.force_exact, &exact);
-          if (s == 0) throw std::logic_error("face saddle at w in a cell located as regular");
-          (s > 0 ? chi_plus : chi_minus) += 1;  // (1 - 2) * (-1)
-        }
-  }
-  // components
-  std::vector<std::uint8_t> root_flags(
-      n, 0);  // 1: a root of a class; 2: the class reaches the boundary
-  auto on_boundary = [&](std::size_t v) {
-    const std::size_t i = v % nx, j = (v / nx) % ny, k = v / (nx * ny);
-    return i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny || k + 1 == nz;
-  };
-  for (std::size_t v = 0; v < n; ++v) {
-    const std::uint32_t r = uf.find(std::uint32_t(v));
-    root_flags[r] |= 1;
-    if (on_boundary(v)) root_flags[r] |= 2;
-  }
   long long b0p = 0, b0m = 0, inner_p = 0, inner_m = 0;
   for (std::size_t v = 0; v < n; ++v) {
     if (!(root_flags[v] & 1)) continue;
@@ -265,6 +405,7 @@ void fill(GlobalTopology& out, const Run& run) {
   out.exact_cells = run.exact;
   out.method_c_cells = run.method_c;
   out.alternating_faces = run.alternating;
+  out.monotone_cells = run.monotone;
   out.regular_below = run.regular_below;
   out.regular_above = run.regular_above;
 }
