@@ -32,47 +32,6 @@ enum class SampleType : std::uint8_t {
   uint32
 };
 
-namespace detail {
-template <SampleType>
-struct SampleTraits;
-template <>
-struct SampleTraits<SampleType::uint8> {
-  using type = std::uint8_t;
-};
-template <>
-struct SampleTraits<SampleType::int16> {
-  using type = std::int16_t;
-};
-template <>
-struct SampleTraits<SampleType::uint16> {
-  using type = std::uint16_t;
-};
-template <>
-struct SampleTraits<SampleType::float32> {
-  using type = float;
-};
-template <>
-struct SampleTraits<SampleType::float64> {
-  using type = double;
-};
-template <>
-struct SampleTraits<SampleType::int8> {
-  using type = std::int8_t;
-};
-template <>
-struct SampleTraits<SampleType::int32> {
-  using type = std::int32_t;
-};
-template <>
-struct SampleTraits<SampleType::uint32> {
-  using type = std::uint32_t;
-};
-}  // namespace detail
-
-// The C++ type of a SampleType.
-template <SampleType S>
-using sample_value_t = typename detail::SampleTraits<S>::type;
-
 // Bytes per sample: 1, 2, 4 or 8.
 constexpr std::size_t sample_bytes(SampleType type) {
   switch (type) {
