@@ -46,23 +46,7 @@ std::string_view sample_type_name(SampleType type) {
   return "?";
 }
 
-std::size_t sample_type_size(SampleType type) {
-  switch (type) {
-    case SampleType::uint8:
-    case SampleType::int8:
-      return 1;
-    case SampleType::int16:
-    case SampleType::uint16:
-      return 2;
-    case SampleType::float32:
-    case SampleType::int32:
-    case SampleType::uint32:
-      return 4;
-    case SampleType::float64:
-      return 8;
-  }
-  return 1;
-}
+std::size_t sample_type_size(SampleType type) { return tptd::sample_bytes(type); }
 
 namespace detail {
 
