@@ -46,7 +46,9 @@ std::string_view sample_type_name(SampleType type) {
   return "?";
 }
 
-std::size_t sample_type_size(SampleType type) { return tptd::sample_bytes(type); }
+std::size_t sample_type_size(SampleType type) {
+  return tptd::sample_bytes(type);
+}
 
 namespace detail {
 
