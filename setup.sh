@@ -14,7 +14,8 @@ PACKAGES=(cmake ninja-build g++ make pkg-config python3 libgtest-dev libgmock-de
           libcgal-dev libgmp-dev libmpfr-dev libboost-dev zlib1g-dev
           clang-14 libclang-rt-14-dev llvm-14
           pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-meshio
-          python3-matplotlib libopenmpi-dev openmpi-bin)
+          python3-matplotlib libopenmpi-dev openmpi-bin
+          tachyon-doc)  # tachyon-doc: the raw MR head, whose crops verify's GlobalFastPath tests use
 
 install_dependencies() {
   local missing=()
