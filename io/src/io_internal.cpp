@@ -284,15 +284,17 @@ void convert_samples(const char* in, std::size_t count, SampleType type, bool bi
   }
 }
 
-std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big_endian,
-                                   std::size_t n, const std::string& path) {
-  const std::size_t size = sample_type_size(type);
-  check_samples_fit(n, type, source.max_remaining(), path);
+namespace {
+
+// The chunked read both decoders share: n samples of `size` bytes read 1 MiB at a time into
+// `values` (element type Out), each chunk handed to convert(bytes, count, first, out). Reserves
+// address space first (pages are touched as samples are decoded, so a lying header of compressed
+// data costs nothing real); if even that fails, grows with the data for compressed sources.
+template <typename Out, typename Convert>
+std::vector<Out> decode_chunks(ByteSource& source, std::size_t size, std::size_t n,
+                               const std::string& path, Convert convert) {
   const std::size_t total = n * size;
-  std::vector<double> values;
-  // Reserve (address space only: pages are touched as samples are decoded, so a lying header of
-  // compressed data costs nothing real); if even that fails, grow with the data for compressed
-  // sources.
+  std::vector<Out> values;
   const std::size_t per_chunk = (std::size_t{1} << 20) / size;
   try {
     values.reserve(n);
@@ -315,58 +317,42 @@ std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big
     } catch (const std::bad_alloc&) {
       fail(path, "out of memory for " + std::to_string(n) + " samples");
     }
-    convert_samples(buffer.data(), count, type, big_endian, done, path, values.data() + done);
+    convert(buffer.data(), count, done, values.data() + done);
     done += count;
   }
   return values;
 }
-
-namespace {
 
 // decode_samples keeping the stored type T: the same checks and errors, no conversion.
 template <typename T>
 std::vector<T> decode_as(ByteSource& source, bool swap, std::size_t n, const std::string& path) {
   constexpr std::size_t size = sizeof(T);
-  const std::size_t total = n * size;
-  std::vector<T> values;
-  const std::size_t per_chunk = (std::size_t{1} << 20) / size;
-  try {  // as decode_samples: address space first, else grow with compressed data
-    values.reserve(n);
-  } catch (const std::bad_alloc&) {
-    if (source.exact()) fail(path, "out of memory for " + std::to_string(n) + " samples");
-    try {
-      values.reserve(std::min(n, std::size_t{1} << 24));
-    } catch (const std::bad_alloc&) {
-      fail(path, "out of memory for " + std::to_string(n) + " samples");
-    }
-  }
-  std::vector<char> buffer(per_chunk * size);
-  std::size_t done = 0;
-  while (done < n) {
-    const std::size_t count = std::min(per_chunk, n - done);
-    const std::size_t got = source.read(buffer.data(), count * size);
-    if (got != count * size) fail_short_samples(path, total, done * size + got);
-    if (swap && size > 1)
-      for (std::size_t i = 0; i < count; ++i)
-        std::reverse(buffer.data() + i * size, buffer.data() + (i + 1) * size);
-    try {
-      values.resize(done + count);
-    } catch (const std::bad_alloc&) {
-      fail(path, "out of memory for " + std::to_string(n) + " samples");
-    }
-    std::memcpy(values.data() + done, buffer.data(), count * size);
-    if constexpr (std::is_floating_point_v<T>) {
-      for (std::size_t i = done; i < done + count; ++i)
-        if (!std::isfinite(values[i]))
-          fail(path, std::string("sample ") + std::to_string(i) + " is " +
-                         (std::isnan(values[i]) ? "NaN" : "infinite"));
-    }
-    done += count;
-  }
-  return values;
+  return decode_chunks<T>(
+      source, size, n, path, [&](char* bytes, std::size_t count, std::size_t first, T* out) {
+        if (swap && size > 1)
+          for (std::size_t i = 0; i < count; ++i)
+            std::reverse(bytes + i * size, bytes + (i + 1) * size);
+        std::memcpy(out, bytes, count * size);
+        if constexpr (std::is_floating_point_v<T>) {
+          for (std::size_t i = 0; i < count; ++i)
+            if (!std::isfinite(out[i]))
+              fail(path, std::string("sample ") + std::to_string(first + i) + " is " +
+                             (std::isnan(out[i]) ? "NaN" : "infinite"));
+        }
+      });
 }
 
 }  // namespace
+
+std::vector<double> decode_samples(ByteSource& source, SampleType type, bool big_endian,
+                                   std::size_t n, const std::string& path) {
+  check_samples_fit(n, type, source.max_remaining(), path);
+  return decode_chunks<double>(
+      source, sample_type_size(type), n, path,
+      [&](const char* bytes, std::size_t count, std::size_t first, double* out) {
+        convert_samples(bytes, count, type, big_endian, first, path, out);
+      });
+}
 
 Samples decode_stored_samples(ByteSource& source, SampleType type, bool big_endian, std::size_t n,
                               const std::string& path) {
