@@ -1,6 +1,8 @@
-# Side by side with VTK's tetrahedral interval volume. VTK is an optional, benchmark-only
-# dependency (benchmarks/install-benchmark-deps.sh installs libvtk9-dev); without it this folder
-# builds nothing.
+# Side by side with VTK's tetrahedral interval volume, in one process (the old benchmark). VTK is
+# an optional, benchmark-only dependency (benchmarks/install-benchmark-deps.sh --vtk9 installs
+# libvtk9-dev, which conflicts with python3-paraview); without it this folder builds nothing.
+# The numbers of docs/results.md come from run.sh (throughput.py: whole jobs against ParaView's
+# bundled VTK, no build needed).
 find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore
              FiltersGeneral)
 if(VTK_FOUND)

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# One command for docs/results.md's "VTK side by side": the whole-job runs (throughput.py, a few
+# tens of minutes: VTK takes minutes on ch2), then the plot and the table from its CSV.
+#   benchmarks/vtk/run.sh [throughput.py options...]   e.g. --tptd build/tptd --repeat 3
+# Needs Debian's python3-paraview (its bundled VTK), python3-numpy, python3-matplotlib:
+#   benchmarks/install-benchmark-deps.sh --paraview
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+out="$here/../../docs/results"
+mkdir -p "$out"
+/usr/bin/python3 "$here/throughput.py" -o "$out/throughput.csv" "$@"
+/usr/bin/python3 "$here/plot_throughput.py" "$out/throughput.csv" -o "$out/throughput.svg" \
+  --markdown "$out/throughput.md"
+cat "$out/throughput.md"
