@@ -69,6 +69,15 @@ def ratio(med, vol, t, scheme="tptd"):
     return ours["rate"] / vtk if ours and vtk == vtk else math.nan
 
 
+def cpu_ratio(med, vol, t):
+    """TPTD's tets per CPU second over the better VTK pipeline's (whole process, start-up in)."""
+    ours = med.get((vol, "tptd", "tptd", t))
+    vtk = [med[(vol, "vtk", p, t)] for p, _ in VTKS if (vol, "vtk", p, t) in med]
+    if not ours or not vtk:
+        return math.nan
+    return (ours["tets"] / ours["cpu_s"]) / max(m["tets"] / m["cpu_s"] for m in vtk)
+
+
 def plot(med, volumes, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -118,8 +127,9 @@ def vtk_cell(m):
 
 def markdown(med, volumes, bounds):
     lines = ["| data | alpha, beta | threads | TPTD tets | TPTD | CTD | 6-fold | 5-fold "
-             "| VTK A tets in s (M/s) | VTK B tets in s (M/s) | TPTD / best VTK | 20x |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| VTK A tets in s (M/s) | VTK B tets in s (M/s) | TPTD / best VTK | 20x "
+             "| same by CPU time |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for vol in volumes:
         for t in threads_of(med):
             ours = {s: med.get((vol, "tptd", s, t)) for s, _ in OURS}
@@ -130,7 +140,8 @@ def markdown(med, volumes, bounds):
                 f"| {vol} | {bounds[vol][0]}, {bounds[vol][1]} | {t} | {tets} | "
                 + " | ".join(cell(ours[s]) for s, _ in OURS) + " | "
                 + " | ".join(vtk_cell(vt[p]) for p, _ in VTKS)
-                + f" | {r:.1f}x | {'met' if r >= TARGET else '**not met**'} |")
+                + f" | {r:.1f}x | {'met' if r >= TARGET else '**not met**'} | "
+                + f"{cpu_ratio(med, vol, t):.1f}x |")
     return "\n".join(lines) + "\n"
 
 
