@@ -58,6 +58,7 @@ def make_reader(path, dims):
         r.SetDataScalarTypeToUnsignedChar()
         r.SetDataExtent(0, nx - 1, 0, ny - 1, 0, nz - 1)
         r.SetDataByteOrderToLittleEndian()
+        r.FileLowerLeftOn()  # samples in file order, x fastest (else rows are flipped in y)
         return r
     if path.endswith(".vti"):
         r = vtkXMLImageDataReader()
