@@ -84,20 +84,21 @@ fuzz=(fuzz --cells 600 --seed 5)
 same "fuzz: 2 shards merged, --json --no-timing" cat "$dir/f.json" "$dir/fm.json"
 "$tptd" fuzz --merge "$dir/f1.json" "$dir/f0.json" --no-timing >"$dir/fm.txt"
 same "fuzz: 2 shards merged, text --no-timing" cat "$dir/f.txt" "$dir/fm.txt"
-# fuzz, 3 shards: three TPTD failures of one kind (items 1989, 2235, 3299); one run shrinks the
-# first two, shard 2 (3299 alone) shrinks its one: the merge lists it unshrunk, as one run does.
-fuzz=(fuzz --dist extreme --schemes tptd --start 1980 --cells 1320 --seed 1)
+# fuzz, 3 shards: three TPTD failures of one kind (open F10 cells of seed 2, items 2360, 2945,
+# 3477); one run shrinks the first two, shard 0 (3477 alone) shrinks its one: the merge lists it
+# unshrunk, as one run does. (Seed 1's items 1989, 2235, 3299 were used until 3299 was fixed.)
+fuzz=(fuzz --dist extreme --schemes tptd --start 2358 --cells 1120 --seed 2)
 "$tptd" "${fuzz[@]}" --json --no-timing >"$dir/e.json"
 "$tptd" "${fuzz[@]}" --no-timing >"$dir/e.txt"
 for i in 0 1 2; do "$tptd" "${fuzz[@]}" --shard $i/3 --json >"$dir/e$i.json"; done
 grep -q '"failures":3,"shrunk":2' "$dir/e.json" || { echo "FAIL: not the 3 failures"; fail=1; }
-grep -q '"failures":1,"shrunk":1' "$dir/e2.json" || { echo "FAIL: shard 2 not shrinking"; fail=1; }
+grep -q '"failures":1,"shrunk":1' "$dir/e0.json" || { echo "FAIL: shard 0 not shrinking"; fail=1; }
 "$tptd" fuzz --merge "$dir/e2.json" "$dir/e0.json" "$dir/e1.json" --json --no-timing >"$dir/em.json"
 same "fuzz: 3 shards merged, --json --no-timing" cat "$dir/e.json" "$dir/em.json"
 "$tptd" fuzz --merge "$dir"/e[0-9].json --no-timing >"$dir/em.txt"
 same "fuzz: 3 shards merged, text --no-timing" cat "$dir/e.txt" "$dir/em.txt"
 check_status 1 "fuzz --merge: the campaign's exit status" "$tptd" fuzz --merge "$dir"/e[0-9].json
-"$tptd" fuzz --dist extreme --schemes tptd --start 1980 --cells 1320 --seed 2 --shard 1/3 --json \
+"$tptd" fuzz --dist extreme --schemes tptd --start 2358 --cells 1120 --seed 3 --shard 1/3 --json \
   >"$dir/es2.json"
 check_status 2 "fuzz --merge: a missing shard" "$tptd" fuzz --merge "$dir/e0.json" "$dir/e2.json"
 check_status 2 "fuzz --merge: a duplicate shard" \

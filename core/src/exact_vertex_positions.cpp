@@ -50,8 +50,7 @@ HomogeneousPoints<T> homogeneous_points(const Cell& normalized, const CellSaddle
       const T den = (g00 - g10) + (g11 - g01);
       const auto fa = face_free_axes(f);
       T num[2] = {g00 - g01, g00 - g10};
-      if (s.face[f]
-              .on_boundary_by_ties) {  // clamp num/den into [inset, 1 - inset], as the vertex is
+      {  // clamp num/den into [inset, 1 - inset], as the vertex is (face_saddle.h, "Placement")
         const int ds = den.sign();
         for (T& x : num) {
           const T lo = den * T(kFaceSaddleInset), hi = den * T(1 - kFaceSaddleInset);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "tptd/cube.h"
 
@@ -81,15 +80,10 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   }
   s.u = (g00 - g01) / d;
   s.v = (g00 - g10) / d;
-  if (separated) {  // keep the rounded position strictly inside the face
-    constexpr double kAbove0 = std::numeric_limits<double>::denorm_min();  // nextafter(0, 1)
-    constexpr double kBelow1 = 1 - 0x1p-53;                                // nextafter(1, 0)
-    s.u = std::clamp(s.u, kAbove0, kBelow1);
-    s.v = std::clamp(s.v, kAbove0, kBelow1);
-  } else if (separated_by_ties) {
-    // The critical point is on the boundary; the vertex goes kFaceSaddleInset inside. Moving only
-    // the coordinate that is at the boundary keeps it on the level line through the critical point
-    // (u = u* or v = v* is a level line of a bilinear function), so its value stays the saddle's.
+  if (separated || separated_by_ties) {
+    // The vertex goes at least kFaceSaddleInset inside the face (face_saddle.h says why). For a
+    // critical point on the boundary (separated by ties) only the coordinate at the boundary moves,
+    // which keeps the vertex on the level line through it (u = u* and v = v* are level lines).
     s.u = std::clamp(s.u, kFaceSaddleInset, 1 - kFaceSaddleInset);
     s.v = std::clamp(s.v, kFaceSaddleInset, 1 - kFaceSaddleInset);
   }

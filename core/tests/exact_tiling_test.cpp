@@ -4,6 +4,7 @@
 // doubles and at the exact critical-point positions, no volume tolerance.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "decomposition_builder.h"
@@ -186,20 +187,25 @@ TEST(FaceSaddleF10, AFaceOfTinyValuesNextToAHugeCornerKeepsItsSaddle) {
   EXPECT_NEAR(s.v, 0.4, 1e-12);
 }
 
-// F10: a face saddle 2e-150 from a corner; the double determinant of a cone tet over it rounds to 0
-// (the 2e-150 is lost next to 0.5), and the builder used to keep the tet inverted. It now orients
-// every tet by the exact sign at the doubles.
+// F10: a face saddle 2e-150 from a corner made the double determinant of a cone tet over it round
+// to 0, and the builder used to keep the tet inverted; it now orients every tet by the exact sign
+// at the doubles. Face saddles are now placed at least 1/1024 inside their face (C1), so that cell
+// no longer comes near; a body saddle 2^-40 from a face (kBodySaddleInset; case (iii) of extreme
+// values) still gives cone tets whose double determinant is below the filter's bound (1e-14).
 TEST(BuilderF10, TetsAreOrientedByTheExactSignAtTheDoubles) {
-  const Cell cell{{1, -1, -1, 1, -1, 1, 1e150, 2}};
-  const Decomposition d = decompose_tptd(cell);
-  bool some_double_zero = false;
-  for (const auto& t : d.tets) {
-    const Point3 &a = d.vertices[t[0]].position, &b = d.vertices[t[1]].position,
-                 &c = d.vertices[t[2]].position, &e = d.vertices[t[3]].position;
-    EXPECT_EQ(orient3d_sign(a, b, c, e), 1);
-    some_double_zero = some_double_zero || signed_volume6(a, b, c, e) == 0;
+  const Cell cells[] = {{{1, -1, -1, 1, -1, 1, 1e150, 2}},
+                        {{2, 2, 0.5, 1e300, 2, -1e150, 1e150, -3}}};
+  bool some_below_filter = false;
+  for (const Cell& cell : cells) {
+    const Decomposition d = decompose_tptd(cell);
+    for (const auto& t : d.tets) {
+      const Point3 &a = d.vertices[t[0]].position, &b = d.vertices[t[1]].position,
+                   &c = d.vertices[t[2]].position, &e = d.vertices[t[3]].position;
+      EXPECT_EQ(orient3d_sign(a, b, c, e), 1);
+      some_below_filter = some_below_filter || std::abs(signed_volume6(a, b, c, e)) <= 1e-14;
+    }
   }
-  EXPECT_TRUE(some_double_zero);  // what made the double orientation unusable here
+  EXPECT_TRUE(some_below_filter);  // where the double sign is not trusted
 }
 
 // F10: scaling the cell to its largest value (1e300) flushes 2.5e-323 to zero, and the exact

@@ -31,7 +31,7 @@ std::array<double, 3> gradient(const std::array<double, 8>& f, const tptd::Point
 TEST(Saddles, FaceAndBodySaddlesAreCriticalPointsWithTheirReportedValues) {
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> u(-1, 1);
-  int faces_seen = 0, bodies_seen = 0;
+  int faces_seen = 0, bodies_seen = 0, clamped_seen = 0;
   for (int n = 0; n < 20000; ++n) {
     tptd::Cell c;
     for (auto& v : c.values) v = u(rng);
@@ -41,8 +41,18 @@ TEST(Saddles, FaceAndBodySaddlesAreCriticalPointsWithTheirReportedValues) {
       ++faces_seen;
       const auto& p = s.face[f].position;
       EXPECT_DOUBLE_EQ(p[tptd::face_axis(f)], tptd::face_side(f));
-      const auto g = gradient(c.values, p);
       const auto [ua, va] = tptd::face_free_axes(f);
+      const double lo = tptd::kFaceSaddleInset, hi = 1 - tptd::kFaceSaddleInset;
+      EXPECT_GE(p[ua], lo);
+      EXPECT_LE(p[ua], hi);
+      EXPECT_GE(p[va], lo);
+      EXPECT_LE(p[va], hi);
+      // Inside the inset band the vertex is the critical point; a clamped one is checked below.
+      if (p[ua] == lo || p[ua] == hi || p[va] == lo || p[va] == hi) {
+        ++clamped_seen;
+        continue;
+      }
+      const auto g = gradient(c.values, p);
       EXPECT_NEAR(g[ua], 0, 1e-9);
       EXPECT_NEAR(g[va], 0, 1e-9);
       EXPECT_NEAR(s.face[f].value, F(c.values, p[0], p[1], p[2]), 1e-12);
@@ -64,6 +74,25 @@ TEST(Saddles, FaceAndBodySaddlesAreCriticalPointsWithTheirReportedValues) {
   }
   EXPECT_GT(faces_seen, 1000);
   EXPECT_GT(bodies_seen, 100);
+  EXPECT_LT(clamped_seen, faces_seen / 50);  // the clamp is rare on uniform random cells
+}
+
+// A face saddle near a corner (finding C1's cell, corner values within ulps of each other): its
+// vertex is the critical point clamped kFaceSaddleInset into the face, on both coordinates, and it
+// keeps the saddle's value, G(u*, v*), computed here from the corners.
+TEST(Saddles, FaceSaddleNearACornerIsPlacedTheInsetInside) {
+  const tptd::Cell c{{-1.0000000000000004, 0.9999999999999999, -0.9999999999999999, -1, -1,
+                      -0.9999999999496196, 3.000000000000001, 8.000000000000004}};
+  const auto s = tptd::face_saddle(c, 4);  // z = 0: g00 = f0, g10 = f1, g01 = f2, g11 = f3
+  ASSERT_TRUE(s.inside());
+  EXPECT_FALSE(s.on_boundary_by_ties);
+  const double g00 = c.values[0], g10 = c.values[1], g01 = c.values[2], g11 = c.values[3];
+  const double d = g00 + g11 - g10 - g01;
+  EXPECT_LT((g00 - g01) / d, 1e-15);      // u* ~ 2e-16: next to corner 2's edge
+  EXPECT_GT((g00 - g10) / d, 1 - 1e-15);  // v* ~ 1
+  EXPECT_EQ(s.u, tptd::kFaceSaddleInset);
+  EXPECT_EQ(s.v, 1 - tptd::kFaceSaddleInset);
+  EXPECT_DOUBLE_EQ(s.value, (g00 * g11 - g10 * g01) / d);
 }
 
 TEST(Saddles, FaceWithoutIsolatedCriticalPointHasNoSaddle) {

@@ -109,13 +109,12 @@ TEST(Run, ADistributionsCellsDoNotDependOnTheMix) {
 // face saddle of two ~1e-17 apart. The fuzzer's check reports it; it is shrunk to a cell that still
 // fails the same way, and written to the corpus directory it is given.
 TEST(Run, FailuresAreShrunkAndWritten) {
-  // Open TPTD failures of the committed corpus (F10: case (v) with saddles within ~1e-300 of a
-  // face, tptd-4d74fb35, tptd-9e71efb1). When core fixes them, replace them by another open
-  // failure.
+  // Open TPTD failures of the committed corpus (F10, mixed extreme magnitudes: tptd-5f3570e4,
+  // tptd-9f8331f5). When core fixes them, replace them by another open failure. (tptd-4d74fb35
+  // and tptd-9e71efb1 were here until face saddles were placed 1/1024 inside their face.)
   const std::vector<Cell> open_failures = {
-      Cell{{1, -1e+300, -6, 1, -6, 1e+300, -1, -1e+300}},
-      Cell{{-5e-324, 1.7976931348623157e+308, 1e-150, -5e-324, 1.504862190369348e+150, 1,
-            1.7810048457783153e-300, 1.7976931348623157e+308}},
+      Cell{{1, 1.7976931348623157e+308, 1.7976931348623157e+308, -5, 3, 1, 1, 3}},
+      Cell{{-1, 2, 2.5e-323, -3e-323, 2, -1e+300, -1, 2}},
   };
   Cell failing{};
   Outcome o;

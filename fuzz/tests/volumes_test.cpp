@@ -23,34 +23,33 @@ TEST(FuzzVolumes, VolumeDependsOnlyOnDistSeedAndIndex) {
   }
 }
 
-// The one-cell reproducer of finding C1 (docs/audit.md: TPTD's isosurface at the double nearest
-// 80.3 is pinched next to the saddle of its face x = 0, of value 803/10) embedded at offset
-// (0, 2, 0) of a 4x4x3 volume, that face on the volume's boundary, the other samples 0: shrinking
-// finds exactly that cell (its neighbours meet w only through faces without a saddle near w).
+// Shrinking finds the one failing cell of a larger volume. No TPTD failure is open any more (the
+// last one, C1's corner cell volume-tptd-2488b70d, certifies since face saddles are placed 1/1024
+// inside their face), so the failing check is the 6-fold's: on the cell's face z = 0 the corners 0
+// and 3 are above w = 0.1 and 1 and 2 below, the face saddle (value 0) is below w, so the trilinear
+// level set has two pieces there, which the 6-fold's face diagonal 0-3 joins. The face lies on the
+// volume's boundary, the other samples are 0, so the neighbouring cells each hold at most one
+// corner above w: only this cell fails.
 TEST(FuzzVolumes, ShrinkFindsTheFailingCell) {
-  // The open C1 corpus entry volume-tptd-2488b70d (corner values within ulps of each other: two
-  // cut points round to the same doubles; docs/audit.md) inside a larger volume of zeros, placed so
-  // that the cell's world origin is the entry's (1, 3, 2): where it rounds depends on it. (This
-  // used C1's ch2 cell at 80.3, then C2's extreme cell, both fixed since.)
-  const double cell[8] = {-1.0000000000000004, 0.9999999999999999, -0.9999999999999999, -1, -1,
-                          -0.9999999999496196, 3.000000000000001,  8.000000000000004};
-  const double w = 5.5;
+  const double cell[8] = {1, -1, -1, 1, -1, -1, -1, -1};
+  const double w = 0.1;
   Volume v;
   v.dims = {4, 4, 3};
   v.origin = {1, 1, 2};
   v.values.assign(48, 0.0);
   for (int c = 0; c < 8; ++c)
-    v.values.doubles()[v.index(c & 1, 2 + ((c >> 1) & 1), (c >> 2) & 1)] = cell[c];
-  const VolumeCheck check{false, Scheme::tptd, w, 0};
+    v.values.doubles()[v.index(1 + (c & 1), 2 + ((c >> 1) & 1), (c >> 2) & 1)] = cell[c];
+  const VolumeCheck check{false, Scheme::six_fold, w, 0};
   ASSERT_EQ(check_volume(v, check).kind, VolumeOutcome::failed);
   std::array<std::size_t, 3> offset{};
   const Volume block = shrink_volume(v, check, &offset);
   EXPECT_EQ(block.dims, (std::array<std::size_t, 3>{2, 2, 2}));
-  EXPECT_EQ(offset, (std::array<std::size_t, 3>{0, 2, 0}));
+  EXPECT_EQ(offset, (std::array<std::size_t, 3>{1, 2, 0}));
   EXPECT_EQ(block.values, std::vector<double>(cell, cell + 8));
   EXPECT_EQ(check_volume(block, check).kind, VolumeOutcome::failed);
-  // 5-fold has no face saddle vertex: clean there.
-  EXPECT_EQ(check_volume(block, {false, Scheme::five_fold, w, 0}).kind, VolumeOutcome::certified);
+  // TPTD places the face saddle as a vertex and keeps the two pieces apart.
+  EXPECT_EQ(check_volume(block, {false, Scheme::tptd, w, 0}).kind, VolumeOutcome::certified);
+  EXPECT_EQ(check_volume(v, {false, Scheme::tptd, w, 0}).kind, VolumeOutcome::certified);
 }
 
 TEST(FuzzVolumes, ShortRunOfTheCleanDistributionsCertifies) {

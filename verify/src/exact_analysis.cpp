@@ -89,6 +89,18 @@ struct Analyzer {
     if (dec && opt.validity) validity();
   }
 
+  // The convention the decomposition's vertices follow (core's face_saddle.h, "Placement"): a
+  // counted face saddle's vertex is its critical point clamped into [1/1024, 1 - 1/1024]^2.
+  // Validity is checked there; the saddle's value and the face's analysis use the critical point.
+  template <class Axes>
+  static void clamp_face_vertex(FaceData& data, const Axes& fa) {
+    const FT inset = FT(1) / FT(1024);
+    for (int axis : {fa[0], fa[1]}) {
+      if (data.pos[axis] < inset) data.pos[axis] = inset;
+      if (data.pos[axis] > FT(1) - inset) data.pos[axis] = FT(1) - inset;
+    }
+  }
+
   void faces() {
     face_num.assign(6, -1);
     for (int f = 0; f < 6; ++f) {
@@ -129,6 +141,7 @@ struct Analyzer {
           degenerate(face_num[f],
                      "face " + std::to_string(f) +
                          ": the face saddle is a critical point of F (zero normal derivative)");
+        clamp_face_vertex(data, fa);
       } else {
         // u, w in [0,1] (closed) with one of them at 0 or 1: on the boundary.
         const bool closed = (g00 - g01) * sd >= 0 && (g11 - g10) * sd >= 0 &&
@@ -145,11 +158,7 @@ struct Analyzer {
           const int lo_a = less(a10, a01) ? a10 : a01, hi_a = less(a10, a01) ? a01 : a10;
           if (less(hi_a, lo_m) || less(hi_m, lo_a)) {
             ef.inside_by_ties = true;
-            const FT inset = FT(1) / FT(1024);
-            for (int axis : {fa[0], fa[1]}) {
-              if (data.pos[axis] < inset) data.pos[axis] = inset;
-              if (data.pos[axis] > FT(1) - inset) data.pos[axis] = FT(1) - inset;
-            }
+            clamp_face_vertex(data, fa);
           }
         }
       }

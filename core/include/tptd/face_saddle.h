@@ -12,8 +12,16 @@
 // it is exact even where u* and v* round badly. Diagonals that touch (a critical point exactly on
 // the face boundary, on an edge of two equal values) are told apart by breaking ties by corner
 // number, which is the global sample order in a volume (simulation of simplicity); such a saddle
-// counts if the tie-break separates the diagonals, and its vertex is moved kFaceSaddleInset into
-// the face. A face with d == 0 (no isolated critical point) has no face saddle.
+// counts if the tie-break separates the diagonals. A face with d == 0 (no isolated critical point)
+// has no face saddle.
+//
+// Placement: a counted face saddle's vertex is its critical point clamped into
+// [kFaceSaddleInset, 1 - kFaceSaddleInset]^2 (both coordinates), and it carries the saddle's
+// value. Where the critical point is within 1/1024 of the face's boundary the mesh vertex is
+// then not on it; the mesh's topology depends only on the vertex values and on the tets being
+// positively oriented, both checked exactly at the clamped positions. Why: a saddle 1e-16 from
+// a corner made the cut points of nearly parallel edges from it and from the corner round to the
+// same doubles, so the written mesh collapsed (finding C1, docs/audit.md).
 //
 // Start here: face_saddle(). cell_saddles() (saddles.h) runs it on all six faces.
 #include "tptd/cell.h"
@@ -29,18 +37,17 @@ enum class FaceSaddleStatus : unsigned char {
 // "inside", "outside", "on_boundary", "no_critical_point" (the CLI's and Python's names).
 const char* to_string(FaceSaddleStatus status);
 
-// How far inside the face a face saddle whose critical point lies on the face's boundary is placed
-// (see on_boundary_by_ties).
+// How far inside the face a face saddle's vertex is placed at least (see "Placement" above).
 inline constexpr double kFaceSaddleInset = 1.0 / 1024;
 
 struct FaceSaddle {
   FaceSaddleStatus status = FaceSaddleStatus::no_critical_point;
-  double u = 0, v = 0;  // local coordinates of the critical point (when d != 0)
-  Point3 position{};    // the critical point in cube coordinates (when d != 0)
+  double u = 0, v = 0;  // local coordinates of the vertex (when d != 0; see "Placement")
+  Point3 position{};    // the vertex in cube coordinates (when d != 0)
   double value = 0;     // G at the critical point (when d != 0)
   // The critical point lies exactly on the face's boundary (on an edge whose two corners are
-  // equal) and the tie-break by corner number counts it as inside: `status` is inside and the
-  // position is moved kFaceSaddleInset into the face.
+  // equal) and the tie-break by corner number counts it as inside: `status` is inside (its
+  // position is clamped as every counted one is).
   bool on_boundary_by_ties = false;
   bool inside() const { return status == FaceSaddleStatus::inside; }
 };
