@@ -7,7 +7,7 @@
 # saddle's double value is that double itself. Fixed by the lift off the levels
 # (volume/src/level_lift.h): this cell now certifies, clean (and so does all of ch2 at that
 # double, docs/audit.md). C2 (fixed): extreme magnitudes made the cut points NaN; below. C3 (fixed):
-# below.
+# below. C1's corner cell and C4 (fixed): at the end.
 set -u
 tptd=$1
 dir=$(mktemp -d)
@@ -74,4 +74,42 @@ assert m["duplicate_vertices"] == 0 and m["degenerate_elements"] == 0, m
 assert d["differs"] == [], d
 PY
 done
+# C1, the corner cell (fuzz corpus volume-tptd-2488b70d): a face saddle 2e-16 from a corner, so
+# the cut points on the edges from it and from the corner to corner 7 rounded to the same doubles.
+# Fixed by placing face saddle vertices 1/1024 inside their face (core/include/tptd/face_saddle.h).
+c1_values='-1.0000000000000004 0.9999999999999999 -0.9999999999999999 -1 -1 -0.9999999999496196 3.000000000000001 8.000000000000004'
+printf 'NRRD0004\ntype: double\ndimension: 3\nsizes: 2 2 2\nencoding: ascii\nspace dimension: 3\nspace origin: (1,3,2)\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n\n%s\n' \
+  "$c1_values" >"$dir/c1corner.nrrd"
+# C4: STD and CTD on configuration 4.1.1 (corners 0 and 7 above w) with no body saddle and the
+# cell centre above w: every candidate joined the two corners (fuzz --volumes, extreme seed 2
+# volume 49, scaled here by 2^963 to ordinary magnitudes; the unscaled cell is the corpus entry
+# volume-ctd-3a18462b). Fixed by Steiner points at the octant centres (core/src/std_single.cpp).
+c4_values='0.37146544380180924 -0.22340481626947495 -3.697785493223493e-32 -9.860761315262648e-32 -0.000207602302591492 -0.00011746571924595324 -0.0013739565467858752 0.0006100115094343135'
+printf 'NRRD0004\ntype: double\ndimension: 3\nsizes: 2 2 2\nencoding: ascii\n\n%s\n' "$c4_values" >"$dir/c4.nrrd"
+c4_w=0.00020120460342141073
+check_clean() {  # label json exit-status betti
+  python3 - "$2" "$3" "$4" <<'PY' && echo "ok: $1" || { echo "FAIL: $1"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert sys.argv[2] == "0", "exit " + sys.argv[2]
+want = json.loads(sys.argv[3])
+assert d["trilinear"]["betti"] == want, d["trilinear"]
+m = d["mesh"]
+assert m["betti_claimed"] and m["betti"] == want, m
+assert m["duplicate_vertices"] == 0 and m["degenerate_elements"] == 0, m
+assert d["differs"] == [], d
+PY
+}
+for scheme in tptd std; do
+  "$tptd" certify "$dir/c1corner.nrrd" --iso 5.5 --scheme $scheme --json >"$dir/out.json"; s=$?
+  check_clean "$scheme: C1 corner cell clean, certified" "$dir/out.json" $s '[1, 0, 0]'
+done
+"$tptd" certify "$dir/c4.nrrd" --iso $c4_w --scheme std --json >"$dir/out.json"; s=$?
+check_clean "std: C4 cell: two pieces, certified" "$dir/out.json" $s '[2, 0, 0]'
+for scheme in ctd tptd; do
+  "$tptd" certify "$dir/c4.nrrd" --alpha $c4_w --beta 1 --scheme $scheme --json >"$dir/out.json"; s=$?
+  check_clean "$scheme: C4 cell interval volume: two pieces, certified" "$dir/out.json" $s '[2, 0, 0]'
+done
+"$tptd" certify "$dir/c4.nrrd" --iso $c4_w --scheme 6fold >/dev/null; s=$?
+[ $s = 1 ] && echo "ok: 6fold joins C4's two corners (mismatch)" || { echo "FAIL: 6fold on C4: exit $s, want 1"; fail=1; }
 exit $fail

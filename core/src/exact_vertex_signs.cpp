@@ -24,9 +24,22 @@ RootValue<T> vertex_root_value(const CellPolynomials<T>& p, const CellSaddles& s
     case VertexKind::body_saddle:
       break;
   }
-  if (is_centre) {  // F(1/2, 1/2, 1/2) = (f_0 + ... + f_7) / 8
-    const T sum = ((p.f[0] + p.f[1]) + (p.f[2] + p.f[3])) + ((p.f[4] + p.f[5]) + (p.f[6] + p.f[7]));
-    return {sum, T(0.0), T(8.0)};
+  if (is_centre) {  // a Steiner point: F(1/2, 1/2, 1/2) = (f_0 + ... + f_7) / 8, or an octant's
+    const Point3& q = v.position;
+    if (q[0] == 0.5 && q[1] == 0.5 && q[2] == 0.5) {
+      const T sum =
+          ((p.f[0] + p.f[1]) + (p.f[2] + p.f[3])) + ((p.f[4] + p.f[5]) + (p.f[6] + p.f[7]));
+      return {sum, T(0.0), T(8.0)};
+    }
+    // Coordinates in {1/4, 3/4}: weight of corner k = product of (1 or 3) / 4 per axis, so
+    // 64 F = sum of f_k times 1, 3, 9 or 27, all exact.
+    T sum(0.0);
+    for (int k = 0; k < 8; ++k) {
+      double weight = 1;
+      for (int a = 0; a < 3; ++a) weight *= ((k >> a) & 1) == (q[a] > 0.5) ? 3 : 1;
+      sum = sum + T(weight) * p.f[k];
+    }
+    return {sum, T(0.0), T(64.0)};
   }
   const int root = s.body.root[v.index];
   if (root == 2) {  // h == 0: the linear system's solution

@@ -18,10 +18,23 @@ namespace {
 // body saddles; tets are oriented positively on insertion.
 constexpr int kCentre = -2;
 
+// STD's last resort is a Steiner point inside the cell, the apex of six pyramids: the centre, then,
+// where the centre's sign at w gives the wrong topology, the centres of the eight octants in corner
+// order (point k is nearest corner k). Finding C4 (docs/audit.md): configuration 4.1.1 (two
+// opposite corners above w) with no body saddle and the centre above w; every other candidate
+// joins the two corners, a point below w next to a corner below w does not. The coordinates are
+// dyadic, so the point's value F(p) is decided exactly (exact_vertex_signs.h).
+Point3 steiner_point(int which) {
+  if (which == 0) return {0.5, 0.5, 0.5};
+  const int k = which - 1;
+  return {k & 1 ? 0.75 : 0.25, k & 2 ? 0.75 : 0.25, k & 4 ? 0.75 : 0.25};
+}
+constexpr int kSteinerPoints = 9;
+
 class Builder {
  public:
   Builder(const Cell& cell, const CellSaddles& s, const std::array<bool, 6>& split, int body,
-          Decomposition& out)
+          Decomposition& out, int steiner = 0)
       : out_(out), split_(split) {
     out_.vertices.clear();
     out_.tets.clear();
@@ -38,9 +51,9 @@ class Builder {
       body_ = int(out_.vertices.size());
       out_.vertices.push_back(
           {VertexKind::body_saddle, body, s.body.position[body], s.body.value[body]});
-    } else if (body == kCentre) {  // a Steiner point at the cell centre, marked as body saddle 0
+    } else if (body == kCentre) {  // a Steiner point (steiner_point), marked as body saddle 0
       body_ = int(out_.vertices.size());
-      const Point3 c{0.5, 0.5, 0.5};
+      const Point3 c = steiner_point(steiner);
       out_.vertices.push_back({VertexKind::body_saddle, 0, c, trilinear_value(cell, c)});
     }
   }
@@ -164,13 +177,14 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
   }
 
   // Candidates in the paper's order of preference. kind: 'c' corner apex (6-fold), 'f' face
-  // saddle apex, 'b' body saddle apex, 'd' diamond, 'm' cell-centre apex (last resort).
+  // saddle apex, 'b' body saddle apex, 'd' diamond, 'm' Steiner point apex (last resort; arg:
+  // steiner_point).
   struct Candidate {
     StdCase c;
     char kind;
     int arg;
   };
-  Candidate cand[20];
+  Candidate cand[20 + kSteinerPoints];
   int n = 0;
   const bool split_even = split[0] || split[2] || split[4];
   const bool split_odd = split[1] || split[3] || split[5];
@@ -188,10 +202,17 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
   for (int f = 0; f < 6; ++f)  // forced (CTD) faces
     if (split[f] && !amb[f]) cand[n++] = {n_amb == 0 ? StdCase::i : StdCase::ii, 'f', f};
   for (int b = 0; b < s.body.count; ++b) cand[n++] = {StdCase::iii, 'b', b};
-  cand[n++] = {n_amb == 0 ? StdCase::i : n_amb == 6 ? StdCase::iv : StdCase::ii, 'm', 0};
+  const StdCase last_case = n_amb == 0 ? StdCase::i : n_amb == 6 ? StdCase::iv : StdCase::ii;
+  cand[n++] = {last_case, 'm', 0};
+  const int n_before_octants = n;  // the octant points are tried only against a reference
+  for (int k = 1; k < kSteinerPoints; ++k) cand[n++] = {last_case, 'm', k};
 
   auto build = [&](const Candidate& c) {
-    Builder b(cell, s, split, c.kind == 'b' ? c.arg : c.kind == 'm' ? kCentre : -1, out);
+    Builder b(cell, s, split,
+              c.kind == 'b'   ? c.arg
+              : c.kind == 'm' ? kCentre
+                              : -1,
+              out, c.kind == 'm' ? c.arg : 0);
     switch (c.kind) {
       case 'c':
         build_corner_apex(b, c.arg);
@@ -228,15 +249,15 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
   // Nothing can be ambiguous or tunnelled: the first candidate is the answer.
   const TptdCase tc = classify_tptd(s.face_count, s.body.count);
   const bool trivial = s.face_count == 0 && s.body.count == 0;
-  if (trivial || n == 1 || std::isnan(w) || tc == TptdCase::impossible) {
-    for (int i = 0; i < n; ++i)
+  if (trivial || n_before_octants == 1 || std::isnan(w) || tc == TptdCase::impossible) {
+    for (int i = 0; i < n_before_octants; ++i)
       if (build(cand[i])) return result(cand[i], i == 0 || trivial || std::isnan(w));
   }
   Decomposition truth;
   try {
     decompose_tptd(cell, s, truth);
   } catch (const std::exception&) {  // no reference: take the first candidate that builds
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n_before_octants; ++i)
       if (build(cand[i])) return result(cand[i], false);
   }
   // Signs at w by the vertices' exact values (not their rounded doubles: finding FZ2).
@@ -247,7 +268,7 @@ StdResult decompose_std(const Cell& cell, const CellSaddles& s, double w, Decomp
         cand[i].kind == 'm' ? int(out.vertices.size()) - 1 : -1;  // the Steiner point is last
     if (exact_sign_components(cell, s, out, w, centre) == want) return result(cand[i], true);
   }
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n_before_octants; ++i)
     if (build(cand[i])) return result(cand[i], false);
   return result(cand[0], false);
 }

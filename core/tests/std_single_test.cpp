@@ -118,6 +118,33 @@ TEST(StdSingle, SignComponentsOfTheDecompositionMatchTptdWhenMatched) {
   }
 }
 
+// Finding C4 (docs/audit.md): configuration 4.1.1 (corners 0 and 7 above w, the others below), no
+// body saddle, the centre above w. The 6-fold's and the centre's pyramids join corners 0 and 7,
+// which the trilinear function keeps apart; an octant's centre below w does not.
+TEST(StdSingle, C4OppositeCornersWithoutBodySaddleTakeAnOctantSteinerPoint) {
+  const Cell c{{0.37146544380180924, -0.22340481626947495, -3.697785493223493e-32,
+                -9.860761315262648e-32, -0.000207602302591492, -0.00011746571924595324,
+                -0.0013739565467858752, 0.0006100115094343135}};
+  const double w = 0.00020120460342141073;
+  const CellSaddles s = cell_saddles(c);
+  ASSERT_EQ(s.body.count, 0);
+  EXPECT_GT(trilinear_value(c, {0.5, 0.5, 0.5}), w);
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(c.values[k] >= w, k == 0 || k == 7) << k;
+  Decomposition d, t;
+  const StdResult r = decompose_std(c, s, w, d);
+  decompose_tptd(c, s, t);
+  EXPECT_TRUE(r.matched);
+  EXPECT_EQ(r.apex_body, 2);
+  const Vertex& apex = d.vertices.back();
+  EXPECT_EQ(apex.kind, VertexKind::body_saddle);
+  EXPECT_NE(apex.position, (Point3{0.5, 0.5, 0.5}));
+  EXPECT_LT(apex.value, w);
+  const SignComponents mine = sign_components(c, s, d, w), truth = sign_components(c, s, t, w);
+  EXPECT_EQ(mine, truth);
+  EXPECT_NE(mine.root[0], mine.root[7]);                 // two pieces
+  check_tiling(c, d, std::array<bool, 6>{}, "C4 cell");  // no face is ambiguous at w
+}
+
 TEST(StdSingle, NoIsovalueIsTheSixFold) {
   Cell c{{0, 1, 2, 3, 4, 5, 6, 7}};
   const Decomposition d = decompose_std(c, NAN);

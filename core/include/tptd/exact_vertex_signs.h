@@ -7,9 +7,9 @@
 // exact critical point it stands for (saddles.body.root), as in exact_value_ranks
 // (core/src/vertex_value_order.cpp) and as the oracle sees them. Their rounded double values
 // (Vertex::value, F at the rounded position) can be on the wrong side of an isovalue that is
-// within an ulp or so of them: STD then compared the wrong sign components. A Steiner point at the
-// cell centre (STD's last resort, decompose_centre_fallback) stands for F(1/2, 1/2, 1/2), the mean
-// of the corners.
+// within an ulp or so of them: STD then compared the wrong sign components. A Steiner point (STD's
+// last resort, decompose_centre_fallback) stands for F at its position: the cell centre
+// F(1/2, 1/2, 1/2), the mean of the corners, or an octant's centre, coordinates in {1/4, 3/4}.
 //
 // Each sign is a filtered predicate (exact_arithmetic.h): a double evaluation with an error bound
 // on the cell scaled by normalized_cell (and w scaled alike when that is exact), the exact Dyadic

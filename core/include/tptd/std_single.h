@@ -19,8 +19,9 @@
 // stands for (a corner value, a face saddle value n / d, a body saddle value), never of its rounded
 // double value, and the ambiguous faces are ordered by exact saddle value (finding FZ2). Faces
 // forced by CTD add candidates (apex at a forced face's saddle), and the last resort is an apex at
-// the cell centre (a Steiner point). If none matches, the first candidate that builds is taken and
-// StdResult::matched is false.
+// a Steiner point: the cell centre, then (tried only against TPTD's reference, finding C4 in
+// docs/audit.md) the centres of the eight octants. If none matches, the first candidate that
+// builds (never an octant point) is taken and StdResult::matched is false.
 //
 // Start here: decompose_std(cell, w); volume/'s CTD calls the out-parameter form with
 // force_split.
@@ -38,8 +39,8 @@ struct StdResult {
   StdCase std_case = StdCase::i;
   bool matched = true;  // the sign components at w equal TPTD's
   int apex_face = -1;   // case (ii)
-  int apex_body = -1;   // case (iii): body saddle 0 (small) or 1 (big); 2 (any case): the
-                        // cell-centre Steiner point, the last resort
+  int apex_body = -1;   // case (iii): body saddle 0 (small) or 1 (big); 2 (any case): a
+                        // Steiner point (the centre or an octant's), the last resort
 };
 
 // Face `face` is ambiguous at w (face saddle strictly inside, corners alternating in sign).
