@@ -163,6 +163,7 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
     j.key("failed_non_finite").value(static_cast<long long>(s.failed_non_finite));
     j.key("failed_not_manifold").value(static_cast<long long>(s.failed_not_manifold));
     j.key("failed_betti").value(static_cast<long long>(s.failed_betti));
+    j.key("failed_thin_interval").value(static_cast<long long>(s.failed_thin_interval));
     j.key("dists").begin_object();
     for (std::size_t d = 0; d < o.dists.size(); ++d) {
       j.key(fuzz::to_string(o.dists[d])).begin_object();
@@ -185,8 +186,9 @@ int run_fuzz_volumes(const std::vector<std::string>& args) {
         s.failures, s.moved, s.skipped);
     if (s.failures)
       std::printf(
-          "  failures: %ld non-finite coordinates, %ld not a manifold, %ld other Betti numbers\n",
-          s.failed_non_finite, s.failed_not_manifold, s.failed_betti);
+          "  failures: %ld non-finite coordinates, %ld not a manifold, %ld other Betti numbers; "
+          "%ld of them intervals narrower than the doubles resolve\n",
+          s.failed_non_finite, s.failed_not_manifold, s.failed_betti, s.failed_thin_interval);
     for (std::size_t d = 0; d < o.dists.size(); ++d)
       std::printf("  %-10s %6ld volumes %6ld failures\n",
                   std::string(fuzz::to_string(o.dists[d])).c_str(), s.per_dist_volumes[d],

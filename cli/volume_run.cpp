@@ -2,11 +2,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "args.h"
 #include "memory_budget.h"
 #include "mpi_context.h"
+#include "tptd/text/number.h"
+#include "tptd/volume/volume_mesh.h"
 #include "volume_stats.h"
 #include "volume_stream.h"
 
@@ -84,6 +88,17 @@ std::string fallback_warning(std::string_view command, const volume::VolumeStats
          std::to_string(stats.tptd_fallbacks) + " cells (centre fallback)\n";
 }
 
+std::string thin_interval_warning(std::string_view command, const VolumeArgs& a, double magnitude) {
+  if (!volume::interval_narrower_than_doubles_resolve(magnitude, a.alpha, a.beta)) return "";
+  const double size = std::max({magnitude, std::abs(a.alpha), std::abs(a.beta)});
+  return "tptd " + std::string(command) + ": warning: the interval [" +
+         text::format_double(a.alpha) + ", " + text::format_double(a.beta) +
+         "] is narrower than 2^-40 of the largest magnitude of the samples and the levels (" +
+         text::format_double(size) +
+         "): the written doubles may merge points of its two levels (flat tets); "
+         "check the mesh with tptd certify\n";
+}
+
 int run_volume_command(const VolumeCommand& command, const std::vector<std::string>& args) {
   for (const auto& arg : args)
     if (is_help(arg)) {
@@ -113,6 +128,8 @@ int run_volume_command(const VolumeCommand& command, const std::vector<std::stri
   bar.finish();
   const double seconds_write = std::visit([&](const auto& m) { return write_mesh(a, m); }, mesh);
   std::fputs(fallback_warning(command.name, stats).c_str(), stderr);
+  if (command.options.interval && std::isfinite(a.alpha) && std::isfinite(a.beta))
+    std::fputs(thin_interval_warning(command.name, a, volume::max_abs_sample(v)).c_str(), stderr);
   const StatsReport report{command.name, command.show_interval, &a, v.dims, &stats,
                            seconds_read, seconds_write,         {}};
   std::fputs(format_stats(report).c_str(), stdout);

@@ -48,4 +48,8 @@ int run_volume_command(const VolumeCommand& command, const std::vector<std::stri
 // TPTD fallbacks (VolumeStats::tptd_fallbacks), else "".
 std::string fallback_warning(std::string_view command, const volume::VolumeStats& stats);
 
+// "tptd <command>: warning: the interval [A, B] is narrower than ..." when
+// volume::interval_narrower_than_doubles_resolve(magnitude, a.alpha, a.beta), else "".
+std::string thin_interval_warning(std::string_view command, const VolumeArgs& a, double magnitude);
+
 }  // namespace tptd::cli

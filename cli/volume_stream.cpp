@@ -1,5 +1,6 @@
 #include "volume_stream.h"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -152,6 +153,8 @@ int run_streamed(const VolumeCommand& command, const VolumeArgs& a, const RunPla
   reduce(group, st, seconds_read, seconds_write);
   if (group.rank() != 0) return 0;
   std::fputs(fallback_warning(command.name, st.volume).c_str(), stderr);
+  if (command.options.interval && std::isfinite(so.magnitude))
+    std::fputs(thin_interval_warning(command.name, a, so.magnitude).c_str(), stderr);
   StreamReport stream{true, st.slabs, so.slab_layers, unsigned(group.size())};
   const StatsReport report{command.name, command.show_interval, &a,    grid.dims, &st.volume,
                            seconds_read, seconds_write,         stream};

@@ -112,4 +112,15 @@ for scheme in ctd tptd; do
 done
 "$tptd" certify "$dir/c4.nrrd" --iso $c4_w --scheme 6fold >/dev/null; s=$?
 [ $s = 1 ] && echo "ok: 6fold joins C4's two corners (mismatch)" || { echo "FAIL: 6fold on C4: exit $s, want 1"; fail=1; }
+# The warning for an interval the doubles cannot resolve (in memory and streamed), none otherwise.
+for slabs in "" "--slab-layers 1"; do
+  "$tptd" intervol "$dir/c4.nrrd" --alpha 0.1 --beta 0.1000000000000001 --stats none $slabs \
+    2>"$dir/err.txt"
+  grep -q "warning: the interval \[0.1, 0.1000000000000001\] is narrower than 2^-40" "$dir/err.txt" \
+    && echo "ok: thin interval warned ${slabs:-in memory}" \
+    || { echo "FAIL: no thin-interval warning ${slabs:-in memory}"; cat "$dir/err.txt"; fail=1; }
+  "$tptd" intervol "$dir/c4.nrrd" --alpha 0.1 --beta 0.2 --stats none $slabs 2>"$dir/err.txt"
+  [ ! -s "$dir/err.txt" ] && echo "ok: no warning for [0.1, 0.2] ${slabs:-in memory}" \
+    || { echo "FAIL: warning for [0.1, 0.2]"; cat "$dir/err.txt"; fail=1; }
+done
 exit $fail

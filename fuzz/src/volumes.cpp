@@ -220,6 +220,9 @@ VolumeRunSummary run_volumes(const VolumeRunOptions& o) {
         ++s.failed_not_manifold;
       else
         ++s.failed_betti;
+      if (c.interval && volume::interval_narrower_than_doubles_resolve(
+                            volume::max_abs_sample(fv.volume), c.a, c.b))
+        ++s.failed_thin_interval;
       if (s.failures_found.size() >= 20) continue;
       VolumeFailure f;
       f.dist = o.dists[di];

@@ -40,4 +40,10 @@ LevelLift::LevelLift(double magnitude, double alpha, double beta) {
   }
 }
 
+bool interval_narrower_than_doubles_resolve(double magnitude, double alpha, double beta) {
+  if (!std::isfinite(alpha) || !std::isfinite(beta)) return false;
+  const double size = std::max({magnitude, std::abs(alpha), std::abs(beta)});
+  return beta - alpha < std::ldexp(size, -LevelLift::kWindowBits);
+}
+
 }  // namespace tptd::volume

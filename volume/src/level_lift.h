@@ -18,11 +18,9 @@
 
 #include "cell_vertices.h"
 #include "tptd/volume.h"
+#include "tptd/volume/volume_mesh.h"  // max_abs_sample
 
 namespace tptd::volume {
-
-// max |v| over the samples of `volume` (0 for none).
-double max_abs_sample(const Volume& volume);
 
 class LevelLift {
  public:

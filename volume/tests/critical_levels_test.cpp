@@ -170,3 +170,20 @@ TEST(CriticalLevels, VerticesAtALevelKeepTheirValues) {
 }
 
 }  // namespace
+
+namespace {
+
+// The rule the volume commands warn by (and fuzz --volumes counts failures by): the interval is
+// narrower than 2^-40 of max(m, |alpha|, |beta|).
+TEST(CriticalLevels, IntervalNarrowerThanDoublesResolveIsRelativeToTheLargestMagnitude) {
+  using tptd::volume::interval_narrower_than_doubles_resolve;
+  EXPECT_TRUE(interval_narrower_than_doubles_resolve(1, 0, 0x1p-41));
+  EXPECT_FALSE(interval_narrower_than_doubles_resolve(1, 0, 0x1p-39));
+  EXPECT_TRUE(interval_narrower_than_doubles_resolve(0, 1, 1 + 0x1p-52));  // the levels' size
+  EXPECT_TRUE(interval_narrower_than_doubles_resolve(1.7976931348623157e308, 1.5, 4.25));
+  EXPECT_FALSE(interval_narrower_than_doubles_resolve(255, 83.37, 83.63));  // ch2's thin one
+  EXPECT_FALSE(interval_narrower_than_doubles_resolve(1, 0, INFINITY));
+  EXPECT_FALSE(interval_narrower_than_doubles_resolve(1, -INFINITY, 0));
+}
+
+}  // namespace

@@ -106,6 +106,9 @@ struct VolumeRunSummary {
   // for the mesh: duplicate points, degenerate or non-manifold elements after exact merging),
   // "betti" (a manifold mesh with other Betti numbers than the trilinear ones).
   long failed_non_finite = 0, failed_not_manifold = 0, failed_betti = 0;
+  // Of the failures: interval checks whose interval is narrower than the doubles resolve
+  // (volume::interval_narrower_than_doubles_resolve; the volume commands warn there).
+  long failed_thin_interval = 0;
   std::vector<VolumeFailure> failures_found;  // the first few (shrunk up to max_shrink)
   std::vector<std::string> corpus_files;      // written (or already there) with corpus_dir
   double seconds = 0;

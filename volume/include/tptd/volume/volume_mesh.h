@@ -90,6 +90,19 @@ TetMesh decompose_volume(const Volume& volume, const VolumeOptions& options,
 TetMesh interval_volume(const Volume& volume, double alpha, double beta,
                         const VolumeOptions& options, VolumeStats* stats = nullptr);
 
+// max |v| over the samples (0 for none): the data's magnitude m that the lift off the levels
+// (docs/volumes.md, "Critical values") scales its windows by.
+double max_abs_sample(const Volume& volume);
+
+// True when the interval is narrower than the lift can keep apart in double coordinates:
+// beta - alpha < 2^-40 max(m, |alpha|, |beta|) (both finite). The levels' cut points on an edge
+// then lie within rounding of each other or of a vertex, and the written mesh may have merged
+// points and flat tets although its combinatorics are right (docs/audit.md, "Whole-volume
+// fuzzing"); the volume commands warn.
+// @param[in] magnitude    max_abs_sample of the volume
+// @param[in] alpha, beta  the interval
+bool interval_narrower_than_doubles_resolve(double magnitude, double alpha, double beta);
+
 // Marching tetrahedra at w over the decomposition (sign: F >= w is inside). Triangles are oriented
 // with their normal towards larger F; shared vertices appear once.
 // @param[in] w  the isovalue; std::invalid_argument unless finite
