@@ -15,3 +15,17 @@ if(VTK_FOUND)
 else()
   message(STATUS "VTK not found: benchmarks/vtk skipped (see benchmarks/install-benchmark-deps.sh)")
 endif()
+
+# The tests of the scripts (throughput.py, plot_throughput.py: test_throughput.py), when Debian's
+# /usr/bin/python3 has VTK (python3-paraview), numpy and pytest.
+execute_process(COMMAND /usr/bin/python3 -c "import vtkmodules.vtkIOXML, numpy, pytest"
+                RESULT_VARIABLE tptd_vtk_scripts_python OUTPUT_QUIET ERROR_QUIET)
+if(tptd_vtk_scripts_python EQUAL 0)
+  add_test(NAME benchmarks.vtk_scripts
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(benchmarks.vtk_scripts PROPERTIES
+                       ENVIRONMENT "TPTD_BIN=$<TARGET_FILE:tptd>;PYTHONDONTWRITEBYTECODE=1"
+                       TIMEOUT 120)
+else()
+  message(STATUS "benchmarks/vtk: no VTK, numpy or pytest in /usr/bin/python3: script tests skipped")
+endif()
