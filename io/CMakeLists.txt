@@ -31,6 +31,7 @@ add_library(tptd_io STATIC
   src/read_vtk_legacy.cpp
   src/read_vtp.cpp
   src/read_vtu.cpp
+  src/region_file.cpp
   src/spool_file.cpp
   src/volume_layout.cpp
   src/vtk_xml.cpp

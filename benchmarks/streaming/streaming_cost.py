@@ -6,6 +6,7 @@ two outputs must be byte-identical (checked). Peak RSS from /usr/bin/time.
 
 usage: benchmarks/streaming/streaming_cost.py [--tptd build/tptd] [--pairs 5] [--slab-layers 16]
        [--threads 1] [--volume PATH --alpha A --beta B | --synthetic NAME --size N] [--ext msh]
+       [--isosurface W]  (tptd isosurface --iso W instead of intervol: --ext ply or obj)
 """
 import argparse
 import filecmp
@@ -35,14 +36,17 @@ def main():
     p.add_argument("--beta", default="inf")
     p.add_argument("--synthetic")
     p.add_argument("--size", default="128")
+    p.add_argument("--isosurface", metavar="W", help="run tptd isosurface --iso W (a surface: "
+                   "--ext ply or obj) instead of tptd intervol")
     p.add_argument("--ext", default="msh", help="the output: msh, mesh, vtu (in memory only), "
                    "none (no -o)")
     p.add_argument("--stream-ext", help="the streamed run's output when it differs (pvtu: "
                    "against an in-memory vtu; not compared)")
     a = p.parse_args()
     src = ["--synthetic", a.synthetic, "--size", a.size] if a.synthetic else [a.volume]
-    base = [a.tptd, "intervol"] + src + ["--alpha", a.alpha, "--beta", a.beta,
-                                         "--threads", str(a.threads), "--stats", "none"]
+    what = (["isosurface"] + src + ["--iso", a.isosurface] if a.isosurface else
+            ["intervol"] + src + ["--alpha", a.alpha, "--beta", a.beta])
+    base = [a.tptd] + what + ["--threads", str(a.threads), "--stats", "none"]
     with tempfile.TemporaryDirectory(dir=".") as d:
         sext = a.stream_ext or a.ext
         mem_out, str_out = os.path.join(d, "mem." + a.ext), os.path.join(d, "str." + sext)

@@ -2,6 +2,7 @@
 
 #include <thread>
 
+#include "region_file.h"
 #include "spool_file.h"
 
 namespace tptd::io::detail {
@@ -16,9 +17,26 @@ void write_blocks(Out& out, std::uint64_t count, const WriteOptions& o, const En
                    [&](const std::string& block) { out.bytes(block); });
 }
 
+void Out::write_out(const char* data, std::size_t size) {
+  if (file_)
+    file_->write(data, size);
+  else
+    region_->write_at(pos_, data, size);
+  pos_ += size;
+}
+
 void Out::spool(SpoolFile& file) {
   flush();
-  file.copy_into(file_);
+  if (file_)
+    file.copy_into(*file_);
+  else
+    region_->copy_in(file, pos_);
+  pos_ += file.size();
+}
+
+void Out::flush_and_move_to(std::uint64_t offset) {
+  flush();
+  pos_ = offset;
 }
 
 }  // namespace tptd::io::detail

@@ -1,6 +1,6 @@
 #pragma once
 // Internal: what every mesh writer encodes with. Out (text and little-endian binary on top of an
-// AtomicFile, through a local buffer), the text and binary encoders of one number, and
+// AtomicFile, or at an offset of a RegionFile, through a local buffer), the text and binary encoders of one number, and
 // write_blocks (items encoded in fixed blocks on the options' threads, written in order, so the
 // bytes do not depend on the thread count; parallel_blocks.h).
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <optional>
 #include <string_view>
 
 #include "parallel_blocks.h"
@@ -18,15 +19,18 @@
 namespace tptd::io::detail {
 
 class SpoolFile;
+class RegionFile;
 
 class Out {
  public:
-  explicit Out(const std::string& path) : file_(path) {}
+  explicit Out(const std::string& path) { file_.emplace(path); }
+  // Writes at offsets of `file` from `offset` on (commit() is the RegionFile's, not this one's).
+  Out(RegionFile& file, std::uint64_t offset) : region_(&file), pos_(offset) {}
   Out& operator<<(std::string_view s) {
     if (s.size() > kSize - used_) {
       flush();
       if (s.size() > kSize) {
-        file_.write(s);
+        write_out(s.data(), s.size());
         return *this;
       }
     }
@@ -66,18 +70,25 @@ class Out {
   }
   // The whole content of a spool file, after what is buffered (spool_file.h).
   void spool(SpoolFile& file);
+  // The offset in the file of the next byte.
+  std::uint64_t offset() const { return pos_ + used_; }
+  // RegionFile only: what is buffered written, then the next byte goes at `offset`.
+  void flush_and_move_to(std::uint64_t offset);
   void commit() {
     flush();
-    file_.commit();
+    file_->commit();
   }
 
  private:
   void flush() {
-    file_.write(buf_, used_);
+    write_out(buf_, used_);
     used_ = 0;
   }
+  void write_out(const char* data, std::size_t size);  // at pos_, which it advances
   static constexpr std::size_t kSize = 1 << 16;
-  AtomicFile file_;
+  std::optional<AtomicFile> file_;
+  RegionFile* region_ = nullptr;
+  std::uint64_t pos_ = 0;  // the offset of buf_[0]
   char buf_[kSize];
   std::size_t used_ = 0;
 };

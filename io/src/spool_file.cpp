@@ -80,6 +80,43 @@ void SpoolFile::append(const std::string& bytes) {
   size_ += bytes.size();
 }
 
+void SpoolFile::copy_to(int fd, std::uint64_t offset) {
+  flush();
+  loff_t in = 0, out = static_cast<loff_t>(offset);
+  bool kernel_copy = true;
+  std::string buffer;
+  while (static_cast<std::uint64_t>(in) < size_) {
+    const std::size_t chunk =
+        static_cast<std::size_t>(std::min<std::uint64_t>(size_ - in, std::uint64_t{1} << 30));
+    errno = 0;
+    if (kernel_copy) {
+      const ssize_t n = ::copy_file_range(fd_, &in, fd, &out, chunk, 0);
+      if (n > 0 || (n < 0 && errno == EINTR)) continue;
+      if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL || errno == EOPNOTSUPP ||
+                    errno == EBADF)) {
+        kernel_copy = false;  // not between these files: copy through a buffer
+        continue;
+      }
+      if (n == 0) errno = 0;
+      fail("write failed");
+    }
+    buffer.resize(std::min<std::size_t>(chunk, kChunk));
+    const ssize_t r = ::pread(fd_, buffer.data(), buffer.size(), in);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) fail("read of a temporary file failed");
+    for (ssize_t done = 0; done < r;) {
+      errno = 0;
+      const ssize_t w = ::pwrite(fd, buffer.data() + done, static_cast<std::size_t>(r - done),
+                                 out + done);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) fail("write failed");
+      done += w;
+    }
+    in += r;
+    out += r;
+  }
+}
+
 void SpoolFile::copy_into(AtomicFile& file) {
   flush();
   file.append_file(fd_, size_);

@@ -27,6 +27,9 @@ class SpoolFile {
   std::uint64_t size() const { return size_; }
   // Appends the whole content to `file` (AtomicFile::append_file).
   void copy_into(AtomicFile& file);
+  // Writes the whole content at `offset` of the open file `fd` (copy_file_range, else read and
+  // write through a bounded buffer).
+  void copy_to(int fd, std::uint64_t offset);
   // Frees the space (the content is lost).
   void close();
 

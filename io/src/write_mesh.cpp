@@ -25,21 +25,19 @@ bool ends_with_ci(const std::string& s, std::string_view suffix) {
   return true;
 }
 
-// The mesh as one piece: each text, then each section's items.
+// The mesh as one piece: each text (and pad), then each section's items.
 template <typename Mesh>
 void write_layout(const std::string& path, const Mesh& mesh, const detail::Layout<Mesh>& layout,
                   const WriteOptions& o) {
   const detail::MeshTotals totals = detail::totals_of(mesh, layout.needs_bounds);
   const detail::PieceAt<Mesh> whole{mesh, 0, 0};
   detail::Out out(path);
-  for (std::size_t i = 0; i < layout.sections.size(); ++i) {
+  detail::write_in_order(out, layout, totals, [&](std::size_t i, detail::Out& to) {
     const detail::Section<Mesh>& section = layout.sections[i];
-    out << layout.text(i, totals);
     detail::write_blocks(
-        out, detail::item_count(section.items, mesh), o,
+        to, detail::item_count(section.items, mesh), o,
         [&](std::uint64_t f, std::uint64_t l, std::string& s) { section.encode(whole, f, l, s); });
-  }
-  out << layout.text(layout.sections.size(), totals);
+  });
   out.commit();
 }
 

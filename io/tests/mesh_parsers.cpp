@@ -231,6 +231,10 @@ TetMesh parse_medit(const std::string& text) {
   EXPECT_EQ(dim, 3);
   while (s >> word) {
     if (word == "End") break;
+    if (word[0] == '#') {  // a comment to the end of the line (the pads of a padded file)
+      std::getline(s, word);
+      continue;
+    }
     std::size_t n;
     s >> n;
     if (word == "Vertices") {

@@ -28,6 +28,10 @@ struct WriteOptions {
   // .vtu only: the appended arrays zlib-compressed in blocks (compressor="vtkZLibDataCompressor",
   // VTK's block header; docs/file-formats.md). Any other format with compress throws OutputError.
   bool compress = false;
+  // Streamed single files (write_mesh_stream.h): a large mesh's file assembled in place where
+  // the file system can (each byte written once); false: always copied behind its header at
+  // commit, as on other file systems. The bytes are the same either way.
+  bool in_place = true;
 };
 
 // point_values and tet_case may be empty (then the "value" / "case" arrays are omitted); otherwise
