@@ -198,18 +198,19 @@ Text msh41_text(std::size_t i, const MeshTotals& t) {
       for (int a = 0; a < 3; ++a) append_num(s, t.hi[a]), s += ' ';
       s += "1 1 0\n$EndEntities\n";
       const std::string np = u(t.points);
-      return {s, "$Nodes\n" + (t.points ? "1 " + np + " 1 " + np + "\n3 1 0 " + np + "\n"
-                                         : std::string("0 0 0 0\n")),
+      return {s,
+              "$Nodes\n" + (t.points ? "1 " + np + " 1 " + np + "\n3 1 0 " + np + "\n"
+                                     : std::string("0 0 0 0\n")),
               true};
     }
     case 1:
       return {};  // between the node tags and their coordinates: no pad
     case 2: {
       const std::string nt = u(t.cells);
-      return {"$EndNodes\n",
-              "$Elements\n" +
-                  (t.cells ? "1 " + nt + " 1 " + nt + "\n3 1 4 " + nt + "\n" : "0 0 0 0\n"),
-              true};
+      return {
+          "$EndNodes\n",
+          "$Elements\n" + (t.cells ? "1 " + nt + " 1 " + nt + "\n3 1 4 " + nt + "\n" : "0 0 0 0\n"),
+          true};
     }
     default:
       return msh_data_text(static_cast<int>(i) - 3, t);
@@ -296,8 +297,7 @@ std::string hash_pad(std::uint64_t bytes) {
 Text medit_text(std::size_t i, const MeshTotals& t) {
   switch (i) {
     case 0:
-      return {"MeshVersionFormatted 2\n\nDimension 3\n\n", "Vertices\n" + u(t.points) + "\n",
-              true};
+      return {"MeshVersionFormatted 2\n\nDimension 3\n\n", "Vertices\n" + u(t.points) + "\n", true};
     case 1:
       return {"\n", "Tetrahedra\n" + u(t.cells) + "\n", true};
     default:
@@ -384,8 +384,8 @@ const Layout<TriMesh> kPly{
 
 Text obj_text(std::size_t i, const MeshTotals& t) {
   if (i == 0)
-    return {"# written by tptd: " + u(t.points) + " vertices, " + u(t.cells) + " triangles\n",
-            "", true};
+    return {"# written by tptd: " + u(t.points) + " vertices, " + u(t.cells) + " triangles\n", "",
+            true};
   return {"", "", i == 1};
 }
 
@@ -437,10 +437,10 @@ namespace {
 // text 0) to text i: their sizes, whether text t may hold the pad (pad_point) and, for the last
 // such text, the bytes after its pad point up to section i.
 struct Gap {
-  std::size_t first = 0;       // text `first` starts the gap
-  std::size_t pad_text = 0;    // the text holding the pad
-  std::uint64_t before = 0;    // bytes of the gap before that pad
-  std::uint64_t after = 0;     // bytes of the gap after it
+  std::size_t first = 0;     // text `first` starts the gap
+  std::size_t pad_text = 0;  // the text holding the pad
+  std::uint64_t before = 0;  // bytes of the gap before that pad
+  std::uint64_t after = 0;   // bytes of the gap after it
 };
 
 template <typename Mesh>

@@ -1,15 +1,15 @@
 #pragma once
 // Internal: what every mesh writer encodes with. Out (text and little-endian binary on top of an
-// AtomicFile, or at an offset of a RegionFile, through a local buffer), the text and binary encoders of one number, and
-// write_blocks (items encoded in fixed blocks on the options' threads, written in order, so the
-// bytes do not depend on the thread count; parallel_blocks.h).
+// AtomicFile, or at an offset of a RegionFile, through a local buffer), the text and binary
+// encoders of one number, and write_blocks (items encoded in fixed blocks on the options' threads,
+// written in order, so the bytes do not depend on the thread count; parallel_blocks.h).
 #include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
-#include <string>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "parallel_blocks.h"

@@ -21,8 +21,7 @@ namespace {
 
 std::atomic<unsigned> g_link_counter{0};
 constexpr std::size_t kBuffer = 1 << 20;
-// The first room of a region, and the most a region grows by at once (it doubles up to that).
-constexpr std::uint64_t kRoom = std::uint64_t{1} << 30;
+// The most a region grows by at once (it doubles up to that).
 constexpr std::uint64_t kMaxGrowth = std::uint64_t{64} << 30;
 
 std::string directory_of(const std::string& path) {
@@ -54,8 +53,8 @@ bool moves_ranges(int fd) {
 
 }  // namespace
 
-std::unique_ptr<RegionFile> RegionFile::open(const std::string& destination,
-                                             std::size_t regions) {
+std::unique_ptr<RegionFile> RegionFile::open(const std::string& destination, std::size_t regions,
+                                             std::uint64_t room) {
   rlimit limit;
   if (::getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur != RLIM_INFINITY) return nullptr;
   const int fd = ::open(directory_of(destination).c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
@@ -64,12 +63,13 @@ std::unique_ptr<RegionFile> RegionFile::open(const std::string& destination,
     ::close(fd);
     return nullptr;
   }
-  return std::unique_ptr<RegionFile>(new RegionFile(destination, fd, regions));
+  return std::unique_ptr<RegionFile>(new RegionFile(destination, fd, regions, round_up(room)));
 }
 
-RegionFile::RegionFile(const std::string& destination, int fd, std::size_t regions)
-    : destination_(destination), fd_(fd), regions_(regions) {
-  for (std::size_t r = 0; r < regions; ++r) regions_[r].start = (r + 1) * kRoom;
+RegionFile::RegionFile(const std::string& destination, int fd, std::size_t regions,
+                       std::uint64_t room)
+    : destination_(destination), fd_(fd), regions_(regions), room_(std::max(room, kAlign)) {
+  for (std::size_t r = 0; r < regions; ++r) regions_[r].start = (r + 1) * room_;
 }
 
 RegionFile::~RegionFile() {
@@ -105,7 +105,8 @@ void RegionFile::flush(std::size_t region) {
 
 void RegionFile::grow(std::size_t region, std::uint64_t needed) {
   const std::uint64_t room = regions_[region + 1].start - regions_[region].start;
-  const std::uint64_t by = round_up(std::max(needed - room, std::min(room, kMaxGrowth)));
+  const std::uint64_t by =
+      round_up(std::max(needed - room, std::min(std::max(room, room_), kMaxGrowth)));
   insert_hole(region + 1, regions_[region + 1].start, by);
 }
 
@@ -177,8 +178,8 @@ void RegionFile::publish(std::uint64_t size) {
   if (::stat(destination_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw OutputError(destination_ + ": is a directory");
   // A name in the directory for the file, then the destination's (atomic over an old file).
-  const std::string temp = destination_ + ".tmp-" + std::to_string(::getpid()) + "-l" +
-                           std::to_string(g_link_counter++);
+  const std::string temp =
+      destination_ + ".tmp-" + std::to_string(::getpid()) + "-l" + std::to_string(g_link_counter++);
   const std::string fd_path = "/proc/self/fd/" + std::to_string(fd_);
   errno = 0;
   const bool linked =

@@ -26,7 +26,10 @@ class RegionFile {
   // @param[in] destination  the file to be made (its directory holds this one; OutputError
   //                         messages name it)
   // @param[in] regions      how many regions
-  static std::unique_ptr<RegionFile> open(const std::string& destination, std::size_t regions);
+  // @param[in] room         the first room of each region (a multiple of kAlign; a region
+  //                         grows by what it has, up to 64 GiB at a time)
+  static std::unique_ptr<RegionFile> open(const std::string& destination, std::size_t regions,
+                                          std::uint64_t room = std::uint64_t{1} << 30);
   ~RegionFile();
   RegionFile(const RegionFile&) = delete;
   RegionFile& operator=(const RegionFile&) = delete;
@@ -56,7 +59,7 @@ class RegionFile {
     std::uint64_t start = 0, size = 0;  // size: bytes written plus buffered
     std::string buffer;
   };
-  RegionFile(const std::string& destination, int fd, std::size_t regions);
+  RegionFile(const std::string& destination, int fd, std::size_t regions, std::uint64_t room);
   void flush(std::size_t region);
   void grow(std::size_t region, std::uint64_t needed);
   void insert_hole(std::size_t first_moved, std::uint64_t offset, std::uint64_t bytes);
@@ -65,6 +68,7 @@ class RegionFile {
   std::string destination_;
   int fd_ = -1;
   std::vector<Region> regions_;
+  std::uint64_t room_;     // the first room of a region
   std::uint64_t end_ = 0;  // the file's size
 };
 

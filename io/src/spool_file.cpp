@@ -106,8 +106,8 @@ void SpoolFile::copy_to(int fd, std::uint64_t offset) {
     if (r <= 0) fail("read of a temporary file failed");
     for (ssize_t done = 0; done < r;) {
       errno = 0;
-      const ssize_t w = ::pwrite(fd, buffer.data() + done, static_cast<std::size_t>(r - done),
-                                 out + done);
+      const ssize_t w =
+          ::pwrite(fd, buffer.data() + done, static_cast<std::size_t>(r - done), out + done);
       if (w < 0 && errno == EINTR) continue;
       if (w <= 0) fail("write failed");
       done += w;

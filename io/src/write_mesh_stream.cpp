@@ -108,11 +108,14 @@ class SectionStream {
     state_ = State::open;
   }
 
+  bool in_place() const { return region_file_ != nullptr || placed_; }
+
   void commit() {
     if (state_ != State::open)
       throw OutputError(
           path_ + (state_ == State::committed ? ": committed twice" : ": commit after a failure"));
     state_ = State::failed;
+    placed_ = region_file_ != nullptr;
     if (region_file_ && padded(totals_))
       commit_in_place();
     else
@@ -137,9 +140,8 @@ class SectionStream {
           out, item_count(section.items, totals_), options_,
           [&](std::uint64_t f, std::uint64_t l, std::string& s) { section.encode(none, f, l, s); });
     } else {
-      region_file_->read(region_of_[i], [&](const char* data, std::size_t size) {
-        out.bytes(data, size);
-      });
+      region_file_->read(region_of_[i],
+                         [&](const char* data, std::size_t size) { out.bytes(data, size); });
     }
   }
 
@@ -187,12 +189,13 @@ class SectionStream {
   std::string path_;
   const Layout<Mesh>& layout_;
   WriteOptions options_;
-  std::vector<std::size_t> region_of_;  // a section's region in region_file_, or kNoRegion
-  std::unique_ptr<RegionFile> region_file_;          // null: every section is spooled
-  std::vector<std::unique_ptr<SpoolFile>> spools_;   // null: numbers-only or in a region
+  std::vector<std::size_t> region_of_;       // a section's region in region_file_, or kNoRegion
+  std::unique_ptr<RegionFile> region_file_;  // null: every section is spooled
+  std::vector<std::unique_ptr<SpoolFile>> spools_;  // null: numbers-only or in a region
   MeshTotals totals_;
   Presence values_, cases_;
   State state_ = State::open;
+  bool placed_ = false;  // region_file_ was there until commit
 };
 
 }  // namespace detail
@@ -219,6 +222,9 @@ void TetFileStream::add(const TetMesh& piece, std::uint64_t first_vertex) {
 void TetFileStream::commit() {
   impl_->commit();
 }
+bool TetFileStream::in_place() const {
+  return impl_->in_place();
+}
 
 TriFileStream::TriFileStream(const std::string& path, SurfaceFormat format,
                              const WriteOptions& options)
@@ -230,6 +236,9 @@ void TriFileStream::add(const TriMesh& piece, std::uint64_t first_vertex) {
 }
 void TriFileStream::commit() {
   impl_->commit();
+}
+bool TriFileStream::in_place() const {
+  return impl_->in_place();
 }
 
 }  // namespace tptd::io

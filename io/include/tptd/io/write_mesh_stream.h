@@ -3,12 +3,14 @@
 // that the streaming sweep fills, one piece per z slab.
 //
 // TetFileStream / TriFileStream make one file (Gmsh MSH 4.1 and 2.2, Medit .mesh; binary PLY,
-// OBJ): add() encodes the piece (on WriteOptions::threads threads) and appends it to temporary
-// section files in the destination's directory (unlinked at once: nothing is left behind,
-// whatever happens); commit() writes the file, the header from the totals then the sections,
-// atomically (AtomicFile). The committed file is byte-identical to write_tet_mesh /
-// write_tri_mesh (write_mesh.h) of the pieces concatenated. .vtu cannot be streamed (its header
-// holds the arrays' sizes): use .pvtu.
+// OBJ): add() encodes the piece (on WriteOptions::threads threads) and appends its sections to
+// unnamed temporary files in the destination's directory (nothing is left behind, whatever
+// happens); commit() writes the header from the totals and gives the file its name atomically.
+// In place (in_place(): ext4, XFS) the big sections are written once, into the file itself, and
+// a large mesh's file is finished without copying them; elsewhere the sections are copied behind
+// the header at commit (AtomicFile). The committed file is byte-identical to write_tet_mesh /
+// write_tri_mesh (write_mesh.h) of the pieces concatenated either way. .vtu cannot be streamed
+// (its header holds the arrays' sizes): use .pvtu.
 //
 // PvtuStream writes partitioned VTK: each add() (an independent piece, first_vertex 0) is a
 // standalone .vtu `<dir>/<stem>/<stem>_<piece, 5 digits>.vtu` (write_tet_mesh's .vtu, so
@@ -53,6 +55,9 @@ class TetFileStream final : public TetSink {
   void add(const TetMesh& piece, std::uint64_t first_vertex) override;
   // Writes the file; then add() and commit() throw.
   void commit();
+  // Whether the sections go into the file being made (WriteOptions::in_place and a file system
+  // that inserts and collapses ranges), not into files to be copied at commit.
+  bool in_place() const;
 
  private:
   std::unique_ptr<detail::SectionStream<TetMesh>> impl_;
@@ -68,6 +73,7 @@ class TriFileStream final : public TriSink {
 
   void add(const TriMesh& piece, std::uint64_t first_vertex) override;  // as TetFileStream's
   void commit();
+  bool in_place() const;
 
  private:
   std::unique_ptr<detail::SectionStream<TriMesh>> impl_;
