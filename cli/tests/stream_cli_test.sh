@@ -53,6 +53,36 @@ run "msh22 streamed" "$tptd" intervol "${vol[@]}" --msh22 --slab-layers 4 -o "$d
   --stats none
 same "msh22 streamed = in memory" "$dir/m22.msh" "$dir/s22.msh"
 
+# Meshes large enough to be padded (>= 2^16 points + cells; docs/file-formats.md): streamed in
+# place where the directory's file system allows (ext4, XFS: /tmp here) and by copying on tmpfs
+# (/dev/shm), in slabs of 3 and 17 layers, the in-memory file; tptd certify reads each.
+shm=""
+if [ "$(stat -f -c %T /dev/shm 2>/dev/null)" = tmpfs ]; then shm=$(mktemp -d /dev/shm/tptd-XXXXXX)
+  trap 'rm -rf "$dir" "$shm"' EXIT; fi
+for case in "intervol msh" "intervol mesh" "intervol22 msh" "isosurface ply" "isosurface obj"; do
+  set -- $case
+  cmd=$1 ext=$2 extra=()
+  src=(--synthetic sphere --size 48)  # 22926 vertices, 100934 tets
+  check=(--alpha -inf --beta 0)
+  [ "$cmd" = intervol22 ] && cmd=intervol extra=(--msh22)
+  [ "$cmd" = isosurface ] && src=(--synthetic sphere --size 80) check=(--iso 0)  # 63432 faces
+  run "padded $case in memory" "$tptd" $cmd "${src[@]}" "${extra[@]}" -o "$dir/pm.$ext" \
+    --stats none
+  grep -aq "padding" "$dir/pm.$ext" && note "ok: padded $case has a pad" || bad "$case: no pad"
+  for h in 3 17; do
+    for where in "$dir" $shm; do
+      run "padded $case streamed ($h layers, $where)" "$tptd" $cmd "${src[@]}" "${extra[@]}" \
+        --slab-layers $h --threads 2 -o "$where/ps.$ext" --stats none
+      same "padded $case streamed ($h layers, $where) = in memory" "$dir/pm.$ext" "$where/ps.$ext"
+      [ "$(ls -A "$where" | grep -c tmp)" = 0 ] || bad "padded $case: a temporary is left"
+      rm -f "$where/ps.$ext"
+    done
+  done
+  run "certify reads the padded $case" "$tptd" certify "${src[@]}" "${check[@]}" \
+    --mesh "$dir/pm.$ext"
+  grep -q "verdict: match" "$dir/out.txt" || bad "certify padded $case: $(grep verdict "$dir/out.txt")"
+done
+
 # The stats of a streamed run count what the in-memory run counts (tets, cells per case).
 "$tptd" intervol "${vol[@]}" --stats json >"$dir/a.json"
 "$tptd" intervol "${vol[@]}" --slab-layers 5 --stats json >"$dir/b.json"
