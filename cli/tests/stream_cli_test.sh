@@ -80,7 +80,8 @@ for case in "intervol msh" "intervol mesh" "intervol22 msh" "isosurface ply" "is
   done
   run "certify reads the padded $case" "$tptd" certify "${src[@]}" "${check[@]}" \
     --mesh "$dir/pm.$ext"
-  grep -q "verdict: match" "$dir/out.txt" || bad "certify padded $case: $(grep verdict "$dir/out.txt")"
+  grep -q "verdict: match" "$dir/out.txt" \
+    || bad "certify padded $case: $(grep verdict "$dir/out.txt")"
 done
 
 # The stats of a streamed run count what the in-memory run counts (tets, cells per case).
