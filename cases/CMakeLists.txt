@@ -15,7 +15,9 @@ add_library(tptd_cases STATIC
   src/prove.cpp
   src/pictures.cpp
   src/homology.cpp
-  src/ctd.cpp)
+  src/ctd.cpp
+  src/brute_force_reference.cpp
+  src/reference_comparison.cpp)
 target_include_directories(tptd_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tptd_cases PUBLIC tptd_verify tptd_volume tptd_core tptd_text)
@@ -39,6 +41,12 @@ if(TPTD_BUILD_TESTS)
   endif()
   add_test(NAME cases.prove_catalogue_and_random COMMAND tptd prove --random ${TPTD_PROVE_RANDOM} --seed 1
            --random-blocks ${TPTD_PROVE_BLOCKS} --require tptd,std,ctd)
+  # The brute-force reference validates verify's global method, so it includes nothing of ours
+  # but its own header (the validation's independence, docs/verification.md).
+  add_test(NAME cases.reference_is_independent COMMAND bash -c
+           "! grep -nE '#[ \t]*include[ \t]*[<\"]tptd/' \"$1\" \"$2\" | grep -v 'tptd/cases/brute_force_reference.h'"
+           _ ${CMAKE_CURRENT_SOURCE_DIR}/src/brute_force_reference.cpp
+           ${CMAKE_CURRENT_SOURCE_DIR}/include/tptd/cases/brute_force_reference.h)
   add_test(NAME cases.cli_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_regenerate_test.sh
            $<TARGET_FILE:tptd> ${PROJECT_SOURCE_DIR})
 endif()

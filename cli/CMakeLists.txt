@@ -69,6 +69,8 @@ if(TPTD_BUILD_TESTS AND TARGET tptd_verify)
   # Singular isovalues: clean meshes of the side below at saddle and sample values, certified
   add_test(NAME cli.certify_singular_isovalues COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/certify_singular_test.sh $<TARGET_FILE:tptd>)
   if(TARGET tptd_fuzz)
+    # tptd prove --random-grids: the brute-force reference validation (~20 s).
+    add_test(NAME cli.prove_random_grids COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/prove_random_grids_test.sh $<TARGET_FILE:tptd>)
     # tptd prove --merge / tptd fuzz --merge: shards added up == the unsharded run; bad merges.
     add_test(NAME cli.prove_fuzz_merge_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/shard_merge_test.sh $<TARGET_FILE:tptd>)
     if(TPTD_MPI)

@@ -13,6 +13,7 @@
 #include "prove_report.h"
 #include "shard_merge.h"
 #include "tptd/cases/prove.h"
+#include "tptd/fuzz/reference_grids.h"
 
 namespace tptd::cli {
 namespace {
@@ -20,6 +21,7 @@ namespace {
 constexpr const char* kHelp =
     "usage: tptd prove [--random N] [--seed S] [--shard i/n] [--json | --markdown] [--known-gaps]\n"
     "                  [--no-catalogue] [--no-shrink] [--require LIST] [--random-blocks N]\n"
+    "                  [--random-grids N]\n"
     "       tptd prove --merge FILE... [--json | --markdown]\n"
     "       mpirun -n P tptd prove ...   (a TPTD_MPI build: rank r runs shard r/P, rank 0 "
     "prints)\n"
@@ -57,6 +59,14 @@ constexpr const char* kHelp =
     "                other block integers in [-9, 9]; A holds both thresholds, at A's exact\n"
     "                isovalues, preferring pairs where B holds exactly one; checked like the\n"
     "                catalogue's blocks)\n"
+    "  --random-grids N  also validate the exact global topology (tptd certify's, verify/) on N\n"
+    "                seeded random grids (2..6 samples per axis, the values of the fuzzer's\n"
+    "                distributions but extreme; one isovalue and one interval volume each) "
+    "against\n"
+    "                the independent brute-force reference (docs/verification.md); the tally is\n"
+    "                printed after the tables (--json: \"random_grids\"); a disagreement or an\n"
+    "                undecided grid makes the exit status 1. Not with --shard, --merge or mpirun\n"
+    "                (exit 2). About 1 s per grid\n"
     "  --json        one JSON object instead of the tables\n"
     "  --markdown    the tables in Markdown (docs/proof.md)\n"
     "  --require L   comma-separated schemes that must pass (default tptd,std,ctd; e.g. 6fold to\n"
@@ -65,8 +75,8 @@ constexpr const char* kHelp =
     "of\n"
     "n*P, together shard i/n), the ranks' results are added up as --merge does and rank 0 alone\n"
     "prints; every rank exits with the campaign's status\n"
-    "exit status: 0 every required scheme certified on every cell (and methods M and C agree),\n"
-    "1 otherwise, 2 bad arguments\n";
+    "exit status: 0 every required scheme certified on every cell (and methods M and C agree, and\n"
+    "the random grids agree with the reference), 1 otherwise, 2 bad arguments\n";
 
 std::string report(const ProveShard& s, bool json, bool markdown) {
   return json       ? prove_json(s.result, s.lines)
@@ -125,6 +135,7 @@ int run_prove(const std::vector<std::string>& args) {
   cases::ProveOptions o;
   bool json = false, markdown = false;
   std::vector<std::string> merge_files;
+  long random_grids = 0;
   std::string campaign_option;  // the first option that --merge does not take
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -142,6 +153,8 @@ int run_prove(const std::vector<std::string>& args) {
       o.random = parse_count(next("--random"), "--random");
     } else if (a == "--random-blocks") {
       o.random_blocks = long(parse_count(next("--random-blocks"), "--random-blocks"));
+    } else if (a == "--random-grids") {
+      random_grids = long(parse_count(next("--random-grids"), "--random-grids"));
     } else if (a == "--seed") {
       o.seed = std::uint64_t(parse_count(next("--seed"), "--seed"));
     } else if (a == "--shard") {
@@ -184,6 +197,13 @@ int run_prove(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument '" + a + "' (tptd prove --help)");
     }
   }
+  if (random_grids > 0) {
+    if (!merge_files.empty())
+      throw UsageError("--random-grids cannot be merged (not with --merge)");
+    if (o.shards > 1) throw UsageError("--random-grids cannot be sharded (not with --shard)");
+    if (ProcessGroup::world().distributed())
+      throw UsageError("--random-grids cannot be sharded (not under mpirun)");
+  }
   if (!merge_files.empty()) {
     if (!campaign_option.empty())
       throw UsageError(
@@ -194,9 +214,17 @@ int run_prove(const std::vector<std::string>& args) {
   }
   if (ProcessGroup::world().distributed()) return run_ranks(o, json, markdown);
   const auto r = cases::prove(o);
-  const std::string text = json ? prove_json(r) : markdown ? prove_markdown(r) : prove_text(r);
+  if (random_grids == 0) {
+    const std::string text = json ? prove_json(r) : markdown ? prove_markdown(r) : prove_text(r);
+    std::fputs(text.c_str(), stdout);
+    return r.exit_status();
+  }
+  const fuzz::RandomGridsValidation v = fuzz::validate_random_grids(random_grids, o.seed);
+  const std::string text = json       ? prove_json(r, v)
+                           : markdown ? prove_markdown(r) + random_grids_table(v, true)
+                                      : prove_text(r) + random_grids_table(v, false);
   std::fputs(text.c_str(), stdout);
-  return r.exit_status();
+  return random_grids_exit_status(r, v);
 }
 
 }  // namespace

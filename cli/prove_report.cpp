@@ -209,7 +209,37 @@ std::string prove_text(const ProveResult& r, const FailureLines& lines) {
   return os.str();
 }
 
-std::string prove_json(const ProveResult& r, const FailureLines& lines) {
+namespace {
+
+void tally_json(text::JsonWriter& j, const cases::ReferenceTally& t) {
+  j.key("comparisons").value(static_cast<long long>(t.comparisons));
+  j.key("agreements").value(static_cast<long long>(t.agreements));
+  j.key("disagreements").value(static_cast<long long>(t.disagreements));
+  j.key("discarded").value(static_cast<long long>(t.discarded));
+  j.key("not_representable").value(static_cast<long long>(t.not_representable));
+  j.key("critical").value(static_cast<long long>(t.critical));
+  j.key("undecided").value(static_cast<long long>(t.undecided));
+}
+
+void random_grids_json(text::JsonWriter& j, const fuzz::RandomGridsValidation& v) {
+  j.key("random_grids").begin_object();
+  j.key("grids").value(static_cast<long long>(v.grids));
+  j.key("seed").value(static_cast<long long>(v.seed));
+  j.key("seconds").value(v.seconds);
+  tally_json(j, v.total);
+  j.key("distributions").begin_object();
+  for (const auto& d : v.per_distribution) {
+    j.key(fuzz::to_string(d.first)).begin_object();
+    tally_json(j, d.second);
+    j.end_object();
+  }
+  j.end_object().key("failures").begin_array();
+  for (const auto& f : v.total.failures) j.value(f);
+  j.end_array().end_object();
+}
+
+std::string prove_json(const ProveResult& r, const FailureLines& lines,
+                       const fuzz::RandomGridsValidation* grids) {
   const auto& sch = cases::prove_schemes();
   const auto& o = r.options;
   text::JsonWriter j;
@@ -353,9 +383,14 @@ std::string prove_json(const ProveResult& r, const FailureLines& lines) {
     for (double v : c.cell.values) j.value(v);
     j.end_array().end_object();
   }
-  j.end_array().key("exit_status").value(r.exit_status()).end_object();
+  j.end_array();
+  if (grids) random_grids_json(j, *grids);
+  j.key("exit_status").value(grids ? random_grids_exit_status(r, *grids) : r.exit_status());
+  j.end_object();
   return j.str() + "\n";
 }
+
+}  // namespace
 
 std::string prove_markdown(const ProveResult& r, const FailureLines& failure_lines) {
   std::ostringstream os;
@@ -435,6 +470,64 @@ std::string prove_markdown(const ProveResult& r, const FailureLines& failure_lin
                                             : " shrunk to `" + cases::values_text(f.shrunk) + "`")
        << (lines.empty() ? "" : "; " + lines[0]) << "\n";
   }
+  return os.str();
+}
+
+std::string prove_json(const ProveResult& r, const FailureLines& lines) {
+  return prove_json(r, lines, nullptr);
+}
+
+std::string prove_json(const ProveResult& r, const fuzz::RandomGridsValidation& grids) {
+  return prove_json(r, prove_failure_lines(r), &grids);
+}
+
+int random_grids_exit_status(const ProveResult& r, const fuzz::RandomGridsValidation& v) {
+  return std::max(r.exit_status(), v.passed() ? 0 : 1);
+}
+
+std::string random_grids_table(const fuzz::RandomGridsValidation& v, bool markdown) {
+  std::ostringstream os;
+  os << "\n"
+     << (markdown ? "Validation" : "validation")
+     << " of the exact global topology against the brute-force reference: " << v.grids
+     << " random grids, seed " << v.seed << ", "
+     << format_double_fixed(std::round(v.seconds * 100) / 100) << " s\n\n";
+  const char* names[] = {"distribution", "comparisons", "agree",    "disagree",
+                         "discarded",    "not-repr",    "critical", "undecided"};
+  char buf[256];
+  auto row = [&](const std::string& name, const cases::ReferenceTally& t) {
+    if (markdown) {
+      os << "| " << name << " | " << t.comparisons << " | " << t.agreements << " | "
+         << t.disagreements << " | " << t.discarded << " | " << t.not_representable << " | "
+         << t.critical << " | " << t.undecided << " |\n";
+      return;
+    }
+    std::snprintf(buf, sizeof buf, "%-12s %11ld %9ld %9ld %9ld %9ld %9ld %9ld\n", name.c_str(),
+                  t.comparisons, t.agreements, t.disagreements, t.discarded, t.not_representable,
+                  t.critical, t.undecided);
+    os << buf;
+  };
+  if (markdown) {
+    os << "|";
+    for (const char* n : names) os << " " << n << " |";
+    os << "\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  } else {
+    std::snprintf(buf, sizeof buf, "%-12s %11s %9s %9s %9s %9s %9s %9s\n", names[0], names[1],
+                  names[2], names[3], names[4], names[5], names[6], names[7]);
+    os << buf;
+  }
+  for (const auto& d : v.per_distribution) row(std::string(fuzz::to_string(d.first)), d.second);
+  row("all", v.total);
+  os << (markdown ? "\n" : "")
+     << "  (one isovalue and one interval per grid; discarded: the reference did not converge;\n"
+        "   critical: the method named the isovalue critical, compared at its regular "
+        "neighbour)\n";
+  for (size_t i = 0; i < v.total.failures.size() && i < 25; ++i)
+    os << (markdown ? "- " : "  ") << v.total.failures[i] << "\n";
+  os << (v.passed() ? "VALIDATED: 0 disagreements, 0 undecided"
+                    : "NOT VALIDATED: " + std::to_string(v.total.disagreements) +
+                          " disagreements, " + std::to_string(v.total.undecided) + " undecided")
+     << "\n";
   return os.str();
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tptd/cases/prove.h"
+#include "tptd/fuzz/reference_grids.h"
 
 namespace tptd::cli {
 
@@ -21,5 +22,13 @@ FailureLines prove_failure_lines(const cases::ProveResult& r);
 std::string prove_text(const cases::ProveResult& r, const FailureLines& lines);
 std::string prove_json(const cases::ProveResult& r, const FailureLines& lines);
 std::string prove_markdown(const cases::ProveResult& r, const FailureLines& lines);
+
+// `tptd prove --random-grids N`: the validation against the brute-force reference
+// (fuzz/reference_grids.h). The table (text, or Markdown) printed after the proof run's report,
+// and the JSON report with a "random_grids" object, whose exit_status is also 1 when a grid
+// disagrees or is undecided (random_grids_exit_status).
+std::string random_grids_table(const fuzz::RandomGridsValidation& v, bool markdown);
+std::string prove_json(const cases::ProveResult& r, const fuzz::RandomGridsValidation& grids);
+int random_grids_exit_status(const cases::ProveResult& r, const fuzz::RandomGridsValidation& v);
 
 }  // namespace tptd::cli

@@ -10,6 +10,7 @@ add_library(tptd_fuzz STATIC
   src/check.cpp
   src/corpus.cpp
   src/fuzz_run.cpp
+  src/reference_grids.cpp
   src/volumes.cpp)
 target_include_directories(tptd_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tptd_fuzz PUBLIC tptd_cases tptd_verify tptd_volume tptd_io tptd_core tptd_text)

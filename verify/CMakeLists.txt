@@ -32,12 +32,13 @@ if(TPTD_BUILD_TESTS)
   target_link_libraries(tptd_verify_tests PRIVATE tptd_verify tptd_volume tptd_core GTest::gtest
                         GTest::gtest_main)
   gtest_discover_tests(tptd_verify_tests DISCOVERY_TIMEOUT 60)
-  # The whole-grid topology against the brute-force reference (tests/reference/, no code shared
-  # with the method); uses the fuzzer's distributions and the case catalogue (defined later).
-  add_executable(tptd_global_reference_tests tests/reference/brute_force_reference.cpp
-                 tests/reference/global_reference_test.cpp)
-  target_link_libraries(tptd_global_reference_tests PRIVATE tptd_verify tptd_fuzz tptd_cases GTest::gtest
-                        GTest::gtest_main)
+  # The whole-grid topology against the brute-force reference (cases/brute_force_reference.h, no
+  # code shared with the method; the comparisons in cases/reference_comparison.h and the random
+  # grids in fuzz/reference_grids.h, which `tptd prove --random-grids` runs too). tptd_cases and
+  # tptd_fuzz are defined later.
+  add_executable(tptd_global_reference_tests tests/reference/global_reference_test.cpp)
+  target_link_libraries(tptd_global_reference_tests PRIVATE tptd_verify tptd_fuzz tptd_cases
+                        GTest::gtest GTest::gtest_main)
   gtest_discover_tests(tptd_global_reference_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 

@@ -1,13 +1,14 @@
 // The brute-force reference (see the header). Deliberately plain: exact integer samples, the Kuhn
-// triangulation enumerated simplex by simplex, union-find. No code shared with verify/.
-#include "brute_force_reference.h"
+// triangulation enumerated simplex by simplex, union-find. No code shared with verify/
+// and no include of it (cases.reference_is_independent): it validates verify's global method.
+#include "tptd/cases/brute_force_reference.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
 
-namespace tptd::reference {
+namespace tptd::cases::reference {
 namespace {
 
 using i128 = __int128;
@@ -276,4 +277,4 @@ RefInterval reference_interval(const RefGrid& g, double a, double b, int r, bool
   return out;
 }
 
-}  // namespace tptd::reference
+}  // namespace tptd::cases::reference

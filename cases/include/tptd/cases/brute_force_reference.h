@@ -25,7 +25,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace tptd::reference {
+namespace tptd::cases::reference {
 
 struct RefBetti {
   int b0 = 0, b1 = 0, b2 = 0;
@@ -57,4 +57,4 @@ struct RefInterval {
 };
 RefInterval reference_interval(const RefGrid& g, double a, double b, int r, bool* representable);
 
-}  // namespace tptd::reference
+}  // namespace tptd::cases::reference
