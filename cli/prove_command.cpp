@@ -66,7 +66,7 @@ constexpr const char* kHelp =
     "                the independent brute-force reference (docs/verification.md); the tally is\n"
     "                printed after the tables (--json: \"random_grids\"); a disagreement or an\n"
     "                undecided grid makes the exit status 1. Not with --shard, --merge or mpirun\n"
-    "                (exit 2). About 1 s per grid\n"
+    "                (exit 2). About 0.2 s per grid\n"
     "  --json        one JSON object instead of the tables\n"
     "  --markdown    the tables in Markdown (docs/proof.md)\n"
     "  --require L   comma-separated schemes that must pass (default tptd,std,ctd; e.g. 6fold to\n"

@@ -524,10 +524,8 @@ std::string random_grids_table(const fuzz::RandomGridsValidation& v, bool markdo
         "neighbour)\n";
   for (size_t i = 0; i < v.total.failures.size() && i < 25; ++i)
     os << (markdown ? "- " : "  ") << v.total.failures[i] << "\n";
-  os << (v.passed() ? "VALIDATED: 0 disagreements, 0 undecided"
-                    : "NOT VALIDATED: " + std::to_string(v.total.disagreements) +
-                          " disagreements, " + std::to_string(v.total.undecided) + " undecided")
-     << "\n";
+  os << (v.passed() ? "VALIDATED: " : "NOT VALIDATED: ") << v.total.comparisons << " comparisons, "
+     << v.total.disagreements << " disagreements, " << v.total.undecided << " undecided\n";
   return os.str();
 }
 

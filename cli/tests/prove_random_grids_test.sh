@@ -46,7 +46,7 @@ PY
 status=$?
 if [ "$status" = 0 ] && grep -q "^validation .*: 3 random grids, seed 2" "$dir/g.txt" &&
    grep -Eq "^all +[0-9]+ " "$dir/g.txt" &&
-   grep -q "^VALIDATED: 0 disagreements, 0 undecided$" "$dir/g.txt"; then
+   grep -Eq "^VALIDATED: [0-9]+ comparisons, 0 disagreements, 0 undecided$" "$dir/g.txt"; then
   echo "ok: text table"
 else
   echo "FAIL: text table (exit $status)"; cat "$dir/g.txt"; fail=1
