@@ -11,6 +11,7 @@ add_library(tptd_volume STATIC
   src/cell_vertices.cpp
   src/chunk_merge.cpp
   src/chunk_mesh.cpp
+  src/clip_table.cpp
   src/chunk_vertices.cpp
   src/decompose_cells.cpp
   src/exact_sides.cpp

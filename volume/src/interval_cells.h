@@ -5,10 +5,12 @@
 // (level_lift.h: [alpha, beta] is taken as [alpha - eps, beta - eps]).
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "cell_policy.h"
 #include "cell_vertices.h"
 #include "chunk_vertices.h"
+#include "clip_table.h"
 #include "grid_cell.h"
 #include "level_lift.h"
 #include "tptd/decomposition.h"
@@ -42,7 +44,8 @@ class IntervalCells {
   CellDecomposition dec_;
   CellVertices vertices_;
   LevelLift lift_;
-  std::array<ClipRef, 4> pieces_[kMaxClipTets];
+  ClipTable table_;
+  std::vector<int> cls_;  // clip_class of each base vertex of the cell
 };
 
 }  // namespace tptd::volume
