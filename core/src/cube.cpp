@@ -2,31 +2,6 @@
 
 namespace tptd {
 
-Point3 corner_position(int corner) {
-  return {double(corner & 1), double((corner >> 1) & 1), double((corner >> 2) & 1)};
-}
-
-std::array<int, 2> face_free_axes(int face) {
-  switch (face_axis(face)) {
-    case 0:
-      return {1, 2};
-    case 1:
-      return {0, 2};
-    default:
-      return {0, 1};
-  }
-}
-
-int face_corner(int face, int u, int v) {
-  const auto [ua, va] = face_free_axes(face);
-  return (face_side(face) << face_axis(face)) | (u << ua) | (v << va);
-}
-
-std::array<int, 4> face_corners_cyclic(int face) {
-  return {face_corner(face, 0, 0), face_corner(face, 1, 0), face_corner(face, 1, 1),
-          face_corner(face, 0, 1)};
-}
-
 Point3 face_point(int face, double u, double v) {
   Point3 p{};
   const auto [ua, va] = face_free_axes(face);
@@ -34,10 +9,6 @@ Point3 face_point(int face, double u, double v) {
   p[ua] = u;
   p[va] = v;
   return p;
-}
-
-std::array<int, 2> kuhn_face_diagonal(int face) {
-  return {face_corner(face, 0, 0), face_corner(face, 1, 1)};
 }
 
 std::array<int, 2> cube_edge(int edge) {

@@ -1,6 +1,24 @@
 #include "tptd/saddles.h"
 
+#include "exact_predicates.h"
+
 namespace tptd {
+namespace {
+
+// The corners of face f at local (u, v) = (0,0), (1,0), (0,1), (1,1) (as face_corner).
+struct FaceCorners {
+  int c00, c10, c01, c11;
+};
+constexpr FaceCorners face_corners(int face) {
+  const int axis = face / 2, side = face % 2;
+  const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
+  const int base = side << axis;
+  return {base, base | 1 << ua, base | 1 << va, base | 1 << ua | 1 << va};
+}
+constexpr FaceCorners kFaceCorners[6] = {face_corners(0), face_corners(1), face_corners(2),
+                                         face_corners(3), face_corners(4), face_corners(5)};
+
+}  // namespace
 
 CellSaddles cell_saddles(const Cell& cell) {
   CellSaddles s;
@@ -10,6 +28,24 @@ CellSaddles cell_saddles(const Cell& cell) {
   }
   s.body = body_saddles(cell);
   return s;
+}
+
+bool face_saddle_inside(const Cell& cell, int face) {
+  const FaceCorners& c = kFaceCorners[face];
+  const auto& v = cell.values;
+  // a before b in the order of (value, corner number).
+  auto less = [&v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); };
+  const int lo_main = less(c.c00, c.c11) ? c.c00 : c.c11;
+  const int hi_main = lo_main == c.c00 ? c.c11 : c.c00;
+  const int lo_anti = less(c.c10, c.c01) ? c.c10 : c.c01;
+  const int hi_anti = lo_anti == c.c10 ? c.c01 : c.c10;
+  return less(hi_anti, lo_main) || less(hi_main, lo_anti);
+}
+
+bool cell_has_no_saddles(const Cell& cell) {
+  for (int f = 0; f < 6; ++f)
+    if (face_saddle_inside(cell, f)) return false;
+  return detail::no_critical_point_in_closed_cube(cell) || body_saddles(cell).count == 0;
 }
 
 }  // namespace tptd

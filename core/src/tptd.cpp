@@ -14,6 +14,7 @@ int faces_by_saddle_value(const Cell& cell, const CellSaddles& s, int (&faces)[6
   int n = 0;
   for (int f = 0; f < 6; ++f)
     if (s.face[f].inside()) faces[n++] = f;
+  if (n < 2) return n;  // nothing to order
   // The double values decide when they differ by more than their error bound (the filter inside
   // face_saddle_value_less); near ties are decided exactly. Insertion sort: at most 6 faces.
   const FaceSaddleOrder order(cell);

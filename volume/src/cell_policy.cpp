@@ -43,6 +43,13 @@ void CellPolicy::decompose(const GridCell& cell, CellDecomposition& out, VolumeS
       decompose_six_fold(c, out.d);
       break;
     case Scheme::tptd:
+      // Most cells have no saddle (case i: the 6-fold); they skip the saddles' arithmetic. Their
+      // out.saddles is left as it was: nothing reads the saddles of a decomposition without them.
+      if (cell_has_no_saddles(c)) {
+        decompose_six_fold(c, out.d);
+        out.code = static_cast<std::uint8_t>(TptdCase::i);
+        break;
+      }
       out.saddles = cell_saddles(c);
       decompose_tptd_cell(c, out, stats);
       break;

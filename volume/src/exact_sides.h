@@ -13,6 +13,12 @@
 
 namespace tptd::volume {
 
+// sign(exact value - w) of every vertex of dec.d into sign[0, n), n = #dec.d.vertices: what
+// detail::vertex_value_signs gives, whose exact arithmetic runs only when w lies inside the range
+// of corner values that holds a saddle's value (its face's, or the cell's for a body saddle).
+// w finite or infinite (not NaN); dec.saddles must be the cell's when dec.d has saddles.
+void exact_value_signs(const Cell& cell, const CellDecomposition& dec, double w, signed char* sign);
+
 // For marching at w: F >= w is above.
 void snap_to_exact_sides_for_march(const Cell& cell, const CellDecomposition& dec, double w,
                                    CellVertices& vertices);

@@ -21,7 +21,9 @@ inline constexpr int kFaces = 6;
 inline constexpr int kEdges = 12;
 
 // @return  the corner's position, each coordinate 0 or 1
-Point3 corner_position(int corner);
+inline constexpr Point3 corner_position(int corner) {
+  return {double(corner & 1), double((corner >> 1) & 1), double((corner >> 2) & 1)};
+}
 
 // The face's normal axis (0 x, 1 y, 2 z), the side it is held at (0 or 1), and the face across.
 inline constexpr int face_axis(int face) {
@@ -34,14 +36,22 @@ inline constexpr int opposite_face(int face) {
   return face ^ 1;
 }
 // The two free axes of a face, in increasing order: {u_axis, v_axis}.
-std::array<int, 2> face_free_axes(int face);
-
-// The four corners of a face in cyclic order: (u,v) = (0,0), (1,0), (1,1), (0,1).
-std::array<int, 4> face_corners_cyclic(int face);
+inline constexpr std::array<int, 2> face_free_axes(int face) {
+  return {face_axis(face) == 0 ? 1 : 0, face_axis(face) == 2 ? 1 : 2};
+}
 
 // The corner of the face at local (u, v) in {0,1}^2.
 // @param[in] u, v  0 or 1 (not checked)
-int face_corner(int face, int u, int v);
+inline constexpr int face_corner(int face, int u, int v) {
+  const std::array<int, 2> free = face_free_axes(face);
+  return (face_side(face) << face_axis(face)) | (u << free[0]) | (v << free[1]);
+}
+
+// The four corners of a face in cyclic order: (u,v) = (0,0), (1,0), (1,1), (0,1).
+inline constexpr std::array<int, 4> face_corners_cyclic(int face) {
+  return {face_corner(face, 0, 0), face_corner(face, 1, 0), face_corner(face, 1, 1),
+          face_corner(face, 0, 1)};
+}
 
 // Point of face `face` at local coordinates (u, v).
 // @param[in] u, v  local coordinates (any doubles; [0, 1] lies on the face)
@@ -52,7 +62,9 @@ Point3 face_point(int face, double u, double v);
 // face's lowest-numbered and highest-numbered corners, local (0,0)-(1,1). This is the diagonal of
 // the Freudenthal/Kuhn 6-fold decomposition around the cube diagonal 0-7, so it is the same in
 // every cell and neighbouring cells agree on it.
-std::array<int, 2> kuhn_face_diagonal(int face);
+inline constexpr std::array<int, 2> kuhn_face_diagonal(int face) {
+  return {face_corner(face, 0, 0), face_corner(face, 1, 1)};
+}
 
 // Cube edges: edge e joins corners cube_edge(e)[0] < cube_edge(e)[1].
 std::array<int, 2> cube_edge(int edge);

@@ -19,4 +19,16 @@ struct CellSaddles {
 // @return  face[f] = face_saddle(cell, f) for f = 0..5, body = body_saddles(cell), and s_f
 CellSaddles cell_saddles(const Cell& cell);
 
+// face_saddle(cell, face).inside(), without the saddle's arithmetic: the face's two diagonals are
+// separated in the order of (value, corner number) (face_saddle.h's rule, ties included).
+// @param[in] cell  the eight corner values, finite (not checked)
+// @param[in] face  0-5
+bool face_saddle_inside(const Cell& cell, int face);
+
+// cell_saddles(cell) would give s_f = 0 and s_b = 0 (TPTD case i), decided exactly and, for most
+// such cells, cheaply: no face's diagonals separated, and the gradient's x, y or z component of
+// one sign on the whole closed cube (else body_saddles(cell) itself).
+// @param[in] cell  the eight corner values, finite (not checked)
+bool cell_has_no_saddles(const Cell& cell);
+
 }  // namespace tptd
