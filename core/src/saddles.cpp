@@ -1,5 +1,7 @@
 #include "tptd/saddles.h"
 
+#include <array>
+
 #include "exact_predicates.h"
 
 namespace tptd {
@@ -18,6 +20,17 @@ constexpr FaceCorners face_corners(int face) {
 constexpr FaceCorners kFaceCorners[6] = {face_corners(0), face_corners(1), face_corners(2),
                                          face_corners(3), face_corners(4), face_corners(5)};
 
+// The face's diagonals are separated in the order of (value, corner number).
+inline bool diagonals_separated(const std::array<double, 8>& v, const FaceCorners& c) {
+  // a before b in the order of (value, corner number).
+  auto less = [&v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); };
+  const int lo_main = less(c.c00, c.c11) ? c.c00 : c.c11;
+  const int hi_main = lo_main == c.c00 ? c.c11 : c.c00;
+  const int lo_anti = less(c.c10, c.c01) ? c.c10 : c.c01;
+  const int hi_anti = lo_anti == c.c10 ? c.c01 : c.c10;
+  return less(hi_anti, lo_main) || less(hi_main, lo_anti);
+}
+
 }  // namespace
 
 CellSaddles cell_saddles(const Cell& cell) {
@@ -31,20 +44,12 @@ CellSaddles cell_saddles(const Cell& cell) {
 }
 
 bool face_saddle_inside(const Cell& cell, int face) {
-  const FaceCorners& c = kFaceCorners[face];
-  const auto& v = cell.values;
-  // a before b in the order of (value, corner number).
-  auto less = [&v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); };
-  const int lo_main = less(c.c00, c.c11) ? c.c00 : c.c11;
-  const int hi_main = lo_main == c.c00 ? c.c11 : c.c00;
-  const int lo_anti = less(c.c10, c.c01) ? c.c10 : c.c01;
-  const int hi_anti = lo_anti == c.c10 ? c.c01 : c.c10;
-  return less(hi_anti, lo_main) || less(hi_main, lo_anti);
+  return diagonals_separated(cell.values, kFaceCorners[face]);
 }
 
 bool cell_has_no_saddles(const Cell& cell) {
-  for (int f = 0; f < 6; ++f)
-    if (face_saddle_inside(cell, f)) return false;
+  for (const FaceCorners& c : kFaceCorners)
+    if (diagonals_separated(cell.values, c)) return false;
   return detail::no_critical_point_in_closed_cube(cell) || body_saddles(cell).count == 0;
 }
 

@@ -24,7 +24,8 @@ void CellVertices::build(const GridCell& cell, const Decomposition& d, ChunkVert
   }
   // Locals, so that the stores into base_ cannot be taken to change them.
   const std::size_t nx = nx_, nxy = nx_ * ny_;
-  const std::size_t s0 = cell.index[0] + nx * cell.index[1] + nxy * cell.index[2];
+  const std::size_t plane0 = cell.index[0] + nx * cell.index[1];
+  const std::size_t s0 = plane0 + nxy * cell.index[2];
   const double origin[3] = {volume_.origin[0], volume_.origin[1], volume_.origin[2]};
   const double spacing[3] = {volume_.spacing[0], volume_.spacing[1], volume_.spacing[2]};
   const double at[3] = {double(cell.index[0]), double(cell.index[1]), double(cell.index[2])};
@@ -43,6 +44,7 @@ void CellVertices::build(const GridCell& cell, const Decomposition& d, ChunkVert
         b.key = sample_of(q);
         b.value = cell.cell.values[q];
         b.flags = (q & 4) ? kTopPlane : kBottomPlane;
+        b.in_plane = plane0 + (q & 1) + nx * ((q >> 1) & 1);
         break;
       }
       case VertexKind::face_saddle: {

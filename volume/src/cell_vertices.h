@@ -40,7 +40,7 @@ class CellVertices {
     Base& v = base_[t];
     if (v.id >= 0) return static_cast<std::uint32_t>(v.id);
     if (v.key < kFaceTag) {
-      v.id = out_->corner(v.key, v.pos, v.written);
+      v.id = out_->corner(v.key, v.in_plane, v.flags == kTopPlane ? 1 : 0, v.pos, v.written);
     } else {
       v.id = out_->shared(VertexKey{v.key, ~0ull}, v.flags, v.written, [&v] { return v.pos; });
     }
@@ -69,7 +69,8 @@ class CellVertices {
     double value;    // seen by the clip and the marching
     double written;  // in the output mesh
     std::uint8_t flags;
-    std::int64_t id;  // id in the chunk's mesh, -1 until used
+    std::int64_t id;       // id in the chunk's mesh, -1 until used
+    std::size_t in_plane;  // a corner's sample index within its z plane
   };
 
   // Computed from the endpoints in key order, so every cell gets the identical point.

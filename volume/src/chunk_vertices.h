@@ -30,8 +30,12 @@ class ChunkVertices {
   // The id of corner sample `sample` (on the current layer's bottom or top plane), added on first
   // use at `pos` with `value`.
   std::uint32_t corner(std::uint64_t sample, const Point3& pos, double value) {
-    const std::size_t in_plane = sample % plane_size_;
     const int dz = sample / plane_size_ == layer_ ? 0 : 1;
+    return corner(sample, sample % plane_size_, dz, pos, value);
+  }
+  // The same, with the sample's index in its plane and its plane (0: the layer's bottom, 1: top).
+  std::uint32_t corner(std::uint64_t sample, std::size_t in_plane, int dz, const Point3& pos,
+                       double value) {
     std::uint32_t& slot = plane_[dz][in_plane];
     if (slot == ~0u) {
       slot = add(pos, value);

@@ -61,10 +61,12 @@ class VertexTable {
   // Stores `k` at a slot find() returned for it (not found); may rehash, invalidating slots.
   void insert(std::size_t slot, const VertexKey& k, std::uint32_t id, std::uint8_t flags) {
     entries_[slot] = Entry{k, id, flags};
-    if (++size_ * 2 > entries_.size()) grow();
+    used_.push_back(static_cast<std::uint32_t>(slot));
+    if (used_.size() * 2 > entries_.size()) grow();
   }
 
-  // out = the entries with a flag in `flags` (in slot order); then the table is emptied.
+  // out = the entries with a flag in `flags` (in insertion order); then the table is emptied.
+  // Visits the used slots only.
   void take(std::uint8_t flags, KeyedIds& out);
 
  private:
@@ -77,7 +79,8 @@ class VertexTable {
   void grow();
 
   std::vector<Entry> entries_;
-  std::size_t mask_ = 0, size_ = 0;
+  std::vector<std::uint32_t> used_;  // the occupied slots, in insertion order
+  std::size_t mask_ = 0;
 };
 
 }  // namespace tptd::volume
