@@ -19,20 +19,44 @@ bool has_saddles(const Decomposition& d) {
   return false;
 }
 
-// sign(exact value - w) of saddle vertex t when w lies outside the range its exact value is in,
-// else 0 (not known this way). F on the closed cube is a convex combination of the corner values,
-// so a body saddle (or the centre) is in [min, max] of the cell, and a face saddle, whose critical
-// point is on the closed face, in [min, max] of the face's corners.
+// [lo, hi] of face f's edges: the largest of the edges' smaller ends, the smallest of their bigger
+// ends.
+void face_edge_range(const Cell& cell, int f, double& lo, double& hi) {
+  const auto q = face_corners_cyclic(f);
+  lo = -INFINITY;
+  hi = INFINITY;
+  for (int e = 0; e < 4; ++e) {
+    const double a = cell.values[q[e]], b = cell.values[q[(e + 1) % 4]];
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+  }
+}
+
+// sign(exact value - w) of saddle vertex t when w lies outside a range its exact value is in, else
+// 0 (not known this way). A face saddle's value s is that of the face's bilinear function at its
+// critical point (u*, v*) in the closed face, where the lines u = u* and v = v* are level lines:
+// s = f(u*, 0) lies between the corners of the edge v = 0, and so for each edge. A body saddle is
+// a critical point p of F, and F is linear along the x line through p with zero derivative at p,
+// so constant: s = F(0, p_y, p_z) = F(1, p_y, p_z), in the range of faces x = 0 and x = 1, and so
+// for y and z. The centre (STD's Steiner point) is a mean of the corners.
 int sign_from_range(const Cell& cell, const CellDecomposition& dec, int t, double w) {
   const Vertex& v = dec.d.vertices[std::size_t(t)];
   double lo, hi;
   if (v.kind == VertexKind::face_saddle) {
     if (!dec.saddles.face[v.index].inside()) return 0;
-    const auto q = face_corners_cyclic(v.index);
-    lo = hi = cell.values[q[0]];
-    for (int e = 1; e < 4; ++e) {
-      lo = std::min(lo, cell.values[q[e]]);
-      hi = std::max(hi, cell.values[q[e]]);
+    face_edge_range(cell, v.index, lo, hi);
+  } else if (t != dec.centre_vertex && v.index >= 0 && v.index < dec.saddles.body.count) {
+    lo = -INFINITY;
+    hi = INFINITY;
+    for (int f = 0; f < 6; ++f) {
+      const auto q = face_corners_cyclic(f);
+      double flo = cell.values[q[0]], fhi = flo;
+      for (int e = 1; e < 4; ++e) {
+        flo = std::min(flo, cell.values[q[e]]);
+        fhi = std::max(fhi, cell.values[q[e]]);
+      }
+      lo = std::max(lo, flo);
+      hi = std::min(hi, fhi);
     }
   } else {
     lo = hi = cell.values[0];
