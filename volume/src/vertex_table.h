@@ -42,7 +42,7 @@ class VertexTable {
 
   // The slot of `k`; `found` tells whether it holds `k` (else it is the empty slot for it).
   std::size_t find(const VertexKey& k, bool& found) const {
-    std::size_t i = VertexKeyHash{}(k)&mask_;
+    std::size_t i = home(k) & mask_;
     while (true) {
       const Entry& e = entries_[i];
       if (e.key.hi == ~0ull) {
@@ -75,6 +75,15 @@ class VertexTable {
     std::uint32_t id = 0;
     std::uint8_t flags = 0;
   };
+  // The first slot probed for k. Keys whose hi (a base key: a corner's sample index, a saddle's
+  // tagged key) lies in one run of 8 consecutive values share a block of 64 slots at a hashed
+  // place, 8 slots per hi value: the cells of a row use the same few base vertices, so their cut
+  // points and saddles are found in a few cache lines instead of one random line each.
+  static std::size_t home(const VertexKey& k) {
+    const std::uint64_t block = VertexKeyHash{}(VertexKey{k.hi >> 3, 0});
+    const std::uint64_t lo_bits = (k.lo * 0x9E3779B97F4A7C15ull) >> 61;  // 0..7
+    return static_cast<std::size_t>(block << 6 | (k.hi & 7) << 3 | lo_bits);
+  }
   void reset(std::size_t capacity);
   void grow();
 
