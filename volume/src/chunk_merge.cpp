@@ -38,7 +38,8 @@ void ChunkMerger::forget_planes() {
 }
 
 void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
-  if (chunks_ == 1 && first_id_ == 0 && below_.empty() && points().empty()) {
+  // The first chunk into an empty output: its ids are the output's (nothing below to join).
+  if (c == 0 && first_id_ == 0 && below_.empty() && points().empty()) {
     take_whole(chunk, stats);
     return;
   }
@@ -81,7 +82,7 @@ void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
     for (const auto& t : chunk.tris) out_.tris->triangles.push_back({r[t[0]], r[t[1]], r[t[2]]});
   }
   add_cell_counts(stats, chunk.stats);
-  chunk = ChunkMesh{};
+  clear_for_reuse(chunk);
 }
 
 void ChunkMerger::take_whole(ChunkMesh& chunk, VolumeStats& stats) {

@@ -29,7 +29,8 @@ class ChunkMerger {
   void begin_sweep(std::size_t chunks);
 
   // Appends chunk number c of the sweep (the next one) and its cell counts (into `stats`);
-  // empties `chunk`. A sweep's single chunk, into an empty output, is moved, not copied.
+  // empties `chunk` (keeping its capacity when copied). A sweep's first chunk, into an empty
+  // output, is moved, not copied.
   // Throws std::length_error past 2^32 - 1 vertices (since the last forget_planes).
   void add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats);
 

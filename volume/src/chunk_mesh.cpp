@@ -16,6 +16,18 @@ void add_cell_counts(VolumeStats& into, const VolumeStats& from) {
   into.tptd_fallbacks += from.tptd_fallbacks;
 }
 
+void clear_for_reuse(ChunkMesh& mesh) {
+  mesh.points.clear();
+  mesh.values.clear();
+  mesh.tets.clear();
+  mesh.cases.clear();
+  mesh.tris.clear();
+  mesh.bottom.clear();
+  mesh.top.clear();
+  mesh.stats = VolumeStats{};
+  mesh.reserve_layers = 0;
+}
+
 void reserve_scaled(ChunkMesh& mesh, double scale) {
   auto grow = [&](auto& vec) {
     const double estimate = double(vec.size()) * scale;

@@ -20,7 +20,13 @@ struct ChunkMesh {
   std::vector<std::array<std::uint32_t, 3>> tris;
   KeyedIds bottom, top;  // vertices on the chunk's bottom / top plane
   VolumeStats stats;     // per-cell counts only (cells_met, cells_per_case and the STD/CTD ones)
+  // Capacity only: when not 0, the arrays are reserved for this many layers at the density seen
+  // so far rather than for the chunk's own (the first chunk of a sweep becomes the output).
+  std::size_t reserve_layers = 0;
 };
+
+// Empties `mesh` for another chunk, keeping the arrays' capacity (pages already touched).
+void clear_for_reuse(ChunkMesh& mesh);
 
 // Adds the per-cell counts of `from` into `into`.
 void add_cell_counts(VolumeStats& into, const VolumeStats& from);

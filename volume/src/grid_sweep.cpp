@@ -23,6 +23,8 @@ void sweep_chunks(const Volume& volume, LayerRange range,
   // Chunks of layers, taken in order; the result does not depend on the split.
   const std::size_t chunks = threads == 1 ? 1 : std::min<std::size_t>(layers, threads * 4);
   std::vector<ChunkMesh> meshes(chunks);
+  // The first chunk becomes the output (ChunkMerger::add): reserved for the whole sweep.
+  if (chunks > 1) meshes[0].reserve_layers = layers;
   std::vector<char> finished(chunks, 0);
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> cells_done{0};
@@ -80,6 +82,7 @@ void sweep_chunks(const Volume& volume, LayerRange range,
       if (finished[merged] && chunks > 1) {
         lock.unlock();
         merger.add(merged, meshes[merged], s);
+        meshes[merged] = ChunkMesh{};  // its memory back now (merged: no longer needed)
         ++merged;
         lock.lock();
         continue;

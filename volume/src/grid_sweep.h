@@ -46,7 +46,9 @@ void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers, Chun
       for (std::size_t i = 0; i + 1 < nx; ++i) f(i, j, k, vertices);
     vertices.end_layer();
     cells_done.fetch_add((nx - 1) * (ny - 1), std::memory_order_relaxed);
-    reserve_scaled(mesh, double(layers.end - layers.begin) / double(k + 1 - layers.begin));
+    const std::size_t target =
+        mesh.reserve_layers ? mesh.reserve_layers : layers.end - layers.begin;
+    reserve_scaled(mesh, double(target) / double(k + 1 - layers.begin));
   }
   vertices.end_chunk();
 }
