@@ -52,6 +52,7 @@ for lab in labels:
           + f")  peak {rss / 1024:.0f} MB")
 base = labels[-1]
 for lab in labels[:-1]:
-    print(f"{lab} / {base}: wall {med[lab][0] / med[base][0]:.2f}x  cpu {med[lab][1] / med[base][1]:.2f}x")
+    wall, cpu = med[lab][0] / med[base][0], med[lab][1] / med[base][1]
+    print(f"{lab} / {base}: wall {wall:.2f}x  cpu {cpu:.2f}x")
 EOF
 rm -f "$times"
