@@ -7,6 +7,7 @@
 #                 VTK 9.1's Python and scikit-image, for the peer isosurfaces of the audit
 #                 (benchmarks/audit/peer_meshes.py, run with Debian's /usr/bin/python3)
 #   python3-matplotlib  the audit's cell pictures (benchmarks/audit/draw_cell.py)
+#   linux-perf, valgrind  the profiles of docs/results.md ("Profile": perf record, callgrind)
 # Then re-run cmake (or ./setup.sh build) so that the VTK benchmark is configured.
 set -euo pipefail
 sudo=""
@@ -19,7 +20,7 @@ if dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "install 
 fi
 $sudo apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq libvtk9-dev mricron-data tachyon-doc \
-  python3-vtk9 python3-skimage python3-matplotlib >/dev/null
+  python3-vtk9 python3-skimage python3-matplotlib linux-perf valgrind >/dev/null
 for p in mricron-data tachyon-doc; do
   dpkg -L "$p" | grep -E 'ch2|brain\.256' || true
 done
