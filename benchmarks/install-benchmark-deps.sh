@@ -19,6 +19,7 @@
 #
 # The real volumes: mricron-data has T1 MRI templates/ch2.nii.gz 181x217x181 and ch2better.nii.gz;
 # tachyon-doc a raw 8-bit 256x256x109 MR head (brain.256x256x109 among the example scenes).
+# Both modes: linux-perf and valgrind, the profilers of docs/results.md ("Profile").
 set -euo pipefail
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 mode=""
@@ -32,6 +33,7 @@ sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 if [ "$mode" = paraview ]; then
   packages="python3-paraview python3-numpy python3-matplotlib mricron-data tachyon-doc"
+  packages+=" linux-perf valgrind"
 else
   if installed python3-paraview; then
     echo "install-benchmark-deps: python3-paraview (the ParaView plugin's, paraview/) is" \
@@ -41,6 +43,7 @@ else
     exit 1
   fi
   packages="libvtk9-dev python3-vtk9 python3-skimage python3-matplotlib mricron-data tachyon-doc"
+  packages+=" linux-perf valgrind"
 fi
 echo "install-benchmark-deps ($mode): $packages"
 $sudo apt-get update -qq

@@ -1,8 +1,11 @@
 #include "exact_sides.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
+#include "tptd/cube.h"
 #include "tptd/exact_vertex_signs.h"
 
 namespace tptd::volume {
@@ -16,12 +19,64 @@ bool has_saddles(const Decomposition& d) {
   return false;
 }
 
+// [lo, hi] of face f's edges: the largest of the edges' smaller ends, the smallest of their bigger
+// ends.
+void face_edge_range(const Cell& cell, int f, double& lo, double& hi) {
+  const auto q = face_corners_cyclic(f);
+  lo = -INFINITY;
+  hi = INFINITY;
+  for (int e = 0; e < 4; ++e) {
+    const double a = cell.values[q[e]], b = cell.values[q[(e + 1) % 4]];
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+  }
+}
+
+// sign(exact value - w) of saddle vertex t when w lies outside a range its exact value is in, else
+// 0 (not known this way). A face saddle's value s is that of the face's bilinear function at its
+// critical point (u*, v*) in the closed face, where the lines u = u* and v = v* are level lines:
+// s = f(u*, 0) lies between the corners of the edge v = 0, and so for each edge. A body saddle is
+// a critical point p of F, and F is linear along the x line through p with zero derivative at p,
+// so constant: s = F(0, p_y, p_z) = F(1, p_y, p_z), in the range of faces x = 0 and x = 1, and so
+// for y and z. The centre (STD's Steiner point) is a mean of the corners.
+int sign_from_range(const Cell& cell, const CellDecomposition& dec, int t, double w) {
+  const Vertex& v = dec.d.vertices[std::size_t(t)];
+  double lo, hi;
+  if (v.kind == VertexKind::face_saddle) {
+    if (!dec.saddles.face[v.index].inside()) return 0;
+    face_edge_range(cell, v.index, lo, hi);
+  } else if (t != dec.centre_vertex && v.index >= 0 && v.index < dec.saddles.body.count) {
+    lo = -INFINITY;
+    hi = INFINITY;
+    for (int f = 0; f < 6; ++f) {
+      const auto q = face_corners_cyclic(f);
+      double flo = cell.values[q[0]], fhi = flo;
+      for (int e = 1; e < 4; ++e) {
+        flo = std::min(flo, cell.values[q[e]]);
+        fhi = std::max(fhi, cell.values[q[e]]);
+      }
+      lo = std::max(lo, flo);
+      hi = std::min(hi, fhi);
+    }
+  } else {
+    lo = hi = cell.values[0];
+    for (double x : cell.values) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  }
+  return w < lo ? 1 : w > hi ? -1 : 0;
+}
+
 void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
           CellVertices& vertices) {
   const Decomposition& d = dec.d;
-  const std::vector<signed char> sign =
-      detail::vertex_value_signs(cell, dec.saddles, d, w, dec.centre_vertex);
-  for (std::size_t t = 0; t < d.vertices.size(); ++t) {
+  const std::size_t n = d.vertices.size();
+  std::array<signed char, 32> small;
+  std::vector<signed char> large(n > small.size() ? n : 0);
+  signed char* sign = n > small.size() ? large.data() : small.data();
+  exact_value_signs(cell, dec, w, sign);
+  for (std::size_t t = 0; t < n; ++t) {
     if (d.vertices[t].kind == VertexKind::corner) continue;
     const double x = vertices.value(int(t));
     const int sg = sign[t];
@@ -43,6 +98,27 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
 }
 
 }  // namespace
+
+void exact_value_signs(const Cell& cell, const CellDecomposition& dec, double w,
+                       signed char* sign) {
+  const Decomposition& d = dec.d;
+  const std::size_t n = d.vertices.size();
+  bool all_known = true;
+  for (std::size_t t = 0; t < n; ++t) {
+    const Vertex& v = d.vertices[t];
+    if (v.kind == VertexKind::corner) {  // doubles: the comparison is exact
+      const double f = cell.values[v.index];
+      sign[t] = static_cast<signed char>(f > w ? 1 : f < w ? -1 : 0);
+    } else {
+      sign[t] = static_cast<signed char>(sign_from_range(cell, dec, int(t), w));
+      all_known = all_known && sign[t] != 0;
+    }
+  }
+  if (all_known) return;
+  const std::vector<signed char> exact =
+      detail::vertex_value_signs(cell, dec.saddles, d, w, dec.centre_vertex);
+  std::copy(exact.begin(), exact.end(), sign);
+}
 
 void snap_to_exact_sides_for_march(const Cell& cell, const CellDecomposition& dec, double w,
                                    CellVertices& vertices) {
