@@ -38,7 +38,7 @@ namespace tptd {
 // over the faces well away from underflow) even when the exact saddle is 1e-300 from a face. The
 // case (iv)/(v) tiling test checks orientations exactly at these doubles and at the exact saddle
 // positions (docs/decomposition.md, "When a construction counts as tiling").
-inline constexpr double kBodySaddleInset = 0x1p-40;
+inline constexpr double kBodySaddleInset = 0x1p-20;
 // |h| below this fraction of the largest bilinear coefficient counts as "tiny": the closed form
 // then cancels catastrophically, so the linear (h = 0) critical point is also tried. Every
 // candidate is polished by Newton's method on the gradient.
