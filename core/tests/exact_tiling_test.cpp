@@ -190,11 +190,12 @@ TEST(FaceSaddleF10, AFaceOfTinyValuesNextToAHugeCornerKeepsItsSaddle) {
 // F10: a face saddle 2e-150 from a corner made the double determinant of a cone tet over it round
 // to 0, and the builder used to keep the tet inverted; it now orients every tet by the exact sign
 // at the doubles. Face saddles are now placed at least 1/1024 inside their face (C1), so that cell
-// no longer comes near; a body saddle 2^-40 from a face (kBodySaddleInset; case (iii) of extreme
-// values) still gives cone tets whose double determinant is below the filter's bound (1e-14).
+// no longer comes near; case (v) cells of mixed magnitudes still have tets whose double determinant
+// is below the filter's bound (1e-14), here 0 (slivers between saddles placed at their insets).
 TEST(BuilderF10, TetsAreOrientedByTheExactSignAtTheDoubles) {
   const Cell cells[] = {{{1, -1, -1, 1, -1, 1, 1e150, 2}},
-                        {{2, 2, 0.5, 1e300, 2, -1e150, 1e150, -3}}};
+                        {{2, 2, 0.5, 1e300, 2, -1e150, 1e150, -3}},
+                        {{1e300, 0.1, -0.5, 7, 0.1, 1e300, 1e300, 1e-20}}};
   bool some_below_filter = false;
   for (const Cell& cell : cells) {
     const Decomposition d = decompose_tptd(cell);

@@ -34,10 +34,13 @@
 
 namespace tptd {
 
-// 2^-40 (about 9.1e-13): keeps the double position strictly inside the cube (and tets coned from it
+// 2^-20 (about 9.5e-7): keeps the double position strictly inside the cube (and tets coned from it
 // over the faces well away from underflow) even when the exact saddle is 1e-300 from a face. The
 // case (iv)/(v) tiling test checks orientations exactly at these doubles and at the exact saddle
-// positions (docs/decomposition.md, "When a construction counts as tiling").
+// positions (docs/decomposition.md, "When a construction counts as tiling"). It was 2^-40 until
+// finding C5 (docs/audit.md): a body saddle 1e-17 inside a face at that face's saddle, placed only
+// 2^-40 from it, made the edges from a corner to the two nearly parallel, and their cut points
+// near the corner were written as one point.
 inline constexpr double kBodySaddleInset = 0x1p-20;
 // |h| below this fraction of the largest bilinear coefficient counts as "tiny": the closed form
 // then cancels catastrophically, so the linear (h = 0) critical point is also tried. Every
