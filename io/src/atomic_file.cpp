@@ -1,4 +1,5 @@
 #include "tptd/io/atomic_file.h"
+#include "io_internal.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -108,8 +109,7 @@ void AtomicFile::append_file(int fd, std::uint64_t size) {
       const ssize_t n = ::copy_file_range(fd, &in, fd_, nullptr, chunk, 0);
       if (n > 0) continue;
       if (n < 0 && errno == EINTR) continue;
-      if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL || errno == EOPNOTSUPP ||
-                    errno == EBADF)) {
+      if (n < 0 && detail::copy_file_range_unsupported(errno)) {
         kernel_copy = false;  // not between these files: copy through a buffer
         continue;
       }

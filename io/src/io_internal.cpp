@@ -1,5 +1,7 @@
 #include "io_internal.h"
 
+#include <cerrno>
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -516,6 +518,11 @@ bool parse_long(std::string_view s, long long& out) {
 
 bool ends_with_ci(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && lower(s.substr(s.size() - suffix.size())) == lower(suffix);
+}
+
+bool copy_file_range_unsupported(int error) {
+  return error == EXDEV || error == ENOSYS || error == EINVAL || error == EOPNOTSUPP ||
+         error == EBADF;
 }
 
 }  // namespace tptd::io::detail

@@ -29,6 +29,9 @@ std::string read_file(const std::string& path, const std::string& label = {});
 std::string data_file_label(const std::string& header, const std::string& data_path);
 std::string directory_of(const std::string& path);  // "" or ends with '/'
 std::string join_path(const std::string& dir, const std::string& name);
+// copy_file_range failed with `error` because it cannot copy between these two files (another
+// file system, no kernel support, ...): the caller copies through a buffer instead.
+bool copy_file_range_unsupported(int error);
 
 class ByteSource {
  public:

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "io_internal.h"
 #include "tptd/io/atomic_file.h"
 #include "tptd/io/errors.h"
 
@@ -92,8 +93,7 @@ void SpoolFile::copy_to(int fd, std::uint64_t offset) {
     if (kernel_copy) {
       const ssize_t n = ::copy_file_range(fd_, &in, fd, &out, chunk, 0);
       if (n > 0 || (n < 0 && errno == EINTR)) continue;
-      if (n < 0 && (errno == EXDEV || errno == ENOSYS || errno == EINVAL || errno == EOPNOTSUPP ||
-                    errno == EBADF)) {
+      if (n < 0 && detail::copy_file_range_unsupported(errno)) {
         kernel_copy = false;  // not between these files: copy through a buffer
         continue;
       }
