@@ -6,14 +6,146 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace tptd::volume {
 
+std::size_t chunk_count(unsigned threads, std::size_t layers) {
+  if (threads <= 1 || layers <= 1) return 1;
+  // threads * 16 chunks of at least 4 layers, and never fewer than threads * 4 chunks: small
+  // chunks keep few finished, unmerged chunk meshes in memory and a short serial tail (the last
+  // chunk's sweep and merge); every chunk's bottom plane vertices are found twice.
+  const std::size_t many = std::min<std::size_t>(threads * 16, layers / 4);
+  return std::min<std::size_t>(layers, std::max<std::size_t>(threads * 4, many));
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The shared state of one parallel sweep. Workers take chunks in order; the worker that finishes
+// a chunk merges every finished chunk in front of the merge (in order), unless another worker is
+// merging: no thread but the workers is busy, and a merged chunk's arrays go back to a pool for
+// the next chunk (their pages are already touched, so they cost no page faults the second time).
+class ChunkPipeline {
+ public:
+  ChunkPipeline(LayerRange range, std::size_t chunks, ChunkMerger& merger, VolumeStats& stats)
+      : range_(range),
+        layers_(range.end - range.begin),
+        chunks_(chunks),
+        merger_(merger),
+        stats_(stats),
+        meshes_(chunks),
+        finished_(chunks, 0) {
+    // The first chunk becomes the output (ChunkMerger::add): reserved for the whole sweep.
+    if (chunks > 1) meshes_[0].reserve_layers = layers_;
+  }
+
+  // One worker's loop; catches everything (the first error is kept for the caller).
+  void work(const std::function<ChunkSweep()>& make_sweep) {
+    try {
+      ChunkSweep sweep = make_sweep();
+      for (std::size_t c; (c = next_.fetch_add(1)) < chunks_;) {
+        ChunkMesh& mesh = take_mesh(c);
+        const LayerRange chunk{range_.begin + layers_ * c / chunks_,
+                               range_.begin + layers_ * (c + 1) / chunks_};
+        // Capacity from the sizes per layer of the chunks finished so far (capacity only: the
+        // output does not depend on it).
+        reserve_from_rate(mesh, merger_.tets(), chunk.end - chunk.begin, layers_done_.load(),
+                          points_done_.load(), elements_done_.load());
+        sweep(chunk, mesh, cells_done_);
+        points_done_ += mesh.points.size();
+        elements_done_ += mesh.tets.size() + mesh.tris.size();
+        layers_done_ += chunk.end - chunk.begin;
+        finish(c);
+      }
+    } catch (...) {
+      fail(std::current_exception());
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    --running_;
+    cv_.notify_all();
+  }
+
+  // Waits for the workers, reporting progress from this thread.
+  void wait(const Parallel& parallel, double total_cells) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (running_ > 0) {
+      cv_.wait_for(lock, std::chrono::milliseconds(100));
+      if (parallel.progress && *parallel.progress && running_ > 0) {
+        lock.unlock();
+        (*parallel.progress)(double(cells_done_.load()) / total_cells);
+        lock.lock();
+      }
+    }
+  }
+
+  void start(unsigned threads) { running_ = threads; }
+  std::exception_ptr error() const { return error_; }
+  std::size_t merged() const { return merged_; }
+  Clock::time_point last_sweep_end() const { return last_sweep_end_; }
+
+ private:
+  ChunkMesh& take_mesh(std::size_t c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (c > 0 && !pool_.empty()) {
+      meshes_[c] = std::move(pool_.back());
+      pool_.pop_back();
+    }
+    return meshes_[c];
+  }
+
+  // Chunk c is swept: merges it and the finished chunks after it, unless another worker is
+  // merging (that one takes them: it looks at finished_ again before it stops).
+  void finish(std::size_t c) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    finished_[c] = 1;
+    last_sweep_end_ = Clock::now();
+    if (merging_) return;
+    merging_ = true;
+    while (merged_ < chunks_ && finished_[merged_] && !error_) {
+      const std::size_t m = merged_;
+      lock.unlock();
+      merger_.add(m, meshes_[m], stats_);  // on a throw, merging_ stays set: no one merges again
+      lock.lock();
+      pool_.push_back(std::move(meshes_[m]));  // emptied by add (capacity kept when copied)
+      meshes_[m] = ChunkMesh{};
+      ++merged_;
+    }
+    merging_ = false;
+  }
+
+  void fail(std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = e;
+    next_ = chunks_;
+  }
+
+  LayerRange range_;
+  std::size_t layers_, chunks_;
+  ChunkMerger& merger_;
+  VolumeStats& stats_;  // written by the merging worker only
+  std::atomic<std::size_t> next_{0};
+  std::atomic<std::uint64_t> cells_done_{0};
+  std::atomic<std::uint64_t> layers_done_{0}, points_done_{0}, elements_done_{0};
+  std::mutex mutex_;  // guards everything below
+  std::condition_variable cv_;
+  std::vector<ChunkMesh> meshes_;
+  std::vector<char> finished_;
+  std::vector<ChunkMesh> pool_;  // merged chunks' emptied meshes, for reuse
+  std::size_t merged_ = 0;       // chunks [0, merged_) are in the output
+  bool merging_ = false;
+  unsigned running_ = 0;
+  std::exception_ptr error_;
+  Clock::time_point last_sweep_end_;
+};
+
+}  // namespace
+
 void sweep_chunks(const Volume& volume, LayerRange range,
                   const std::function<ChunkSweep()>& make_sweep, ChunkMerger& merger,
                   Parallel parallel, VolumeStats& s) {
-  using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::size_t layers = range.end - range.begin;
   if (layers == 0) return;
@@ -21,90 +153,32 @@ void sweep_chunks(const Volume& volume, LayerRange range,
       parallel.threads ? parallel.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, layers));
   // Chunks of layers, taken in order; the result does not depend on the split.
-  const std::size_t chunks = threads == 1 ? 1 : std::min<std::size_t>(layers, threads * 4);
-  std::vector<ChunkMesh> meshes(chunks);
-  // The first chunk becomes the output (ChunkMerger::add): reserved for the whole sweep.
-  if (chunks > 1) meshes[0].reserve_layers = layers;
-  std::vector<char> finished(chunks, 0);
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::uint64_t> cells_done{0};
-  std::atomic<std::uint64_t> layers_done{0}, points_done{0}, elements_done{0};
-  unsigned running = threads;
-  std::exception_ptr error;
-  std::mutex mutex;
-  std::condition_variable cv;
-  auto work = [&] {
-    try {
-      ChunkSweep sweep = make_sweep();
-      for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
-        const LayerRange chunk{range.begin + layers * c / chunks,
-                               range.begin + layers * (c + 1) / chunks};
-        // Capacity from the sizes per layer of the chunks finished so far (capacity only: the
-        // output does not depend on it).
-        reserve_from_rate(meshes[c], merger.tets(), chunk.end - chunk.begin, layers_done.load(),
-                          points_done.load(), elements_done.load());
-        sweep(chunk, meshes[c], cells_done);
-        points_done += meshes[c].points.size();
-        elements_done += meshes[c].tets.size() + meshes[c].tris.size();
-        layers_done += chunk.end - chunk.begin;
-        std::lock_guard<std::mutex> lock(mutex);
-        finished[c] = 1;
-        cv.notify_all();
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      next = chunks;
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    --running;
-    cv.notify_all();
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-
+  const std::size_t chunks = std::min(
+      layers,
+      std::max<std::size_t>(parallel.chunks ? parallel.chunks : chunk_count(threads, layers), 1));
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, chunks));
   const std::uint64_t cells = std::uint64_t(volume.dims[0] - 1) * (volume.dims[1] - 1) * layers;
   s.cells += cells;
   s.threads = std::max(s.threads, threads);  // over the slabs of a streamed run: the most used
   merger.begin_sweep(chunks);
-  const double total = double(cells);
-  auto t1 = t0;
-  bool extract_done = false;
-  std::size_t merged = 0;
+
+  ChunkPipeline pipeline(range, chunks, merger, s);
+  pipeline.start(threads);
+  std::vector<std::thread> pool;
   try {
-    std::unique_lock<std::mutex> lock(mutex);
-    while (merged < chunks) {
-      if (error) break;
-      if (!extract_done && running == 0) {
-        extract_done = true;
-        t1 = Clock::now();
-      }
-      if (finished[merged] && chunks > 1) {
-        lock.unlock();
-        merger.add(merged, meshes[merged], s);
-        meshes[merged] = ChunkMesh{};  // its memory back now (merged: no longer needed)
-        ++merged;
-        lock.lock();
-        continue;
-      }
-      if (running == 0 && chunks == 1) break;
-      cv.wait_for(lock, std::chrono::milliseconds(100));
-      if (parallel.progress && *parallel.progress && running > 0) {
-        lock.unlock();
-        (*parallel.progress)(double(cells_done.load()) / total);
-        lock.lock();
-      }
-    }
-  } catch (...) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!error) error = std::current_exception();
-    next = chunks;
+    for (unsigned t = 0; t < threads; ++t)
+      pool.emplace_back([&pipeline, &make_sweep] { pipeline.work(make_sweep); });
+  } catch (...) {  // no thread: the ones started finish their chunks, then the error is reported
+    for (auto& t : pool) t.join();
+    throw;
   }
+  pipeline.wait(parallel, double(cells));
   for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  if (!extract_done) t1 = Clock::now();
-  if (chunks == 1) merger.add(0, meshes[0], s);  // (moved when nothing is below it)
+  if (pipeline.error()) std::rethrow_exception(pipeline.error());
   const auto t2 = Clock::now();
+  // Extract: until the last chunk is swept (the merges of the chunks before it ran alongside);
+  // merge: the rest, the merges that had to wait for the last sweep.
+  const auto t1 = std::min(std::max(pipeline.last_sweep_end(), t0), t2);
   s.seconds_extract += std::chrono::duration<double>(t1 - t0).count();
   s.seconds_merge += std::chrono::duration<double>(t2 - t1).count();
 }

@@ -31,7 +31,11 @@ struct Parallel {
   unsigned threads = 1;  // 0: std::thread::hardware_concurrency(); at most one per layer
   // Called from the calling thread with the fraction of cells done, at most every ~0.1 s.
   const std::function<void(double)>* progress = nullptr;
+  std::size_t chunks = 0;  // 0: chunk_count(threads, layers); at most one per layer
 };
+
+// The number of chunks a sweep of `layers` layers on `threads` threads is split into.
+std::size_t chunk_count(unsigned threads, std::size_t layers);
 
 // Every cell of `layers`, in order, into `mesh` (empty) through `vertices` (a worker's, reused
 // from chunk to chunk); adds the cells of each finished layer to `cells_done`.
@@ -57,8 +61,9 @@ void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers, Chun
 using ChunkSweep = std::function<void(LayerRange, ChunkMesh&, std::atomic<std::uint64_t>&)>;
 
 // The parallel engine: the cell layers of `layers` split into chunks, taken in order by
-// `parallel.threads` workers (each made by make_sweep on its own thread), joined in order into
-// `merger` by the calling thread while the workers go on. Adds to `stats` the cells, the cell
+// `parallel.threads` workers (each made by make_sweep on its own thread) and joined in order into
+// `merger` by the worker that finishes a chunk the merge is waiting for, while the others go on;
+// the calling thread only waits (and reports progress). Adds to `stats` the cells, the cell
 // counts, the two times and sets the threads; vertices, tets and triangles are the caller's.
 // Rethrows a worker's exception.
 void sweep_chunks(const Volume& volume, LayerRange layers,
