@@ -5,7 +5,6 @@
 // the output is handed on piece by piece (start_piece): ids stay global across pieces.
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "chunk_mesh.h"
@@ -25,8 +24,9 @@ class ChunkMerger {
   // Empties the output.
   explicit ChunkMerger(MeshOutput out);
 
-  // A sweep of `chunks` chunks follows (for the capacity estimate).
-  void begin_sweep(std::size_t chunks);
+  // A sweep of `layers` layers in `chunks` chunks (split as by sweep_chunks) follows: for the
+  // capacity estimate.
+  void begin_sweep(std::size_t layers, std::size_t chunks);
 
   // Appends chunk number c of the sweep (the next one) and its cell counts (into `stats`);
   // empties `chunk` (keeping its capacity when copied). A sweep's first chunk, into an empty
@@ -46,6 +46,8 @@ class ChunkMerger {
 
  private:
   void take_whole(ChunkMesh& chunk, VolumeStats& stats);  // the fast path of add
+  // below_ = the output ids of `top` (local ids, through remap unless it is null).
+  void remember_top(const KeyedIds& top, const std::uint32_t* remap);
   void clear_output();
   std::vector<Point3>& points() { return out_.tets ? out_.tets->points : out_.tris->points; }
   std::vector<double>& values() {
@@ -53,11 +55,12 @@ class ChunkMerger {
   }
 
   MeshOutput out_;
-  std::size_t chunks_ = 1;
+  std::size_t layers_ = 1, chunks_ = 1;
+  MeshSizes densest_;                 // the largest sizes per layer of a chunk merged in this sweep
   std::uint64_t first_id_ = 0;        // global id of the output's first point
   std::vector<std::uint32_t> remap_;  // chunk-local id -> output id
   // The output ids of the vertices on the top plane of the chunk added last.
-  std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> below_;
+  VertexTable below_;
 };
 
 }  // namespace tptd::volume

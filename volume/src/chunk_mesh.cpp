@@ -28,31 +28,21 @@ void clear_for_reuse(ChunkMesh& mesh) {
   mesh.reserve_layers = 0;
 }
 
-void reserve_scaled(ChunkMesh& mesh, double scale) {
-  auto grow = [&](auto& vec) {
-    const double estimate = double(vec.size()) * scale;
-    if (estimate > double(vec.capacity()))
-      reserve_huge(vec, std::max(std::size_t(estimate * 1.25) + 1024, 2 * vec.capacity()));
-  };
-  grow(mesh.points);
-  grow(mesh.values);
-  grow(mesh.tets);
-  grow(mesh.cases);
-  grow(mesh.tris);
+MeshSizes sizes_of(const ChunkMesh& mesh) {
+  return {double(mesh.points.size()), double(mesh.tets.size()), double(mesh.tris.size())};
 }
 
-void reserve_from_rate(ChunkMesh& mesh, bool tets, std::size_t layers, std::uint64_t layers_seen,
-                       std::uint64_t points, std::uint64_t elements) {
-  if (layers_seen == 0) return;
-  const double f = double(layers) / double(layers_seen) * 1.2;
-  reserve_huge(mesh.points, std::size_t(double(points) * f));
-  reserve_huge(mesh.values, std::size_t(double(points) * f));
-  if (tets) {
-    reserve_huge(mesh.tets, std::size_t(double(elements) * f));
-    reserve_huge(mesh.cases, std::size_t(double(elements) * f));
-  } else {
-    reserve_huge(mesh.tris, std::size_t(double(elements) * f));
-  }
+MeshSizes max_of(const MeshSizes& a, const MeshSizes& b) {
+  return {std::max(a.points, b.points), std::max(a.tets, b.tets), std::max(a.tris, b.tris)};
+}
+
+void reserve_ahead(ChunkMesh& mesh, const MeshSizes& per_layer, std::size_t layers) {
+  const double n = double(layers);
+  reserve_ahead(mesh.points, per_layer.points * n);
+  reserve_ahead(mesh.values, per_layer.points * n);
+  reserve_ahead(mesh.tets, per_layer.tets * n);
+  reserve_ahead(mesh.cases, per_layer.tets * n);
+  reserve_ahead(mesh.tris, per_layer.tris * n);
 }
 
 }  // namespace tptd::volume

@@ -31,13 +31,18 @@ void clear_for_reuse(ChunkMesh& mesh);
 // Adds the per-cell counts of `from` into `into`.
 void add_cell_counts(VolumeStats& into, const VolumeStats& from);
 
-// Capacity for `mesh`'s arrays grown to `scale` times their present sizes (an estimate of the
-// chunk's final sizes; reserving is cheap: pages that are never written are never resident).
-void reserve_scaled(ChunkMesh& mesh, double scale);
+// The sizes of a mesh's arrays, or their growth per layer: points (and values), tets (and cases),
+// triangles.
+struct MeshSizes {
+  double points = 0, tets = 0, tris = 0;
+};
+MeshSizes sizes_of(const ChunkMesh& mesh);
+MeshSizes max_of(const MeshSizes& a, const MeshSizes& b);  // each the larger
 
-// Capacity for a chunk of `layers` layers from the sizes per layer seen so far: `points` vertices
-// and `elements` tets (or triangles) over `layers_seen` layers.
-void reserve_from_rate(ChunkMesh& mesh, bool tets, std::size_t layers, std::uint64_t layers_seen,
-                       std::uint64_t points, std::uint64_t elements);
+// Capacity for `layers` more layers at `per_layer` each (10% spare). Fed the densest layers seen
+// so far, this rarely falls short on real volumes, whose layers grow denser towards the middle;
+// reserving is cheap (pages that are never written are never resident), regrowing an array that
+// is already large copies it. Capacity only: nothing observable depends on it.
+void reserve_ahead(ChunkMesh& mesh, const MeshSizes& per_layer, std::size_t layers);
 
 }  // namespace tptd::volume

@@ -13,10 +13,11 @@ namespace tptd::volume {
 
 std::size_t chunk_count(unsigned threads, std::size_t layers) {
   if (threads <= 1 || layers <= 1) return 1;
-  // threads * 16 chunks of at least 4 layers, and never fewer than threads * 4 chunks: small
-  // chunks keep few finished, unmerged chunk meshes in memory and a short serial tail (the last
-  // chunk's sweep and merge); every chunk's bottom plane vertices are found twice.
-  const std::size_t many = std::min<std::size_t>(threads * 16, layers / 4);
+  // threads * 32 chunks of at least 3 layers, and never fewer than threads * 4 chunks. Small
+  // chunks keep the finished, unmerged chunk meshes small (peak memory: on ch2better at 2
+  // threads, 8 chunks cost 0.65 GB over the output, 64 chunks 0.2 GB) and the serial tail short
+  // (the last chunk's sweep and merge); each chunk finds its bottom plane's vertices again.
+  const std::size_t many = std::min<std::size_t>(threads * 32, layers / 3);
   return std::min<std::size_t>(layers, std::max<std::size_t>(threads * 4, many));
 }
 
@@ -47,18 +48,15 @@ class ChunkPipeline {
     try {
       ChunkSweep sweep = make_sweep();
       for (std::size_t c; (c = next_.fetch_add(1)) < chunks_;) {
-        ChunkMesh& mesh = take_mesh(c);
         const LayerRange chunk{range_.begin + layers_ * c / chunks_,
                                range_.begin + layers_ * (c + 1) / chunks_};
-        // Capacity from the sizes per layer of the chunks finished so far (capacity only: the
-        // output does not depend on it).
-        reserve_from_rate(mesh, merger_.tets(), chunk.end - chunk.begin, layers_done_.load(),
-                          points_done_.load(), elements_done_.load());
+        MeshSizes densest;
+        ChunkMesh& mesh = take_mesh(c, densest);
+        // Capacity at the densest chunk's sizes per layer so far (capacity only: the output
+        // does not depend on it).
+        reserve_ahead(mesh, densest, chunk.end - chunk.begin);
         sweep(chunk, mesh, cells_done_);
-        points_done_ += mesh.points.size();
-        elements_done_ += mesh.tets.size() + mesh.tris.size();
-        layers_done_ += chunk.end - chunk.begin;
-        finish(c);
+        finish(c, chunk.end - chunk.begin);
       }
     } catch (...) {
       fail(std::current_exception());
@@ -81,25 +79,29 @@ class ChunkPipeline {
     }
   }
 
-  void start(unsigned threads) { running_ = threads; }
+  void start(unsigned threads) { running_ = threads_ = threads; }
   std::exception_ptr error() const { return error_; }
   std::size_t merged() const { return merged_; }
   Clock::time_point last_sweep_end() const { return last_sweep_end_; }
 
  private:
-  ChunkMesh& take_mesh(std::size_t c) {
+  ChunkMesh& take_mesh(std::size_t c, MeshSizes& densest) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (c > 0 && !pool_.empty()) {
       meshes_[c] = std::move(pool_.back());
       pool_.pop_back();
     }
+    densest = densest_;
     return meshes_[c];
   }
 
-  // Chunk c is swept: merges it and the finished chunks after it, unless another worker is
-  // merging (that one takes them: it looks at finished_ again before it stops).
-  void finish(std::size_t c) {
+  // Chunk c (of `layers` layers) is swept: merges it and the finished chunks after it, unless
+  // another worker is merging (that one takes them: it looks at finished_ again before it stops).
+  void finish(std::size_t c, std::size_t layers) {
+    const MeshSizes s = sizes_of(meshes_[c]);
+    const double n = double(layers);
     std::unique_lock<std::mutex> lock(mutex_);
+    densest_ = max_of(densest_, {s.points / n, s.tets / n, s.tris / n});
     finished_[c] = 1;
     last_sweep_end_ = Clock::now();
     if (merging_) return;
@@ -108,9 +110,13 @@ class ChunkPipeline {
       const std::size_t m = merged_;
       lock.unlock();
       merger_.add(m, meshes_[m], stats_);  // on a throw, merging_ stays set: no one merges again
-      lock.lock();
-      pool_.push_back(std::move(meshes_[m]));  // emptied by add (capacity kept when copied)
+      ChunkMesh done = std::move(meshes_[m]);  // emptied by add (capacity kept when copied)
       meshes_[m] = ChunkMesh{};
+      // Kept for another chunk if one is left to sweep, else freed now (outside the lock).
+      const bool keep = next_.load() < chunks_;
+      if (!keep) done = ChunkMesh{};
+      lock.lock();
+      if (keep && pool_.size() < threads_) pool_.push_back(std::move(done));
       ++merged_;
     }
     merging_ = false;
@@ -128,13 +134,14 @@ class ChunkPipeline {
   VolumeStats& stats_;  // written by the merging worker only
   std::atomic<std::size_t> next_{0};
   std::atomic<std::uint64_t> cells_done_{0};
-  std::atomic<std::uint64_t> layers_done_{0}, points_done_{0}, elements_done_{0};
   std::mutex mutex_;  // guards everything below
   std::condition_variable cv_;
   std::vector<ChunkMesh> meshes_;
   std::vector<char> finished_;
-  std::vector<ChunkMesh> pool_;  // merged chunks' emptied meshes, for reuse
-  std::size_t merged_ = 0;       // chunks [0, merged_) are in the output
+  std::vector<ChunkMesh> pool_;  // merged chunks' emptied meshes, for reuse (at most threads_)
+  MeshSizes densest_;            // the largest sizes per layer of a finished chunk
+  unsigned threads_ = 0;
+  std::size_t merged_ = 0;  // chunks [0, merged_) are in the output
   bool merging_ = false;
   unsigned running_ = 0;
   std::exception_ptr error_;
@@ -160,7 +167,7 @@ void sweep_chunks(const Volume& volume, LayerRange range,
   const std::uint64_t cells = std::uint64_t(volume.dims[0] - 1) * (volume.dims[1] - 1) * layers;
   s.cells += cells;
   s.threads = std::max(s.threads, threads);  // over the slabs of a streamed run: the most used
-  merger.begin_sweep(chunks);
+  merger.begin_sweep(layers, chunks);
 
   ChunkPipeline pipeline(range, chunks, merger, s);
   pipeline.start(threads);

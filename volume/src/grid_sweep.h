@@ -9,6 +9,7 @@
 //
 // Order: cells x fastest, then y, then z; vertices in order of first use. The parallel overload
 // gives the same mesh, byte for byte, for any thread count.
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -44,15 +45,19 @@ void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers, Chun
                    ChunkMesh& mesh, std::atomic<std::uint64_t>& cells_done, Sequential) {
   const std::size_t nx = volume.dims[0], ny = volume.dims[1];
   vertices.begin_chunk(mesh, layers.begin, layers.end);
+  const std::size_t last = layers.begin + (mesh.reserve_layers ? mesh.reserve_layers : 0);
+  MeshSizes before = sizes_of(mesh), densest;
   for (std::size_t k = layers.begin; k < layers.end; ++k) {
     vertices.begin_layer(k);
     for (std::size_t j = 0; j + 1 < ny; ++j)
       for (std::size_t i = 0; i + 1 < nx; ++i) f(i, j, k, vertices);
     vertices.end_layer();
     cells_done.fetch_add((nx - 1) * (ny - 1), std::memory_order_relaxed);
-    const std::size_t target =
-        mesh.reserve_layers ? mesh.reserve_layers : layers.end - layers.begin;
-    reserve_scaled(mesh, double(target) / double(k + 1 - layers.begin));
+    const MeshSizes now = sizes_of(mesh);
+    densest = max_of(densest,
+                     {now.points - before.points, now.tets - before.tets, now.tris - before.tris});
+    before = now;
+    reserve_ahead(mesh, densest, std::max(last, layers.end) - (k + 1));
   }
   vertices.end_chunk();
 }

@@ -1,6 +1,9 @@
 #pragma once
 // Capacity for the large output arrays, which are written once, front to back.
+#include <algorithm>
 #include <cstddef>
+#include <new>
+#include <stdexcept>
 #include <vector>
 
 namespace tptd::volume {
@@ -19,6 +22,26 @@ void reserve_huge(std::vector<T>& v, std::size_t n) {
   advise_huge_pages(bigger.data(), bigger.data() + bigger.capacity());
   bigger.insert(bigger.end(), v.begin(), v.end());
   v.swap(bigger);
+}
+
+// Capacity for about `more` elements after v's present ones (10% spare), growing at least 1.5x
+// when it grows; when that much cannot be had (std::bad_alloc, or past max_size()), just room for
+// `need` more.
+template <class T>
+void reserve_ahead(std::vector<T>& v, double more, std::size_t need = 0) {
+  const double want = double(v.size()) + more * 1.1;
+  if (want <= double(v.capacity())) {
+    if (need > v.capacity() - v.size()) reserve_huge(v, v.size() + need);
+    return;
+  }
+  try {
+    if (!(want < double(v.max_size()))) throw std::length_error("reserve_ahead");
+    reserve_huge(v, std::max(std::size_t(want) + 1024, v.capacity() + v.capacity() / 2));
+  } catch (const std::bad_alloc&) {
+    reserve_huge(v, v.size() + need);
+  } catch (const std::length_error&) {
+    reserve_huge(v, v.size() + need);
+  }
 }
 
 }  // namespace tptd::volume

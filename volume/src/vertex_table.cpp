@@ -12,6 +12,11 @@ void VertexTable::take(std::uint8_t flags, KeyedIds& out) {
   used_.clear();
 }
 
+void VertexTable::clear() {
+  for (const std::uint32_t slot : used_) entries_[slot] = Entry{};
+  used_.clear();
+}
+
 void VertexTable::reset(std::size_t capacity) {
   entries_.assign(capacity, Entry{});
   mask_ = capacity - 1;

@@ -68,6 +68,8 @@ class VertexTable {
   // out = the entries with a flag in `flags` (in insertion order); then the table is emptied.
   // Visits the used slots only.
   void take(std::uint8_t flags, KeyedIds& out);
+  void clear();  // empties the table (visits the used slots only)
+  bool empty() const { return used_.empty(); }
 
  private:
   struct Entry {
