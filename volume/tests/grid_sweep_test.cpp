@@ -3,6 +3,7 @@
 // layers and chunks, the same mesh for every thread count; a chunk lists its boundary vertices.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -108,6 +109,46 @@ TEST(GridSweep, EveryThreadCountGivesTheMeshOfOnePlainSweep) {
     EXPECT_EQ(stats.vertices, want.points.size());
     EXPECT_EQ(stats.threads, threads);
   }
+}
+
+// Any split into chunks, with fewer threads than chunks (a merged chunk's emptied mesh is reused
+// for a later chunk, so nothing may be left in it) and the worker that finishes a chunk merging.
+TEST(GridSweep, EveryChunkSplitGivesTheMeshOfOnePlainSweep) {
+  const Volume v = test_volume();
+  const TetMesh want = reference_mesh(v);
+  for (unsigned threads : {1u, 2u, 3u})
+    for (std::size_t chunks = 1; chunks <= 8; ++chunks) {
+      TetMesh got;
+      VolumeStats stats;
+      Parallel parallel{threads, nullptr};
+      parallel.chunks = chunks;
+      for_each_cell([&] { return ToyCells{&v}; }, v, MeshOutput{&got, nullptr}, &stats, parallel);
+      EXPECT_EQ(got.points, want.points) << threads << " " << chunks;
+      EXPECT_EQ(got.point_values, want.point_values) << threads << " " << chunks;
+      EXPECT_EQ(got.tets, want.tets) << threads << " " << chunks;
+      EXPECT_EQ(got.tet_case, want.tet_case) << threads << " " << chunks;
+      EXPECT_EQ(stats.cells_met, 96u) << threads << " " << chunks;
+      EXPECT_EQ(stats.vertices, want.points.size()) << threads << " " << chunks;
+    }
+}
+
+TEST(GridSweep, ChunkCountIsOneOnOneThreadAndAtMostOnePerLayer) {
+  EXPECT_EQ(chunk_count(1, 315), 1u);
+  EXPECT_EQ(chunk_count(0, 315), 1u);
+  EXPECT_EQ(chunk_count(2, 315), 64u);  // 2 * 32 chunks of 3 layers or more
+  EXPECT_EQ(chunk_count(2, 180), 60u);  // 3 layers each
+  EXPECT_EQ(chunk_count(2, 20), 8u);    // never fewer than 4 per thread
+  EXPECT_EQ(chunk_count(2, 5), 5u);     // one layer each
+  EXPECT_EQ(chunk_count(8, 1), 1u);
+  for (unsigned threads = 1; threads <= 16; ++threads)
+    for (std::size_t layers = 1; layers <= 400; ++layers) {
+      const std::size_t c = chunk_count(threads, layers);
+      EXPECT_GE(c, 1u);
+      EXPECT_LE(c, layers);
+      if (threads > 1 && layers > 1) {
+        EXPECT_GE(c, std::min<std::size_t>(layers, threads));
+      }
+    }
 }
 
 TEST(GridSweep, AChunkListsTheVerticesOnItsBottomAndTopPlanes) {

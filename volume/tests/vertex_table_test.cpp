@@ -100,4 +100,24 @@ TEST(VertexTable, TakeGivesTheFlaggedEntriesAndEmptiesTheTable) {
   EXPECT_EQ(table.id(slot), 42u);
 }
 
+TEST(VertexTable, ClearEmptiesTheTableForReuse) {
+  const std::vector<VertexKey> keys = random_keys(3000, 4);  // rehashes before the clear
+  VertexTable table;
+  EXPECT_TRUE(table.empty());
+  bool found;
+  for (std::size_t n = 0; n < keys.size(); ++n)
+    table.insert(table.find(keys[n], found), keys[n], std::uint32_t(n), 0);
+  EXPECT_FALSE(table.empty());
+  table.clear();
+  EXPECT_TRUE(table.empty());
+  for (const VertexKey& k : keys) {
+    table.find(k, found);
+    EXPECT_FALSE(found);
+  }
+  table.insert(table.find(keys[5], found), keys[5], 9, 0);
+  const std::size_t slot = table.find(keys[5], found);
+  EXPECT_TRUE(found);
+  EXPECT_EQ(table.id(slot), 9u);
+}
+
 }  // namespace
