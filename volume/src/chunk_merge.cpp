@@ -7,6 +7,20 @@
 #include "huge_pages.h"
 
 namespace tptd::volume {
+namespace {
+
+// Appends `from` to `to` with every vertex id l renumbered to r[l]: copied whole, then
+// renumbered in place (no per-element capacity check).
+template <class Element>
+void append_renumbered(std::vector<Element>& to, const std::vector<Element>& from,
+                       const std::uint32_t* r) {
+  const std::size_t start = to.size();
+  to.insert(to.end(), from.begin(), from.end());
+  for (std::size_t e = start; e < to.size(); ++e)
+    for (std::uint32_t& id : to[e]) id = r[id];
+}
+
+}  // namespace
 
 ChunkMerger::ChunkMerger(MeshOutput out) : out_(out) {
   clear_output();
@@ -69,24 +83,28 @@ void ChunkMerger::add(std::size_t c, ChunkMesh& chunk, VolumeStats& stats) {
   };
   ensure(points(), fresh, densest_.points);
   ensure(values(), fresh, densest_.points);
+  // The fresh vertices in their chunk order, copied a run between two shared ones at a time.
   auto next = static_cast<std::uint32_t>(first_id_ + points().size());
-  for (std::size_t l = 0; l < remap_.size(); ++l) {
-    if (remap_[l] != ~0u) continue;
-    remap_[l] = next++;
-    points().push_back(chunk.points[l]);
-    values().push_back(chunk.values[l]);
+  for (std::size_t l = 0, n = remap_.size(); l < n;) {
+    if (remap_[l] != ~0u) {
+      ++l;
+      continue;
+    }
+    std::size_t end = l;
+    while (end < n && remap_[end] == ~0u) remap_[end++] = next++;
+    points().insert(points().end(), chunk.points.begin() + l, chunk.points.begin() + end);
+    values().insert(values().end(), chunk.values.begin() + l, chunk.values.begin() + end);
+    l = end;
   }
   remember_top(chunk.top, remap_.data());
-  const auto& r = remap_;
   if (out_.tets) {
     ensure(out_.tets->tets, chunk.tets.size(), densest_.tets);
     ensure(out_.tets->tet_case, chunk.tets.size(), densest_.tets);
-    for (const auto& t : chunk.tets)
-      out_.tets->tets.push_back({r[t[0]], r[t[1]], r[t[2]], r[t[3]]});
+    append_renumbered(out_.tets->tets, chunk.tets, remap_.data());
     out_.tets->tet_case.insert(out_.tets->tet_case.end(), chunk.cases.begin(), chunk.cases.end());
   } else {
     ensure(out_.tris->triangles, chunk.tris.size(), densest_.tris);
-    for (const auto& t : chunk.tris) out_.tris->triangles.push_back({r[t[0]], r[t[1]], r[t[2]]});
+    append_renumbered(out_.tris->triangles, chunk.tris, remap_.data());
   }
   add_cell_counts(stats, chunk.stats);
   clear_for_reuse(chunk);
