@@ -61,7 +61,9 @@ class ChunkPipeline {
     } catch (...) {
       fail(std::current_exception());
     }
+    std::vector<ChunkMesh> spare;  // no chunk is left to take: the pool's meshes are freed
     std::lock_guard<std::mutex> lock(mutex_);
+    spare.swap(pool_);
     --running_;
     cv_.notify_all();
   }
