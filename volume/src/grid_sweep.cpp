@@ -13,11 +13,12 @@ namespace tptd::volume {
 
 std::size_t chunk_count(unsigned threads, std::size_t layers) {
   if (threads <= 1 || layers <= 1) return 1;
-  // threads * 32 chunks of at least 3 layers, and never fewer than threads * 4 chunks. Small
-  // chunks keep the finished, unmerged chunk meshes small (peak memory: on ch2better at 2
-  // threads, 8 chunks cost 0.65 GB over the output, 64 chunks 0.2 GB) and the serial tail short
-  // (the last chunk's sweep and merge); each chunk finds its bottom plane's vertices again.
-  const std::size_t many = std::min<std::size_t>(threads * 32, layers / 3);
+  // threads * 16 chunks of at least 6 layers, and never fewer than threads * 4 chunks. Small
+  // chunks keep the finished, unmerged chunk meshes small (peak memory over the output on
+  // ch2better at 2 threads: 8 chunks 0.65 GB, 32 chunks 0.3 GB, 64 chunks 0.2 GB) and the serial
+  // tail short (the last chunk's sweep and merge), but each chunk finds its bottom plane's
+  // vertices again (on ch2, 60 chunks of 3 layers cost ~0.15 s more CPU than 30 of 6).
+  const std::size_t many = std::min<std::size_t>(threads * 16, layers / 6);
   return std::min<std::size_t>(layers, std::max<std::size_t>(threads * 4, many));
 }
 

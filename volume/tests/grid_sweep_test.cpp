@@ -135,8 +135,8 @@ TEST(GridSweep, EveryChunkSplitGivesTheMeshOfOnePlainSweep) {
 TEST(GridSweep, ChunkCountIsOneOnOneThreadAndAtMostOnePerLayer) {
   EXPECT_EQ(chunk_count(1, 315), 1u);
   EXPECT_EQ(chunk_count(0, 315), 1u);
-  EXPECT_EQ(chunk_count(2, 315), 64u);  // 2 * 32 chunks of 3 layers or more
-  EXPECT_EQ(chunk_count(2, 180), 60u);  // 3 layers each
+  EXPECT_EQ(chunk_count(2, 315), 32u);  // 2 * 16 chunks of 6 layers or more
+  EXPECT_EQ(chunk_count(2, 180), 30u);  // 6 layers each
   EXPECT_EQ(chunk_count(2, 20), 8u);    // never fewer than 4 per thread
   EXPECT_EQ(chunk_count(2, 5), 5u);     // one layer each
   EXPECT_EQ(chunk_count(8, 1), 1u);
