@@ -56,7 +56,9 @@ int components(std::uint32_t set, const std::uint32_t* adj, std::uint32_t bounda
 // The same as threshold_topology_general for at most 32 vertices, with vertex sets as bit masks and
 // no allocation but the result's rows: the case (iv)/(v) fallbacks compare many candidates.
 // With `reference`: only compares, stopping at the first row that differs, and sets *equal (the
-// rows returned are then incomplete).
+// rows returned are then incomplete). A row is compared in the order of its cost: b0 and the corner
+// labels (components of {F > w}), then b2 (components of the rest), then b1 (which needs the
+// distinct triangles, sorted only when a row gets that far); the result is the same.
 ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>& tets,
                                            const std::vector<double>& values,
                                            const std::vector<bool>& boundary,
@@ -69,6 +71,7 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
   // Triangles and tets as vertex masks; a triangle shared by tets is counted once.
   std::uint32_t tri[4 * 64], tet[64];
   int tri_count = 0;
+  bool tris_unique = false;
   const int tet_count = int(tets.size());
   for (int t = 0; t < tet_count; ++t) {
     const auto& q = tets[t];
@@ -78,14 +81,21 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
       tri[tri_count++] = tet[t] & ~(1u << q[i]);
     }
   }
-  std::sort(tri, tri + tri_count);
-  tri_count = int(std::unique(tri, tri + tri_count) - tri);
-  std::vector<double> levels(values);
-  std::sort(levels.begin(), levels.end());
-  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  // The sorted distinct values (insertion sort on the stack: n <= 32).
+  double levels[32];
+  int level_count = 0;
+  for (int v = 0; v < n; ++v) {
+    const double x = values[v];
+    int j = level_count;
+    while (j > 0 && x < levels[j - 1]) --j;
+    if (j > 0 && levels[j - 1] == x) continue;
+    for (int k = level_count; k > j; --k) levels[k] = levels[k - 1];
+    levels[j] = x;
+    ++level_count;
+  }
   ThresholdTopology out;
-  out.rows.reserve(2 * (levels.size() + 1));
-  if (reference && reference->rows.size() != 2 * (levels.size() + 1)) {
+  if (!reference) out.rows.reserve(2 * (level_count + 1));
+  if (reference && reference->rows.size() != 2 * std::size_t(level_count + 1)) {
     *equal = false;
     return out;
   }
@@ -93,32 +103,48 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
   // Against a reference, the thresholds from the middle outwards: candidates that differ
   // usually differ there (docs/decomposition.md, "When the paper's construction does not tile"), so
   // the comparison stops early.
-  const std::size_t thresholds = levels.size() + 1, mid = thresholds / 2;
-  for (std::size_t step = 0; step < thresholds; ++step) {
-    const std::size_t i = !reference ? step : step % 2 == 0 ? mid + step / 2 : mid - (step + 1) / 2;
-    const double w = i == 0               ? levels.front() - 1
-                     : i == levels.size() ? levels.back() + 1
-                                          : (levels[i - 1] + levels[i]) / 2;
+  const int thresholds = level_count + 1, mid = thresholds / 2;
+  for (int step = 0; step < thresholds; ++step) {
+    const int i = !reference ? step : step % 2 == 0 ? mid + step / 2 : mid - (step + 1) / 2;
+    const double w = i == 0             ? levels[0] - 1
+                     : i == level_count ? levels[level_count - 1] + 1
+                                        : (levels[i - 1] + levels[i]) / 2;
     for (int sign : {1, -1}) {
+      const std::array<int, 3 + 8>* want =
+          reference ? &reference->rows[2 * i + (sign == 1 ? 0 : 1)] : nullptr;
       std::uint32_t in = 0;
       for (int v = 0; v < n; ++v) in |= std::uint32_t(sign * (values[v] - w) > 0) << v;
       const std::uint32_t outside = all & ~in;
+      int up_label[32], rest_label[32], up_touching, rest_touching_boundary;
+      std::array<int, 3 + 8> row;
+      row[0] = components(in, adj, 0, up_label, &up_touching);
+      for (int k = 0; k < 8; ++k) row[3 + k] = (in >> k) & 1 ? up_label[k] : -1;
+      if (want && (row[0] != (*want)[0] ||
+                   !std::equal(row.begin() + 3, row.end(), want->begin() + 3))) {
+        *equal = false;
+        return out;
+      }
+      const int rest_components =
+          components(outside, adj, boundary_mask, rest_label, &rest_touching_boundary);
+      // A component of the complement that misses the boundary is a void of {F > w}.
+      row[2] = rest_components - rest_touching_boundary;
+      if (want && row[2] != (*want)[2]) {
+        *equal = false;
+        return out;
+      }
+      if (!tris_unique) {
+        std::sort(tri, tri + tri_count);
+        tri_count = int(std::unique(tri, tri + tri_count) - tri);
+        tris_unique = true;
+      }
       long V = bit_count(in), E = 0, F = 0, T = 0;
       for (std::uint32_t m = in; m != 0; m &= m - 1) E += bit_count(adj[__builtin_ctz(m)] & in);
       E /= 2;
       for (int k = 0; k < tri_count; ++k) F += (tri[k] & in) == tri[k];
       for (int k = 0; k < tet_count; ++k) T += (tet[k] & in) == tet[k];
-      int up_label[32], rest_label[32], up_touching, rest_touching_boundary;
-      const int b0 = components(in, adj, 0, up_label, &up_touching);
-      const int rest_components =
-          components(outside, adj, boundary_mask, rest_label, &rest_touching_boundary);
-      // A component of the complement that misses the boundary is a void of {F > w}.
-      const int b2 = rest_components - rest_touching_boundary;
-      const int b1 = int(b0 + b2 - (V - E + F - T));
-      std::array<int, 3 + 8> row{b0, b1, b2};
-      for (int k = 0; k < 8; ++k) row[3 + k] = (in >> k) & 1 ? up_label[k] : -1;
-      if (reference) {
-        if (row != reference->rows[2 * i + (sign == 1 ? 0 : 1)]) {
+      row[1] = int(row[0] + row[2] - (V - E + F - T));
+      if (want) {
+        if (row[1] != (*want)[1]) {
           *equal = false;
           return out;
         }
