@@ -53,36 +53,13 @@ int components(std::uint32_t set, const std::uint32_t* adj, std::uint32_t bounda
   return count;
 }
 
-// The same as threshold_topology_general for at most 32 vertices, with vertex sets as bit masks and
-// no allocation but the result's rows: the case (iv)/(v) fallbacks compare many candidates.
-// With `reference`: only compares, stopping at the first row that differs, and sets *equal (the
-// rows returned are then incomplete). A row is compared in the order of its cost: b0 and the corner
-// labels (components of {F > w}), then b2 (components of the rest), then b1 (which needs the
-// distinct triangles, sorted only when a row gets that far); the result is the same.
-ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>& tets,
-                                           const std::vector<double>& values,
-                                           const std::vector<bool>& boundary,
-                                           const ThresholdTopology* reference = nullptr,
-                                           bool* equal = nullptr) {
+// The thresholds between the sorted distinct values (and below/above all of them) and, when each
+// lies strictly between its two values, the vertices above each: then {v : values[v] > w_i} is
+// {v : level(v) >= i} and {v : values[v] < w_i} its complement, exactly (a difference of distinct
+// doubles is never 0).
+ThresholdLevels threshold_levels(const std::vector<double>& values) {
   const int n = int(values.size());
-  std::uint32_t adj[32] = {};
-  std::uint32_t boundary_mask = 0;
-  for (int v = 0; v < n; ++v) boundary_mask |= std::uint32_t(boundary[v]) << v;
-  // Triangles and tets as vertex masks; a triangle shared by tets is counted once.
-  std::uint32_t tri[4 * 64], tet[64];
-  int tri_count = 0;
-  bool tris_unique = false;
-  const int tet_count = int(tets.size());
-  for (int t = 0; t < tet_count; ++t) {
-    const auto& q = tets[t];
-    tet[t] = 1u << q[0] | 1u << q[1] | 1u << q[2] | 1u << q[3];
-    for (int i = 0; i < 4; ++i) {
-      adj[q[i]] |= tet[t] & ~(1u << q[i]);
-      tri[tri_count++] = tet[t] & ~(1u << q[i]);
-    }
-  }
-  // The sorted distinct values (insertion sort on the stack: n <= 32).
-  double levels[32];
+  double levels[32];  // insertion sort on the stack: n <= 32
   int level_count = 0;
   for (int v = 0; v < n; ++v) {
     const double x = values[v];
@@ -93,34 +70,116 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
     levels[j] = x;
     ++level_count;
   }
+  ThresholdLevels out;
+  out.w.resize(level_count + 1);
+  bool separated = true;
+  for (int i = 0; i <= level_count; ++i) {
+    out.w[i] = i == 0             ? levels[0] - 1
+               : i == level_count ? levels[level_count - 1] + 1
+                                  : (levels[i - 1] + levels[i]) / 2;
+    separated = separated && (i == 0 || levels[i - 1] < out.w[i]) &&
+                (i == level_count || out.w[i] < levels[i]);
+  }
+  if (!separated) return out;
+  out.above.assign(level_count + 1, 0);
+  for (int v = 0; v < n; ++v) {
+    int l = 0;
+    while (levels[l] != values[v]) ++l;
+    out.above[l] |= 1u << v;
+  }
+  for (int i = level_count - 1; i >= 0; --i) out.above[i] |= out.above[i + 1];
+  return out;
+}
+
+// The same as threshold_topology_general for at most 32 vertices, with vertex sets as bit masks and
+// no allocation but the result's rows: the case (iv)/(v) fallbacks compare many candidates.
+// With `reference`: only compares, stopping at the first row that differs, and sets *equal (the
+// rows returned are then incomplete). A row is compared in the order of its cost: b0 and the corner
+// labels (components of {F > w}), then b2 (components of the rest), then b1 (which needs the
+// distinct triangles, found only when a row gets that far); the result is the same. The
+// thresholds come from the reference when it was computed for the same values.
+ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>& tets,
+                                           const std::vector<double>& values,
+                                           const std::vector<bool>& boundary,
+                                           const ThresholdTopology* reference = nullptr,
+                                           bool* equal = nullptr) {
+  const int n = int(values.size());
+  std::uint32_t adj[32] = {};
+  std::uint32_t boundary_mask = 0;
+  for (int v = 0; v < n; ++v) boundary_mask |= std::uint32_t(boundary[v]) << v;
+  // Tets as vertex masks (a triangle shared by tets is counted once, below).
+  std::uint32_t tet[64];
+  const int tet_count = int(tets.size());
+  for (int t = 0; t < tet_count; ++t) {
+    const auto& q = tets[t];
+    tet[t] = 1u << q[0] | 1u << q[1] | 1u << q[2] | 1u << q[3];
+    for (int i = 0; i < 4; ++i) adj[q[i]] |= tet[t] & ~(1u << q[i]);
+  }
   ThresholdTopology out;
-  if (!reference) out.rows.reserve(2 * (level_count + 1));
-  if (reference && reference->rows.size() != 2 * std::size_t(level_count + 1)) {
+  // The thresholds' vertex sets, from the reference when it was computed for the same values.
+  const bool cached = reference && reference->values == values;
+  ThresholdLevels computed;
+  if (!cached) computed = threshold_levels(values);
+  const ThresholdLevels& lv = cached ? reference->levels : computed;
+  const int thresholds = int(lv.w.size());
+  if (!reference) {
+    out.rows.reserve(2 * thresholds);
+    out.values = values;
+    out.levels = lv;
+  }
+  if (reference && reference->rows.size() != 2 * std::size_t(thresholds)) {
     *equal = false;
     return out;
   }
   const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
+  // The distinct triangles (found when a row first needs them): with at most 16 vertices a
+  // triangle's mask indexes a bit table, of which only the words used are cleared.
+  std::uint32_t tri[4 * 64];
+  int tri_count = -1;
+  auto distinct_triangles = [&] {
+    tri_count = 0;
+    if (n <= 16) {
+      std::uint64_t seen[1024];
+      for (int t = 0; t < tet_count; ++t)
+        for (std::uint32_t m = tet[t]; m != 0; m &= m - 1) seen[(tet[t] & ~(m & -m)) >> 6] = 0;
+      for (int t = 0; t < tet_count; ++t) {
+        for (std::uint32_t m = tet[t]; m != 0; m &= m - 1) {
+          const std::uint32_t x = tet[t] & ~(m & -m);
+          std::uint64_t& word = seen[x >> 6];
+          const std::uint64_t bit = std::uint64_t(1) << (x & 63);
+          if (!(word & bit)) tri[tri_count++] = x;
+          word |= bit;
+        }
+      }
+      return;
+    }
+    for (int t = 0; t < tet_count; ++t)
+      for (std::uint32_t m = tet[t]; m != 0; m &= m - 1) tri[tri_count++] = tet[t] & ~(m & -m);
+    std::sort(tri, tri + tri_count);
+    tri_count = int(std::unique(tri, tri + tri_count) - tri);
+  };
   // Against a reference, the thresholds from the middle outwards: candidates that differ
   // usually differ there (docs/decomposition.md, "When the paper's construction does not tile"), so
   // the comparison stops early.
-  const int thresholds = level_count + 1, mid = thresholds / 2;
+  const int mid = thresholds / 2;
   for (int step = 0; step < thresholds; ++step) {
     const int i = !reference ? step : step % 2 == 0 ? mid + step / 2 : mid - (step + 1) / 2;
-    const double w = i == 0             ? levels[0] - 1
-                     : i == level_count ? levels[level_count - 1] + 1
-                                        : (levels[i - 1] + levels[i]) / 2;
     for (int sign : {1, -1}) {
       const std::array<int, 3 + 8>* want =
           reference ? &reference->rows[2 * i + (sign == 1 ? 0 : 1)] : nullptr;
       std::uint32_t in = 0;
-      for (int v = 0; v < n; ++v) in |= std::uint32_t(sign * (values[v] - w) > 0) << v;
+      if (!lv.above.empty()) {
+        in = sign == 1 ? lv.above[i] : all & ~lv.above[i];
+      } else {
+        for (int v = 0; v < n; ++v) in |= std::uint32_t(sign * (values[v] - lv.w[i]) > 0) << v;
+      }
       const std::uint32_t outside = all & ~in;
       int up_label[32], rest_label[32], up_touching, rest_touching_boundary;
       std::array<int, 3 + 8> row;
       row[0] = components(in, adj, 0, up_label, &up_touching);
       for (int k = 0; k < 8; ++k) row[3 + k] = (in >> k) & 1 ? up_label[k] : -1;
-      if (want && (row[0] != (*want)[0] ||
-                   !std::equal(row.begin() + 3, row.end(), want->begin() + 3))) {
+      if (want &&
+          (row[0] != (*want)[0] || !std::equal(row.begin() + 3, row.end(), want->begin() + 3))) {
         *equal = false;
         return out;
       }
@@ -132,11 +191,7 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
         *equal = false;
         return out;
       }
-      if (!tris_unique) {
-        std::sort(tri, tri + tri_count);
-        tri_count = int(std::unique(tri, tri + tri_count) - tri);
-        tris_unique = true;
-      }
+      if (tri_count < 0) distinct_triangles();
       long V = bit_count(in), E = 0, F = 0, T = 0;
       for (std::uint32_t m = in; m != 0; m &= m - 1) E += bit_count(adj[__builtin_ctz(m)] & in);
       E /= 2;

@@ -17,8 +17,11 @@
 // docs/decomposition.md.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
+#include "exact_orientation_memo.h"
+#include "exact_predicates.h"
 #include "pl_threshold_topology.h"
 #include "tptd/cube.h"
 #include "tptd_cases.h"
@@ -39,9 +42,14 @@ bool diagonal_joins_extremes(const int (&order)[6], int a) {
 }
 
 // Insertion sort of a few triangles, in std::array's lexicographic order.
-void sort_triangles(std::array<int, 3>* tris, int n) {
+template <std::size_t N>
+void sort_triangles(std::array<int, N>* tris, int n) {
   for (int i = 1; i < n; ++i)
     for (int j = i; j > 0 && tris[j] < tris[j - 1]; --j) std::swap(tris[j], tris[j - 1]);
+}
+
+bool same_triangle(const std::array<int, 4>& x, const std::array<int, 4>& y) {
+  return x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
 }
 
 }  // namespace
@@ -53,17 +61,24 @@ void sort_triangles(std::array<int, 3>* tris, int n) {
 // only on the set, so the candidates of one set share them.
 void add_corner_stars(DecompositionBuilder& b, unsigned corners,
                       std::vector<std::array<int, 3>>& rest) {
-  // The stars' triangles, sorted, then walked in order with their multiplicities (as a map would).
-  std::array<std::array<int, 3>, 4 * 20> tris;  // <= 8 corner tets + 12 edge tets
+  add_corner_stars(b, corners, rest, nullptr);
+}
+
+void add_corner_stars(DecompositionBuilder& b, unsigned corners,
+                      std::vector<std::array<int, 3>>& rest, std::vector<int>* opposite) {
+  // The stars' triangles, each with the fourth vertex of its tet, sorted, then walked in order with
+  // their multiplicities (as a map would; the order of distinct triangles is that of the triples).
+  std::array<std::array<int, 4>, 4 * 20> tris;  // <= 8 corner tets + 12 edge tets
   int tri_count = 0;
   auto add = [&](int p, int q, int r, int t) {
     b.add_tet(p, q, r, t);
     std::array<int, 4> v{p, q, r, t};
     std::sort(v.begin(), v.end());
     for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3>& tri = tris[tri_count++];
+      std::array<int, 4>& tri = tris[tri_count++];
       for (int i = 0, n = 0; i < 4; ++i)
         if (i != skip) tri[n++] = v[i];
+      tri[3] = v[skip];
     }
   };
   for (int c = 0; c < 8; ++c) {
@@ -80,10 +95,12 @@ void add_corner_stars(DecompositionBuilder& b, unsigned corners,
   // The rest is bounded by the stars' inner triangles and the face triangles they do not use.
   sort_triangles(tris.data(), tri_count);
   rest.clear();
+  if (opposite) opposite->clear();
   for (int i = 0, j = 0; i < tri_count; i = j) {
-    const std::array<int, 3>& tri = tris[i];
-    for (j = i + 1; j < tri_count && tris[j] == tri;) ++j;
+    const std::array<int, 4>& tri4 = tris[i];
+    for (j = i + 1; j < tri_count && same_triangle(tris[j], tri4);) ++j;
     if (j - i != 1) continue;
+    const std::array<int, 3> tri{tri4[0], tri4[1], tri4[2]};
     bool on_cube_face = false;
     for (int f = 0; f < 6 && !on_cube_face; ++f) {
       int on = 0;
@@ -94,12 +111,18 @@ void add_corner_stars(DecompositionBuilder& b, unsigned corners,
       }
       on_cube_face = on == 3;
     }
-    if (!on_cube_face) rest.push_back(tri);
+    if (!on_cube_face) {
+      rest.push_back(tri);
+      if (opposite) opposite->push_back(tri4[3]);
+    }
   }
   for (int e = 0; e < 12; ++e) {
     const auto ends = cube_edge(e);
     if (((corners >> ends[0]) & 1) || ((corners >> ends[1]) & 1)) continue;
-    for (int g : edge_faces(e)) rest.push_back({ends[0], ends[1], b.face_saddle(g)});
+    for (int g : edge_faces(e)) {
+      rest.push_back({ends[0], ends[1], b.face_saddle(g)});
+      if (opposite) opposite->push_back(-1);
+    }
   }
 }
 
@@ -123,6 +146,29 @@ bool corner_cone_is_flat(const DecompositionBuilder& b, const std::vector<std::a
     }
   }
   return false;
+}
+
+namespace {
+
+// The exact sign of (p, q, r, s) at the double positions, as add_tet and the tiling test take it.
+int double_orientation(const DecompositionBuilder& b, int p, int q, int r, int s) {
+  const Point3 &a = b.position(p), &c = b.position(q), &d = b.position(r), &e = b.position(s);
+  const double v = signed_volume6(a, c, d, e);
+  return std::abs(v) > 1e-14 ? (v > 0 ? 1 : -1) : orient3d_sign(a, c, d, e);
+}
+
+}  // namespace
+
+bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         const std::vector<int>& opposite, int apex) {
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const auto& t = rest[i];
+    const int x = opposite[i];
+    if (x < 0 || t[0] == apex || t[1] == apex || t[2] == apex) continue;
+    const int sa = double_orientation(b, apex, t[0], t[1], t[2]);
+    if (sa == 0 || sa == double_orientation(b, x, t[0], t[1], t[2])) return false;
+  }
+  return true;
 }
 
 void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex) {
@@ -297,22 +343,28 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
         if (__builtin_popcount(set) == size) sets.push_back(set);
     return sets;
   }();
+  // tets_tile_cube(out, exact), with each exact orientation computed once for all candidates.
+  ExactOrientationMemo exact_signs(*b.exact_positions());
+  auto tiles = [&] { return tets_tile_cube(out, nullptr) && exact_signs.all_positive(out.tets); };
   std::vector<std::array<int, 4>> star_tets;
   std::vector<std::array<int, 3>> rest;
+  std::vector<int> opposite;
   rest.reserve(4 * 20 + 24);
+  opposite.reserve(4 * 20 + 24);
   for (unsigned set : corner_sets) {
     out.tets.clear();
-    add_corner_stars(b, set, rest);
+    add_corner_stars(b, set, rest, &opposite);
     star_tets = out.tets;
     // Apexes: the face saddles in rank order, then the corners outside the set.
     for (int r = 0; r < 14; ++r) {
       static constexpr int kRankOrder[6] = {2, 3, 1, 4, 0, 5};
       const int apex = r < 6 ? b.face_saddle(order[kRankOrder[r]]) : r - 6;
       if (r >= 6 && ((set >> apex) & 1)) continue;
-      if (r >= 6 && corner_cone_is_flat(b, rest, apex)) continue;  // would not tile
+      if (r >= 6 && corner_cone_is_flat(b, rest, apex)) continue;   // would not tile
+      if (!cone_sides_may_tile(b, rest, opposite, apex)) continue;  // would not tile
       out.tets = star_tets;
       cone_rest(b, rest, apex);
-      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
+      if (tiles() && b.threshold_topology_equals(reference)) {
         out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
         out.decisions.fallback_matches_reference = true;
         return;
@@ -331,7 +383,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
           if (apex == c || apex == 7 - c) continue;
           out.tets.clear();
           add_corner_pair_and_cone(b, c, l0, l1, apex);
-          if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
+          if (tiles() && b.threshold_topology_equals(reference)) {
             out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
             out.decisions.fallback_matches_reference = true;
             return;
@@ -350,7 +402,7 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       p.free_mask = mask;
       out.tets.clear();
       build_two_apex_prisms(p, b);
-      if (tets_tile_cube(out, b.exact_positions()) && b.threshold_topology_equals(reference)) {
+      if (tiles() && b.threshold_topology_equals(reference)) {
         out.decisions.small_pyramid_face = 2 * a;
         out.decisions.big_pyramid_face = 2 * a + 1;
         out.decisions.fallback_matches_reference = true;

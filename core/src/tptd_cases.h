@@ -28,6 +28,16 @@ int diamond_reference_match(const DecompositionBuilder& b, int axis);
 // from an apex; and whether coning it from a corner apex gives a flat tet (so cannot tile).
 void add_corner_stars(DecompositionBuilder& b, unsigned corners,
                       std::vector<std::array<int, 3>>& rest);
+// The same, with opposite[i] the fourth vertex of the star tet bounded by rest[i] (-1 for a
+// triangle on a cube face).
+void add_corner_stars(DecompositionBuilder& b, unsigned corners,
+                      std::vector<std::array<int, 3>>& rest, std::vector<int>* opposite);
+// False if coning `rest` from `apex` certainly does not tile: a tet would be flat, or a rest
+// triangle would have the apex on the same side as its star tet's fourth vertex (both tets
+// positive, the triangle would get the same induced orientation twice, which tets_tile_cube
+// rejects). Exact signs at the double positions.
+bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         const std::vector<int>& opposite, int apex);
 void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex);
 bool corner_cone_is_flat(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
                          int apex);
