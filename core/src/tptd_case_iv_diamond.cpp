@@ -364,7 +364,9 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
       if (!cone_sides_may_tile(b, rest, opposite, apex)) continue;  // would not tile
       out.tets = star_tets;
       cone_rest(b, rest, apex);
-      if (tiles() && b.threshold_topology_equals(reference)) {
+      // Both tests are exact and free of side effects; the topology, which rejects most of the
+      // candidates left, first.
+      if (b.threshold_topology_equals(reference) && tiles()) {
         out.decisions.apex_face = r < 6 ? order[kRankOrder[r]] : -1;
         out.decisions.fallback_matches_reference = true;
         return;
