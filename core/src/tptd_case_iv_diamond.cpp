@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "exact_orientation_memo.h"
@@ -48,10 +49,6 @@ void sort_triangles(std::array<int, N>* tris, int n) {
     for (int j = i; j > 0 && tris[j] < tris[j - 1]; --j) std::swap(tris[j], tris[j - 1]);
 }
 
-bool same_triangle(const std::array<int, 4>& x, const std::array<int, 4>& y) {
-  return x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
-}
-
 }  // namespace
 
 // The diamond's tets at the corners in `corners` (bit k: corner k): each corner tet and the edge
@@ -64,43 +61,57 @@ void add_corner_stars(DecompositionBuilder& b, unsigned corners,
   add_corner_stars(b, corners, rest, nullptr);
 }
 
-void add_corner_stars(DecompositionBuilder& b, unsigned corners,
-                      std::vector<std::array<int, 3>>& rest, std::vector<int>* opposite) {
-  // The stars' triangles, each with the fourth vertex of its tet, sorted, then walked in order with
-  // their multiplicities (as a map would; the order of distinct triangles is that of the triples).
-  std::array<std::array<int, 4>, 4 * 20> tris;  // <= 8 corner tets + 12 edge tets
-  int tri_count = 0;
-  auto add = [&](int p, int q, int r, int t) {
-    b.add_tet(p, q, r, t);
-    std::array<int, 4> v{p, q, r, t};
-    std::sort(v.begin(), v.end());
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 4>& tri = tris[tri_count++];
-      for (int i = 0, n = 0; i < 4; ++i)
-        if (i != skip) tri[n++] = v[i];
-      tri[3] = v[skip];
-    }
-  };
+namespace {
+
+// The star tets of the corner set, in the order add_corner_stars adds them, with face_vertex[f]
+// the vertex of face f's saddle.
+template <class Emit>
+void for_each_star_tet(unsigned corners, const int (&face_vertex)[6], Emit&& emit) {
   for (int c = 0; c < 8; ++c) {
     if (!((corners >> c) & 1)) continue;
     const auto f = corner_faces(c);
-    add(c, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
+    emit(c, face_vertex[f[0]], face_vertex[f[1]], face_vertex[f[2]]);
   }
   for (int e = 0; e < 12; ++e) {
     const auto ends = cube_edge(e);
     if (!((corners >> ends[0]) & 1) && !((corners >> ends[1]) & 1)) continue;
     const auto g = edge_faces(e);
-    add(ends[0], ends[1], b.face_saddle(g[0]), b.face_saddle(g[1]));
+    emit(ends[0], ends[1], face_vertex[g[0]], face_vertex[g[1]]);
   }
-  // The rest is bounded by the stars' inner triangles and the face triangles they do not use.
-  sort_triangles(tris.data(), tri_count);
+}
+
+}  // namespace
+
+void add_corner_stars(DecompositionBuilder& b, unsigned corners,
+                      std::vector<std::array<int, 3>>& rest, std::vector<int>* opposite) {
+  int face_vertex[6];
+  for (int f = 0; f < 6; ++f) face_vertex[f] = b.face_saddle(f);
+  // The stars' triangles, each with the fourth vertex of its tet, as keys a, b, c, d of 5 bits
+  // (a < b < c the triangle), sorted, then walked in order with their multiplicities (as a map
+  // would; the order of distinct triangles is that of the triples).
+  std::uint32_t keys[4 * 20];  // <= 8 corner tets + 12 edge tets
+  int key_count = 0;
+  for_each_star_tet(corners, face_vertex, [&](int p, int q, int r, int t) {
+    b.add_tet(p, q, r, t);
+    int v[4] = {p, q, r, t};
+    for (int i = 1; i < 4; ++i)
+      for (int j = i; j > 0 && v[j] < v[j - 1]; --j) std::swap(v[j], v[j - 1]);
+    for (int skip = 0; skip < 4; ++skip) {
+      std::uint32_t key = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip) key = key << 5 | std::uint32_t(v[i]);
+      keys[key_count++] = key << 5 | std::uint32_t(v[skip]);
+    }
+  });
+  std::sort(keys, keys + key_count);
   rest.clear();
   if (opposite) opposite->clear();
-  for (int i = 0, j = 0; i < tri_count; i = j) {
-    const std::array<int, 4>& tri4 = tris[i];
-    for (j = i + 1; j < tri_count && same_triangle(tris[j], tri4);) ++j;
+  // The rest is bounded by the stars' inner triangles and the face triangles they do not use.
+  for (int i = 0, j = 0; i < key_count; i = j) {
+    const std::uint32_t triple = keys[i] >> 5;
+    for (j = i + 1; j < key_count && keys[j] >> 5 == triple;) ++j;
     if (j - i != 1) continue;
-    const std::array<int, 3> tri{tri4[0], tri4[1], tri4[2]};
+    const std::array<int, 3> tri{int(triple >> 10), int((triple >> 5) & 31), int(triple & 31)};
     bool on_cube_face = false;
     for (int f = 0; f < 6 && !on_cube_face; ++f) {
       int on = 0;
@@ -113,14 +124,14 @@ void add_corner_stars(DecompositionBuilder& b, unsigned corners,
     }
     if (!on_cube_face) {
       rest.push_back(tri);
-      if (opposite) opposite->push_back(tri4[3]);
+      if (opposite) opposite->push_back(int(keys[i] & 31));
     }
   }
   for (int e = 0; e < 12; ++e) {
     const auto ends = cube_edge(e);
     if (((corners >> ends[0]) & 1) || ((corners >> ends[1]) & 1)) continue;
     for (int g : edge_faces(e)) {
-      rest.push_back({ends[0], ends[1], b.face_saddle(g)});
+      rest.push_back({ends[0], ends[1], face_vertex[g]});
       if (opposite) opposite->push_back(-1);
     }
   }
@@ -249,55 +260,97 @@ void add_corner_pair_and_cone(DecompositionBuilder& b, int c, int link0, int lin
 
 namespace {
 
-// The octahedron's four tets around the diagonal of `axis`, in the order add_diamond lists them.
+// The diamond's 24 tets as add_diamond lists them: the 8 corner tets, the 12 edge tets, then the
+// octahedron's four tets around the diagonal of `axis`; face_vertex[f] is face f's saddle.
 template <class Emit>
-void for_each_octahedron_tet(const DecompositionBuilder& b, int axis, Emit&& emit) {
+void for_each_diamond_tet(int axis, const int (&face_vertex)[6], Emit&& emit) {
+  for (int k = 0; k < 8; ++k) {
+    const auto f = corner_faces(k);
+    emit(k, face_vertex[f[0]], face_vertex[f[1]], face_vertex[f[2]]);
+  }
+  for (int e = 0; e < 12; ++e) {
+    const auto c = cube_edge(e);
+    const auto f = edge_faces(e);
+    emit(c[0], c[1], face_vertex[f[0]], face_vertex[f[1]]);
+  }
   const auto e = equator(axis);
   for (int i = 0; i < 4; ++i)
-    emit(b.face_saddle(2 * axis), b.face_saddle(2 * axis + 1), b.face_saddle(e[i]),
-         b.face_saddle(e[(i + 1) % 4]));
+    emit(face_vertex[2 * axis], face_vertex[2 * axis + 1], face_vertex[e[i]],
+         face_vertex[e[(i + 1) % 4]]);
+}
+
+// The sign of each listed tet with every face saddle at its face centre, where the diamond tiles
+// (the coordinates are 0, 1/2 and 1, so the double determinants are exact; none is 0).
+using DiamondSigns = std::array<std::array<signed char, 24>, 3>;
+const DiamondSigns& diamond_reference_signs() {
+  static const DiamondSigns signs = [] {
+    DiamondSigns out{};
+    const int face_vertex[6] = {8, 9, 10, 11, 12, 13};
+    auto at = [](int v) { return v < 8 ? corner_position(v) : face_point(v - 8, 0.5, 0.5); };
+    for (int axis = 0; axis < 3; ++axis) {
+      int t = 0;
+      for_each_diamond_tet(axis, face_vertex, [&](int p, int q, int r, int u) {
+        const double v = signed_volume6(at(p), at(q), at(r), at(u));
+        out[axis][t++] = static_cast<signed char>(v > 0 ? 1 : v < 0 ? -1 : 0);
+      });
+    }
+    return out;
+  }();
+  return signs;
+}
+
+void face_vertices(const DecompositionBuilder& b, int (&face_vertex)[6]) {
+  for (int f = 0; f < 6; ++f) face_vertex[f] = b.face_saddle(f);
 }
 
 }  // namespace
 
 int diamond_reference_match(const DecompositionBuilder& b, int axis) {
   // Reference: every face saddle at its face centre, where the diamond tiles.
-  auto ref = [&](int v) {
-    const Vertex& x = b.vertex(v);
-    return x.kind == VertexKind::corner ? x.position : face_point(x.index, 0.5, 0.5);
-  };
+  int face_vertex[6];
+  face_vertices(b, face_vertex);
+  std::array<int, 4> tets[24];
+  int n = 0;
+  for_each_diamond_tet(axis, face_vertex,
+                       [&](int p, int q, int r, int u) { tets[n++] = {p, q, r, u}; });
+  const auto& ref = diamond_reference_signs()[axis];
   int match = 1;
-  auto tet = [&](int p, int q, int r, int s) {
-    if (match < 0) return;
-    match =
-        std::min(match, reference_orientation_match(b.position(p), b.position(q), b.position(r),
-                                                    b.position(s), ref(p), ref(q), ref(r), ref(s)));
-  };
-  for_each_octahedron_tet(b, axis, tet);  // the tets that can fail first
-  for (int k = 0; k < 8; ++k) {
-    const auto f = corner_faces(k);
-    tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
-  }
-  for (int e = 0; e < 12; ++e) {
-    const auto c = cube_edge(e);
-    const auto f = edge_faces(e);
-    tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
+  // The octahedron's tets (which can fail) first, then the corner and edge tets.
+  for (int k = 0; k < 24; ++k) {
+    const int t = (k + 20) % 24;
+    // Positions in the unit cube: above 1e-14 the double sign is the exact one (add_tet).
+    const double v = signed_volume6(b.position(tets[t][0]), b.position(tets[t][1]),
+                                    b.position(tets[t][2]), b.position(tets[t][3]));
+    if (!(std::abs(v) > 1e-14) || ref[t] == 0) {
+      match = 0;
+    } else if ((v > 0) != (ref[t] > 0)) {
+      return -1;
+    }
   }
   return match;
 }
 
 void add_diamond(DecompositionBuilder& b, int axis) {
-  for (int k = 0; k < 8; ++k) {
-    const auto f = corner_faces(k);
-    b.add_tet(k, b.face_saddle(f[0]), b.face_saddle(f[1]), b.face_saddle(f[2]));
-  }
-  for (int e = 0; e < 12; ++e) {
-    const auto c = cube_edge(e);
-    const auto f = edge_faces(e);
-    b.add_tet(c[0], c[1], b.face_saddle(f[0]), b.face_saddle(f[1]));
-  }
-  for_each_octahedron_tet(b, axis, [&](int p, int q, int r, int s) { b.add_tet(p, q, r, s); });
+  int face_vertex[6];
+  face_vertices(b, face_vertex);
+  for_each_diamond_tet(axis, face_vertex, [&](int p, int q, int r, int u) { b.add_tet(p, q, r, u); });
 }
+
+namespace {
+
+// add_diamond when diamond_reference_match(b, axis) > 0: every tet's exact double sign is then its
+// reference sign, which add_tet would compute.
+void add_diamond_with_reference_signs(DecompositionBuilder& b, int axis) {
+  int face_vertex[6];
+  face_vertices(b, face_vertex);
+  const auto& ref = diamond_reference_signs()[axis];
+  int t = 0;
+  for_each_diamond_tet(axis, face_vertex, [&](int p, int q, int r, int u) {
+    b.add_tet_with_sign(p, q, r, u, ref[t++]);
+  });
+}
+
+}  // namespace
 
 void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   int order[6];
@@ -312,7 +365,10 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
     const int match = diamond_reference_match(b, a);
     if (match < 0) continue;  // certainly does not tile
     out.tets.clear();
-    add_diamond(b, a);
+    if (match > 0)
+      add_diamond_with_reference_signs(b, a);
+    else
+      add_diamond(b, a);
     // match > 0: the oriented tets are the reference's, which tile; only the exact signs remain.
     if (match > 0 ? tets_positive_at_exact_positions(out, *b.exact_positions())
                   : tets_tile_cube(out, b.exact_positions())) {
