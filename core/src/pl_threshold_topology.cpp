@@ -218,6 +218,12 @@ ThresholdTopology threshold_topology_general(const std::vector<std::array<int, 4
 
 }  // namespace
 
+ThresholdTopology threshold_topology_by_union_find(const std::vector<std::array<int, 4>>& tets,
+                                                   const std::vector<double>& values,
+                                                   const std::vector<bool>& boundary) {
+  return threshold_topology_general(tets, values, boundary);
+}
+
 ThresholdTopology threshold_topology(const std::vector<std::array<int, 4>>& tets,
                                      const std::vector<double>& values,
                                      const std::vector<bool>& boundary) {

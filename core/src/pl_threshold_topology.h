@@ -44,6 +44,12 @@ bool threshold_topology_equals(const std::vector<std::array<int, 4>>& tets,
                                const std::vector<double>& values, const std::vector<bool>& boundary,
                                const ThresholdTopology& reference);
 
+// The same computed with union-find over explicit simplex lists, for any size (threshold_topology
+// uses it above 32 vertices or 64 tets; the tests compare the two).
+ThresholdTopology threshold_topology_by_union_find(const std::vector<std::array<int, 4>>& tets,
+                                                   const std::vector<double>& values,
+                                                   const std::vector<bool>& boundary);
+
 // The same for a Decomposition's own vertices and tets.
 ThresholdTopology threshold_topology(const Decomposition& d);
 

@@ -311,8 +311,9 @@ int diamond_reference_match(const DecompositionBuilder& b, int axis) {
   face_vertices(b, face_vertex);
   std::array<int, 4> tets[24];
   int n = 0;
-  for_each_diamond_tet(axis, face_vertex,
-                       [&](int p, int q, int r, int u) { tets[n++] = {p, q, r, u}; });
+  for_each_diamond_tet(axis, face_vertex, [&](int p, int q, int r, int u) {
+    tets[n++] = {p, q, r, u};
+  });
   const auto& ref = diamond_reference_signs()[axis];
   int match = 1;
   // The octahedron's tets (which can fail) first, then the corner and edge tets.
@@ -333,13 +334,11 @@ int diamond_reference_match(const DecompositionBuilder& b, int axis) {
 void add_diamond(DecompositionBuilder& b, int axis) {
   int face_vertex[6];
   face_vertices(b, face_vertex);
-  for_each_diamond_tet(axis, face_vertex, [&](int p, int q, int r, int u) { b.add_tet(p, q, r, u); });
+  for_each_diamond_tet(axis, face_vertex,
+                       [&](int p, int q, int r, int u) { b.add_tet(p, q, r, u); });
 }
 
-namespace {
-
-// add_diamond when diamond_reference_match(b, axis) > 0: every tet's exact double sign is then its
-// reference sign, which add_tet would compute.
+// Every tet's exact double sign is then its reference sign, which add_tet would compute.
 void add_diamond_with_reference_signs(DecompositionBuilder& b, int axis) {
   int face_vertex[6];
   face_vertices(b, face_vertex);
@@ -349,8 +348,6 @@ void add_diamond_with_reference_signs(DecompositionBuilder& b, int axis) {
     b.add_tet_with_sign(p, q, r, u, ref[t++]);
   });
 }
-
-}  // namespace
 
 void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   int order[6];

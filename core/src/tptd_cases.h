@@ -22,6 +22,9 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b);
 // (v)'s quads").
 void add_diamond(DecompositionBuilder& b, int axis);
 int diamond_reference_match(const DecompositionBuilder& b, int axis);
+// add_diamond when diamond_reference_match(b, axis) > 0, with the tets' reference signs (the same
+// tets: every exact double sign is then the reference's).
+void add_diamond_with_reference_signs(DecompositionBuilder& b, int axis);
 
 // Case (iv)'s "corner stars and a cone" fallback (docs/decomposition.md): the diamond's stars of a
 // corner set, added to b's tets, with the triangles bounding the rest of the cube; the rest coned
