@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 
 namespace tptd::detail {
@@ -133,15 +134,14 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
   }
   const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
   // The distinct triangles (found when a row first needs them): with at most 16 vertices a
-  // triangle's mask indexes a bit table, of which only the words used are cleared.
+  // triangle's mask (< 2^n) indexes a bit table.
   std::uint32_t tri[4 * 64];
   int tri_count = -1;
   auto distinct_triangles = [&] {
     tri_count = 0;
     if (n <= 16) {
       std::uint64_t seen[1024];
-      for (int t = 0; t < tet_count; ++t)
-        for (std::uint32_t m = tet[t]; m != 0; m &= m - 1) seen[(tet[t] & ~(m & -m)) >> 6] = 0;
+      std::memset(seen, 0, sizeof(std::uint64_t) * std::max(1, (1 << n) >> 6));
       for (int t = 0; t < tet_count; ++t) {
         for (std::uint32_t m = tet[t]; m != 0; m &= m - 1) {
           const std::uint32_t x = tet[t] & ~(m & -m);
