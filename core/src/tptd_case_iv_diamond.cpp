@@ -170,21 +170,50 @@ int double_orientation(const DecompositionBuilder& b, int p, int q, int r, int s
 
 }  // namespace
 
-bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
-                         const std::vector<int>& opposite, int apex) {
+void star_sides(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                const std::vector<int>& opposite, std::vector<signed char>& sides) {
+  sides.assign(rest.size(), 0);
   for (std::size_t i = 0; i < rest.size(); ++i) {
     const auto& t = rest[i];
-    const int x = opposite[i];
-    if (x < 0 || t[0] == apex || t[1] == apex || t[2] == apex) continue;
+    if (opposite[i] >= 0)
+      sides[i] = static_cast<signed char>(double_orientation(b, opposite[i], t[0], t[1], t[2]));
+  }
+}
+
+bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         const std::vector<int>& opposite, const std::vector<signed char>& sides,
+                         int apex, std::vector<signed char>& cone_signs) {
+  cone_signs.assign(rest.size(), 0);
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const auto& t = rest[i];
+    if (t[0] == apex || t[1] == apex || t[2] == apex) continue;
     const int sa = double_orientation(b, apex, t[0], t[1], t[2]);
-    if (sa == 0 || sa == double_orientation(b, x, t[0], t[1], t[2])) return false;
+    // sides[i] == 0: the star tet is flat, which the tiling test rejects too.
+    if (opposite[i] >= 0 && (sa == 0 || sides[i] == 0 || sa == sides[i])) return false;
+    cone_signs[i] = static_cast<signed char>(sa);
   }
   return true;
+}
+
+bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         const std::vector<int>& opposite, int apex) {
+  std::vector<signed char> sides, cone_signs;
+  star_sides(b, rest, opposite, sides);
+  return cone_sides_may_tile(b, rest, opposite, sides, apex, cone_signs);
 }
 
 void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex) {
   for (const auto& t : rest)
     if (t[0] != apex && t[1] != apex && t[2] != apex) b.add_tet(apex, t[0], t[1], t[2]);
+}
+
+void cone_rest_with_signs(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                          int apex, const std::vector<signed char>& cone_signs) {
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const auto& t = rest[i];
+    if (t[0] != apex && t[1] != apex && t[2] != apex)
+      b.add_tet_with_sign(apex, t[0], t[1], t[2], cone_signs[i]);
+  }
 }
 
 namespace {
@@ -402,21 +431,24 @@ void tptd_case_iv_diamond(const CellSaddles& s, DecompositionBuilder& b) {
   std::vector<std::array<int, 4>> star_tets;
   std::vector<std::array<int, 3>> rest;
   std::vector<int> opposite;
+  std::vector<signed char> sides, cone_signs;
   rest.reserve(4 * 20 + 24);
   opposite.reserve(4 * 20 + 24);
   for (unsigned set : corner_sets) {
     out.tets.clear();
     add_corner_stars(b, set, rest, &opposite);
+    star_sides(b, rest, opposite, sides);
     star_tets = out.tets;
     // Apexes: the face saddles in rank order, then the corners outside the set.
     for (int r = 0; r < 14; ++r) {
       static constexpr int kRankOrder[6] = {2, 3, 1, 4, 0, 5};
       const int apex = r < 6 ? b.face_saddle(order[kRankOrder[r]]) : r - 6;
       if (r >= 6 && ((set >> apex) & 1)) continue;
-      if (r >= 6 && corner_cone_is_flat(b, rest, apex)) continue;   // would not tile
-      if (!cone_sides_may_tile(b, rest, opposite, apex)) continue;  // would not tile
+      if (r >= 6 && corner_cone_is_flat(b, rest, apex)) continue;  // would not tile
+      if (!cone_sides_may_tile(b, rest, opposite, sides, apex, cone_signs))
+        continue;  // would not tile
       out.tets = star_tets;
-      cone_rest(b, rest, apex);
+      cone_rest_with_signs(b, rest, apex, cone_signs);
       // Both tests are exact and free of side effects; the topology, which rejects most of the
       // candidates left, first.
       if (b.threshold_topology_equals(reference) && tiles()) {

@@ -41,7 +41,17 @@ void add_corner_stars(DecompositionBuilder& b, unsigned corners,
 // rejects). Exact signs at the double positions.
 bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
                          const std::vector<int>& opposite, int apex);
+// The same in two steps: the sides of the star tets (sides[i]: exact double sign of (opposite[i],
+// rest[i]), 0 for a face triangle), once per corner set; then per apex, which also gives the sign
+// of each cone tet (apex, rest[i]) for cone_rest_with_signs (the tets cone_rest would add).
+void star_sides(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                const std::vector<int>& opposite, std::vector<signed char>& sides);
+bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         const std::vector<int>& opposite, const std::vector<signed char>& sides,
+                         int apex, std::vector<signed char>& cone_signs);
 void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex);
+void cone_rest_with_signs(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                          int apex, const std::vector<signed char>& cone_signs);
 bool corner_cone_is_flat(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
                          int apex);
 

@@ -182,6 +182,7 @@ TEST(CaseIvCornerStars, SideTestRejectsOnlyConesThatDoNotTile) {
   int rejected = 0, kept = 0, kept_tiling = 0, checked = 0;
   std::vector<std::array<int, 3>> rest;
   std::vector<int> opposite;
+  std::vector<signed char> sides, cone_signs;
   for (const Cell& c : cells()) {
     const CellSaddles s = cell_saddles(c);
     if (s.body.count != 0 || ++checked % 8 != 0) continue;
@@ -190,6 +191,7 @@ TEST(CaseIvCornerStars, SideTestRejectsOnlyConesThatDoNotTile) {
     for (unsigned set = 0; set < 256; set += 5) {
       d.tets.clear();
       add_corner_stars(b, set, rest, &opposite);
+      star_sides(b, rest, opposite, sides);
       const std::vector<std::array<int, 4>> stars = d.tets;
       for (int r = 0; r < 14; ++r) {
         const int apex = r < 6 ? b.face_saddle(r) : r - 6;
@@ -197,12 +199,19 @@ TEST(CaseIvCornerStars, SideTestRejectsOnlyConesThatDoNotTile) {
         d.tets = stars;
         cone_rest(b, rest, apex);
         const bool tiles = tets_tile_cube(d, b.exact_positions());
-        if (!cone_sides_may_tile(b, rest, opposite, apex)) {
+        const bool may_tile = cone_sides_may_tile(b, rest, opposite, apex);
+        ASSERT_EQ(cone_sides_may_tile(b, rest, opposite, sides, apex, cone_signs), may_tile);
+        if (!may_tile) {
           EXPECT_FALSE(tiles) << "set " << set << " apex " << apex;
           ++rejected;
         } else {
           ++kept;
           kept_tiling += tiles;
+          // The signs the side test found give cone_rest's tets.
+          const std::vector<std::array<int, 4>> want = d.tets;
+          d.tets = stars;
+          cone_rest_with_signs(b, rest, apex, cone_signs);
+          ASSERT_EQ(d.tets, want) << "set " << set << " apex " << apex;
         }
       }
     }
