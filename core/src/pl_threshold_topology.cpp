@@ -92,6 +92,45 @@ ThresholdLevels threshold_levels(const std::vector<double>& values) {
   return out;
 }
 
+// The Euler characteristics of {F > w_i} (up[i]) and {F < w_i} (down[i]) at every threshold, when
+// {F > w_i} = above[i] (nested): a simplex is in {F > w_i} iff its lowest vertex level is >= i,
+// in {F < w_i} iff its highest is < i. tri: the distinct triangles; edges from adj.
+void euler_by_level(int n, const std::vector<std::uint32_t>& above, const std::uint32_t* adj,
+                    const std::uint32_t* tri, int tri_count, const std::uint32_t* tet,
+                    int tet_count, long* up, long* down) {
+  const int thresholds = int(above.size());
+  int level[32];
+  for (int v = 0; v < n; ++v) {
+    int l = 0;
+    while (l + 1 < thresholds && ((above[l + 1] >> v) & 1)) ++l;
+    level[v] = l;
+  }
+  long by_min[33] = {}, by_max[33] = {}, everywhere = 0;
+  auto add = [&](std::uint32_t mask, int sign) {
+    if (mask == 0) {  // the empty "face" of a tet with four equal vertices: in every row
+      everywhere += sign;
+      return;
+    }
+    int lo = 32, hi = 0;
+    for (std::uint32_t m = mask; m != 0; m &= m - 1) {
+      const int l = level[__builtin_ctz(m)];
+      lo = std::min(lo, l), hi = std::max(hi, l);
+    }
+    by_min[lo] += sign;
+    by_max[hi] += sign;
+  };
+  for (int v = 0; v < n; ++v) add(1u << v, 1);
+  for (int v = 0; v < n; ++v)
+    for (std::uint32_t m = adj[v] & ~((2u << v) - 1); m != 0; m &= m - 1)
+      add(1u << v | 1u << __builtin_ctz(m), -1);
+  for (int k = 0; k < tri_count; ++k) add(tri[k], 1);
+  for (int k = 0; k < tet_count; ++k) add(tet[k], -1);
+  up[thresholds - 1] = everywhere;  // no vertex is above the last threshold
+  for (int i = thresholds - 2; i >= 0; --i) up[i] = up[i + 1] + by_min[i];
+  down[0] = everywhere;
+  for (int i = 1; i < thresholds; ++i) down[i] = down[i - 1] + by_max[i - 1];
+}
+
 // The same as threshold_topology_general for at most 32 vertices, with vertex sets as bit masks and
 // no allocation but the result's rows: the case (iv)/(v) fallbacks compare many candidates.
 // With `reference`: only compares, stopping at the first row that differs, and sets *equal (the
@@ -158,6 +197,11 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
     std::sort(tri, tri + tri_count);
     tri_count = int(std::unique(tri, tri + tri_count) - tri);
   };
+  // Every row wanted (no reference) and the vertex sets nested by level: the Euler characteristics
+  // of all thresholds from one pass over the simplices.
+  const bool all_rows = !reference && !lv.above.empty();
+  long chi_up[33], chi_down[33];
+  bool euler_done = false;
   // Against a reference, the thresholds from the middle outwards: candidates that differ
   // usually differ there (docs/decomposition.md, "When the paper's construction does not tile"), so
   // the comparison stops early.
@@ -192,12 +236,22 @@ ThresholdTopology threshold_topology_small(const std::vector<std::array<int, 4>>
         return out;
       }
       if (tri_count < 0) distinct_triangles();
-      long V = bit_count(in), E = 0, F = 0, T = 0;
-      for (std::uint32_t m = in; m != 0; m &= m - 1) E += bit_count(adj[__builtin_ctz(m)] & in);
-      E /= 2;
-      for (int k = 0; k < tri_count; ++k) F += (tri[k] & in) == tri[k];
-      for (int k = 0; k < tet_count; ++k) T += (tet[k] & in) == tet[k];
-      row[1] = int(row[0] + row[2] - (V - E + F - T));
+      long chi = 0;
+      if (all_rows) {
+        if (!euler_done) {
+          euler_by_level(n, lv.above, adj, tri, tri_count, tet, tet_count, chi_up, chi_down);
+          euler_done = true;
+        }
+        chi = sign == 1 ? chi_up[i] : chi_down[i];
+      } else {
+        long V = bit_count(in), E = 0, F = 0, T = 0;
+        for (std::uint32_t m = in; m != 0; m &= m - 1) E += bit_count(adj[__builtin_ctz(m)] & in);
+        E /= 2;
+        for (int k = 0; k < tri_count; ++k) F += (tri[k] & in) == tri[k];
+        for (int k = 0; k < tet_count; ++k) T += (tet[k] & in) == tet[k];
+        chi = V - E + F - T;
+      }
+      row[1] = int(row[0] + row[2] - chi);
       if (want) {
         if (row[1] != (*want)[1]) {
           *equal = false;
