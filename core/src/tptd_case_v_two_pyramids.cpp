@@ -99,7 +99,8 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
   base.small_corner = corner_of(small3);
   base.big_corner = corner_of(big3);
 
-  std::vector<TwoApexPlan> plans;  // the paper's choices, preferred first
+  TwoApexPlan plans[6];  // the paper's choices, preferred first (at most one per face)
+  int plan_count = 0;
   if (s.body.count == 2) {
     for (int f = 0; f < 6; ++f) {
       if (rank(f) > 2 || rank(opposite_face(f)) < 3) continue;
@@ -107,7 +108,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
       p.small_face = f;
       p.apex_small = b.body_saddle(0);
       p.apex_big = b.body_saddle(1);
-      plans.push_back(p);
+      plans[plan_count++] = p;
     }
   } else {
     int collapsed = -1;
@@ -134,7 +135,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
       p.apex_big = b.body_saddle(0);
       p.small_collapsed = true;
     }
-    plans.push_back(p);
+    plans[plan_count++] = p;
   }
 
   Decomposition& out = b.result();
@@ -146,7 +147,8 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
     d.small_corner = p.small_corner;
     d.big_corner = p.big_corner;
   };
-  for (const TwoApexPlan& plan : plans) {
+  for (int k = 0; k < plan_count; ++k) {
+    const TwoApexPlan& plan = plans[k];
     if (build_first_tiling_two_apex_prisms(plan, b) >= 0) {
       record(plan);
       return;
@@ -155,7 +157,7 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b) {
 
   // Nothing the paper allows tiles this cell: keep its first plan as the topological reference.
   out.tets.clear();
-  if (!plans.empty()) build_two_apex_prisms(plans.front(), b);
+  if (plan_count > 0) build_two_apex_prisms(plans[0], b);
   const ThresholdTopology reference = b.threshold_topology();
   out.decisions.fallback = true;
   out.decisions.fallback_matches_reference = false;
