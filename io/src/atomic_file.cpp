@@ -9,6 +9,8 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <thread>
+#include <vector>
 
 namespace tptd::io {
 
@@ -20,6 +22,36 @@ std::string error_text(int err) {
   return std::strerror(err);
 }
 
+// Writes of at least this many bytes are split into kPiece pieces written by the file's threads.
+constexpr std::size_t kParallelBytes = std::size_t{16} << 20;
+constexpr std::size_t kPiece = std::size_t{8} << 20;
+// Write-back of the file's pages is started once this many bytes have been written since the
+// last start, so the disk works while later bytes are still being written and commit()'s fsync
+// waits only for the tail.
+constexpr std::uint64_t kWritebackBytes = std::uint64_t{32} << 20;
+
+// Bytes [0, size) of data at `offset` of fd; false with errno set on failure.
+bool pwrite_all(int fd, const char* data, std::size_t size, std::uint64_t offset) {
+  std::size_t done = 0;
+  while (done < size) {
+    errno = 0;
+    const ssize_t w = ::pwrite(fd, data + done, size - done, static_cast<off_t>(offset + done));
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      if (w == 0) errno = ENOSPC;
+      return false;
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+// A hint only (no error is reported: fsync at commit reports any).
+void start_writeback(int fd, std::uint64_t offset, std::uint64_t size) {
+  ::sync_file_range(fd, static_cast<off64_t>(offset), static_cast<off64_t>(size),
+                    SYNC_FILE_RANGE_WRITE);
+}
+
 std::string directory_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
@@ -29,7 +61,8 @@ std::string directory_of(const std::string& path) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+AtomicFile::AtomicFile(std::string path, unsigned threads)
+    : path_(std::move(path)), threads_(std::max(1u, threads)) {
   if (path_.empty()) throw OutputError(": empty output path");
   if (path_.back() == '/') throw OutputError(path_ + ": is a directory");
   struct stat st;
@@ -68,13 +101,40 @@ void AtomicFile::fail(const std::string& what) {
 }
 
 void AtomicFile::write_through(const char* data, std::size_t size) {
-  std::size_t done = 0;
-  while (done < size) {
-    errno = 0;
-    const ssize_t w = ::write(fd_, data + done, size - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) fail("write failed");
-    done += static_cast<std::size_t>(w);
+  if (threads_ > 1 && size >= kParallelBytes) {
+    // Pieces p = t, t + threads, ... on thread t: the bytes and their offsets do not depend on
+    // the thread count. Each piece's write-back starts as soon as it is written.
+    const std::size_t pieces = (size + kPiece - 1) / kPiece;
+    const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(threads_, pieces));
+    std::vector<int> errors(threads, 0);
+    auto work = [&](unsigned t) {
+      for (std::size_t p = t; p < pieces; p += threads) {
+        const std::size_t at = p * kPiece, n = std::min(kPiece, size - at);
+        if (!pwrite_all(fd_, data + at, n, offset_ + at)) {
+          errors[t] = errno;
+          return;
+        }
+        start_writeback(fd_, offset_ + at, n);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (auto& th : pool) th.join();
+    for (int e : errors)
+      if (e) {
+        errno = e;
+        fail("write failed");
+      }
+    offset_ += size;
+    written_back_ = offset_;
+    return;
+  }
+  if (!pwrite_all(fd_, data, size, offset_)) fail("write failed");
+  offset_ += size;
+  if (offset_ - written_back_ >= kWritebackBytes) {
+    start_writeback(fd_, written_back_, offset_ - written_back_);
+    written_back_ = offset_;
   }
 }
 
@@ -106,8 +166,12 @@ void AtomicFile::append_file(int fd, std::uint64_t size) {
         static_cast<std::size_t>(std::min<std::uint64_t>(size - in, std::uint64_t{1} << 30));
     if (kernel_copy) {
       errno = 0;
-      const ssize_t n = ::copy_file_range(fd, &in, fd_, nullptr, chunk, 0);
-      if (n > 0) continue;
+      loff_t out = static_cast<loff_t>(offset_);
+      const ssize_t n = ::copy_file_range(fd, &in, fd_, &out, chunk, 0);
+      if (n > 0) {
+        offset_ = static_cast<std::uint64_t>(out);
+        continue;
+      }
       if (n < 0 && errno == EINTR) continue;
       if (n < 0 && detail::copy_file_range_unsupported(errno)) {
         kernel_copy = false;  // not between these files: copy through a buffer

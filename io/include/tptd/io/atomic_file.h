@@ -1,7 +1,9 @@
 #pragma once
 // A file that appears at its destination complete or not at all. The bytes go to a temporary file
 // "<path>.tmp-<pid>-<n>" in the same directory; commit() flushes, fsyncs and renames it over the
-// destination. If commit() is never reached (an exception, an early return) the destructor
+// destination. Large writes go out on up to `threads` threads (pwrite at their offsets), and the
+// write-back of written pages is started as the file grows, so the final fsync overlaps the
+// writing. If commit() is never reached (an exception, an early return) the destructor
 // removes the temporary file and an existing destination is left untouched.
 //
 // Start here: write_file_atomically for a whole string; AtomicFile for streamed writes.
@@ -16,8 +18,10 @@ namespace tptd::io {
 
 class AtomicFile {
  public:
-  // @param[in] path  the destination; not empty, not a directory (OutputError otherwise)
-  explicit AtomicFile(std::string path);  // throws OutputError if the temp file cannot be created
+  // @param[in] path     the destination; not empty, not a directory (OutputError otherwise)
+  // @param[in] threads  threads for large writes (0 or 1: the calling thread only)
+  // @throws OutputError  if the temporary file cannot be created
+  explicit AtomicFile(std::string path, unsigned threads = 1);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -39,6 +43,9 @@ class AtomicFile {
   [[noreturn]] void fail(const std::string& what);
   std::string path_, temp_path_;
   int fd_ = -1;
+  unsigned threads_ = 1;
+  std::uint64_t offset_ = 0;        // the file's size so far (every write is a pwrite)
+  std::uint64_t written_back_ = 0;  // write-back started for [0, written_back_)
   bool committed_ = false;
   std::string buffer_;
 };
