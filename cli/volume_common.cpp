@@ -53,6 +53,14 @@ double parse_bound(const std::string& text, const char* what) {
   return parse_finite_double(text, what);
 }
 
+io::WriteOptions write_options(const VolumeArgs& a) {
+  io::WriteOptions w;
+  w.threads = a.threads;
+  w.compress = a.compress;
+  w.fsync = a.fsync;
+  return w;
+}
+
 VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_view command,
                              AcceptedOptions accepted) {
   VolumeArgs a;
@@ -94,6 +102,8 @@ VolumeArgs parse_volume_args(const std::vector<std::string>& args, std::string_v
       a.msh22 = true;
     } else if (s == "--compress" && accepted.compress) {
       a.compress = true;
+    } else if (s == "--no-fsync") {
+      a.fsync = false;
     } else if (s == "--stats") {
       const std::string& f = value("--stats");
       if (f == "table")
@@ -204,7 +214,7 @@ void check_output(const VolumeArgs& a, MeshKind kind) {
 double write_mesh(const VolumeArgs& a, const TetMesh& m) {
   if (a.output.empty()) return 0;
   const double t0 = seconds_now();
-  io::write_tet_mesh(a.output, m, io::tet_format_for(a.output, a.msh22), {a.threads, a.compress});
+  io::write_tet_mesh(a.output, m, io::tet_format_for(a.output, a.msh22), write_options(a));
   return seconds_now() - t0;
 }
 

@@ -10,6 +10,7 @@
 
 #include "tptd/decomposition.h"
 #include "tptd/io/read_volume.h"
+#include "tptd/io/write_mesh.h"
 #include "tptd/mesh.h"
 #include "tptd/volume.h"
 
@@ -43,6 +44,7 @@ struct VolumeArgs {
   std::string output;
   bool msh22 = false;
   bool compress = false;  // --compress: zlib-compressed .vtu
+  bool fsync = true;      // false: --no-fsync
   StatsFormat stats = StatsFormat::table;
   double alpha = -std::numeric_limits<double>::infinity();
   double beta = std::numeric_limits<double>::infinity();
@@ -52,6 +54,9 @@ struct VolumeArgs {
   std::size_t memory = 0;       // --memory (bytes; 0: default_memory_limit())
   std::size_t slab_layers = 0;  // --slab-layers (0: from the memory limit)
 };
+
+// The writer's options of `a`: --threads, --compress, --no-fsync.
+io::WriteOptions write_options(const VolumeArgs& a);
 
 // Parses the common flags and those of `accepted`; `command` names the command in the message
 // about an unknown option. Throws UsageError.

@@ -34,6 +34,15 @@ const char* const kStreamingHelpTets = TPTD_STREAMING_HELP(".pvtu .msh .mesh");
 const char* const kStreamingHelpTriangles = TPTD_STREAMING_HELP(".pvtu .ply .obj");
 #undef TPTD_STREAMING_HELP
 
+// How the output file is written (docs/file-formats.md, "How files are written").
+const char* const kOutputHelp =
+    "\nOutput files appear complete or not at all: written under a temporary name,\n"
+    "fsynced, then renamed over OUT.\n"
+    "--no-fsync: rename without waiting for the disk (faster on slow disks; after a\n"
+    "  power loss soon after, the file may be incomplete).\n";
+const char* const kCompressHelp =
+    "--compress: .vtu / .pvtu arrays zlib-compressed in blocks (VTK's format).\n";
+
 // A progress bar on stderr when it is a terminal and the run lasts over a second.
 class Progress {
  public:
@@ -105,6 +114,8 @@ int run_volume_command(const VolumeCommand& command, const std::vector<std::stri
       std::fputs(command.help, stdout);
       std::fputs(command.output == MeshKind::tets ? kStreamingHelpTets : kStreamingHelpTriangles,
                  stdout);
+      std::fputs(kOutputHelp, stdout);
+      if (command.options.compress) std::fputs(kCompressHelp, stdout);
       return 0;
     }
   VolumeArgs a = parse_volume_args(args, command.name, command.options);

@@ -50,7 +50,7 @@ struct Output {
 
 void open_output(Output& out, const VolumeArgs& a, MeshKind kind, std::uint64_t first_piece) {
   if (a.output.empty()) return;
-  const io::WriteOptions w{a.threads, a.compress};
+  const io::WriteOptions w = write_options(a);
   if (pvtu_output(a))
     out.pvtu = std::make_unique<io::PvtuStream>(a.output, first_piece, w);
   else if (kind == MeshKind::tets)
@@ -147,7 +147,7 @@ int run_streamed(const VolumeCommand& command, const VolumeArgs& a, const RunPla
     io::write_pvtu_index(
         a.output, slabs,
         command.output == MeshKind::tets ? io::PvtuCells::tets : io::PvtuCells::triangles,
-        {a.threads, a.compress});
+        write_options(a));
   seconds_read = seconds_first_pass + st.seconds_read;  // both passes over the samples
   seconds_write = st.seconds_sink + (seconds_now() - t1);
   reduce(group, st, seconds_read, seconds_write);

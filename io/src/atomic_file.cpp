@@ -1,4 +1,5 @@
 #include "tptd/io/atomic_file.h"
+#include "fsync_file.h"
 #include "io_internal.h"
 
 #include <fcntl.h>
@@ -17,6 +18,7 @@ namespace tptd::io {
 namespace {
 
 std::atomic<unsigned> g_counter{0};
+std::atomic<std::uint64_t> g_fsync_calls{0};
 
 std::string error_text(int err) {
   return std::strerror(err);
@@ -61,8 +63,8 @@ std::string directory_of(const std::string& path) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path, unsigned threads)
-    : path_(std::move(path)), threads_(std::max(1u, threads)) {
+AtomicFile::AtomicFile(std::string path, unsigned threads, bool fsync)
+    : path_(std::move(path)), threads_(std::max(1u, threads)), fsync_(fsync) {
   if (path_.empty()) throw OutputError(": empty output path");
   if (path_.back() == '/') throw OutputError(path_ + ": is a directory");
   struct stat st;
@@ -114,7 +116,7 @@ void AtomicFile::write_through(const char* data, std::size_t size) {
           errors[t] = errno;
           return;
         }
-        start_writeback(fd_, offset_ + at, n);
+        if (fsync_) start_writeback(fd_, offset_ + at, n);
       }
     };
     std::vector<std::thread> pool;
@@ -132,7 +134,7 @@ void AtomicFile::write_through(const char* data, std::size_t size) {
   }
   if (!pwrite_all(fd_, data, size, offset_)) fail("write failed");
   offset_ += size;
-  if (offset_ - written_back_ >= kWritebackBytes) {
+  if (fsync_ && offset_ - written_back_ >= kWritebackBytes) {
     start_writeback(fd_, written_back_, offset_ - written_back_);
     written_back_ = offset_;
   }
@@ -193,8 +195,7 @@ void AtomicFile::append_file(int fd, std::uint64_t size) {
 void AtomicFile::commit() {
   if (fd_ < 0 || committed_) throw OutputError(path_ + ": commit after close");
   flush();
-  errno = 0;
-  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("fsync failed");
+  if (fsync_ && !detail::fsync_file(fd_)) fail("fsync failed");
   errno = 0;
   const int rc = ::close(fd_);
   fd_ = -1;
@@ -205,10 +206,24 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-void write_file_atomically(const std::string& path, std::string_view contents) {
-  AtomicFile file(path);
+void write_file_atomically(const std::string& path, std::string_view contents, bool fsync) {
+  AtomicFile file(path, 1, fsync);
   file.write(contents);
   file.commit();
+}
+
+namespace detail {
+
+bool fsync_file(int fd) {
+  ++g_fsync_calls;
+  errno = 0;
+  return ::fsync(fd) == 0 || errno == EINVAL || errno == EROFS;
+}
+
+}  // namespace detail
+
+std::uint64_t fsync_calls() {
+  return g_fsync_calls.load();
 }
 
 void check_output_writable(const std::string& path) {

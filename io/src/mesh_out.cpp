@@ -12,6 +12,10 @@ unsigned thread_count(const WriteOptions& o) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+Out::Out(const std::string& path, const WriteOptions& options) {
+  file_.emplace(path, thread_count(options), options.fsync);
+}
+
 void write_blocks(Out& out, std::uint64_t count, const WriteOptions& o, const EncodeItems& encode) {
   encode_in_blocks(count, kBlockItems, thread_count(o), encode,
                    [&](const std::string& block) { out.bytes(block); });

@@ -23,8 +23,8 @@ class RegionFile;
 
 class Out {
  public:
-  // threads: for the large writes of the file (AtomicFile).
-  explicit Out(const std::string& path, unsigned threads = 1) { file_.emplace(path, threads); }
+  // An AtomicFile at `path`, with the options' threads for its large writes and its fsync.
+  Out(const std::string& path, const WriteOptions& options);
   // Writes at offsets of `file` from `offset` on (commit() is the RegionFile's, not this one's).
   Out(RegionFile& file, std::uint64_t offset) : region_(&file), pos_(offset) {}
   Out& operator<<(std::string_view s) {

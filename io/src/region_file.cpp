@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "fsync_file.h"
 #include "mesh_layouts.h"
 #include "spool_file.h"
 #include "tptd/io/atomic_file.h"
@@ -131,6 +132,13 @@ void RegionFile::write_at(std::uint64_t offset, const char* data, std::size_t si
     done += static_cast<std::size_t>(w);
   }
   end_ = std::max(end_, offset + size);
+  // Write-back started as the regions fill (a hint), so the disk works during the sweep and the
+  // fsync at publish() waits for less.
+  unsubmitted_ += size;
+  if (unsubmitted_ >= kWritebackBytes) {
+    ::sync_file_range(fd_, 0, 0, SYNC_FILE_RANGE_WRITE);
+    unsubmitted_ = 0;
+  }
 }
 
 void RegionFile::copy_in(SpoolFile& spool, std::uint64_t offset) {
@@ -169,11 +177,10 @@ void RegionFile::close_up_to(std::size_t region, std::uint64_t to) {
   for (std::size_t r = region; r < regions_.size(); ++r) regions_[r].start -= bytes;
 }
 
-void RegionFile::publish(std::uint64_t size) {
+void RegionFile::publish(std::uint64_t size, bool fsync) {
   errno = 0;
   if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) fail("write failed (truncating)");
-  errno = 0;
-  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("fsync failed");
+  if (fsync && !fsync_file(fd_)) fail("fsync failed");
   struct stat st;
   if (::stat(destination_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw OutputError(destination_ + ": is a directory");
@@ -187,7 +194,7 @@ void RegionFile::publish(std::uint64_t size) {
       ::linkat(AT_FDCWD, fd_path.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) == 0;
   if (!linked) {
     // No way to name it (no /proc, no privilege): a copy, atomically as any file.
-    AtomicFile copy(destination_);
+    AtomicFile copy(destination_, 1, fsync);
     copy.append_file(fd_, size);
     copy.commit();
   } else if (::rename(temp.c_str(), destination_.c_str()) != 0) {

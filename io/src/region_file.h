@@ -51,8 +51,9 @@ class RegionFile {
   void reserve_before(std::size_t region, std::uint64_t from, std::uint64_t bytes);
   // Removes [to, start(region)): the region then starts at `to` (a multiple of kAlign).
   void close_up_to(std::size_t region, std::uint64_t to);
-  // Cuts the file at `size`, syncs it and gives it the destination's name atomically.
-  void publish(std::uint64_t size);
+  // Cuts the file at `size`, syncs it (unless not `fsync`) and gives it the destination's name
+  // atomically.
+  void publish(std::uint64_t size, bool fsync = true);
 
  private:
   struct Region {
@@ -68,8 +69,10 @@ class RegionFile {
   std::string destination_;
   int fd_ = -1;
   std::vector<Region> regions_;
-  std::uint64_t room_;     // the first room of a region
-  std::uint64_t end_ = 0;  // the file's size
+  std::uint64_t room_;             // the first room of a region
+  std::uint64_t end_ = 0;          // the file's size
+  std::uint64_t unsubmitted_ = 0;  // bytes written since write-back was last started
+  static constexpr std::uint64_t kWritebackBytes = std::uint64_t{32} << 20;
 };
 
 template <typename Sink>

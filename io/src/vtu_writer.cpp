@@ -176,7 +176,7 @@ void write_vtu(const std::string& path, const VtuMesh& mesh, const WriteOptions&
   std::size_t next = 0;
   auto off = [&] { return u(offsets[next++]); };
 
-  Out out(path, thread_count(o));
+  Out out(path, o);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" " << vtk_file_attributes(o)
       << ">\n"
       << "  <UnstructuredGrid>\n"

@@ -31,7 +31,7 @@ void write_layout(const std::string& path, const Mesh& mesh, const detail::Layou
                   const WriteOptions& o) {
   const detail::MeshTotals totals = detail::totals_of(mesh, layout.needs_bounds);
   const detail::PieceAt<Mesh> whole{mesh, 0, 0};
-  detail::Out out(path, detail::thread_count(o));
+  detail::Out out(path, o);
   detail::write_in_order(out, layout, totals, [&](std::size_t i, detail::Out& to) {
     const detail::Section<Mesh>& section = layout.sections[i];
     detail::write_blocks(

@@ -146,7 +146,7 @@ class SectionStream {
   }
 
   void commit_by_copy() {
-    Out out(path_);
+    Out out(path_, options_);
     write_in_order(out, layout_, totals_, [&](std::size_t i, Out& o) { copy_section(i, o); });
     out.commit();
     region_file_.reset();
@@ -181,7 +181,7 @@ class SectionStream {
       o.flush_and_move_to(file.start(r) + file.size(r));
     });
     out.flush_and_move_to(out.offset());
-    file.publish(out.offset());
+    file.publish(out.offset(), options_.fsync);
     region_file_.reset();
   }
 

@@ -178,7 +178,7 @@ void write_pvtu_index(const std::string& path, std::uint64_t piece_count, PvtuCe
   for (std::uint64_t p = 0; p < piece_count; ++p)
     s += "    <Piece Source=\"" + stem + "/" + piece_name(stem, p) + "\"/>\n";
   s += "  </PUnstructuredGrid>\n</VTKFile>\n";
-  write_file_atomically(path, s);
+  write_file_atomically(path, s, options.fsync);
   // Pieces numbered from piece_count on are an older, longer run's under the same name: the new
   // index does not name them; remove them so the directory holds this mesh only.
   for (std::uint64_t p = piece_count;; ++p)

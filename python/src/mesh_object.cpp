@@ -108,10 +108,14 @@ Mesh make_mesh(py::handle points, py::handle tets, py::handle triangles, py::han
   return m;
 }
 
-void write(const Mesh& m, py::handle path_like, bool msh22, bool compress, int threads) {
+void write(const Mesh& m, py::handle path_like, bool msh22, bool compress, int threads,
+           bool fsync) {
   const std::string path = py::str(py::module_::import("os").attr("fspath")(path_like));
   if (threads < 0) throw py::value_error("threads: expected a non-negative integer");
-  const io::WriteOptions options{unsigned(threads), compress};
+  io::WriteOptions options;
+  options.threads = unsigned(threads);
+  options.compress = compress;
+  options.fsync = fsync;
   const std::size_t n = std::size_t(m.points.shape(0));
   if (!m.tets.is_none()) {
     io::TetFormat format;
@@ -221,14 +225,15 @@ The mesh as a meshio.Mesh: cells "tetra" or "triangle", point data "value", cell
       .def("__repr__", &repr);
 
   m.def("write", &write, py::arg("mesh"), py::arg("path"), py::arg("msh22") = false,
-        py::arg("compress") = false, py::arg("threads") = 0, R"doc(
-write(mesh, path, msh22=False, compress=False, threads=0) -> None
+        py::arg("compress") = false, py::arg("threads") = 0, py::arg("fsync") = true, R"doc(
+write(mesh, path, msh22=False, compress=False, threads=0, fsync=True) -> None
 
 Writes a Mesh as the CLI does (byte for byte the same file), chosen by the extension:
 tetrahedral meshes .vtu (VTK XML, binary; zlib-compressed blocks with compress=True, as
 --compress), .msh (Gmsh 4.1; 2.2 with msh22=True), .mesh (Medit); surfaces .ply (binary), .obj.
 threads encode in parallel (0 = all cores); the file does not depend on it. Atomic: on failure
-nothing is left behind.
+nothing is left behind. fsync=False renames the file into place without waiting for the disk
+(as --no-fsync): faster, but a power loss soon after may leave it incomplete.
 Raises ValueError for an extension that does not fit the mesh, OSError when writing fails.)doc");
 }
 

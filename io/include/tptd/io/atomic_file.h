@@ -20,8 +20,10 @@ class AtomicFile {
  public:
   // @param[in] path     the destination; not empty, not a directory (OutputError otherwise)
   // @param[in] threads  threads for large writes (0 or 1: the calling thread only)
+  // @param[in] fsync    false: commit() renames without fsync (faster; after a power loss the
+  //                     file may be incomplete; a failing program still leaves none)
   // @throws OutputError  if the temporary file cannot be created
-  explicit AtomicFile(std::string path, unsigned threads = 1);
+  explicit AtomicFile(std::string path, unsigned threads = 1, bool fsync = true);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -44,6 +46,7 @@ class AtomicFile {
   std::string path_, temp_path_;
   int fd_ = -1;
   unsigned threads_ = 1;
+  bool fsync_ = true;
   std::uint64_t offset_ = 0;        // the file's size so far (every write is a pwrite)
   std::uint64_t written_back_ = 0;  // write-back started for [0, written_back_)
   bool committed_ = false;
@@ -53,8 +56,13 @@ class AtomicFile {
 // Convenience: the whole file at once (e.g. JSON stats).
 // @param[in] path      the destination
 // @param[in] contents  the file's bytes
+// @param[in] fsync     as AtomicFile's
 // @throws OutputError  as AtomicFile
-void write_file_atomically(const std::string& path, std::string_view contents);
+void write_file_atomically(const std::string& path, std::string_view contents, bool fsync = true);
+
+// How many fsync calls the io writers have made in this process (a diagnostic: tests use it to
+// see that WriteOptions::fsync is obeyed).
+std::uint64_t fsync_calls();
 
 // Fails fast, before a long computation: throws the OutputError that writing `path` would throw
 // at the start (missing or unwritable directory, destination is a directory), by creating and

@@ -32,6 +32,10 @@ struct WriteOptions {
   // the file system can (each byte written once); false: always copied behind its header at
   // commit, as on other file systems. The bytes are the same either way.
   bool in_place = true;
+  // false: the file is renamed into place without an fsync first. Faster where the disk is slow
+  // (the process does not wait for the bytes to reach it); the file still appears complete or
+  // not at all when the program fails, but a power loss soon after may leave it incomplete.
+  bool fsync = true;
 };
 
 // point_values and tet_case may be empty (then the "value" / "case" arrays are omitted); otherwise
