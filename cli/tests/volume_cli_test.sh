@@ -110,6 +110,17 @@ expect 0 "intervol, 1 thread" "$tptd" intervol --synthetic tangle --size 12 --th
 expect 0 "intervol, 2 threads" "$tptd" intervol --synthetic tangle --size 12 --threads 2 -o "$dir/o/t2.vtu" --stats none
 cmp -s "$dir/o/t1.vtu" "$dir/o/t2.vtu" && echo "ok: 1 and 2 threads write identical files" \
   || { echo "FAIL: files differ between thread counts"; fail=1; }
+expect 0 "intervol --no-fsync" "$tptd" intervol --synthetic tangle --size 12 --threads 2 --no-fsync -o "$dir/o/t3.vtu" --stats none
+cmp -s "$dir/o/t1.vtu" "$dir/o/t3.vtu" && echo "ok: --no-fsync writes the same file" \
+  || { echo "FAIL: --no-fsync changes the file"; fail=1; }
+for cmd in intervol isosurface decompose; do
+  "$tptd" $cmd --help | grep -q -- "--no-fsync:" && echo "ok: $cmd --help has --no-fsync" \
+    || { echo "FAIL: $cmd --help lacks --no-fsync"; fail=1; }
+done
+for cmd in intervol decompose; do
+  "$tptd" $cmd --help | grep -q -- "--compress:" && echo "ok: $cmd --help has --compress" \
+    || { echo "FAIL: $cmd --help lacks --compress"; fail=1; }
+done
 expect 0 "isosurface" "$tptd" isosurface --synthetic sphere --size 12 --iso 0 -o "$dir/o/s.ply" --stats none
 [ -s "$dir/o/s.ply" ] || { echo "FAIL: no PLY written"; fail=1; }
 expect 0 "stats json" "$tptd" decompose --synthetic random --size 6 --stats json
