@@ -8,7 +8,9 @@
 #   benchmarks/volume/whole_process.sh 3 /tmp/x.vtu \
 #     -- tptd build/tptd intervol ch2.nii.gz --alpha 83.37 --beta 101.37 --threads 1 \
 #     -- 6fold build/tptd intervol ch2.nii.gz --alpha 83.37 --beta 101.37 --threads 1 --scheme 6fold
-# Every command gets "-o OUT.vtu --stats none" appended.
+# Every command gets "-o OUT.vtu --stats none" appended. OUT is removed before each run, outside
+# the timing: otherwise each run's rename frees the previous run's file (about 1 s per 3 GB on a
+# discard-mounted ext4), a cost of the benchmark's reuse of one name, not of the run.
 set -eu
 rounds=$1
 out=$2
@@ -31,6 +33,7 @@ times=$(mktemp)
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for ((r = 0; r < rounds; r++)); do
   for i in "${!cmds[@]}"; do
+    rm -f "$out"
     /usr/bin/time -f "${labels[$i]} %e %U %S %M" -a -o "$times" \
       bash -c "${cmds[$i]} -o $(printf '%q' "$out") --stats none" > /dev/null
   done
