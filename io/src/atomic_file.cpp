@@ -27,6 +27,8 @@ std::string error_text(int err) {
 // Writes of at least this many bytes are split into kPiece pieces written by the file's threads.
 constexpr std::size_t kParallelBytes = std::size_t{16} << 20;
 constexpr std::size_t kPiece = std::size_t{8} << 20;
+// A run of blocks (write_all) of at least this many bytes is written on the file's threads.
+constexpr std::size_t kParallelBlocksBytes = std::size_t{4} << 20;
 // Write-back of the file's pages is started once this many bytes have been written since the
 // last start, so the disk works while later bytes are still being written and commit()'s fsync
 // waits only for the tail.
@@ -156,6 +158,43 @@ void AtomicFile::write(const void* data, std::size_t size) {
     }
   }
   buffer_.append(p, size);
+}
+
+void AtomicFile::write_all(const std::string* blocks, std::size_t n) {
+  if (fd_ < 0 || committed_) throw OutputError(path_ + ": write after close");
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) total += blocks[i].size();
+  if (threads_ <= 1 || total < kParallelBlocksBytes || n < 2) {
+    for (std::size_t i = 0; i < n; ++i) write(blocks[i].data(), blocks[i].size());
+    return;
+  }
+  flush();
+  // Block i at offset_ + (the sizes before it), blocks i = t, t + threads, ... on thread t.
+  std::vector<std::uint64_t> at(n);
+  for (std::size_t i = 0, sum = 0; i < n; sum += blocks[i].size(), ++i) at[i] = offset_ + sum;
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(threads_, n));
+  std::vector<int> errors(threads, 0);
+  auto work = [&](unsigned t) {
+    for (std::size_t i = t; i < n; i += threads)
+      if (!pwrite_all(fd_, blocks[i].data(), blocks[i].size(), at[i])) {
+        errors[t] = errno;
+        return;
+      }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (int e : errors)
+    if (e) {
+      errno = e;
+      fail("write failed");
+    }
+  offset_ += total;
+  if (fsync_ && offset_ - written_back_ >= kWritebackBytes) {
+    start_writeback(fd_, written_back_, offset_ - written_back_);
+    written_back_ = offset_;
+  }
 }
 
 void AtomicFile::append_file(int fd, std::uint64_t size) {

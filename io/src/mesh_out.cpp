@@ -17,8 +17,21 @@ Out::Out(const std::string& path, const WriteOptions& options) {
 }
 
 void write_blocks(Out& out, std::uint64_t count, const WriteOptions& o, const EncodeItems& encode) {
-  encode_in_blocks(count, kBlockItems, thread_count(o), encode,
-                   [&](const std::string& block) { out.bytes(block); });
+  encode_in_windows(
+      count, kBlockItems, thread_count(o), encode,
+      [&](const std::vector<std::string>& blocks, std::size_t n) { out.blocks(blocks, n); });
+}
+
+void Out::blocks(const std::vector<std::string>& blocks, std::size_t n) {
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) total += blocks[i].size();
+  if (!file_ || total <= kSize - used_) {
+    for (std::size_t i = 0; i < n; ++i) bytes(blocks[i]);
+    return;
+  }
+  flush();
+  file_->write_all(blocks.data(), n);
+  pos_ += total;
 }
 
 void Out::write_out(const char* data, std::size_t size) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "parallel_blocks.h"
 #include "tptd/io/atomic_file.h"
@@ -69,6 +70,8 @@ class Out {
   void bytes(const void* data, std::size_t size) {
     *this << std::string_view(static_cast<const char*>(data), size);
   }
+  // blocks[0, n) in order, after what is buffered (on the AtomicFile's threads when large).
+  void blocks(const std::vector<std::string>& blocks, std::size_t n);
   // The whole content of a spool file, after what is buffered (spool_file.h).
   void spool(SpoolFile& file);
   // The offset in the file of the next byte.

@@ -9,14 +9,22 @@ namespace tptd::io::detail {
 
 void encode_in_blocks(std::uint64_t count, std::uint64_t block_items, unsigned threads,
                       const EncodeItems& encode, const BlockSink& sink) {
+  encode_in_windows(count, block_items, threads, encode,
+                    [&](const std::vector<std::string>& blocks, std::size_t n) {
+                      for (std::size_t i = 0; i < n; ++i) sink(blocks[i]);
+                    });
+}
+
+void encode_in_windows(std::uint64_t count, std::uint64_t block_items, unsigned threads,
+                       const EncodeItems& encode, const WindowSink& sink) {
   if (count == 0) return;
   const std::uint64_t blocks = (count + block_items - 1) / block_items;
   if (threads <= 1 || blocks == 1) {
-    std::string out;
+    std::vector<std::string> out(1);
     for (std::uint64_t b = 0; b < blocks; ++b) {
-      out.clear();
-      encode(b * block_items, std::min(count, (b + 1) * block_items), out);
-      sink(out);
+      out[0].clear();
+      encode(b * block_items, std::min(count, (b + 1) * block_items), out[0]);
+      sink(out, 1);
     }
     return;
   }
@@ -43,7 +51,7 @@ void encode_in_blocks(std::uint64_t count, std::uint64_t block_items, unsigned t
     for (auto& th : pool) th.join();
     for (auto& e : errors)
       if (e) std::rethrow_exception(e);
-    for (std::uint64_t i = 0; i < n; ++i) sink(encoded[i]);
+    sink(encoded, static_cast<std::size_t>(n));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "io_test_util.h"
 #include "tptd/io/atomic_file.h"
@@ -62,6 +63,27 @@ TEST(ParallelWrite, LargeWritesOnAnyThreadCountGiveTheBytesInOrder) {
   }
 }
 
+TEST(ParallelWrite, RunsOfBlocksOnAnyThreadCountGiveTheBlocksInOrder) {
+  // Blocks of uneven sizes (as text blocks are), 9 MB in all: written on the file's threads.
+  std::vector<std::string> blocks;
+  std::string expected = "head";
+  for (unsigned i = 0; i < 11; ++i) {
+    blocks.push_back(random_bytes((i % 4 + 1) * 200000 + 8 * i, 10 + i));
+    expected += blocks.back();
+  }
+  expected += "tail";
+  TempDir dir;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    const std::string path = dir.file("b" + std::to_string(threads));
+    AtomicFile f(path, threads);
+    f.write("head");
+    f.write_all(blocks.data(), blocks.size());
+    f.write("tail");
+    f.commit();
+    EXPECT_TRUE(read_bytes(path) == expected) << threads << " threads";
+  }
+}
+
 TEST(ParallelWrite, FailingPieceIsOutputErrorAndLeavesTheOldFile) {
   // RLIMIT_FSIZE at 20 MiB: the pieces past it fail (EFBIG) on whichever thread writes them.
   TempDir dir;
@@ -87,6 +109,23 @@ TEST(ParallelWrite, FailingPieceIsOutputErrorAndLeavesTheOldFile) {
   EXPECT_EQ(message.rfind(path + ": write failed", 0), 0u) << message;
   EXPECT_EQ(read_bytes(path), "old contents");
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"m.bin"});
+}
+
+TEST(ParallelWrite, EncodedFormatsOfALargeMeshAreTheSameOnOneAndTwoThreads) {
+  // 600 k tets: the encoded sections go out in windows of blocks of several MB.
+  const TetMesh m = chain_of_tets(600000);
+  TempDir dir;
+  WriteOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  for (const char* name : {"m.msh", "m.mesh"}) {
+    const TetFormat format = tet_format_for(name);
+    write_tet_mesh(dir.file(std::string("1") + name), m, format, one);
+    write_tet_mesh(dir.file(std::string("2") + name), m, format, two);
+    const std::string a = read_bytes(dir.file(std::string("1") + name));
+    EXPECT_GT(a.size(), 20u << 20) << name;
+    EXPECT_TRUE(a == read_bytes(dir.file(std::string("2") + name))) << name;
+  }
 }
 
 TEST(ParallelWrite, VtuOfALargeMeshIsTheSameOnOneAndTwoThreads) {

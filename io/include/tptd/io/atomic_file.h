@@ -31,6 +31,8 @@ class AtomicFile {
   // @param[in] data, size  size bytes at data; after commit() or a failure: OutputError
   void write(const void* data, std::size_t size);  // buffered; throws OutputError
   void write(std::string_view text) { write(text.data(), text.size()); }
+  // blocks[0, n) in order, as n write()s would; written on the file's threads when large.
+  void write_all(const std::string* blocks, std::size_t n);
   // Appends bytes [0, size) of the open file `fd` (copy_file_range, else read and write through
   // a bounded buffer). A failure is an OutputError as for write().
   void append_file(int fd, std::uint64_t size);
