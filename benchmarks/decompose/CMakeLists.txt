@@ -1,2 +1,2 @@
 add_executable(tptd_bench_decompose decompose_benchmark.cpp)
-target_link_libraries(tptd_bench_decompose PRIVATE tptd_core benchmark::benchmark)
+target_link_libraries(tptd_bench_decompose PRIVATE tptd_core tptd_io benchmark::benchmark)

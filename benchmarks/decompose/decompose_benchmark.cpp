@@ -6,6 +6,11 @@
 // same run (each iteration decomposes all 4096 random cells once, so the cases are weighted exactly
 // as they occur in that set; "time/cell" is the CPU time per cell in seconds).
 //
+// TPTD / 6-fold on the cells of a real volume: BM_Ch2Cells/tptd against BM_Ch2Cells/6fold, the
+// cells of ch2 (mricron-data) that meet [80.1, inf), every k-th of them (65,536 in all, so the
+// cases are weighted as they occur in ch2), TPTD as the volume sweep runs it (the exact
+// saddle-free test, then the saddles and the case only where it fails).
+//
 // Each decomposition runs in a noinline function (*_one below), so that callgrind can count the
 // instructions of exactly the decompositions (benchmarks/decompose/callgrind_profile.sh):
 //   valgrind --tool=callgrind --toggle-collect='*tptd_one*' build/benchmarks/decompose/
@@ -13,11 +18,17 @@
 // (Ir per cell = the collected Ir / (4096 x the iterations printed)).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include "tptd/five_fold.h"
+#include "tptd/io/read_volume.h"
 #include "tptd/saddles.h"
 #include "tptd/six_fold.h"
 #include "tptd/std_single.h"
@@ -168,6 +179,64 @@ void BM_AllCaseCells(benchmark::State& st) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_AllCaseCells)->ArgName("case")->DenseRange(1, 5);
+
+// Every k-th cell of ch2 that meets [80.1, inf) (its largest corner >= 80.1), 65,536 cells; empty
+// when mricron-data is not installed.
+std::vector<Cell> ch2_cells() {
+  const std::string path = "/usr/share/mricron/templates/ch2.nii.gz";
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return {};
+  const Volume v = io::read_volume(path);
+  std::vector<Cell> met;
+  for (std::size_t k = 0; k + 1 < v.dims[2]; ++k)
+    for (std::size_t j = 0; j + 1 < v.dims[1]; ++j)
+      for (std::size_t i = 0; i + 1 < v.dims[0]; ++i) {
+        Cell c;
+        double max = -INFINITY;
+        for (int q = 0; q < 8; ++q) {
+          c.values[q] = v.at(i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1));
+          max = std::max(max, c.values[q]);
+        }
+        if (max >= 80.1) met.push_back(c);
+      }
+  const std::size_t want = 65536, stride = std::max<std::size_t>(1, met.size() / want);
+  std::vector<Cell> cells;
+  for (std::size_t n = 0; n < met.size() && cells.size() < want; n += stride)
+    cells.push_back(met[n]);
+  return cells;
+}
+
+[[gnu::noinline]] void tptd_as_sweep_one(const Cell& c, Decomposition& d) {
+  if (cell_has_no_saddles(c)) {
+    decompose_six_fold(c, d);
+    return;
+  }
+  tptd_one(c, d);
+}
+
+// Arg 0: the 6-fold; 1: TPTD as the sweep runs it. Every sampled cell of ch2 once per iteration.
+void BM_Ch2Cells(benchmark::State& st) {
+  static const std::vector<Cell> cells = ch2_cells();
+  if (cells.empty()) {
+    st.SkipWithError("ch2.nii.gz (mricron-data) is not installed");
+    return;
+  }
+  const bool tptd = st.range(0) == 1;
+  Decomposition d;
+  for (auto _ : st) {
+    for (const Cell& c : cells) {
+      if (tptd)
+        tptd_as_sweep_one(c, d);
+      else
+        six_fold_one(c, d);
+      benchmark::DoNotOptimize(d.tets.data());
+    }
+  }
+  st.counters["time/cell"] =
+      benchmark::Counter(double(st.iterations()) * double(cells.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Ch2Cells)->ArgName("tptd")->Arg(0)->Arg(1);
 
 }  // namespace
 
