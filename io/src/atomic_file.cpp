@@ -1,4 +1,5 @@
 #include "tptd/io/atomic_file.h"
+#include "fsync_file.h"
 #include "io_internal.h"
 
 #include <fcntl.h>
@@ -9,15 +10,50 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <thread>
+#include <vector>
 
 namespace tptd::io {
 
 namespace {
 
 std::atomic<unsigned> g_counter{0};
+std::atomic<std::uint64_t> g_fsync_calls{0};
 
 std::string error_text(int err) {
   return std::strerror(err);
+}
+
+// Writes of at least this many bytes are split into kPiece pieces written by the file's threads.
+constexpr std::size_t kParallelBytes = std::size_t{16} << 20;
+constexpr std::size_t kPiece = std::size_t{8} << 20;
+// A run of blocks (write_all) of at least this many bytes is written on the file's threads.
+constexpr std::size_t kParallelBlocksBytes = std::size_t{4} << 20;
+// Write-back of the file's pages is started once this many bytes have been written since the
+// last start, so the disk works while later bytes are still being written and commit()'s fsync
+// waits only for the tail.
+constexpr std::uint64_t kWritebackBytes = std::uint64_t{32} << 20;
+
+// Bytes [0, size) of data at `offset` of fd; false with errno set on failure.
+bool pwrite_all(int fd, const char* data, std::size_t size, std::uint64_t offset) {
+  std::size_t done = 0;
+  while (done < size) {
+    errno = 0;
+    const ssize_t w = ::pwrite(fd, data + done, size - done, static_cast<off_t>(offset + done));
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      if (w == 0) errno = ENOSPC;
+      return false;
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+// A hint only (no error is reported: fsync at commit reports any).
+void start_writeback(int fd, std::uint64_t offset, std::uint64_t size) {
+  ::sync_file_range(fd, static_cast<off64_t>(offset), static_cast<off64_t>(size),
+                    SYNC_FILE_RANGE_WRITE);
 }
 
 std::string directory_of(const std::string& path) {
@@ -29,7 +65,8 @@ std::string directory_of(const std::string& path) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+AtomicFile::AtomicFile(std::string path, unsigned threads, bool fsync)
+    : path_(std::move(path)), threads_(std::max(1u, threads)), fsync_(fsync) {
   if (path_.empty()) throw OutputError(": empty output path");
   if (path_.back() == '/') throw OutputError(path_ + ": is a directory");
   struct stat st;
@@ -68,13 +105,40 @@ void AtomicFile::fail(const std::string& what) {
 }
 
 void AtomicFile::write_through(const char* data, std::size_t size) {
-  std::size_t done = 0;
-  while (done < size) {
-    errno = 0;
-    const ssize_t w = ::write(fd_, data + done, size - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) fail("write failed");
-    done += static_cast<std::size_t>(w);
+  if (threads_ > 1 && size >= kParallelBytes) {
+    // Pieces p = t, t + threads, ... on thread t: the bytes and their offsets do not depend on
+    // the thread count. Each piece's write-back starts as soon as it is written.
+    const std::size_t pieces = (size + kPiece - 1) / kPiece;
+    const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(threads_, pieces));
+    std::vector<int> errors(threads, 0);
+    auto work = [&](unsigned t) {
+      for (std::size_t p = t; p < pieces; p += threads) {
+        const std::size_t at = p * kPiece, n = std::min(kPiece, size - at);
+        if (!pwrite_all(fd_, data + at, n, offset_ + at)) {
+          errors[t] = errno;
+          return;
+        }
+        if (fsync_) start_writeback(fd_, offset_ + at, n);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (auto& th : pool) th.join();
+    for (int e : errors)
+      if (e) {
+        errno = e;
+        fail("write failed");
+      }
+    offset_ += size;
+    written_back_ = offset_;
+    return;
+  }
+  if (!pwrite_all(fd_, data, size, offset_)) fail("write failed");
+  offset_ += size;
+  if (fsync_ && offset_ - written_back_ >= kWritebackBytes) {
+    start_writeback(fd_, written_back_, offset_ - written_back_);
+    written_back_ = offset_;
   }
 }
 
@@ -96,6 +160,43 @@ void AtomicFile::write(const void* data, std::size_t size) {
   buffer_.append(p, size);
 }
 
+void AtomicFile::write_all(const std::string* blocks, std::size_t n) {
+  if (fd_ < 0 || committed_) throw OutputError(path_ + ": write after close");
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) total += blocks[i].size();
+  if (threads_ <= 1 || total < kParallelBlocksBytes || n < 2) {
+    for (std::size_t i = 0; i < n; ++i) write(blocks[i].data(), blocks[i].size());
+    return;
+  }
+  flush();
+  // Block i at offset_ + (the sizes before it), blocks i = t, t + threads, ... on thread t.
+  std::vector<std::uint64_t> at(n);
+  for (std::size_t i = 0, sum = 0; i < n; sum += blocks[i].size(), ++i) at[i] = offset_ + sum;
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(threads_, n));
+  std::vector<int> errors(threads, 0);
+  auto work = [&](unsigned t) {
+    for (std::size_t i = t; i < n; i += threads)
+      if (!pwrite_all(fd_, blocks[i].data(), blocks[i].size(), at[i])) {
+        errors[t] = errno;
+        return;
+      }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (int e : errors)
+    if (e) {
+      errno = e;
+      fail("write failed");
+    }
+  offset_ += total;
+  if (fsync_ && offset_ - written_back_ >= kWritebackBytes) {
+    start_writeback(fd_, written_back_, offset_ - written_back_);
+    written_back_ = offset_;
+  }
+}
+
 void AtomicFile::append_file(int fd, std::uint64_t size) {
   if (fd_ < 0 || committed_) throw OutputError(path_ + ": write after close");
   flush();
@@ -106,8 +207,12 @@ void AtomicFile::append_file(int fd, std::uint64_t size) {
         static_cast<std::size_t>(std::min<std::uint64_t>(size - in, std::uint64_t{1} << 30));
     if (kernel_copy) {
       errno = 0;
-      const ssize_t n = ::copy_file_range(fd, &in, fd_, nullptr, chunk, 0);
-      if (n > 0) continue;
+      loff_t out = static_cast<loff_t>(offset_);
+      const ssize_t n = ::copy_file_range(fd, &in, fd_, &out, chunk, 0);
+      if (n > 0) {
+        offset_ = static_cast<std::uint64_t>(out);
+        continue;
+      }
       if (n < 0 && errno == EINTR) continue;
       if (n < 0 && detail::copy_file_range_unsupported(errno)) {
         kernel_copy = false;  // not between these files: copy through a buffer
@@ -129,8 +234,7 @@ void AtomicFile::append_file(int fd, std::uint64_t size) {
 void AtomicFile::commit() {
   if (fd_ < 0 || committed_) throw OutputError(path_ + ": commit after close");
   flush();
-  errno = 0;
-  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("fsync failed");
+  if (fsync_ && !detail::fsync_file(fd_)) fail("fsync failed");
   errno = 0;
   const int rc = ::close(fd_);
   fd_ = -1;
@@ -141,10 +245,24 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-void write_file_atomically(const std::string& path, std::string_view contents) {
-  AtomicFile file(path);
+void write_file_atomically(const std::string& path, std::string_view contents, bool fsync) {
+  AtomicFile file(path, 1, fsync);
   file.write(contents);
   file.commit();
+}
+
+namespace detail {
+
+bool fsync_file(int fd) {
+  ++g_fsync_calls;
+  errno = 0;
+  return ::fsync(fd) == 0 || errno == EINVAL || errno == EROFS;
+}
+
+}  // namespace detail
+
+std::uint64_t fsync_calls() {
+  return g_fsync_calls.load();
 }
 
 void check_output_writable(const std::string& path) {
