@@ -22,13 +22,36 @@ void tptd_case_v_two_pyramids(const CellSaddles& s, DecompositionBuilder& b);
 // (v)'s quads").
 void add_diamond(DecompositionBuilder& b, int axis);
 int diamond_reference_match(const DecompositionBuilder& b, int axis);
+// add_diamond when diamond_reference_match(b, axis) > 0, with the tets' reference signs (the same
+// tets: every exact double sign is then the reference's).
+void add_diamond_with_reference_signs(DecompositionBuilder& b, int axis);
 
 // Case (iv)'s "corner stars and a cone" fallback (docs/decomposition.md): the diamond's stars of a
 // corner set, added to b's tets, with the triangles bounding the rest of the cube; the rest coned
 // from an apex; and whether coning it from a corner apex gives a flat tet (so cannot tile).
 void add_corner_stars(DecompositionBuilder& b, unsigned corners,
                       std::vector<std::array<int, 3>>& rest);
+// The same, with opposite[i] the fourth vertex of the star tet bounded by rest[i] (-1 for a
+// triangle on a cube face).
+void add_corner_stars(DecompositionBuilder& b, unsigned corners,
+                      std::vector<std::array<int, 3>>& rest, std::vector<int>* opposite);
+// False if coning `rest` from `apex` certainly does not tile: a tet would be flat, or a rest
+// triangle would have the apex on the same side as its star tet's fourth vertex (both tets
+// positive, the triangle would get the same induced orientation twice, which tets_tile_cube
+// rejects). Exact signs at the double positions.
+bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         const std::vector<int>& opposite, int apex);
+// The same in two steps: the sides of the star tets (sides[i]: exact double sign of (opposite[i],
+// rest[i]), 0 for a face triangle), once per corner set; then per apex, which also gives the sign
+// of each cone tet (apex, rest[i]) for cone_rest_with_signs (the tets cone_rest would add).
+void star_sides(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                const std::vector<int>& opposite, std::vector<signed char>& sides);
+bool cone_sides_may_tile(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                         const std::vector<int>& opposite, const std::vector<signed char>& sides,
+                         int apex, std::vector<signed char>& cone_signs);
 void cone_rest(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest, int apex);
+void cone_rest_with_signs(DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
+                          int apex, const std::vector<signed char>& cone_signs);
 bool corner_cone_is_flat(const DecompositionBuilder& b, const std::vector<std::array<int, 3>>& rest,
                          int apex);
 
