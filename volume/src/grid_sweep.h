@@ -9,6 +9,7 @@
 //
 // Order: cells x fastest, then y, then z; vertices in order of first use. The parallel overload
 // gives the same mesh, byte for byte, for any thread count.
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -31,7 +32,11 @@ struct Parallel {
   unsigned threads = 1;  // 0: std::thread::hardware_concurrency(); at most one per layer
   // Called from the calling thread with the fraction of cells done, at most every ~0.1 s.
   const std::function<void(double)>* progress = nullptr;
+  std::size_t chunks = 0;  // 0: chunk_count(threads, layers); at most one per layer
 };
+
+// The number of chunks a sweep of `layers` layers on `threads` threads is split into.
+std::size_t chunk_count(unsigned threads, std::size_t layers);
 
 // Every cell of `layers`, in order, into `mesh` (empty) through `vertices` (a worker's, reused
 // from chunk to chunk); adds the cells of each finished layer to `cells_done`.
@@ -40,15 +45,19 @@ void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers, Chun
                    ChunkMesh& mesh, std::atomic<std::uint64_t>& cells_done, Sequential) {
   const std::size_t nx = volume.dims[0], ny = volume.dims[1];
   vertices.begin_chunk(mesh, layers.begin, layers.end);
+  const std::size_t last = layers.begin + (mesh.reserve_layers ? mesh.reserve_layers : 0);
+  MeshSizes before = sizes_of(mesh), densest;
   for (std::size_t k = layers.begin; k < layers.end; ++k) {
     vertices.begin_layer(k);
     for (std::size_t j = 0; j + 1 < ny; ++j)
       for (std::size_t i = 0; i + 1 < nx; ++i) f(i, j, k, vertices);
     vertices.end_layer();
     cells_done.fetch_add((nx - 1) * (ny - 1), std::memory_order_relaxed);
-    const std::size_t target =
-        mesh.reserve_layers ? mesh.reserve_layers : layers.end - layers.begin;
-    reserve_scaled(mesh, double(target) / double(k + 1 - layers.begin));
+    const MeshSizes now = sizes_of(mesh);
+    densest = max_of(densest,
+                     {now.points - before.points, now.tets - before.tets, now.tris - before.tris});
+    before = now;
+    reserve_ahead(mesh, densest, std::max(last, layers.end) - (k + 1));
   }
   vertices.end_chunk();
 }
@@ -57,8 +66,9 @@ void for_each_cell(CellFunctor& f, const Volume& volume, LayerRange layers, Chun
 using ChunkSweep = std::function<void(LayerRange, ChunkMesh&, std::atomic<std::uint64_t>&)>;
 
 // The parallel engine: the cell layers of `layers` split into chunks, taken in order by
-// `parallel.threads` workers (each made by make_sweep on its own thread), joined in order into
-// `merger` by the calling thread while the workers go on. Adds to `stats` the cells, the cell
+// `parallel.threads` workers (each made by make_sweep on its own thread) and joined in order into
+// `merger` by the worker that finishes a chunk the merge is waiting for, while the others go on;
+// the calling thread only waits (and reports progress). Adds to `stats` the cells, the cell
 // counts, the two times and sets the threads; vertices, tets and triangles are the caller's.
 // Rethrows a worker's exception.
 void sweep_chunks(const Volume& volume, LayerRange layers,
