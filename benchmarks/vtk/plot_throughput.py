@@ -134,6 +134,8 @@ def markdown(med, volumes, bounds):
         for t in threads_of(med):
             ours = {s: med.get((vol, "tptd", s, t)) for s, _ in OURS}
             vt = {p: med.get((vol, "vtk", p, t)) for p, _ in VTKS}
+            if not any(ours.values()) and not any(vt.values()):
+                continue  # not run at this thread count
             r = ratio(med, vol, t)
             tets = f"{ours['tptd']['tets']:,}" if ours["tptd"] else "-"
             lines.append(

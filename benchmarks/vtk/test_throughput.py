@@ -46,6 +46,21 @@ def test_ratio_is_tptd_median_rate_over_the_better_vtk_pipeline(tmp_path):
     assert "| 10.0x | **not met** |" in plot_throughput.markdown(med, volumes, {"v": ("0", "inf")})
 
 
+def test_a_volume_not_run_at_a_thread_count_gets_no_row_there(tmp_path):
+    # v at 1 and 2 threads, w at 1 thread only: three rows, none for w at 2 threads.
+    p = tmp_path / "t.csv"
+    rows = [row("tptd", "tptd", 100, 1.0, 1.0, threads=t) for t in (1, 2)]
+    rows += [row("vtk", "B", 50, 10.0, 10.0, threads=t) for t in (1, 2)]
+    rows += [dict(r, volume="w") for r in rows if r["threads"] == 1]
+    write_csv(p, rows)
+    med, volumes, _ = plot_throughput.load(str(p))
+    table = plot_throughput.markdown(med, volumes, {"v": ("0", "inf"), "w": ("0", "inf")})
+    body = [line for line in table.splitlines()[2:] if line]
+    assert [line.split(" | ")[0] + " | " + line.split(" | ")[2] for line in body] == [
+        "| v | 1", "| v | 2", "| w | 1"]
+    assert "nan" not in table
+
+
 def test_runs_of_one_job_with_different_tet_counts_are_refused(tmp_path):
     p = tmp_path / "t.csv"
     write_csv(p, [row("tptd", "tptd", 10, 1.0, 1.0), row("tptd", "tptd", 11, 1.0, 1.0)])
