@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "exact_predicates.h"
+#include "small_integer_cell.h"
 
 namespace tptd {
 namespace {
@@ -107,7 +108,8 @@ BodySaddles body_saddles(const Cell& cell) {
     return out;
   }
   int exponent = 0;
-  const auto c = trilinear_coefficients(normalized_cell(cell, &exponent));
+  const Cell normalized = normalized_cell(cell, &exponent);
+  const auto c = trilinear_coefficients(normalized);
   const double h = c.cxyz;
   const double bilinear_scale = std::max({std::abs(c.cxy), std::abs(c.cyz), std::abs(c.cxz)});
   // closed[i]: the closed form's root i (0: m + (s/P, s/Q, s/R), 1: m - (...)), if double gives it.
@@ -118,8 +120,12 @@ BodySaddles body_saddles(const Cell& cell) {
     // x = m_x + sigma s / P = -cyz/h - sigma sign(A) sqrt(-B C / A) / |h| (and cyclically) with
     // A = bx h, B = by h, C = bz h, which cancel badly in near-degenerate cells (the decimal cell
     // 0.1 0.7 0.3 -0.6 0.2 -0.4 0 0.9 has A ~ 1e-16): they are evaluated to a few ulps.
-    const Cell normalized = normalized_cell(cell, &exponent);
-    const auto abc = detail::body_saddle_abc(normalized);
+    // A small integer cell's A, B, C (scaled by a power of two) are integers below 2^38 times that
+    // power: exact in double, the value body_saddle_abc's filter would return.
+    const auto abc = detail::is_small_integer_cell(cell)
+                         ? std::array<double, 3>{c.cx * h - c.cxy * c.cxz, c.cy * h - c.cxy * c.cyz,
+                                                 c.cz * h - c.cxz * c.cyz}
+                         : detail::body_saddle_abc(normalized);
     const Point3 m{-c.cyz / h, -c.cxz / h, -c.cxy / h};
     const double A = abc[0], B = abc[1], C = abc[2];
     if (A != 0 && B != 0 && C != 0) {

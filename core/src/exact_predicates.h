@@ -37,6 +37,7 @@ class FaceSaddleOrder {
  private:
   Cell normalized_;
   std::array<double, 6> n_{}, n_err_{}, d_{}, d_err_{};
+  bool small_integer_ = false;  // n_ and d_ exact, compared in double (face_saddle_order.cpp)
 };
 
 enum class RootPlace : unsigned char { none, inside, on_boundary, outside };

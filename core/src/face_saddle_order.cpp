@@ -4,6 +4,7 @@
 // 0.425) but differ exactly, and the double order took the wrong one.
 #include "exact_cell_polynomials.h"
 #include "exact_predicates.h"
+#include "small_integer_cell.h"
 
 namespace tptd::detail {
 
@@ -17,7 +18,17 @@ int compare_face_saddle_values(const Cell& cell, int face_a, int face_b, bool ex
   return exact ? exact_only(normalized, predicate) : filtered(normalized, predicate);
 }
 
+// A small integer cell (small_integer_cell.h) in plain double: |n| <= 2^33, |d| <= 2^18, so
+// n_a d_b - n_b d_a is an integer below 2^52 in magnitude and every operation on it is exact.
 FaceSaddleOrder::FaceSaddleOrder(const Cell& cell) {
+  if (is_small_integer_cell(cell)) {
+    small_integer_ = true;
+    for (int f = 0; f < 6; ++f) {
+      const RootValue<double> r = face_saddle_root_value_of<double>(cell.values, f);
+      n_[f] = r.a, d_[f] = r.q;
+    }
+    return;
+  }
   normalized_ = exactly_scaled_cell(cell);
   for (int f = 0; f < 6; ++f) {
     const RootValue<Bounded> r = face_saddle_root_value_of<Bounded>(normalized_.values, f);
@@ -26,6 +37,11 @@ FaceSaddleOrder::FaceSaddleOrder(const Cell& cell) {
 }
 
 int FaceSaddleOrder::compare(int face_a, int face_b) const {
+  if (small_integer_) {
+    auto sign = [](double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; };
+    return sign(n_[face_a] * d_[face_b] - n_[face_b] * d_[face_a]) * sign(d_[face_a]) *
+           sign(d_[face_b]);
+  }
   const RootValue<Bounded> x{
       {n_[face_a], n_err_[face_a]}, Bounded(0.0), {d_[face_a], d_err_[face_a]}};
   const RootValue<Bounded> y{
