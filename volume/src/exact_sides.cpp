@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "tptd/cube.h"
@@ -68,6 +69,24 @@ int sign_from_range(const Cell& cell, const CellDecomposition& dec, int t, doubl
   return w < lo ? 1 : w > hi ? -1 : 0;
 }
 
+// sign(n / d - w) of face f's saddle value n / d (n = g00 g11 - g10 g01, d = g00 + g11 - g10 - g01,
+// d != 0, else 0) when the face's four values are integers with |g| <= 2^26, else 0 (not known this way).
+// Then n (|n| <= 2^53) and d are exact in double, and fma(-w, d, n) is n - w d rounded once: as w d
+// is a multiple of 2^-1074, so is n - w d, and rounding keeps its sign, zero included (an
+// overflow to infinity too). w finite.
+int integer_face_saddle_sign(const Cell& cell, int f, double w) {
+  const auto q = face_corners_cyclic(f);  // (0,0), (1,0), (1,1), (0,1)
+  const double g00 = cell.values[q[0]], g10 = cell.values[q[1]];
+  const double g11 = cell.values[q[2]], g01 = cell.values[q[3]];
+  for (double g : {g00, g10, g11, g01})
+    if (!(std::abs(g) <= 0x1p26) || double(std::int32_t(g)) != g) return 0;
+  const double n = g00 * g11 - g10 * g01, d = (g00 - g10) + (g11 - g01);
+  if (d == 0) return 0;
+  const double r = std::fma(-w, d, n);
+  const int sr = r > 0 ? 1 : r < 0 ? -1 : 0;
+  return d > 0 ? sr : -sr;
+}
+
 void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
           CellVertices& vertices) {
   const Decomposition& d = dec.d;
@@ -110,8 +129,12 @@ void exact_value_signs(const Cell& cell, const CellDecomposition& dec, double w,
       const double f = cell.values[v.index];
       sign[t] = static_cast<signed char>(f > w ? 1 : f < w ? -1 : 0);
     } else {
-      sign[t] = static_cast<signed char>(sign_from_range(cell, dec, int(t), w));
-      all_known = all_known && sign[t] != 0;
+      int sg = sign_from_range(cell, dec, int(t), w);
+      if (sg == 0 && v.kind == VertexKind::face_saddle && !std::isinf(w))
+        sg = integer_face_saddle_sign(cell, v.index, w);
+      sign[t] = static_cast<signed char>(sg);
+      // A zero from integer_face_saddle_sign may be an exact tie: the exact path confirms it.
+      all_known = all_known && sg != 0;
     }
   }
   if (all_known) return;
