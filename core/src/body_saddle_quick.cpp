@@ -21,6 +21,7 @@
 //    included (h == 0 is common on 8-bit data).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "exact_arithmetic.h"
 #include "exact_predicates.h"
@@ -54,12 +55,11 @@ bool no_critical_point_in_closed_cube(const Cell& cell) {
 QuickBodyNote quick_body_saddle_note(const Cell& cell) {
   const auto& f = cell.values;
   double m = 0;
-  bool integers = true;
+  bool exact = true;  // integers of magnitude <= 2^20: every quantity below is computed exactly
   for (double v : f) {
     m = std::max(m, std::abs(v));
-    integers = integers && v == std::trunc(v);
+    exact = exact && std::abs(v) <= 0x1p20 && double(std::int32_t(v)) == v;
   }
-  const bool exact = integers && m <= 0x1p20;  // every quantity below is then computed exactly
   if (!exact && !(m >= 0x1p-400 && m <= 0x1p400)) return QuickBodyNote::undecided;
   const double e2 = exact ? 0 : 10 * kU * m, eh = exact ? 0 : 32 * kU * m;
   const double eabc = exact ? 0 : 256 * kU * m * m;

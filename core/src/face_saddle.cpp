@@ -41,11 +41,13 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   const double lo_main = std::min(g00, g11), hi_main = std::max(g00, g11);
   const double lo_anti = std::min(g10, g01), hi_anti = std::max(g10, g01);
   const bool separated = lo_main > hi_anti || hi_main < lo_anti;
-  bool separated_by_ties = false, touching = false;
-  if (!separated) {
+  const bool touching = !separated && (lo_main >= hi_anti || hi_main <= lo_anti);
+  bool separated_by_ties = false;
+  if (touching) {
     // Touching diagonals (the critical point on the face's boundary, on an edge of two equal
     // values): ties are broken by corner number, i.e. by global sample order, which every cell
-    // sharing the face sees alike (simulation of simplicity).
+    // sharing the face sees alike (simulation of simplicity). Diagonals that neither touch nor
+    // are separated overlap strictly, which no tie-break changes.
     struct Key {
       double value;
       int corner;
@@ -57,7 +59,6 @@ FaceSaddle face_saddle(const Cell& original, int face) {
     const Key lo_m = std::min(k00, k11), hi_m = std::max(k00, k11);
     const Key lo_a = std::min(k10, k01), hi_a = std::max(k10, k01);
     separated_by_ties = hi_a < lo_m || hi_m < lo_a;
-    touching = lo_main >= hi_anti || hi_main <= lo_anti;
   }
   int exponent = 0;
   {

@@ -1,5 +1,6 @@
 #include "tptd/saddles.h"
 
+#include <algorithm>
 #include <array>
 
 #include "exact_predicates.h"
@@ -22,6 +23,12 @@ constexpr FaceCorners kFaceCorners[6] = {face_corners(0), face_corners(1), face_
 
 // The face's diagonals are separated in the order of (value, corner number).
 inline bool diagonals_separated(const std::array<double, 8>& v, const FaceCorners& c) {
+  // Without an equal value across the diagonals the order of values decides (most faces).
+  const double a = v[c.c00], b = v[c.c11], p = v[c.c10], q = v[c.c01];
+  const double lo_m = std::min(a, b), hi_m = std::max(a, b);
+  const double lo_a = std::min(p, q), hi_a = std::max(p, q);
+  if (lo_m > hi_a || hi_m < lo_a) return true;
+  if (lo_m < hi_a && hi_m > lo_a) return false;
   // a before b in the order of (value, corner number).
   auto less = [&v](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); };
   const int lo_main = less(c.c00, c.c11) ? c.c00 : c.c11;
