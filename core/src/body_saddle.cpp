@@ -107,6 +107,13 @@ BodySaddles body_saddles(const Cell& cell) {
     out.note = BodySaddleNote::zero_discriminant;
     return out;
   }
+  using detail::RootPlace;
+  if (exact.root[0] != RootPlace::inside && exact.root[1] != RootPlace::inside) {
+    // Nothing to place (most cells that get here); what the loop below would note.
+    if (exact.root[0] == RootPlace::on_boundary || exact.root[1] == RootPlace::on_boundary)
+      out.note = BodySaddleNote::on_boundary;
+    return out;
+  }
   int exponent = 0;
   const Cell normalized = normalized_cell(cell, &exponent);
   const auto c = trilinear_coefficients(normalized);

@@ -20,17 +20,19 @@ bool has_saddles(const Decomposition& d) {
   return false;
 }
 
+// The corners of each face in cyclic order (face_corners_cyclic), at compile time.
+constexpr std::array<std::array<int, 4>, 6> kFaceCycles = {
+    face_corners_cyclic(0), face_corners_cyclic(1), face_corners_cyclic(2),
+    face_corners_cyclic(3), face_corners_cyclic(4), face_corners_cyclic(5)};
+
 // [lo, hi] of face f's edges: the largest of the edges' smaller ends, the smallest of their bigger
 // ends.
 void face_edge_range(const Cell& cell, int f, double& lo, double& hi) {
-  const auto q = face_corners_cyclic(f);
-  lo = -INFINITY;
-  hi = INFINITY;
-  for (int e = 0; e < 4; ++e) {
-    const double a = cell.values[q[e]], b = cell.values[q[(e + 1) % 4]];
-    lo = std::max(lo, std::min(a, b));
-    hi = std::min(hi, std::max(a, b));
-  }
+  const auto& q = kFaceCycles[std::size_t(f)];
+  const double a = cell.values[q[0]], b = cell.values[q[1]];
+  const double c = cell.values[q[2]], d = cell.values[q[3]];
+  lo = std::max(std::max(std::min(a, b), std::min(b, c)), std::max(std::min(c, d), std::min(d, a)));
+  hi = std::min(std::min(std::max(a, b), std::max(b, c)), std::min(std::max(c, d), std::max(d, a)));
 }
 
 // sign(exact value - w) of saddle vertex t when w lies outside a range its exact value is in, else
@@ -49,8 +51,7 @@ int sign_from_range(const Cell& cell, const CellDecomposition& dec, int t, doubl
   } else if (t != dec.centre_vertex && v.index >= 0 && v.index < dec.saddles.body.count) {
     lo = -INFINITY;
     hi = INFINITY;
-    for (int f = 0; f < 6; ++f) {
-      const auto q = face_corners_cyclic(f);
+    for (const auto& q : kFaceCycles) {
       double flo = cell.values[q[0]], fhi = flo;
       for (int e = 1; e < 4; ++e) {
         flo = std::min(flo, cell.values[q[e]]);
@@ -70,12 +71,12 @@ int sign_from_range(const Cell& cell, const CellDecomposition& dec, int t, doubl
 }
 
 // sign(n / d - w) of face f's saddle value n / d (n = g00 g11 - g10 g01, d = g00 + g11 - g10 - g01,
-// d != 0, else 0) when the face's four values are integers with |g| <= 2^26, else 0 (not known this way).
-// Then n (|n| <= 2^53) and d are exact in double, and fma(-w, d, n) is n - w d rounded once: as w d
-// is a multiple of 2^-1074, so is n - w d, and rounding keeps its sign, zero included (an
+// d != 0, else 0) when the face's four values are integers with |g| <= 2^26, else 0 (not known this
+// way). Then n (|n| <= 2^53) and d are exact in double, and fma(-w, d, n) is n - w d rounded once:
+// as w d is a multiple of 2^-1074, so is n - w d, and rounding keeps its sign, zero included (an
 // overflow to infinity too). w finite.
 int integer_face_saddle_sign(const Cell& cell, int f, double w) {
-  const auto q = face_corners_cyclic(f);  // (0,0), (1,0), (1,1), (0,1)
+  const auto& q = kFaceCycles[std::size_t(f)];  // (0,0), (1,0), (1,1), (0,1)
   const double g00 = cell.values[q[0]], g10 = cell.values[q[1]];
   const double g11 = cell.values[q[2]], g01 = cell.values[q[3]];
   for (double g : {g00, g10, g11, g01})
@@ -87,6 +88,29 @@ int integer_face_saddle_sign(const Cell& cell, int f, double w) {
   return d > 0 ? sr : -sr;
 }
 
+// sign(exact value - w) of every vertex but the corners into sign[t] (corners' entries untouched):
+// from the ranges and the integer face formula where they decide, else from the exact path.
+void saddle_signs(const Cell& cell, const CellDecomposition& dec, double w, signed char* sign) {
+  const Decomposition& d = dec.d;
+  const std::size_t n = d.vertices.size();
+  bool all_known = true;
+  for (std::size_t t = 0; t < n; ++t) {
+    const Vertex& v = d.vertices[t];
+    if (v.kind == VertexKind::corner) continue;
+    int sg = sign_from_range(cell, dec, int(t), w);
+    if (sg == 0 && v.kind == VertexKind::face_saddle && !std::isinf(w))
+      sg = integer_face_saddle_sign(cell, v.index, w);
+    sign[t] = static_cast<signed char>(sg);
+    // A zero from integer_face_saddle_sign may be an exact tie: the exact path confirms it.
+    all_known = all_known && sg != 0;
+  }
+  if (all_known) return;
+  const std::vector<signed char> exact =
+      detail::vertex_value_signs(cell, dec.saddles, d, w, dec.centre_vertex);
+  for (std::size_t t = 0; t < n; ++t)
+    if (d.vertices[t].kind != VertexKind::corner) sign[t] = exact[t];
+}
+
 void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
           CellVertices& vertices) {
   const Decomposition& d = dec.d;
@@ -94,7 +118,7 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
   std::array<signed char, 32> small;
   std::vector<signed char> large(n > small.size() ? n : 0);
   signed char* sign = n > small.size() ? large.data() : small.data();
-  exact_value_signs(cell, dec, w, sign);
+  saddle_signs(cell, dec, w, sign);
   for (std::size_t t = 0; t < n; ++t) {
     if (d.vertices[t].kind == VertexKind::corner) continue;
     const double x = vertices.value(int(t));
@@ -121,26 +145,13 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
 void exact_value_signs(const Cell& cell, const CellDecomposition& dec, double w,
                        signed char* sign) {
   const Decomposition& d = dec.d;
-  const std::size_t n = d.vertices.size();
-  bool all_known = true;
-  for (std::size_t t = 0; t < n; ++t) {
+  for (std::size_t t = 0; t < d.vertices.size(); ++t) {
     const Vertex& v = d.vertices[t];
-    if (v.kind == VertexKind::corner) {  // doubles: the comparison is exact
-      const double f = cell.values[v.index];
-      sign[t] = static_cast<signed char>(f > w ? 1 : f < w ? -1 : 0);
-    } else {
-      int sg = sign_from_range(cell, dec, int(t), w);
-      if (sg == 0 && v.kind == VertexKind::face_saddle && !std::isinf(w))
-        sg = integer_face_saddle_sign(cell, v.index, w);
-      sign[t] = static_cast<signed char>(sg);
-      // A zero from integer_face_saddle_sign may be an exact tie: the exact path confirms it.
-      all_known = all_known && sg != 0;
-    }
+    if (v.kind != VertexKind::corner) continue;
+    const double f = cell.values[v.index];  // doubles: the comparison is exact
+    sign[t] = static_cast<signed char>(f > w ? 1 : f < w ? -1 : 0);
   }
-  if (all_known) return;
-  const std::vector<signed char> exact =
-      detail::vertex_value_signs(cell, dec.saddles, d, w, dec.centre_vertex);
-  std::copy(exact.begin(), exact.end(), sign);
+  saddle_signs(cell, dec, w, sign);
 }
 
 void snap_to_exact_sides_for_march(const Cell& cell, const CellDecomposition& dec, double w,
