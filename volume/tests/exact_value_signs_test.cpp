@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
 #include "cell_policy.h"
 #include "exact_sides.h"
+#include "tptd/cube.h"
 #include "tptd/exact_vertex_signs.h"
 #include "tptd/saddles.h"
 #include "tptd/std_single.h"
@@ -64,6 +66,39 @@ TEST(ExactValueSigns, AgreeWithTheExactSignsOfEveryVertex) {
     saddle_vertices += int(dec.d.vertices.size()) - 8;
   }
   EXPECT_GT(saddle_vertices, 1000);
+}
+
+// Integer cells up to 2^26, whose face saddles take the one-fma path: levels at each face saddle's
+// exact value n / d where it is a double, and at the doubles beside it.
+TEST(ExactValueSigns, IntegerFaceSaddlesAgreeWithTheExactSigns) {
+  std::mt19937_64 rng(100);
+  std::uniform_int_distribution<int> pick(0, 2);
+  const double ranges[4] = {255, 65535, 0x1p20, 0x1p26};
+  int levels_tried = 0;
+  for (int n = 0; n < 4000; ++n) {
+    const double top = ranges[n % 4];
+    std::uniform_int_distribution<std::int64_t> value(-std::int64_t(top), std::int64_t(top));
+    Cell c;
+    for (auto& v : c.values) v = n % 8 < 4 ? double(value(rng)) : (pick(rng) - 1) * top;
+    volume::CellDecomposition dec;
+    dec.saddles = cell_saddles(c);
+    if (classify_tptd(dec.saddles.face_count, dec.saddles.body.count) == TptdCase::impossible)
+      continue;
+    decompose_tptd(c, dec.saddles, dec.d);
+    for (const Vertex& v : dec.d.vertices) {
+      if (v.kind != VertexKind::face_saddle) continue;
+      const auto q = face_corners_cyclic(v.index);
+      const double g00 = c.values[q[0]], g10 = c.values[q[1]];
+      const double g11 = c.values[q[2]], g01 = c.values[q[3]];
+      const double s = (g00 * g11 - g10 * g01) / ((g00 - g10) + (g11 - g01));
+      for (double w : {s, std::nextafter(s, INFINITY), std::nextafter(s, -INFINITY), v.value,
+                       std::floor(s), std::ceil(s)}) {
+        expect_same_signs(c, dec, w);
+        ++levels_tried;
+      }
+    }
+  }
+  EXPECT_GT(levels_tried, 1000);
 }
 
 }  // namespace
