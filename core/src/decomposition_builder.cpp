@@ -68,6 +68,11 @@ struct ConeOrientations {
 };
 constexpr ConeOrientations kConeOrientations;
 
+// face_corners_cyclic of each face, at compile time (cone_over_face runs for most tets of TPTD).
+constexpr std::array<std::array<int, 4>, 6> kFaceCycles = {
+    face_corners_cyclic(0), face_corners_cyclic(1), face_corners_cyclic(2),
+    face_corners_cyclic(3), face_corners_cyclic(4), face_corners_cyclic(5)};
+
 constexpr Vertex corner_vertex(int k) {
   return {VertexKind::corner, k, {double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1)}, 0.0};
 }
@@ -141,7 +146,7 @@ void DecompositionBuilder::add_tet(int a, int b, int c, int d) {
 }
 
 void DecompositionBuilder::cone_over_face(int apex, int face) {
-  const auto q = face_corners_cyclic(face);
+  const auto& q = kFaceCycles[std::size_t(face)];
   const int s = face_vertex_[face];
   if (position(apex)[face_axis(face)] != double(face_side(face))) {  // strictly inner side
     const ConeOrientations& o = kConeOrientations;

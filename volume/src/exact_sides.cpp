@@ -14,10 +14,11 @@ namespace {
 
 enum class Rule { march, clip };
 
+// The 8 corners come first, vertex k being corner k (decomposition.h): every other vertex is a
+// saddle or a Steiner point, and only those are snapped.
+constexpr std::size_t kCorners = 8;
 bool has_saddles(const Decomposition& d) {
-  for (const Vertex& v : d.vertices)
-    if (v.kind != VertexKind::corner) return true;
-  return false;
+  return d.vertices.size() > kCorners;
 }
 
 // The corners of each face in cyclic order (face_corners_cyclic), at compile time.
@@ -94,9 +95,8 @@ void saddle_signs(const Cell& cell, const CellDecomposition& dec, double w, sign
   const Decomposition& d = dec.d;
   const std::size_t n = d.vertices.size();
   bool all_known = true;
-  for (std::size_t t = 0; t < n; ++t) {
+  for (std::size_t t = kCorners; t < n; ++t) {
     const Vertex& v = d.vertices[t];
-    if (v.kind == VertexKind::corner) continue;
     int sg = sign_from_range(cell, dec, int(t), w);
     if (sg == 0 && v.kind == VertexKind::face_saddle && !std::isinf(w))
       sg = integer_face_saddle_sign(cell, v.index, w);
@@ -107,8 +107,7 @@ void saddle_signs(const Cell& cell, const CellDecomposition& dec, double w, sign
   if (all_known) return;
   const std::vector<signed char> exact =
       detail::vertex_value_signs(cell, dec.saddles, d, w, dec.centre_vertex);
-  for (std::size_t t = 0; t < n; ++t)
-    if (d.vertices[t].kind != VertexKind::corner) sign[t] = exact[t];
+  for (std::size_t t = kCorners; t < n; ++t) sign[t] = exact[t];
 }
 
 void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
@@ -119,8 +118,7 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
   std::vector<signed char> large(n > small.size() ? n : 0);
   signed char* sign = n > small.size() ? large.data() : small.data();
   saddle_signs(cell, dec, w, sign);
-  for (std::size_t t = 0; t < n; ++t) {
-    if (d.vertices[t].kind == VertexKind::corner) continue;
+  for (std::size_t t = kCorners; t < n; ++t) {
     const double x = vertices.value(int(t));
     const int sg = sign[t];
     double y = x;
@@ -144,11 +142,8 @@ void snap(const Cell& cell, const CellDecomposition& dec, double w, Rule rule,
 
 void exact_value_signs(const Cell& cell, const CellDecomposition& dec, double w,
                        signed char* sign) {
-  const Decomposition& d = dec.d;
-  for (std::size_t t = 0; t < d.vertices.size(); ++t) {
-    const Vertex& v = d.vertices[t];
-    if (v.kind != VertexKind::corner) continue;
-    const double f = cell.values[v.index];  // doubles: the comparison is exact
+  for (std::size_t t = 0; t < kCorners; ++t) {
+    const double f = cell.values[t];  // doubles: the comparison is exact
     sign[t] = static_cast<signed char>(f > w ? 1 : f < w ? -1 : 0);
   }
   saddle_signs(cell, dec, w, sign);
