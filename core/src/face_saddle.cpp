@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "all_face_saddles.h"
 #include "tptd/cube.h"
 
 namespace tptd {
@@ -22,10 +23,11 @@ constexpr FaceLayout layout(int face) {
 constexpr FaceLayout kFaceLayouts[6] = {layout(0), layout(1), layout(2),
                                         layout(3), layout(4), layout(5)};
 
-}  // namespace
-
-FaceSaddle face_saddle(const Cell& original, int face) {
-  const FaceLayout& L = kFaceLayouts[face];
+// Face F's saddle into s (as face_saddle), F a constant: the corners' loads have fixed offsets.
+template <int F>
+void face_saddle_into(const Cell& original, FaceSaddle& s) {
+  constexpr FaceLayout L = kFaceLayouts[F];
+  s = FaceSaddle{};
   // Every decision below compares the original values (exact). The arithmetic runs on the face's
   // four values scaled by a power of two so that the largest is in [0.5, 1): the face's own scale,
   // not the cell's, so that a face of values ~1e-308 in a cell with a 1e150 corner does not
@@ -34,7 +36,6 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   double g10 = original.values[L.c10];
   double g01 = original.values[L.c01];
   double g11 = original.values[L.c11];
-  FaceSaddle s;
   // Strictly inside exactly when the two diagonals are separated: then the four differences below
   // share one sign, which is decided without rounding (comparisons of the inputs), and d is a sum
   // of two same-signed terms, so u* and v* come out accurately in (0, 1).
@@ -77,7 +78,7 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   const double d = (g00 - g10) + (g11 - g01);
   if (d == 0) {
     s.status = FaceSaddleStatus::no_critical_point;
-    return s;
+    return;
   }
   s.u = (g00 - g01) / d;
   s.v = (g00 - g10) / d;
@@ -97,8 +98,50 @@ FaceSaddle face_saddle(const Cell& original, int face) {
              : touching                     ? FaceSaddleStatus::on_boundary
                                             : FaceSaddleStatus::outside;
   s.on_boundary_by_ties = separated_by_ties;
+}
+
+}  // namespace
+
+FaceSaddle face_saddle(const Cell& cell, int face) {
+  FaceSaddle s;
+  switch (face) {
+    case 0:
+      face_saddle_into<0>(cell, s);
+      break;
+    case 1:
+      face_saddle_into<1>(cell, s);
+      break;
+    case 2:
+      face_saddle_into<2>(cell, s);
+      break;
+    case 3:
+      face_saddle_into<3>(cell, s);
+      break;
+    case 4:
+      face_saddle_into<4>(cell, s);
+      break;
+    default:
+      face_saddle_into<5>(cell, s);
+      break;
+  }
   return s;
 }
+
+namespace detail {
+
+int all_face_saddles(const Cell& cell, std::array<FaceSaddle, 6>& faces) {
+  face_saddle_into<0>(cell, faces[0]);
+  face_saddle_into<1>(cell, faces[1]);
+  face_saddle_into<2>(cell, faces[2]);
+  face_saddle_into<3>(cell, faces[3]);
+  face_saddle_into<4>(cell, faces[4]);
+  face_saddle_into<5>(cell, faces[5]);
+  int inside = 0;
+  for (const FaceSaddle& f : faces) inside += f.inside();
+  return inside;
+}
+
+}  // namespace detail
 
 const char* to_string(FaceSaddleStatus s) {
   switch (s) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "all_face_saddles.h"
 #include "exact_predicates.h"
 
 namespace tptd {
@@ -56,10 +57,7 @@ inline bool face_diagonals_separated(const std::array<double, 8>& v) {
 
 CellSaddles cell_saddles(const Cell& cell) {
   CellSaddles s;
-  for (int f = 0; f < 6; ++f) {
-    s.face[f] = face_saddle(cell, f);
-    if (s.face[f].inside()) ++s.face_count;
-  }
+  s.face_count = detail::all_face_saddles(cell, s.face);
   s.body = body_saddles(cell);
   return s;
 }
