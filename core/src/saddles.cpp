@@ -55,10 +55,14 @@ inline bool face_diagonals_separated(const std::array<double, 8>& v) {
 
 }  // namespace
 
+void cell_saddles(const Cell& cell, CellSaddles& out) {
+  out.face_count = detail::all_face_saddles(cell, out.face);
+  out.body = body_saddles(cell);
+}
+
 CellSaddles cell_saddles(const Cell& cell) {
   CellSaddles s;
-  s.face_count = detail::all_face_saddles(cell, s.face);
-  s.body = body_saddles(cell);
+  cell_saddles(cell, s);
   return s;
 }
 

@@ -50,7 +50,7 @@ void CellPolicy::decompose(const GridCell& cell, CellDecomposition& out, VolumeS
         out.code = static_cast<std::uint8_t>(TptdCase::i);
         break;
       }
-      out.saddles = cell_saddles(c);
+      cell_saddles(c, out.saddles);
       decompose_tptd_cell(c, out, stats);
       break;
     case Scheme::std_single:
@@ -63,7 +63,7 @@ void CellPolicy::decompose(const GridCell& cell, CellDecomposition& out, VolumeS
 void CellPolicy::decompose_stratified(const GridCell& cell, CellDecomposition& out,
                                       VolumeStats& stats) const {
   const Cell& c = cell.cell;
-  out.saddles = cell_saddles(c);
+  cell_saddles(c, out.saddles);
   const Mode m = mode(cell.min, cell.max);
   if (m.kind == Mode::tptd) {
     decompose_tptd_cell(c, out, stats);

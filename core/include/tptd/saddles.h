@@ -18,6 +18,8 @@ struct CellSaddles {
 // @param[in] cell  the eight corner values, finite (not checked)
 // @return  face[f] = face_saddle(cell, f) for f = 0..5, body = body_saddles(cell), and s_f
 CellSaddles cell_saddles(const Cell& cell);
+// The same into `out` (no copy of the struct: the volume code's hot path).
+void cell_saddles(const Cell& cell, CellSaddles& out);
 
 // face_saddle(cell, face).inside(), without the saddle's arithmetic: the face's two diagonals are
 // separated in the order of (value, corner number) (face_saddle.h's rule, ties included).
