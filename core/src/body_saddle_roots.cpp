@@ -92,8 +92,8 @@ BodySaddleRoots unpack(int code) {
 
 // Small integer cells (small_integer_cell.h) in __int128, on the unscaled values (the signs are
 // those of any positive scaling). With |f| <= M = 2^16: |cx| <= 2^17, |cxy| <= 2^18, |h| <= 2^19;
-// h == 0: |det| <= 2^55, |num| < 2^55 + 2^55; else |A| <= 2^36 + 2^36 = 2^37, |E| <= 2^111, a
-// coordinate's |a| <= (2^18 + 2^19) 2^37 < 2^57, a^2 - E < 2^115: far below 2^127.
+// h == 0: |det| <= 2^55, |num| <= 3 2^53, |num - det| < 2^56; else |A| <= 2^36 + 2^36 = 2^37, |E|
+// <= 2^111, a coordinate's |a| <= (2^18 + 2^19) 2^37 < 2^57, a^2 - E < 2^115: far below 2^127.
 BodySaddleRoots body_saddle_roots(const Cell& cell) {
   if (is_small_integer_cell(cell)) return unpack(roots_code(CellPolynomials<Int128>(cell)));
   const Cell normalized = exactly_scaled_cell(cell);
