@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "all_face_saddles.h"
 #include "tptd/cube.h"
 
 namespace tptd {
@@ -22,10 +23,11 @@ constexpr FaceLayout layout(int face) {
 constexpr FaceLayout kFaceLayouts[6] = {layout(0), layout(1), layout(2),
                                         layout(3), layout(4), layout(5)};
 
-}  // namespace
-
-FaceSaddle face_saddle(const Cell& original, int face) {
-  const FaceLayout& L = kFaceLayouts[face];
+// Face F's saddle into s (as face_saddle), F a constant: the corners' loads have fixed offsets.
+template <int F>
+void face_saddle_into(const Cell& original, FaceSaddle& s) {
+  constexpr FaceLayout L = kFaceLayouts[F];
+  s = FaceSaddle{};
   // Every decision below compares the original values (exact). The arithmetic runs on the face's
   // four values scaled by a power of two so that the largest is in [0.5, 1): the face's own scale,
   // not the cell's, so that a face of values ~1e-308 in a cell with a 1e150 corner does not
@@ -34,18 +36,19 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   double g10 = original.values[L.c10];
   double g01 = original.values[L.c01];
   double g11 = original.values[L.c11];
-  FaceSaddle s;
   // Strictly inside exactly when the two diagonals are separated: then the four differences below
   // share one sign, which is decided without rounding (comparisons of the inputs), and d is a sum
   // of two same-signed terms, so u* and v* come out accurately in (0, 1).
   const double lo_main = std::min(g00, g11), hi_main = std::max(g00, g11);
   const double lo_anti = std::min(g10, g01), hi_anti = std::max(g10, g01);
   const bool separated = lo_main > hi_anti || hi_main < lo_anti;
-  bool separated_by_ties = false, touching = false;
-  if (!separated) {
+  const bool touching = !separated && (lo_main >= hi_anti || hi_main <= lo_anti);
+  bool separated_by_ties = false;
+  if (touching) {
     // Touching diagonals (the critical point on the face's boundary, on an edge of two equal
     // values): ties are broken by corner number, i.e. by global sample order, which every cell
-    // sharing the face sees alike (simulation of simplicity).
+    // sharing the face sees alike (simulation of simplicity). Diagonals that neither touch nor
+    // are separated overlap strictly, which no tie-break changes.
     struct Key {
       double value;
       int corner;
@@ -57,7 +60,6 @@ FaceSaddle face_saddle(const Cell& original, int face) {
     const Key lo_m = std::min(k00, k11), hi_m = std::max(k00, k11);
     const Key lo_a = std::min(k10, k01), hi_a = std::max(k10, k01);
     separated_by_ties = hi_a < lo_m || hi_m < lo_a;
-    touching = lo_main >= hi_anti || hi_main <= lo_anti;
   }
   int exponent = 0;
   {
@@ -76,7 +78,7 @@ FaceSaddle face_saddle(const Cell& original, int face) {
   const double d = (g00 - g10) + (g11 - g01);
   if (d == 0) {
     s.status = FaceSaddleStatus::no_critical_point;
-    return s;
+    return;
   }
   s.u = (g00 - g01) / d;
   s.v = (g00 - g10) / d;
@@ -96,8 +98,50 @@ FaceSaddle face_saddle(const Cell& original, int face) {
              : touching                     ? FaceSaddleStatus::on_boundary
                                             : FaceSaddleStatus::outside;
   s.on_boundary_by_ties = separated_by_ties;
+}
+
+}  // namespace
+
+FaceSaddle face_saddle(const Cell& cell, int face) {
+  FaceSaddle s;
+  switch (face) {
+    case 0:
+      face_saddle_into<0>(cell, s);
+      break;
+    case 1:
+      face_saddle_into<1>(cell, s);
+      break;
+    case 2:
+      face_saddle_into<2>(cell, s);
+      break;
+    case 3:
+      face_saddle_into<3>(cell, s);
+      break;
+    case 4:
+      face_saddle_into<4>(cell, s);
+      break;
+    default:
+      face_saddle_into<5>(cell, s);
+      break;
+  }
   return s;
 }
+
+namespace detail {
+
+int all_face_saddles(const Cell& cell, std::array<FaceSaddle, 6>& faces) {
+  face_saddle_into<0>(cell, faces[0]);
+  face_saddle_into<1>(cell, faces[1]);
+  face_saddle_into<2>(cell, faces[2]);
+  face_saddle_into<3>(cell, faces[3]);
+  face_saddle_into<4>(cell, faces[4]);
+  face_saddle_into<5>(cell, faces[5]);
+  int inside = 0;
+  for (const FaceSaddle& f : faces) inside += f.inside();
+  return inside;
+}
+
+}  // namespace detail
 
 const char* to_string(FaceSaddleStatus s) {
   switch (s) {
