@@ -143,17 +143,14 @@ void BM_Std(benchmark::State& st) {
 }
 BENCHMARK(BM_Std);
 
-// Every random cell once per iteration: arg 0 the 6-fold, 1 TPTD (with cell_saddles).
-void BM_AllRandomCells(benchmark::State& st) {
-  const auto cells = random_cells(kRandomCells);
-  const bool tptd = st.range(0) == 1;
+// Every cell of `cells` decomposed by `one` once per iteration; "time/cell" is the CPU time per
+// cell.
+void decompose_every_cell(benchmark::State& st, const std::vector<Cell>& cells,
+                          void (*one)(const Cell&, Decomposition&)) {
   Decomposition d;
   for (auto _ : st) {
     for (const Cell& c : cells) {
-      if (tptd)
-        tptd_one(c, d);
-      else
-        six_fold_one(c, d);
+      one(c, d);
       benchmark::DoNotOptimize(d.tets.data());
     }
   }
@@ -161,22 +158,17 @@ void BM_AllRandomCells(benchmark::State& st) {
       benchmark::Counter(double(st.iterations()) * double(cells.size()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+// Every random cell once per iteration: arg 0 the 6-fold, 1 TPTD (with cell_saddles).
+void BM_AllRandomCells(benchmark::State& st) {
+  decompose_every_cell(st, random_cells(kRandomCells), st.range(0) == 1 ? tptd_one : six_fold_one);
+}
 BENCHMARK(BM_AllRandomCells)->ArgName("tptd")->Arg(0)->Arg(1);
 
 // The 256 cells of one TPTD case (1..5), each once per iteration: every cell of the set weighs
 // the same, so per-case Ir per cell (callgrind_profile.sh) does not depend on the iteration count.
 void BM_AllCaseCells(benchmark::State& st) {
-  const auto cells = random_cells(256, int(st.range(0)));
-  Decomposition d;
-  for (auto _ : st) {
-    for (const Cell& c : cells) {
-      tptd_one(c, d);
-      benchmark::DoNotOptimize(d.tets.data());
-    }
-  }
-  st.counters["time/cell"] =
-      benchmark::Counter(double(st.iterations()) * double(cells.size()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  decompose_every_cell(st, random_cells(256, int(st.range(0))), tptd_one);
 }
 BENCHMARK(BM_AllCaseCells)->ArgName("case")->DenseRange(1, 5);
 
@@ -221,20 +213,7 @@ void BM_Ch2Cells(benchmark::State& st) {
     st.SkipWithError("ch2.nii.gz (mricron-data) is not installed");
     return;
   }
-  const bool tptd = st.range(0) == 1;
-  Decomposition d;
-  for (auto _ : st) {
-    for (const Cell& c : cells) {
-      if (tptd)
-        tptd_as_sweep_one(c, d);
-      else
-        six_fold_one(c, d);
-      benchmark::DoNotOptimize(d.tets.data());
-    }
-  }
-  st.counters["time/cell"] =
-      benchmark::Counter(double(st.iterations()) * double(cells.size()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  decompose_every_cell(st, cells, st.range(0) == 1 ? tptd_as_sweep_one : six_fold_one);
 }
 BENCHMARK(BM_Ch2Cells)->ArgName("tptd")->Arg(0)->Arg(1);
 

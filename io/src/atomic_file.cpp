@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -104,42 +105,52 @@ void AtomicFile::fail(const std::string& what) {
   throw OutputError(path_ + ": " + what + (err ? ": " + error_text(err) : std::string()));
 }
 
-void AtomicFile::write_through(const char* data, std::size_t size) {
-  if (threads_ > 1 && size >= kParallelBytes) {
-    // Pieces p = t, t + threads, ... on thread t: the bytes and their offsets do not depend on
-    // the thread count. Each piece's write-back starts as soon as it is written.
-    const std::size_t pieces = (size + kPiece - 1) / kPiece;
-    const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(threads_, pieces));
-    std::vector<int> errors(threads, 0);
-    auto work = [&](unsigned t) {
-      for (std::size_t p = t; p < pieces; p += threads) {
-        const std::size_t at = p * kPiece, n = std::min(kPiece, size - at);
-        if (!pwrite_all(fd_, data + at, n, offset_ + at)) {
-          errors[t] = errno;
-          return;
-        }
-        if (fsync_) start_writeback(fd_, offset_ + at, n);
+void AtomicFile::write_parts(std::size_t n, const std::function<Part(std::size_t)>& part_of) {
+  // Part i on thread i % threads: the bytes and their offsets do not depend on the thread count.
+  // Each part's write-back starts as soon as it is written.
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(threads_, n));
+  std::vector<int> errors(threads, 0);
+  auto work = [&](unsigned t) {
+    for (std::size_t i = t; i < n; i += threads) {
+      const Part part = part_of(i);
+      if (!pwrite_all(fd_, part.data, part.size, part.offset)) {
+        errors[t] = errno;
+        return;
       }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0);
-    for (auto& th : pool) th.join();
-    for (int e : errors)
-      if (e) {
-        errno = e;
-        fail("write failed");
-      }
-    offset_ += size;
-    written_back_ = offset_;
-    return;
-  }
-  if (!pwrite_all(fd_, data, size, offset_)) fail("write failed");
-  offset_ += size;
+      if (fsync_) start_writeback(fd_, part.offset, part.size);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (int e : errors)
+    if (e) {
+      errno = e;
+      fail("write failed");
+    }
+}
+
+void AtomicFile::advance(std::uint64_t bytes) {
+  offset_ += bytes;
   if (fsync_ && offset_ - written_back_ >= kWritebackBytes) {
     start_writeback(fd_, written_back_, offset_ - written_back_);
     written_back_ = offset_;
   }
+}
+
+void AtomicFile::write_through(const char* data, std::size_t size) {
+  if (threads_ > 1 && size >= kParallelBytes) {
+    write_parts((size + kPiece - 1) / kPiece, [&](std::size_t p) {
+      const std::size_t at = p * kPiece;
+      return Part{data + at, std::min(kPiece, size - at), offset_ + at};
+    });
+    offset_ += size;
+    written_back_ = offset_;  // every part's write-back was started
+    return;
+  }
+  if (!pwrite_all(fd_, data, size, offset_)) fail("write failed");
+  advance(size);
 }
 
 void AtomicFile::flush() {
@@ -169,32 +180,12 @@ void AtomicFile::write_all(const std::string* blocks, std::size_t n) {
     return;
   }
   flush();
-  // Block i at offset_ + (the sizes before it), blocks i = t, t + threads, ... on thread t.
+  // Block i at offset_ + (the sizes before it).
   std::vector<std::uint64_t> at(n);
   for (std::size_t i = 0, sum = 0; i < n; sum += blocks[i].size(), ++i) at[i] = offset_ + sum;
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(threads_, n));
-  std::vector<int> errors(threads, 0);
-  auto work = [&](unsigned t) {
-    for (std::size_t i = t; i < n; i += threads)
-      if (!pwrite_all(fd_, blocks[i].data(), blocks[i].size(), at[i])) {
-        errors[t] = errno;
-        return;
-      }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
-  for (int e : errors)
-    if (e) {
-      errno = e;
-      fail("write failed");
-    }
+  write_parts(n, [&](std::size_t i) { return Part{blocks[i].data(), blocks[i].size(), at[i]}; });
   offset_ += total;
-  if (fsync_ && offset_ - written_back_ >= kWritebackBytes) {
-    start_writeback(fd_, written_back_, offset_ - written_back_);
-    written_back_ = offset_;
-  }
+  written_back_ = offset_;  // every part's write-back was started
 }
 
 void AtomicFile::append_file(int fd, std::uint64_t size) {

@@ -9,6 +9,7 @@
 // Start here: write_file_atomically for a whole string; AtomicFile for streamed writes.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -42,8 +43,18 @@ class AtomicFile {
   const std::string& temp_path() const { return temp_path_; }  // "" after a failure
 
  private:
+  struct Part {
+    const char* data;
+    std::size_t size;
+    std::uint64_t offset;
+  };
   void flush();
   void write_through(const char* data, std::size_t size);
+  // Parts part_of(0..n-1), written on up to threads_ threads (throws OutputError on a failure).
+  // offset_ is not moved.
+  void write_parts(std::size_t n, const std::function<Part(std::size_t)>& part_of);
+  // The file grew by `bytes` at its end; starts write-back every kWritebackBytes.
+  void advance(std::uint64_t bytes);
   [[noreturn]] void fail(const std::string& what);
   std::string path_, temp_path_;
   int fd_ = -1;
